@@ -1,0 +1,1158 @@
+// Copyright (c) 2026 Surface_map_topology contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Exact integer solver for symplectic cohomology matching (thesis Section 5.4.6, Eqs. 5.15 and
+// 5.16): find the integer cohomology matrix Mbar closest to a real target under a Gram metric,
+// subject to the dual symplectic constraint Mbar * Omega_A * Mbar^T = Omega_B (Eq. 5.8).
+//
+// The published implementation hands the problem to a commercial MIQP solver with every entry
+// boxed into [-4, 4]. Here no box is assumed: every bound follows from the objective. The
+// solver combines an LLL-reduced sphere decoder per column (one Gram matrix for all columns),
+// lazily grown candidate lists sorted by cost, and a depth-first branch-and-bound over columns
+// with exact integer forward checking of the pairings between columns. See
+// doc/Surface_map_topology/symplectic_matching.md for the algorithm.
+#ifndef CGAL_SURFACE_MAP_TOPOLOGY_SYMPLECTIC_MATCHING_H
+#define CGAL_SURFACE_MAP_TOPOLOGY_SYMPLECTIC_MATCHING_H
+
+#include <CGAL/Surface_map_topology/exceptions.h>
+#include <CGAL/Surface_map_topology/integer_matrix.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_map_topology {
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Outcome of `solve_symplectic_matching()`.
+enum class Symplectic_matching_status {
+  optimal,          ///< `Mbar` is optimal up to the requested gap.
+  time_limit,       ///< Stopped by the time limit; `Mbar` is the best matrix found, `lower_bound` is proven.
+  node_limit,       ///< Stopped by the node limit; as for `time_limit`.
+  candidate_limit,  ///< The candidate lists would exceed `Symplectic_matching_parameters::candidate_limit`.
+  infeasible,       ///< Proven: no integer matrix satisfies the constraint (impossible for valid forms).
+  no_solution_found ///< A limit was hit before any feasible matrix was known.
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Name of a status, for messages and JSON output.
+inline std::string to_string(Symplectic_matching_status s) {
+  switch(s) {
+  case Symplectic_matching_status::optimal: return "optimal";
+  case Symplectic_matching_status::time_limit: return "time_limit";
+  case Symplectic_matching_status::node_limit: return "node_limit";
+  case Symplectic_matching_status::candidate_limit: return "candidate_limit";
+  case Symplectic_matching_status::infeasible: return "infeasible";
+  case Symplectic_matching_status::no_solution_found: return "no_solution_found";
+  }
+  return "unknown";
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Parameters of `solve_symplectic_matching()`.
+struct Symplectic_matching_parameters {
+  /// Wall-clock limit in seconds for the whole solve (checked in every phase).
+  double time_limit_s = 60.0;
+  /// The solve stops as optimal once `objective - lower_bound <= max(absolute_gap, relative_gap * objective)`.
+  double relative_gap = 1e-9;
+  /// See `relative_gap`.
+  double absolute_gap = 1e-9;
+  /// Maximal number of branch-and-bound nodes.
+  std::uint64_t node_limit = std::numeric_limits<std::uint64_t>::max();
+  /// Maximal total number of candidate column vectors held in memory (about `4 * 2g` bytes each).
+  std::size_t candidate_limit = 1000000;
+  /// 0: silent; 1: a progress line on `std::cerr` every `progress_interval_s` seconds, and a
+  /// summary if the solve took longer than that; 2: also every new incumbent and search round.
+  int verbosity = 1;
+  /// Seconds between two progress lines.
+  double progress_interval_s = 2.0;
+  /// Improve every feasible matrix by a descent over symplectic transvections (cheap).
+  bool local_search = true;
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Result of `solve_symplectic_matching()`. Every returned matrix has been checked exactly
+/// with `is_dual_symplectic()`; a matrix that fails the check is never returned.
+struct Symplectic_matching_result {
+  Symplectic_matching_status status = Symplectic_matching_status::no_solution_found;
+  /// Best cohomology matrix found (0 x 0 if none); satisfies `Mbar * omega_a * Mbar^T == omega_b`.
+  Integer_matrix Mbar;
+  /// Objective `sum_j (m_j - t_j)^T G (m_j - t_j)` of `Mbar` (+infinity if none).
+  double objective = std::numeric_limits<double>::infinity();
+  /// Proven lower bound on the optimal objective.
+  double lower_bound = 0.0;
+  /// Relative gap `(objective - lower_bound) / max(objective, 1e-300)`, 0 when optimal and exact.
+  double gap = std::numeric_limits<double>::infinity();
+  /// Branch-and-bound nodes explored.
+  std::uint64_t nodes = 0;
+  /// Wall-clock seconds.
+  double time_s = 0.0;
+  /// Entry-wise rounding of the target, and whether it already satisfies the constraint.
+  Integer_matrix rounded;
+  bool rounded_is_symplectic = false;
+  /// Unconstrained integer optimum (closest lattice vector per column; equals `rounded` when G = I),
+  /// its objective (the root lower bound) and whether it already satisfies the constraint.
+  Integer_matrix unconstrained;
+  double unconstrained_objective = std::numeric_limits<double>::infinity();
+  bool unconstrained_is_symplectic = false;
+  /// True iff `Mbar` is non-empty and passed the exact check `is_dual_symplectic`.
+  bool symplectic_verified = false;
+  /// Number of search rounds (see the user manual) and candidate vectors generated.
+  int rounds = 0;
+  std::size_t candidates = 0;
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// A matching problem in reduced form: minimize `sum_j (m_j - t_j)^T gram (m_j - t_j) + constant`.
+struct Symplectic_matching_problem {
+  Eigen::MatrixXd gram;   ///< symmetric positive definite, n x n
+  Eigen::MatrixXd target; ///< n x n, column j is t_j
+  double constant = 0.0;  ///< add to the objective to obtain the original residual
+};
+
+namespace internal {
+
+// ------------------------------------------------------------------------------------------
+// Clock, limits and progress output shared by all phases of a solve.
+// ------------------------------------------------------------------------------------------
+
+class Solve_budget {
+public:
+  explicit Solve_budget(const Symplectic_matching_parameters& p)
+      : params_(p), start_(std::chrono::steady_clock::now()), last_print_(0.0) {}
+
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  // The time limit is the only time-dependent decision: it stops, it never steers the search.
+  bool out_of_time() {
+    if(stopped_time_) return true;
+    if(elapsed() >= params_.time_limit_s) stopped_time_ = true;
+    return stopped_time_;
+  }
+  bool timed_out() const { return stopped_time_; }
+  const Symplectic_matching_parameters& params() const { return params_; }
+
+  // Prints a progress line when one is due (verbosity >= 1).
+  void progress(std::uint64_t nodes, double best, double bound, bool force = false) {
+    if(params_.verbosity < 1) return;
+    const double t = elapsed();
+    if(!force && t - last_print_ < params_.progress_interval_s) return;
+    if(force && t < params_.progress_interval_s && params_.verbosity < 2) return;
+    last_print_ = t;
+    std::ostringstream s;
+    s << "[symplectic_matching] " << std::fixed << std::setprecision(2) << t << " s, nodes " << nodes
+      << ", best " << std::setprecision(6) << best << ", bound " << bound << ", gap ";
+    if(std::isfinite(best) && best > 0)
+      s << std::setprecision(3) << 100.0 * (best - bound) / best << " %";
+    else
+      s << (std::isfinite(best) ? "0 %" : "inf");
+    std::cerr << s.str() << std::endl;
+  }
+  void note(const std::string& what) {
+    if(params_.verbosity >= 2) std::cerr << "[symplectic_matching] " << what << std::endl;
+  }
+
+private:
+  const Symplectic_matching_parameters& params_;
+  std::chrono::steady_clock::time_point start_;
+  double last_print_;
+  bool stopped_time_ = false;
+};
+
+// ------------------------------------------------------------------------------------------
+// Input validation. User input never aborts: every violation is an Invalid_input naming it.
+// ------------------------------------------------------------------------------------------
+
+inline std::string matrix_size(Eigen::Index r, Eigen::Index c) {
+  std::ostringstream s;
+  s << r << " x " << c;
+  return s.str();
+}
+
+inline void check_form(const Integer_matrix& omega, const char* name, Eigen::Index n) {
+  if(omega.rows() != n || omega.cols() != n)
+    throw Invalid_input(std::string(name) + " has size " + matrix_size(omega.rows(), omega.cols()) +
+                        ", expected " + matrix_size(n, n));
+  for(Eigen::Index i = 0; i < n; ++i)
+    for(Eigen::Index j = i; j < n; ++j)
+      if(omega(i, j) != -omega(j, i)) {
+        std::ostringstream s;
+        s << name << " is not antisymmetric: entry (" << i << "," << j << ") = " << omega(i, j) << ", entry ("
+          << j << "," << i << ") = " << omega(j, i);
+        throw Invalid_input(s.str());
+      }
+  const Exact_integer det = exact_determinant(omega);
+  if(det != 1) { // an antisymmetric determinant is a square, so unimodular means exactly 1
+    std::ostringstream s;
+    s << name << " is not unimodular (determinant " << det << ", expected 1)";
+    throw Invalid_input(s.str());
+  }
+}
+
+inline void check_finite(const Eigen::MatrixXd& m, const char* name) {
+  for(Eigen::Index j = 0; j < m.cols(); ++j)
+    for(Eigen::Index i = 0; i < m.rows(); ++i)
+      if(!std::isfinite(m(i, j))) {
+        std::ostringstream s;
+        s << name << " has a non-finite entry at (" << i << "," << j << "): " << m(i, j);
+        throw Invalid_input(s.str());
+      }
+}
+
+inline void validate_matching_input(const Eigen::MatrixXd& gram, const Eigen::MatrixXd& target,
+                                    const Integer_matrix& omega_a, const Integer_matrix& omega_b) {
+  const Eigen::Index n = gram.rows();
+  if(n == 0 || n % 2 != 0 || gram.cols() != n)
+    throw Invalid_input("Gram matrix has size " + matrix_size(gram.rows(), gram.cols()) +
+                        ", expected n x n with n = 2g > 0");
+  if(target.rows() != n || target.cols() != n)
+    throw Invalid_input("target has size " + matrix_size(target.rows(), target.cols()) + ", expected " +
+                        matrix_size(n, n) + " (size of the Gram matrix)");
+  check_finite(gram, "Gram matrix");
+  check_finite(target, "target");
+  for(Eigen::Index j = 0; j < n; ++j)
+    for(Eigen::Index i = 0; i < n; ++i)
+      if(std::abs(target(i, j)) > double(1 << 28)) {
+        std::ostringstream s;
+        s << "target entry (" << i << "," << j << ") = " << target(i, j) << " is too large (limit 2^28)";
+        throw Invalid_input(s.str());
+      }
+  const double scale = std::max(1.0, gram.cwiseAbs().maxCoeff());
+  for(Eigen::Index i = 0; i < n; ++i)
+    for(Eigen::Index j = i + 1; j < n; ++j)
+      if(std::abs(gram(i, j) - gram(j, i)) > 1e-10 * scale) {
+        std::ostringstream s;
+        s << "Gram matrix is not symmetric: entry (" << i << "," << j << ") = " << gram(i, j) << ", entry (" << j
+          << "," << i << ") = " << gram(j, i);
+        throw Invalid_input(s.str());
+      }
+  check_form(omega_a, "omega_a", n);
+  check_form(omega_b, "omega_b", n);
+}
+
+// ------------------------------------------------------------------------------------------
+// The lattice of one column: cost(m) = (m - t)^T G (m - t) = || L^T (m - t) ||^2.
+// LLL-reduce the basis L^T (columns) to L^T U; enumerate z with m = U z in the reduced basis,
+// where the Gram matrix U^T G U has a well-conditioned Cholesky factor (fewer enumeration
+// nodes and stable centers). U is an exact unimodular integer matrix.
+// ------------------------------------------------------------------------------------------
+
+using Real = long double;
+
+struct Reduced_lattice {
+  int n = 0;
+  Integer_matrix U, U_inverse;           // m = U z, z = U^{-1} m
+  std::vector<std::vector<Real>> R;      // upper triangular, U^T G U = R^T R
+  std::vector<Real> r2;                  // R(i,i)^2
+  std::vector<std::vector<Real>> ratio;  // R(i,k) / R(i,i), k > i
+  Eigen::MatrixXd gram;                  // the original G (for direct cost evaluation)
+  double shortest = 0;                   // min_i (U^T G U)_ii, the scale of one lattice step
+};
+
+// Cholesky of a symmetric matrix in long double; returns false if not positive definite.
+inline bool cholesky_upper(const std::vector<std::vector<Real>>& A, std::vector<std::vector<Real>>& R) {
+  const std::size_t n = A.size();
+  R.assign(n, std::vector<Real>(n, 0));
+  Real max_diag = 0;
+  for(std::size_t i = 0; i < n; ++i) max_diag = std::max(max_diag, A[i][i]);
+  for(std::size_t i = 0; i < n; ++i) {
+    Real d = A[i][i];
+    for(std::size_t k = 0; k < i; ++k) d -= R[k][i] * R[k][i];
+    // Relative pivot test: a numerically singular G gives unbounded candidate sets.
+    if(!(d > max_diag * Real(1e-14))) return false;
+    R[i][i] = std::sqrt(d);
+    for(std::size_t j = i + 1; j < n; ++j) {
+      Real s = A[i][j];
+      for(std::size_t k = 0; k < i; ++k) s -= R[k][i] * R[k][j];
+      R[i][j] = s / R[i][i];
+    }
+  }
+  return true;
+}
+
+// Textbook LLL (delta = 0.99) on the columns b_i of B, in long double, with the exact
+// unimodular transform tracked in U. Gram-Schmidt data are recomputed from index k-1 after a
+// swap, which is plenty fast for 2g <= 64. Returns false if U would leave a safe range (the
+// caller then falls back to U = I: LLL only improves speed, never correctness).
+inline bool lll_reduce(std::vector<std::vector<Real>>& b, Integer_matrix& U) {
+  const int n = static_cast<int>(b.size());
+  U = Integer_matrix::Identity(n, n);
+  if(n <= 1) return true;
+  std::vector<std::vector<Real>> mu(n, std::vector<Real>(n, 0)), bstar(n);
+  std::vector<Real> bb(n, 0);
+  auto dot = [n](const std::vector<Real>& x, const std::vector<Real>& y) {
+    Real s = 0;
+    for(int i = 0; i < n; ++i) s += x[i] * y[i];
+    return s;
+  };
+  auto gso_from = [&](int from) {
+    for(int i = from; i < n; ++i) {
+      bstar[i] = b[i];
+      for(int j = 0; j < i; ++j) {
+        mu[i][j] = dot(b[i], bstar[j]) / bb[j];
+        for(int r = 0; r < n; ++r) bstar[i][r] -= mu[i][j] * bstar[j][r];
+      }
+      bb[i] = dot(bstar[i], bstar[i]);
+    }
+  };
+  gso_from(0);
+  const Real delta = 0.99L;
+  const std::int64_t safe = std::int64_t(1) << 30;
+  int k = 1;
+  for(long iterations = 0; k < n; ++iterations) {
+    if(iterations > 200000L) return false;
+    for(int j = k - 1; j >= 0; --j) { // size reduction
+      if(std::abs(mu[k][j]) <= 0.5L) continue;
+      const Real qr = std::round(mu[k][j]);
+      if(std::abs(qr) > Real(safe)) return false;
+      const std::int64_t q = static_cast<std::int64_t>(qr);
+      for(int r = 0; r < n; ++r) {
+        b[k][r] -= qr * b[j][r];
+        U(r, k) -= q * U(r, j);
+        if(std::abs(U(r, k)) > safe) return false;
+      }
+      for(int l = 0; l < j; ++l) mu[k][l] -= qr * mu[j][l];
+      mu[k][j] -= qr;
+    }
+    if(bb[k] >= (delta - mu[k][k - 1] * mu[k][k - 1]) * bb[k - 1]) {
+      ++k;
+    } else {
+      std::swap(b[k], b[k - 1]);
+      U.col(k).swap(U.col(k - 1));
+      gso_from(k - 1);
+      k = std::max(k - 1, 1);
+    }
+  }
+  return true;
+}
+
+inline Reduced_lattice make_reduced_lattice(const Eigen::MatrixXd& gram) {
+  const int n = static_cast<int>(gram.rows());
+  Reduced_lattice lat;
+  lat.n = n;
+  lat.gram = 0.5 * (gram + gram.transpose());
+  std::vector<std::vector<Real>> A(n, std::vector<Real>(n)), R0;
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j) A[i][j] = lat.gram(i, j);
+  if(!cholesky_upper(A, R0)) throw Invalid_input("Gram matrix is not positive definite");
+  // Basis vectors: columns of R0 (G = R0^T R0, so cost = ||R0 (m - t)||^2).
+  std::vector<std::vector<Real>> b(n, std::vector<Real>(n));
+  for(int i = 0; i < n; ++i)
+    for(int r = 0; r < n; ++r) b[i][r] = R0[r][i];
+  if(!lll_reduce(b, lat.U)) lat.U = Integer_matrix::Identity(n, n);
+  lat.U_inverse = exact_inverse_unimodular(lat.U);
+  // Reduced Gram matrix from the exact U (not from the drifting floating-point basis).
+  std::vector<std::vector<Real>> GU(n, std::vector<Real>(n, 0)), Gr(n, std::vector<Real>(n, 0));
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j)
+      for(int k = 0; k < n; ++k) GU[i][j] += A[i][k] * Real(lat.U(k, j));
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j)
+      for(int k = 0; k < n; ++k) Gr[i][j] += Real(lat.U(k, i)) * GU[k][j];
+  if(!cholesky_upper(Gr, lat.R)) throw Invalid_input("Gram matrix is not positive definite");
+  lat.r2.resize(n);
+  lat.ratio.assign(n, std::vector<Real>(n, 0));
+  lat.shortest = std::numeric_limits<double>::infinity();
+  for(int i = 0; i < n; ++i) {
+    lat.r2[i] = lat.R[i][i] * lat.R[i][i];
+    for(int k = i + 1; k < n; ++k) lat.ratio[i][k] = lat.R[i][k] / lat.R[i][i];
+    lat.shortest = std::min(lat.shortest, static_cast<double>(Gr[i][i]));
+  }
+  return lat;
+}
+
+// Direct objective of one column, evaluated in the original coordinates so that every
+// reported cost is computed the same way, whatever path produced the vector.
+template <class IntVec>
+double column_cost(const Eigen::MatrixXd& gram, const IntVec& m, const Eigen::VectorXd& t) {
+  const Eigen::Index n = t.size();
+  Eigen::VectorXd d(n);
+  for(Eigen::Index i = 0; i < n; ++i) d[i] = static_cast<double>(m[i]) - t[i];
+  return d.dot(gram * d);
+}
+
+inline double matrix_cost(const Eigen::MatrixXd& gram, const Integer_matrix& M, const Eigen::MatrixXd& T) {
+  double c = 0;
+  for(Eigen::Index j = 0; j < M.cols(); ++j) {
+    Eigen::VectorXd col = T.col(j);
+    c += column_cost(gram, M.col(j), col);
+  }
+  return c;
+}
+
+// Schnorr-Euchner enumeration of all z with ||R (z - s)||^2 <= radius, visiting each level in
+// order of increasing distance to its center, so a failed level ends that level (thesis-free
+// classic: Schnorr & Euchner 1994; Agrell et al. 2002). `visit(z, dist)` returns the new radius
+// (CVP search shrinks it); a negative return aborts. `keep_going()` is polled periodically.
+template <class Visit, class Keep_going>
+void schnorr_euchner(const Reduced_lattice& lat, const std::vector<Real>& s, Real radius, Visit visit,
+                     Keep_going keep_going) {
+  const int n = lat.n;
+  std::vector<Real> center(n), dist(n + 1, 0);
+  std::vector<std::int64_t> z(n), base(n), step(n);
+  std::vector<int> dir(n);
+  auto init_level = [&](int i) {
+    Real c = s[i];
+    for(int k = i + 1; k < n; ++k) c -= lat.ratio[i][k] * (Real(z[k]) - s[k]);
+    center[i] = c;
+    base[i] = static_cast<std::int64_t>(std::llround(c));
+    dir[i] = (c >= Real(base[i])) ? 1 : -1;
+    step[i] = 0;
+    z[i] = base[i];
+  };
+  auto next_sibling = [&](int i) { // offsets 0, +d, -d, +2d, -2d, ... (d toward the center)
+    ++step[i];
+    const std::int64_t k = (step[i] + 1) / 2;
+    z[i] = base[i] + ((step[i] % 2 == 1) ? dir[i] * k : -dir[i] * k);
+  };
+  int i = n - 1;
+  init_level(i);
+  std::uint64_t counter = 0;
+  for(;;) {
+    if((++counter & 0x3fff) == 0 && !keep_going()) return;
+    const Real y = Real(z[i]) - center[i];
+    const Real d = dist[i + 1] + lat.r2[i] * y * y;
+    if(d <= radius) {
+      if(i == 0) {
+        radius = visit(z, d);
+        if(radius < 0) return;
+        next_sibling(0);
+      } else {
+        dist[i] = d;
+        --i;
+        init_level(i);
+      }
+    } else {
+      if(++i == n) return;
+      next_sibling(i);
+    }
+  }
+}
+
+// Target of column t in reduced coordinates: s = U^{-1} t.
+inline std::vector<Real> reduced_target(const Reduced_lattice& lat, const Eigen::VectorXd& t) {
+  std::vector<Real> s(lat.n, 0);
+  for(int i = 0; i < lat.n; ++i)
+    for(int k = 0; k < lat.n; ++k) s[i] += Real(lat.U_inverse(i, k)) * Real(t[k]);
+  return s;
+}
+
+// m = U z, exactly; returns false if an entry would exceed the candidate entry range.
+inline bool lift(const Reduced_lattice& lat, const std::vector<std::int64_t>& z, std::vector<std::int64_t>& m) {
+  const std::int64_t limit = std::int64_t(1) << 30;
+  m.assign(lat.n, 0);
+  for(int i = 0; i < lat.n; ++i) {
+    Real approx = 0, magnitude = 0;
+    for(int k = 0; k < lat.n; ++k) {
+      approx += Real(lat.U(i, k)) * Real(z[k]);
+      magnitude += std::abs(Real(lat.U(i, k)) * Real(z[k]));
+    }
+    // Every partial sum is bounded by `magnitude`, so the exact int64 sum below cannot overflow.
+    if(std::abs(approx) > Real(limit) || magnitude > Real(4.0e18)) return false;
+    std::int64_t v = 0;
+    for(int k = 0; k < lat.n; ++k) v += lat.U(i, k) * z[k];
+    m[i] = v;
+  }
+  return true;
+}
+
+// Closest lattice point of one column (the unconstrained optimum): cost and vector.
+inline std::pair<double, std::vector<std::int64_t>> closest_vector(const Reduced_lattice& lat, const Eigen::VectorXd& t,
+                                                                   Solve_budget& budget) {
+  const std::vector<Real> s = reduced_target(lat, t);
+  std::vector<std::int64_t> best_z;
+  schnorr_euchner(
+      lat, s, std::numeric_limits<Real>::infinity(),
+      [&](const std::vector<std::int64_t>& z, Real d) {
+        best_z = z;
+        return d * (1 - Real(1e-12)); // shrink: only strictly better points from now on
+      },
+      [&] { return !budget.out_of_time(); });
+  std::vector<std::int64_t> m;
+  if(best_z.empty() || !lift(lat, best_z, m)) {
+    if(budget.timed_out()) return {std::numeric_limits<double>::infinity(), {}};
+    throw Numerical_error("closest-vector search failed (target too large for 32-bit candidates)");
+  }
+  return {column_cost(lat.gram, m, t), m};
+}
+
+// ------------------------------------------------------------------------------------------
+// Candidate lists: all integer vectors of one column with cost <= `complete`, sorted by cost.
+// Grown lazily by re-enumerating with a larger radius and appending only the new shell.
+// ------------------------------------------------------------------------------------------
+
+struct Candidate_list {
+  int n = 0;
+  std::vector<std::int32_t> coords; // candidate i occupies coords[i*n .. i*n+n)
+  std::vector<double> cost;         // ascending
+  double complete = -std::numeric_limits<double>::infinity();
+  double min_cost = 0;
+  std::int64_t max_abs = 0;
+  std::size_t size() const { return cost.size(); }
+  const std::int32_t* at(std::size_t i) const { return coords.data() + i * std::size_t(n); }
+};
+
+enum class Grow_result { ok, candidate_limit, time_limit };
+
+// Makes `list` complete up to cost `level`. `room` is the number of candidates that may still
+// be added overall.
+inline Grow_result grow_candidates(Candidate_list& list, const Reduced_lattice& lat, const Eigen::VectorXd& t,
+                                   double level, std::size_t room, Solve_budget& budget) {
+  if(level <= list.complete) return Grow_result::ok;
+  const int n = lat.n;
+  const std::vector<Real> s = reduced_target(lat, t);
+  // Inflate the enumeration radius a little: the enumeration cost (reduced coordinates) and
+  // the direct cost differ by rounding; membership is decided on the direct cost only.
+  const Real radius = Real(level) * (1 + Real(1e-9)) + Real(1e-12);
+  std::vector<double> shell_cost;
+  std::vector<std::int32_t> shell_coords;
+  std::vector<std::int64_t> m;
+  Grow_result status = Grow_result::ok;
+  schnorr_euchner(
+      lat, s, radius,
+      [&](const std::vector<std::int64_t>& z, Real) -> Real {
+        if(!lift(lat, z, m)) { status = Grow_result::candidate_limit; return -1; }
+        const double c = column_cost(lat.gram, m, t);
+        if(c > list.complete && c <= level) {
+          if(shell_cost.size() >= room) { status = Grow_result::candidate_limit; return -1; }
+          shell_cost.push_back(c);
+          for(int i = 0; i < n; ++i) shell_coords.push_back(static_cast<std::int32_t>(m[i]));
+        }
+        return radius;
+      },
+      [&] { return !budget.out_of_time(); });
+  if(budget.timed_out()) return Grow_result::time_limit;
+  if(status != Grow_result::ok) return status;
+  // Sort by cost, ties by lexicographic vector, so that the order is deterministic.
+  std::vector<std::uint32_t> order(shell_cost.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    if(shell_cost[a] != shell_cost[b]) return shell_cost[a] < shell_cost[b];
+    return std::lexicographical_compare(shell_coords.begin() + std::size_t(a) * n,
+                                        shell_coords.begin() + std::size_t(a) * n + n,
+                                        shell_coords.begin() + std::size_t(b) * n,
+                                        shell_coords.begin() + std::size_t(b) * n + n);
+  });
+  list.n = n;
+  list.cost.reserve(list.cost.size() + order.size());
+  list.coords.reserve(list.coords.size() + order.size() * std::size_t(n));
+  for(std::uint32_t o : order) {
+    list.cost.push_back(shell_cost[o]);
+    for(int i = 0; i < n; ++i) {
+      const std::int32_t v = shell_coords[std::size_t(o) * n + i];
+      list.coords.push_back(v);
+      list.max_abs = std::max<std::int64_t>(list.max_abs, std::abs(std::int64_t(v)));
+    }
+  }
+  list.complete = level;
+  return Grow_result::ok;
+}
+
+// ------------------------------------------------------------------------------------------
+// Exact pairing arithmetic. Column form of Eq. 5.8: Mbar Omega_A Mbar^T = Omega_B iff
+// Mbar^T P Mbar = Q with P = Omega_B^{-1}, Q = Omega_A^{-1} (both integer since the forms are
+// unimodular), i.e. m_j^T P m_k = Q_jk for all j < k.
+// ------------------------------------------------------------------------------------------
+
+struct Pairing {
+  int n = 0;
+  Integer_matrix P, Q;
+  std::int64_t p_max = 0;
+  // Whether sums of products u . x with |x| <= x_max, u = P^T c, |c| <= x_max fit in 63 bits.
+  bool fast_ok(std::int64_t x_max) const {
+    const long double bound = (long double)n * n * (long double)p_max * x_max * x_max;
+    return bound < 4.0e18L;
+  }
+};
+
+inline Exact_integer exact_pairing(const Integer_matrix& P, const std::int32_t* c, const std::int32_t* x, int n) {
+  Exact_integer s = 0;
+  for(int i = 0; i < n; ++i)
+    for(int k = 0; k < n; ++k)
+      if(P(i, k) != 0) s += Exact_integer(c[i]) * P(i, k) * x[k];
+  return s;
+}
+
+// ------------------------------------------------------------------------------------------
+// Symplectic basis over Z: S with S Omega S^T = J = [[0, I], [-I, 0]] (Gram-Schmidt with
+// Euclid's algorithm; exists for every unimodular antisymmetric form). Used to build one
+// feasible matrix, so the solver always has an incumbent (Mbar0 = S_B^{-1} S_A).
+// ------------------------------------------------------------------------------------------
+
+inline Integer_matrix symplectic_basis(const Integer_matrix& omega) {
+  using Row = std::vector<Exact_integer>;
+  const int n = static_cast<int>(omega.rows());
+  const internal::Exact_matrix W = internal::to_exact(omega);
+  auto form = [&](const Row& x, const Row& y) {
+    Exact_integer s = 0;
+    for(int i = 0; i < n; ++i) {
+      if(x[i] == 0) continue;
+      for(int k = 0; k < n; ++k)
+        if(W[i][k] != 0) s += x[i] * W[i][k] * y[k];
+    }
+    return s;
+  };
+  std::vector<Row> rest(n, Row(n, 0)), E, F;
+  for(int i = 0; i < n; ++i) rest[i][i] = 1;
+  while(!rest.empty()) {
+    Row e = rest.front();
+    rest.erase(rest.begin());
+    std::vector<Exact_integer> a(rest.size());
+    for(std::size_t i = 0; i < rest.size(); ++i) a[i] = form(e, rest[i]);
+    for(;;) { // Euclid on the values omega(e, w_i) by unimodular row operations
+      std::size_t p = rest.size();
+      int nonzero = 0;
+      for(std::size_t i = 0; i < rest.size(); ++i)
+        if(a[i] != 0) {
+          ++nonzero;
+          if(p == rest.size() || abs(a[i]) < abs(a[p])) p = i;
+        }
+      if(nonzero == 0) throw Invalid_input("intersection form is degenerate");
+      if(nonzero == 1) {
+        if(abs(a[p]) != 1) throw Invalid_input("intersection form is not unimodular");
+        Row f = rest[p];
+        if(a[p] < 0)
+          for(auto& v : f) v = -v;
+        rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(p));
+        for(Row& w : rest) { // w <- w + omega(f,w) e - omega(e,w) f: orthogonal to e and f
+          const Exact_integer fw = form(f, w), ew = form(e, w);
+          for(int i = 0; i < n; ++i) w[i] += fw * e[i] - ew * f[i];
+        }
+        E.push_back(e);
+        F.push_back(f);
+        break;
+      }
+      for(std::size_t i = 0; i < rest.size(); ++i)
+        if(i != p && a[i] != 0) {
+          const Exact_integer q = a[i] / a[p];
+          for(int k = 0; k < n; ++k) rest[i][k] -= q * rest[p][k];
+          a[i] -= q * a[p];
+        }
+    }
+  }
+  internal::Exact_matrix S;
+  for(const Row& e : E) S.push_back(e);
+  for(const Row& f : F) S.push_back(f);
+  return internal::from_exact(S);
+}
+
+// ------------------------------------------------------------------------------------------
+// Local search: descent over symplectic transvections. Left moves Y = I + l v v^T P preserve
+// Omega_B (Y Omega_B Y^T = Omega_B), right moves X = I + l u u^T Q preserve Omega_A, so
+// Y Mbar X stays feasible. Vectors v, u range over e_i and e_i +- e_k, l = +-1. Only strict
+// improvements are taken, so the descent terminates.
+// ------------------------------------------------------------------------------------------
+
+inline void local_search(Integer_matrix& M, double& cost, const Eigen::MatrixXd& gram, const Eigen::MatrixXd& T,
+                         const Pairing& pairing, Solve_budget& budget) {
+  const int n = static_cast<int>(M.rows());
+  const Integer_matrix& P = pairing.P;
+  const Integer_matrix& Q = pairing.Q;
+  const std::int64_t entry_limit = std::int64_t(1) << 24;
+  if(M.cwiseAbs().maxCoeff() > entry_limit) return;
+  Eigen::MatrixXd H = gram * (M.cast<double>() - T); // column j: G (m_j - t_j)
+  Integer_matrix PM = P * M;
+  struct Move { int i, k, sign; }; // v = e_i + sign * e_k (k < 0: v = e_i)
+  std::vector<Move> moves;
+  for(int i = 0; i < n; ++i) moves.push_back({i, -1, 0});
+  for(int i = 0; i < n; ++i)
+    for(int k = i + 1; k < n; ++k) { moves.push_back({i, k, 1}); moves.push_back({i, k, -1}); }
+  const double eps = 1e-12;
+  bool improved = true;
+  for(int sweep = 0; improved && sweep < 1000; ++sweep) {
+    improved = false;
+    if(budget.out_of_time()) return;
+    for(const Move& mv : moves) {
+      auto vdot = [&](auto&& row_of) { // v^T x for x given by an accessor of its entries
+        return mv.k < 0 ? row_of(mv.i) : row_of(mv.i) + mv.sign * row_of(mv.k);
+      };
+      // Left move: m_j += alpha_j v with alpha_j = l * v^T P m_j.
+      const double vGv = mv.k < 0 ? gram(mv.i, mv.i)
+                                  : gram(mv.i, mv.i) + gram(mv.k, mv.k) + 2.0 * mv.sign * gram(mv.i, mv.k);
+      for(int l = -1; l <= 1; l += 2) {
+        double delta = 0;
+        std::vector<std::int64_t> alpha(n);
+        for(int j = 0; j < n; ++j) {
+          alpha[j] = l * vdot([&](int r) { return PM(r, j); });
+          const double a = static_cast<double>(alpha[j]);
+          delta += 2.0 * a * vdot([&](int r) { return H(r, j); }) + a * a * vGv;
+        }
+        if(delta < -eps * (1.0 + std::abs(cost))) {
+          Eigen::VectorXd v = Eigen::VectorXd::Zero(n);
+          Integer_vector vi = Integer_vector::Zero(n);
+          vi[mv.i] = 1;
+          if(mv.k >= 0) vi[mv.k] = mv.sign;
+          v = vi.cast<double>();
+          for(int j = 0; j < n; ++j) M.col(j) += alpha[j] * vi;
+          if(M.cwiseAbs().maxCoeff() > entry_limit) return;
+          const Integer_vector Pv = P * vi;
+          const Eigen::VectorXd Gv = gram * v;
+          for(int j = 0; j < n; ++j) {
+            PM.col(j) += alpha[j] * Pv;
+            H.col(j) += static_cast<double>(alpha[j]) * Gv;
+          }
+          cost += delta;
+          improved = true;
+        }
+      }
+      // Right move: m_j += beta_j w with w = M u, beta_j = l * (u^T Q)_j.
+      Integer_vector wi = M.col(mv.i);
+      if(mv.k >= 0) wi += mv.sign * M.col(mv.k);
+      const Eigen::VectorXd w = wi.cast<double>();
+      const Eigen::VectorXd Gw = gram * w;
+      const double wGw = w.dot(Gw);
+      const Eigen::VectorXd wH = H.transpose() * w;
+      for(int l = -1; l <= 1; l += 2) {
+        double delta = 0;
+        std::vector<std::int64_t> beta(n);
+        for(int j = 0; j < n; ++j) {
+          beta[j] = l * (mv.k < 0 ? Q(mv.i, j) : Q(mv.i, j) + mv.sign * Q(mv.k, j));
+          const double bj = static_cast<double>(beta[j]);
+          delta += 2.0 * bj * wH[j] + bj * bj * wGw;
+        }
+        if(delta < -eps * (1.0 + std::abs(cost))) {
+          for(int j = 0; j < n; ++j) M.col(j) += beta[j] * wi;
+          if(M.cwiseAbs().maxCoeff() > entry_limit) return;
+          const Integer_vector Pw = P * wi;
+          for(int j = 0; j < n; ++j) {
+            PM.col(j) += beta[j] * Pw;
+            H.col(j) += static_cast<double>(beta[j]) * Gw;
+          }
+          cost += delta;
+          improved = true;
+          break; // w changed with M: recompute before trying the other sign
+        }
+      }
+    }
+  }
+}
+
+// ------------------------------------------------------------------------------------------
+// Depth-first branch-and-bound over columns (thesis 5.4.6 replaced by an exact method).
+// A node fixes some columns; every free column keeps its domain: the candidates of its list
+// that pair correctly (exactly, in integers) with all fixed columns and whose cost fits the
+// remaining budget. Bound = fixed cost + sum of the cheapest domain entry of each free column
+// (forward checking). Branch on the free column with the smallest domain.
+// ------------------------------------------------------------------------------------------
+
+class Column_search {
+public:
+  enum class Stop { none, time, nodes };
+
+  Column_search(const std::vector<Candidate_list>& lists, const Pairing& pairing, Solve_budget& budget)
+      : lists_(lists), pairing_(pairing), budget_(budget), n_(pairing.n) {
+    std::int64_t x_max = 0;
+    for(const auto& l : lists) x_max = std::max(x_max, l.max_abs);
+    fast_ = pairing.fast_ok(x_max);
+    domains_.assign(n_ + 1, std::vector<std::vector<std::uint32_t>>(n_));
+    free_.assign(n_, true);
+    chosen_.assign(n_, 0);
+    u_.assign(n_, std::vector<std::int64_t>(n_));
+  }
+
+  // Searches for matrices with objective <= level (and < incumbent - tolerance).
+  // `on_solution(M, cost)` verifies and records a matrix, returning the new incumbent cost.
+  template <class On_solution>
+  Stop run(double level, double& incumbent, std::uint64_t& nodes, On_solution on_solution) {
+    level_ = level;
+    incumbent_ = &incumbent;
+    nodes_ = &nodes;
+    stop_ = Stop::none;
+    double lb_sum = 0;
+    for(const auto& l : lists_) lb_sum += l.min_cost;
+    const double thr = threshold();
+    for(int k = 0; k < n_; ++k) { // root domains: list entries that fit the budget
+      auto& d = domains_[0][k];
+      d.clear();
+      const double limit = thr - (lb_sum - lists_[k].min_cost);
+      for(std::uint32_t i = 0; i < lists_[k].size() && lists_[k].cost[i] <= limit; ++i) d.push_back(i);
+      if(d.empty()) return Stop::none;
+    }
+    std::fill(free_.begin(), free_.end(), true);
+    dfs(0, 0.0, on_solution);
+    return stop_;
+  }
+
+private:
+  double tolerance(double ub) const {
+    const auto& p = budget_.params();
+    return std::max(p.absolute_gap, p.relative_gap * std::abs(ub));
+  }
+  double threshold() const {
+    const double ub = *incumbent_;
+    return std::min(level_, std::isfinite(ub) ? ub - tolerance(ub) : ub);
+  }
+
+  bool pairs_ok(const std::vector<std::int64_t>& u, const std::int32_t* chosen, const std::int32_t* x,
+                std::int64_t q) const {
+    if(fast_) {
+      std::int64_t s = 0;
+      for(int i = 0; i < n_; ++i) s += u[i] * x[i];
+      return s == q;
+    }
+    return exact_pairing(pairing_.P, chosen, x, n_) == q;
+  }
+
+  template <class On_solution>
+  void dfs(int depth, double partial, On_solution& on_solution) {
+    if(depth == n_) {
+      Integer_matrix M(n_, n_);
+      for(int k = 0; k < n_; ++k) {
+        const std::int32_t* c = lists_[k].at(chosen_[k]);
+        for(int i = 0; i < n_; ++i) M(i, k) = c[i];
+      }
+      *incumbent_ = on_solution(M, partial);
+      return;
+    }
+    auto& dom = domains_[depth];
+    double lb_sum = 0;
+    int branch = -1;
+    for(int l = 0; l < n_; ++l) {
+      if(!free_[l]) continue;
+      lb_sum += lists_[l].cost[dom[l][0]];
+      if(branch < 0 || dom[l].size() < dom[branch].size()) branch = l;
+    }
+    if(partial + lb_sum > threshold()) return;
+    free_[branch] = false;
+    const double rest_lb = lb_sum - lists_[branch].cost[dom[branch][0]];
+    const Candidate_list& bl = lists_[branch];
+    for(std::uint32_t idx : dom[branch]) {
+      const double c_cost = bl.cost[idx];
+      if(partial + c_cost + rest_lb > threshold()) break; // domains are sorted by cost
+      if(++*nodes_ >= budget_.params().node_limit) { stop_ = Stop::nodes; break; }
+      if((*nodes_ & 0x7) == 0) {
+        if(budget_.out_of_time()) { stop_ = Stop::time; break; }
+        budget_.progress(*nodes_, *incumbent_, progress_bound_);
+      }
+      if(filter_children(depth, branch, idx, partial + c_cost, rest_lb)) {
+        chosen_[branch] = idx;
+        dfs(depth + 1, partial + c_cost, on_solution);
+        if(stop_ != Stop::none) break;
+      }
+    }
+    free_[branch] = true;
+  }
+
+  // Builds the domains of depth+1 after fixing column `k` to candidate `idx`; false if a
+  // domain empties or the bound exceeds the threshold.
+  bool filter_children(int depth, int k, std::uint32_t idx, double fixed_cost, double rest_lb) {
+    const std::int32_t* c = lists_[k].at(idx);
+    std::vector<std::int64_t>& u = u_[k];
+    if(fast_)
+      for(int i = 0; i < n_; ++i) { // u = P^T c, so u . x = c^T P x
+        std::int64_t s = 0;
+        for(int r = 0; r < n_; ++r) s += pairing_.P(r, i) * c[r];
+        u[i] = s;
+      }
+    auto& dom = domains_[depth];
+    auto& next = domains_[depth + 1];
+    // `bound_rest` = sum over the other free columns of their best known lower bound: already
+    // tightened for the columns filtered so far, inherited from the parent for the others.
+    double bound_rest = rest_lb;
+    for(int l = 0; l < n_; ++l) {
+      if(!free_[l]) continue;
+      const Candidate_list& L = lists_[l];
+      const double lb_l = L.cost[dom[l][0]];
+      const double limit = threshold() - fixed_cost - (bound_rest - lb_l);
+      const std::int64_t q = pairing_.Q(k, l);
+      auto& out = next[l];
+      out.clear();
+      for(std::uint32_t x : dom[l]) {
+        if(L.cost[x] > limit) break; // sorted: the rest is too expensive as well
+        if(pairs_ok(u, c, L.at(x), q)) out.push_back(x);
+      }
+      if(out.empty()) return false; // domain wipe-out
+      bound_rest += L.cost[out[0]] - lb_l;
+      if(fixed_cost + bound_rest > threshold()) return false;
+    }
+    return true;
+  }
+
+public:
+  double progress_bound_ = 0; // bound shown in progress lines
+private:
+  const std::vector<Candidate_list>& lists_;
+  const Pairing& pairing_;
+  Solve_budget& budget_;
+  int n_;
+  bool fast_ = true;
+  double level_ = 0;
+  double* incumbent_ = nullptr;
+  std::uint64_t* nodes_ = nullptr;
+  Stop stop_ = Stop::none;
+  std::vector<std::vector<std::vector<std::uint32_t>>> domains_; // [depth][column]
+  std::vector<bool> free_;
+  std::vector<std::uint32_t> chosen_;
+  std::vector<std::vector<std::int64_t>> u_; // P^T m_k of the fixed columns
+};
+
+inline Integer_matrix round_matrix(const Eigen::MatrixXd& T) {
+  Integer_matrix R(T.rows(), T.cols());
+  for(Eigen::Index j = 0; j < T.cols(); ++j)
+    for(Eigen::Index i = 0; i < T.rows(); ++i) {
+      if(std::abs(T(i, j)) > 1e15) throw Invalid_input("target entry too large for an integer matrix");
+      R(i, j) = static_cast<std::int64_t>(std::llround(T(i, j)));
+    }
+  return R;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Objective `sum_j (m_j - t_j)^T gram (m_j - t_j)` of an integer matrix (columns m_j) against
+/// a target (columns t_j).
+inline double symplectic_matching_objective(const Eigen::MatrixXd& gram, const Eigen::MatrixXd& target,
+                                            const Integer_matrix& Mbar) {
+  if(gram.rows() != gram.cols() || target.rows() != gram.rows() || Mbar.rows() != target.rows() ||
+     Mbar.cols() != target.cols())
+    throw Invalid_input("symplectic_matching_objective: size mismatch");
+  return internal::matrix_cost(gram, Mbar, target);
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Reduced form of the field-alignment problem (thesis Eq. 5.16):
+/// `||B^B Mbar - F||_W^2 = sum_j (m_j - t_j)^T G (m_j - t_j) + constant` with
+/// `G = B^T W B`, `t_j = G^{-1} B^T W f_j` (the unconstrained real solution).
+/// \param cohomology_basis `B^B`, |E| x 2g, the harmonic cohomology basis of surface B (5.4.3)
+/// \param mapped_cocycles `F`, |E| x 2g, the transferred cocycles of surface A (5.4.5)
+/// \param weights per-edge weights W (diagonal), empty for W = I
+inline Symplectic_matching_problem field_alignment_problem(const Eigen::MatrixXd& cohomology_basis,
+                                                           const Eigen::MatrixXd& mapped_cocycles,
+                                                           const Eigen::VectorXd& weights = Eigen::VectorXd()) {
+  const Eigen::MatrixXd& B = cohomology_basis;
+  const Eigen::MatrixXd& F = mapped_cocycles;
+  if(B.rows() != F.rows() || B.cols() != F.cols())
+    throw Invalid_input("field alignment: cohomology basis is " + internal::matrix_size(B.rows(), B.cols()) +
+                        " but mapped cocycles are " + internal::matrix_size(F.rows(), F.cols()));
+  if(weights.size() != 0 && weights.size() != B.rows())
+    throw Invalid_input("field alignment: " + std::to_string(weights.size()) + " weights for " +
+                        std::to_string(B.rows()) + " edges");
+  internal::check_finite(B, "cohomology basis");
+  internal::check_finite(F, "mapped cocycles");
+  Eigen::VectorXd w = weights.size() ? weights : Eigen::VectorXd::Ones(B.rows());
+  for(Eigen::Index e = 0; e < w.size(); ++e)
+    if(!(w[e] > 0) || !std::isfinite(w[e]))
+      throw Invalid_input("field alignment: weight " + std::to_string(e) + " is not positive and finite");
+  const Eigen::MatrixXd WB = w.asDiagonal() * B;
+  Symplectic_matching_problem p;
+  p.gram = B.transpose() * WB;
+  p.gram = 0.5 * (p.gram + p.gram.transpose());
+  Eigen::LLT<Eigen::MatrixXd> llt(p.gram);
+  if(llt.info() != Eigen::Success)
+    throw Invalid_input("field alignment: the cohomology basis does not have full column rank");
+  p.target = llt.solve(WB.transpose() * F);
+  p.constant = (F.transpose() * w.asDiagonal() * F).trace() - (p.target.transpose() * p.gram * p.target).trace();
+  return p;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Reduced form of the integral-matching problem (thesis Eq. 5.15): `G = I`, `T = B_B f(B^A)`,
+/// the real matrix of cycle integrals of the mapped cocycles (Eq. 5.14).
+inline Symplectic_matching_problem integral_matching_problem(const Eigen::MatrixXd& integrals) {
+  Symplectic_matching_problem p;
+  p.gram = Eigen::MatrixXd::Identity(integrals.rows(), integrals.rows());
+  p.target = integrals;
+  return p;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Exact integer solver for symplectic cohomology matching (thesis 5.4.6):
+/// minimize `sum_j (m_j - t_j)^T gram (m_j - t_j)` over integer matrices `Mbar` (columns m_j)
+/// subject to `Mbar * omega_a * Mbar^T == omega_b` (Eq. 5.8).
+///
+/// No a-priori box on the entries is assumed. The returned matrix is always verified exactly.
+/// Deterministic: the same input gives the same result, unless the time limit stops the search.
+///
+/// \param gram symmetric positive definite n x n Gram matrix, n = 2g
+/// \param target n x n real target, column j is t_j
+/// \param omega_a, omega_b antisymmetric unimodular integer intersection forms (n x n)
+/// \throws Invalid_input for size mismatches, non-finite entries, a non-symmetric or non positive
+///   definite Gram matrix, non-antisymmetric or non-unimodular forms.
+inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixXd& gram,
+                                                            const Eigen::MatrixXd& target,
+                                                            const Integer_matrix& omega_a,
+                                                            const Integer_matrix& omega_b,
+                                                            const Symplectic_matching_parameters& params =
+                                                                Symplectic_matching_parameters()) {
+  using namespace internal;
+  Solve_budget budget(params);
+  validate_matching_input(gram, target, omega_a, omega_b);
+  const int n = static_cast<int>(gram.rows());
+  Symplectic_matching_result res;
+
+  Pairing pairing;
+  pairing.n = n;
+  pairing.P = exact_inverse_unimodular(omega_b);
+  pairing.Q = exact_inverse_unimodular(omega_a);
+  pairing.p_max = pairing.P.cwiseAbs().maxCoeff();
+
+  res.rounded = round_matrix(target);
+  res.rounded_is_symplectic = is_dual_symplectic(res.rounded, omega_a, omega_b);
+
+  const Reduced_lattice lat = make_reduced_lattice(gram);
+  const Eigen::MatrixXd& G = lat.gram;
+
+  // Incumbent bookkeeping: every candidate matrix goes through `offer`, which verifies it.
+  double ub = std::numeric_limits<double>::infinity();
+  auto offer = [&](Integer_matrix M, bool polish) {
+    if(!is_dual_symplectic(M, omega_a, omega_b)) return; // never keep an unverified matrix
+    double c = matrix_cost(G, M, target);
+    if(polish && params.local_search) {
+      Integer_matrix N = M;
+      double cn = c;
+      local_search(N, cn, G, target, pairing, budget);
+      if(is_dual_symplectic(N, omega_a, omega_b)) {
+        cn = matrix_cost(G, N, target);
+        if(cn < c) { M = N; c = cn; }
+      }
+    }
+    if(c < ub) {
+      ub = c;
+      res.Mbar = M;
+      res.objective = c;
+      res.symplectic_verified = true;
+      budget.note("incumbent " + std::to_string(c));
+    }
+  };
+
+  auto finish = [&](Symplectic_matching_status status, double lower_bound) {
+    res.status = status;
+    res.lower_bound = std::min(lower_bound, res.objective);
+    if(res.Mbar.size() == 0 && status != Symplectic_matching_status::infeasible)
+      res.status = Symplectic_matching_status::no_solution_found; // a limit stopped us before any matrix
+    if(std::isfinite(res.objective)) {
+      const double diff = std::max(0.0, res.objective - res.lower_bound);
+      res.gap = diff == 0 ? 0.0 : diff / std::max(std::abs(res.objective), 1e-300);
+    }
+    res.symplectic_verified = res.Mbar.size() != 0 && is_dual_symplectic(res.Mbar, omega_a, omega_b);
+    res.time_s = budget.elapsed();
+    budget.progress(res.nodes, res.objective, res.lower_bound, true);
+    return res;
+  };
+
+  // (1) Unconstrained optimum: closest lattice vector of every column; its cost is the root bound.
+  res.unconstrained = Integer_matrix(n, n);
+  std::vector<Candidate_list> lists(n);
+  double root_bound = 0;
+  for(int j = 0; j < n; ++j) {
+    const Eigen::VectorXd t = target.col(j);
+    auto cv = closest_vector(lat, t, budget);
+    if(budget.timed_out()) return finish(Symplectic_matching_status::time_limit, 0.0);
+    for(int i = 0; i < n; ++i) res.unconstrained(i, j) = cv.second[i];
+    lists[j].n = n;
+    lists[j].min_cost = cv.first;
+    root_bound += cv.first;
+  }
+  res.unconstrained_objective = root_bound;
+  res.unconstrained_is_symplectic = is_dual_symplectic(res.unconstrained, omega_a, omega_b);
+  if(res.unconstrained_is_symplectic) { // the relaxation is feasible: proven optimal at once
+    offer(res.unconstrained, false);
+    return finish(Symplectic_matching_status::optimal, root_bound);
+  }
+
+  // (2) Incumbents: the rounding if feasible, and a symplectic-basis matrix (always feasible),
+  // both polished by transvection descent.
+  if(res.rounded_is_symplectic) offer(res.rounded, true);
+  {
+    const Integer_matrix SA = symplectic_basis(omega_a), SB = symplectic_basis(omega_b);
+    offer(exact_product(exact_inverse_unimodular(SB), SA), true);
+  }
+  if(budget.out_of_time()) return finish(Symplectic_matching_status::time_limit, root_bound);
+
+  // (3) Rounds of branch-and-bound with growing excess Delta over the root bound: lists are
+  // complete up to min_j + Delta, which is exactly what a solution of cost <= bound + Delta
+  // needs in column j (the other columns cost at least their minima). A round that finds no
+  // solution proves lower bound + Delta; the final round (Delta >= ub - bound) proves optimality.
+  double proven = root_bound;
+  double delta = std::max(lat.shortest / 8.0, 1e-6 * std::max(1.0, root_bound));
+  std::size_t total = 0;
+  auto record = [&](const Integer_matrix& M, double) {
+    offer(M, true);
+    return ub;
+  };
+  for(;;) {
+    const double tol = std::max(params.absolute_gap, params.relative_gap * std::abs(ub));
+    if(ub - proven <= tol) return finish(Symplectic_matching_status::optimal, std::max(proven, ub - tol));
+    const bool final_round = root_bound + delta >= ub;
+    const double level = final_round ? ub : root_bound + delta;
+    ++res.rounds;
+    for(int j = 0; j < n; ++j) { // grow every list to min_j + (level - root_bound)
+      const Eigen::VectorXd t = target.col(j);
+      const std::size_t before = lists[j].size();
+      const std::size_t room = params.candidate_limit > total ? params.candidate_limit - total : 0;
+      const Grow_result g =
+          grow_candidates(lists[j], lat, t, lists[j].min_cost + (level - root_bound) * (1 + 1e-12), room, budget);
+      total += lists[j].size() - before;
+      res.candidates = total;
+      if(g == Grow_result::time_limit) return finish(Symplectic_matching_status::time_limit, proven);
+      if(g == Grow_result::candidate_limit) return finish(Symplectic_matching_status::candidate_limit, proven);
+    }
+    budget.note("round " + std::to_string(res.rounds) + ": level " + std::to_string(level) + ", " +
+                std::to_string(total) + " candidates");
+    Column_search search(lists, pairing, budget);
+    search.progress_bound_ = proven;
+    const Column_search::Stop stop = search.run(level, ub, res.nodes, record);
+    if(stop == Column_search::Stop::time) return finish(Symplectic_matching_status::time_limit, proven);
+    if(stop == Column_search::Stop::nodes) return finish(Symplectic_matching_status::node_limit, proven);
+    if(final_round || ub <= level) {
+      // Completed with the incumbent as cutoff: nothing below ub - tol exists.
+      if(!std::isfinite(ub)) return finish(Symplectic_matching_status::infeasible, proven);
+      const double t2 = std::max(params.absolute_gap, params.relative_gap * std::abs(ub));
+      return finish(Symplectic_matching_status::optimal, std::max(proven, ub - t2));
+    }
+    proven = std::max(proven, level); // no feasible matrix costs less than `level`
+    budget.progress(res.nodes, ub, proven);
+    delta *= 2.0;
+  }
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Same as above for a problem in reduced form (see `field_alignment_problem()`,
+/// `integral_matching_problem()`). The reported objective and bound exclude `problem.constant`.
+inline Symplectic_matching_result solve_symplectic_matching(const Symplectic_matching_problem& problem,
+                                                            const Integer_matrix& omega_a,
+                                                            const Integer_matrix& omega_b,
+                                                            const Symplectic_matching_parameters& params =
+                                                                Symplectic_matching_parameters()) {
+  return solve_symplectic_matching(problem.gram, problem.target, omega_a, omega_b, params);
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// One-line JSON summary of a result (status, objective, bound, gap, nodes, time, matrix).
+inline std::string to_json(const Symplectic_matching_result& r) {
+  std::ostringstream s;
+  s << std::setprecision(17);
+  auto num = [&](double x) {
+    if(std::isfinite(x)) s << x; else s << "null";
+  };
+  s << "{\"status\":\"" << to_string(r.status) << "\",\"objective\":";
+  num(r.objective);
+  s << ",\"lower_bound\":";
+  num(r.lower_bound);
+  s << ",\"gap\":";
+  num(r.gap);
+  s << ",\"nodes\":" << r.nodes << ",\"time_s\":" << r.time_s << ",\"rounds\":" << r.rounds
+    << ",\"candidates\":" << r.candidates << ",\"rounded_is_symplectic\":" << (r.rounded_is_symplectic ? "true" : "false")
+    << ",\"symplectic_verified\":" << (r.symplectic_verified ? "true" : "false") << ",\"Mbar\":" << to_json(r.Mbar)
+    << "}";
+  return s.str();
+}
+
+} // namespace Surface_map_topology
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MAP_TOPOLOGY_SYMPLECTIC_MATCHING_H
