@@ -1,0 +1,335 @@
+// Copyright (c) 2026 Surface_map_topology contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Greedy layout embedding baselines (thesis 4.1.3 "Ordering heuristics" and 4.5): shortest
+// first with the spanning tree first, Praun et al. 2001, Kraevoy et al. 2003 and Schreiner et
+// al. 2004, adapted to a fixed layout as in the thesis. A dead end is a reported failure.
+#ifndef CGAL_SURFACE_MAP_TOPOLOGY_GREEDY_EMBEDDING_H
+#define CGAL_SURFACE_MAP_TOPOLOGY_GREEDY_EMBEDDING_H
+
+#include <CGAL/Surface_map_topology/Layout_embedding.h>
+#include <CGAL/Surface_map_topology/shortest_paths.h>
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_map_topology {
+
+/// \ingroup PkgSurfaceMapTopologyRef
+enum class Greedy_method {
+  shortest_first,  ///< always the shortest candidate; edges closing a cycle wait for a spanning tree
+  praun,           ///< [PSS01]: spanning tree first, swirl detection, vertex-repulsive tracing, final geodesic retrace
+  kraevoy,         ///< [KSG03]: shortest candidate whose insertion blocks no future path (flood fill)
+  schreiner        ///< [SAPH04]: extremal vertices first, swirl detection, spanning tree first
+};
+
+inline const char* greedy_method_name(Greedy_method m) {
+  switch(m) {
+    case Greedy_method::shortest_first: return "greedy";
+    case Greedy_method::praun: return "praun";
+    case Greedy_method::kraevoy: return "kraevoy";
+    case Greedy_method::schreiner: return "schreiner";
+  }
+  return "?";
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+struct Greedy_settings {
+  double time_limit = std::numeric_limits<double>::infinity();  ///< seconds
+  double repulsion_strength = 4.0;  ///< Praun's metric: weight 1 + strength * r (see Path_metric)
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Outcome of a greedy method. `success == false` is a reported failure (dead end or time
+/// limit), described in `status`; `embedding` then holds the partial embedding reached.
+struct Greedy_result {
+  Greedy_method method = Greedy_method::shortest_first;
+  bool success = false;
+  std::string status;
+  Layout_embedding embedding;
+  double cost = std::numeric_limits<double>::infinity();  ///< total Euclidean length if success
+  int postponed_swirls = 0;  ///< candidate insertions delayed by swirl detection
+  int forced_swirls = 0;     ///< insertions made although every candidate swirled
+  int refused_blocking = 0;  ///< Kraevoy: insertions refused because they would block a path
+  double time_s = 0;
+};
+
+namespace internal {
+namespace layout {
+
+/// Area-weighted normal at a path node of the current mesh.
+inline Vec3 node_normal(const Halfedge_mesh& m, int n) {
+  auto face_normal = [&](int f) {
+    const int h = m.face_he[f];
+    const Vec3& a = m.point[m.from(h)];
+    return vcross(vsub(m.point[m.to[h]], a), vsub(m.point[m.to[m.next[h]]], a));
+  };
+  Vec3 N{{0, 0, 0}};
+  if(Path_node::is_midpoint(n)) {
+    const int e = Path_node::edge_of(n);
+    for(int s = 0; s < 2; ++s)
+      if(m.face[2 * e + s] >= 0) N = vadd(N, face_normal(m.face[2 * e + s]));
+  } else {
+    const int h0 = m.vertex_out[n];
+    int h = h0;
+    do {
+      if(m.face[h] >= 0) N = vadd(N, face_normal(m.face[h]));
+      h = m.ccw(h);
+    } while(h != h0);
+  }
+  return N;
+}
+
+/// Swirl test of [PSS01] for a path of layout edge `e` (nodes of the current mesh of `M`):
+/// the landmarks of the other corners of the layout face left (right) of `e` must lie left
+/// (right) of the path, judged at the path node closest to them, in the tangent frame there.
+inline bool path_swirls(const Layout_embedding& M, int e, const std::vector<int>& nodes) {
+  if(nodes.size() < 3) return false;
+  const Halfedge_mesh& m = M.mesh();
+  const Halfedge_mesh& L = M.layout().mesh;
+  std::vector<Vec3> p(nodes.size());
+  for(std::size_t k = 0; k < nodes.size(); ++k) p[k] = Embedding_path_search::node_point(m, nodes[k]);
+  for(int side = 0; side < 2; ++side) {
+    const int lh = 2 * e + side;
+    if(L.face[lh] < 0) continue;
+    // Corners of the face other than the two ends of e.
+    for(int g = L.next[L.next[lh]]; g != lh; g = L.next[g]) {
+      const int w = L.from(g);
+      if(w == L.from(lh) || w == L.to[lh]) continue;
+      const Vec3& q = m.point[M.landmark(w)];
+      std::size_t best = 1;
+      double bd = std::numeric_limits<double>::infinity();
+      for(std::size_t k = 1; k + 1 < p.size(); ++k) {
+        const double d = vdist(p[k], q);
+        if(d < bd) { bd = d; best = k; }
+      }
+      Vec3 T = vsub(p[best + 1], p[best - 1]);
+      if(side == 1) T = vscale(T, -1.0);  // walk along lh
+      const Vec3 N = node_normal(m, nodes[best]);
+      const double s = vdot(vsub(q, p[best]), vcross(N, T));
+      if(s < 0) return true;  // on the right of lh, but the face of lh is on its left
+    }
+  }
+  return false;
+}
+
+/// Union-find over layout vertices.
+struct Layout_components {
+  std::vector<int> parent;
+  int count;
+  explicit Layout_components(int n) : parent(n), count(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) { while(parent[x] != x) x = parent[x] = parent[parent[x]]; return x; }
+  void unite(int a, int b) { a = find(a); b = find(b); if(a != b) { parent[a] = b; --count; } }
+};
+
+/// Flood fill of thesis 4.1.3 / [KSG03]: the regions of the target cut along the embedded
+/// paths; an unembedded layout edge is still embeddable only if the sectors it must use at
+/// both landmarks lie in one region. Returns the unembedded edges that are blocked.
+inline std::vector<int> blocked_edges(const Layout_embedding& M) {
+  const Halfedge_mesh& m = M.mesh();
+  const int nf = m.number_of_faces();
+  std::vector<int> comp(nf, -1);
+  int nc = 0;
+  std::vector<int> stack;
+  for(int f0 = 0; f0 < nf; ++f0) {
+    if(comp[f0] >= 0) continue;
+    comp[f0] = nc;
+    stack.push_back(f0);
+    while(!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      int h = m.face_he[f];
+      do {
+        const int o = m.face[h ^ 1];
+        if(o >= 0 && comp[o] < 0 && !M.is_edge_embedded(Halfedge_mesh::edge(h))) { comp[o] = nc; stack.push_back(o); }
+        h = m.next[h];
+      } while(h != m.face_he[f]);
+    }
+    ++nc;
+  }
+  auto sector_region = [&](int lh, int v) {
+    const auto sec = M.sector(lh);
+    int h = sec.first >= 0 ? sec.first : m.vertex_out[v];
+    const int stop = sec.first >= 0 ? sec.second : h;
+    do {
+      if(m.face[h] >= 0) return comp[m.face[h]];
+      h = m.ccw(h);
+    } while(h != stop);
+    return -1;
+  };
+  std::vector<int> blocked;
+  for(int e = 0; e < M.number_of_layout_edges(); ++e) {
+    if(M.is_embedded(e)) continue;
+    const int a = sector_region(2 * e, M.landmark(M.layout().edge_source(e)));
+    const int b = sector_region(2 * e + 1, M.landmark(M.layout().edge_target(e)));
+    if(a < 0 || a != b) blocked.push_back(e);
+  }
+  return blocked;
+}
+
+/// Average graph distance (Dijkstra over the unrefined target's edges) from each landmark to
+/// all other landmarks: the "extremal vertex" score of [SAPH04].
+inline std::vector<double> landmark_eccentricity(const Layout_embedding& M) {
+  const Halfedge_mesh& T = M.original_target();
+  const int nl = M.number_of_layout_vertices();
+  std::vector<double> score(nl, 0.0);
+  std::vector<double> d(T.number_of_vertices());
+  for(int l = 0; l < nl; ++l) {
+    std::fill(d.begin(), d.end(), std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+    d[M.landmark(l)] = 0;
+    q.emplace(0.0, M.landmark(l));
+    while(!q.empty()) {
+      auto [du, u] = q.top();
+      q.pop();
+      if(du > d[u]) continue;
+      const int h0 = T.vertex_out[u];
+      int h = h0;
+      do {
+        const int w = T.to[h];
+        const double nd = du + vdist(T.point[u], T.point[w]);
+        if(nd < d[w]) { d[w] = nd; q.emplace(nd, w); }
+        h = T.ccw(h);
+      } while(h != h0);
+    }
+    double s = 0;
+    for(int k = 0; k < nl; ++k) s += d[M.landmark(k)];
+    score[l] = nl > 1 ? s / (nl - 1) : 0.0;
+  }
+  return score;
+}
+
+} // namespace layout
+} // namespace internal
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Number of embedded edges whose path fails the swirl test of [PSS01] (see
+/// `internal::layout::path_swirls`): a measure of swirls in a result, comparable across methods.
+inline int count_swirls(const Layout_embedding& M) {
+  int n = 0;
+  for(int e = 0; e < M.number_of_layout_edges(); ++e)
+    if(M.is_embedded(e) && internal::layout::path_swirls(M, e, M.path(e))) ++n;
+  return n;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Runs one greedy method from the (usually empty) embedding `start`. Each round traces a
+/// candidate path p(M, e) for every unembedded edge (4.3.2), then inserts one according to the
+/// method's rule; ties go to the smaller layout edge index, so results are deterministic.
+inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_method method,
+                                      const Greedy_settings& settings = Greedy_settings()) {
+  using namespace internal::layout;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  Greedy_result R;
+  R.method = method;
+  R.embedding = start;
+  Layout_embedding& M = R.embedding;
+  const int ne = M.number_of_layout_edges();
+  const bool tree_first = method != Greedy_method::kraevoy;
+  const bool swirl_detection = method == Greedy_method::praun || method == Greedy_method::schreiner;
+  const Path_metric geodesic;
+  const Path_metric metric = method == Greedy_method::praun ? Path_metric::vertex_repulsive(start, settings.repulsion_strength) : geodesic;
+  std::vector<int> extremal(M.number_of_layout_vertices(), 0);
+  if(method == Greedy_method::schreiner) {
+    const std::vector<double> score = landmark_eccentricity(M);
+    std::vector<double> sorted = score;
+    std::sort(sorted.begin(), sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    for(std::size_t l = 0; l < score.size(); ++l) extremal[l] = score[l] >= median ? 1 : 0;
+  }
+  Layout_components comps(M.number_of_layout_vertices());
+  for(int e = 0; e < ne; ++e)
+    if(M.is_embedded(e)) comps.unite(M.layout().edge_source(e), M.layout().edge_target(e));
+  Embedding_path_search search;
+  std::vector<Traced_path> cand(ne);
+  while(!M.is_complete()) {
+    if(elapsed() > settings.time_limit) {
+      R.status = "time limit reached after " + std::to_string(M.number_of_embedded_edges()) + " of " + std::to_string(ne) + " edges";
+      R.time_s = elapsed();
+      return R;
+    }
+    for(int e = 0; e < ne; ++e) {
+      if(M.is_embedded(e)) continue;
+      cand[e] = search.find(M, e, metric);
+      if(!cand[e].found) {
+        R.status = "dead end: layout edge " + std::to_string(e) + " is blocked after " +
+                   std::to_string(M.number_of_embedded_edges()) + " insertions";
+        R.time_s = elapsed();
+        return R;
+      }
+    }
+    // Candidates ordered by the method's key.
+    struct Key { int tree, cls, swirl; double cost; int e; };
+    std::vector<Key> keys;
+    for(int e = 0; e < ne; ++e) {
+      if(M.is_embedded(e)) continue;
+      const int a = M.layout().edge_source(e), b = M.layout().edge_target(e);
+      Key k{0, 0, 0, cand[e].cost, e};
+      if(tree_first && comps.count > 1 && comps.find(a) == comps.find(b)) k.tree = 1;
+      if(method == Greedy_method::schreiner) k.cls = 2 - extremal[a] - extremal[b];
+      keys.push_back(k);
+    }
+    // Swirl detection only where it can change the decision (among the eligible keys).
+    if(swirl_detection)
+      for(Key& k : keys)
+        if(k.tree == 0) k.swirl = path_swirls(M, k.e, cand[k.e].nodes) ? 1 : 0;
+    std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
+      return std::tie(x.tree, x.cls, x.swirl, x.cost, x.e) < std::tie(y.tree, y.cls, y.swirl, y.cost, y.e);
+    });
+    if(swirl_detection) {
+      for(const Key& k : keys) if(k.tree == 0 && k.swirl) ++R.postponed_swirls;
+      if(keys.front().swirl) { ++R.forced_swirls; R.postponed_swirls -= 1; }
+    }
+    int chosen = -1;
+    if(method == Greedy_method::kraevoy) {
+      for(const Key& k : keys) {
+        Layout_embedding trial = M;
+        trial.insert_path(k.e, cand[k.e].nodes);
+        if(blocked_edges(trial).empty()) { M = std::move(trial); chosen = k.e; break; }
+        ++R.refused_blocking;
+      }
+      if(chosen < 0) {
+        R.status = "dead end: every candidate insertion blocks a future path after " +
+                   std::to_string(M.number_of_embedded_edges()) + " insertions";
+        R.time_s = elapsed();
+        return R;
+      }
+    } else {
+      chosen = keys.front().e;
+      M.insert_path(chosen, cand[chosen].nodes);
+    }
+    comps.unite(M.layout().edge_source(chosen), M.layout().edge_target(chosen));
+  }
+  if(method == Greedy_method::praun) {
+    // Final geodesic retrace [PSS01]: each path, in insertion order, is replaced by its
+    // shortest geodesic path given all the others. The old path stays feasible, so this never
+    // fails and never lengthens a path.
+    const std::vector<int> order = M.insertion_sequence();
+    for(int e : order) {
+      const std::vector<int> old = M.path(e);
+      M.remove_path(e);
+      Traced_path p = search.find(M, e, geodesic);
+      if(p.found) M.insert_path(e, p.nodes);
+      else M.insert_path(e, old);
+    }
+  }
+  R.success = true;
+  R.status = "ok";
+  R.cost = M.cost();
+  R.time_s = elapsed();
+  return R;
+}
+
+} // namespace Surface_map_topology
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MAP_TOPOLOGY_GREEDY_EMBEDDING_H

@@ -1,0 +1,404 @@
+// Copyright (c) 2026 Surface_map_topology contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Constrained shortest paths of thesis 4.3.4: A* over target vertices and edge midpoints that
+// neither crosses nor touches the embedded paths and landmarks, and leaves and enters the
+// landmarks in the sectors prescribed by the layout's rotation system. Pluggable metric:
+// Euclidean segment length (default) or Praun's vertex-repulsive harmonic metric.
+#ifndef CGAL_SURFACE_MAP_TOPOLOGY_SHORTEST_PATHS_H
+#define CGAL_SURFACE_MAP_TOPOLOGY_SHORTEST_PATHS_H
+
+#include <CGAL/Surface_map_topology/Layout_embedding.h>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_map_topology {
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// A path traced for a layout edge in a given embedding state, not yet inserted.
+/// `nodes` uses the `Path_node` encoding (vertices and edge midpoints of the current mesh).
+struct Traced_path {
+  bool found = false;
+  std::vector<int> nodes;
+  double cost = std::numeric_limits<double>::infinity();    ///< accumulated metric cost
+  double length = std::numeric_limits<double>::infinity();  ///< Euclidean length
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Path metric. The cost of a segment between nodes p and q is |p - q| (w(p) + w(q)) / 2,
+/// accumulated along the path. Geodesic: w = 1. Vertex-repulsive (Praun et al. 2001):
+/// w = 1 + strength * r, where for the edge (s, t) being traced r = 1 - u_s - u_t and u_l is
+/// the discrete harmonic function equal to 1 at landmark l and 0 at all other landmarks
+/// (so r is near 1 close to any other landmark and near 0 between s and t). Weights are >= 1,
+/// so the Euclidean distance to the goal is an admissible, consistent A* heuristic for both.
+class Path_metric {
+public:
+  Path_metric() = default;
+  static Path_metric geodesic() { return Path_metric(); }
+
+  /// Harmonic fields on the unrefined target, one per layout vertex (uniform graph Laplacian
+  /// with Dirichlet conditions at the landmarks: robust and satisfying the maximum principle).
+  static Path_metric vertex_repulsive(const Layout_embedding& M, double strength = 4.0) {
+    using Mesh = internal::layout::Halfedge_mesh;
+    const Mesh& T = M.original_target();
+    const int nv = T.number_of_vertices();
+    const int nl = M.number_of_layout_vertices();
+    std::vector<int> idx(nv, -1);
+    int ni = 0;
+    for(int v = 0; v < nv; ++v)
+      if(M.landmark_of_vertex(v) < 0) idx[v] = ni++;
+    auto fields = std::make_shared<std::vector<std::vector<double>>>(nl, std::vector<double>(nv, 0.0));
+    for(int l = 0; l < nl; ++l) (*fields)[l][M.landmark(l)] = 1.0;
+    if(ni > 0) {
+      std::vector<Eigen::Triplet<double>> trip;
+      Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(ni, nl);
+      for(int v = 0; v < nv; ++v) {
+        if(idx[v] < 0) continue;
+        const int h0 = T.vertex_out[v];
+        int h = h0, deg = 0;
+        do {
+          const int w = T.to[h];
+          ++deg;
+          if(idx[w] >= 0) trip.emplace_back(idx[v], idx[w], -1.0);
+          else rhs(idx[v], M.landmark_of_vertex(w)) += 1.0;
+          h = T.ccw(h);
+        } while(h != h0);
+        trip.emplace_back(idx[v], idx[v], static_cast<double>(deg));
+      }
+      Eigen::SparseMatrix<double> A(ni, ni);
+      A.setFromTriplets(trip.begin(), trip.end());
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+      if(solver.info() != Eigen::Success) throw Numerical_error("vertex-repulsive metric: Laplacian factorization failed");
+      Eigen::MatrixXd X = solver.solve(rhs);
+      for(int v = 0; v < nv; ++v)
+        if(idx[v] >= 0)
+          for(int l = 0; l < nl; ++l) (*fields)[l][v] = X(idx[v], l);
+    }
+    Path_metric m;
+    m.strength_ = strength;
+    m.fields_ = fields;
+    return m;
+  }
+
+  bool is_geodesic() const { return !fields_; }
+  double strength() const { return strength_; }
+
+  /// Per-vertex weights of the current (refined) mesh for tracing layout edge `e`.
+  void weights(const Layout_embedding& M, int e, std::vector<double>& w) const {
+    const auto& mesh = M.mesh();
+    const int nv = mesh.number_of_vertices();
+    const int n0 = mesh.original_vertices;
+    const auto& us = (*fields_)[M.layout().edge_source(e)];
+    const auto& ut = (*fields_)[M.layout().edge_target(e)];
+    std::vector<double> r(nv);
+    for(int v = 0; v < n0; ++v) r[v] = std::min(1.0, std::max(0.0, 1.0 - us[v] - ut[v]));
+    // Refined vertices: averages of their split edge's ends (parents have smaller indices).
+    for(int v = n0; v < nv; ++v) r[v] = 0.5 * (r[mesh.parent_a[v - n0]] + r[mesh.parent_b[v - n0]]);
+    w.resize(nv);
+    for(int v = 0; v < nv; ++v) w[v] = 1.0 + strength_ * r[v];
+  }
+
+private:
+  double strength_ = 0;
+  std::shared_ptr<const std::vector<std::vector<double>>> fields_;
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Reusable searcher (scratch arrays are reset by stamps, not cleared): one per thread.
+/// `find()` computes p(M, e) of thesis 4.3.2: the shortest valid extension of `M` by layout
+/// edge `e`, or `found == false` when the edge is blocked (a dead end).
+///
+/// Search graph: target vertices and edge midpoints. A midpoint is entered from one of the two
+/// faces of its edge and left into the other one (two search states per midpoint), so a path
+/// truly crosses the edge. Blocked: landmarks other than the goal, vertices on paths, midpoints
+/// of embedded edges and of boundary edges. A path may cross an unembedded edge whose two ends
+/// lie on paths, which keeps routes available (4.3.4). A path that would use the same target
+/// face twice (its segments there would cross) is rejected and the search repeated with those
+/// faces banned, so every returned path can be inserted by midpoint splits.
+class Embedding_path_search {
+public:
+  struct Statistics {
+    std::uint64_t searches = 0, settled = 0, retries = 0;
+  };
+
+  Traced_path find(const Layout_embedding& M, int e, const Path_metric& metric = Path_metric()) {
+    ++stats_.searches;
+    banned_stamp_++;
+    for(int attempt = 0; attempt < 8; ++attempt) {
+      Traced_path p = search(M, e, metric);
+      if(!p.found) return p;
+      std::vector<int> repeated;
+      if(realizable(M, p.nodes, repeated)) return p;
+      ++stats_.retries;
+      if(banned_.size() < static_cast<std::size_t>(M.mesh().number_of_faces())) banned_.resize(M.mesh().number_of_faces(), 0);
+      for(int f : repeated) banned_[f] = banned_stamp_;
+    }
+    return Traced_path();
+  }
+
+  const Statistics& statistics() const { return stats_; }
+
+  /// Whether a node sequence can be inserted by midpoint splits: no target face holds two of
+  /// its segments and no segment runs along an edge that the path also crosses. Faces used
+  /// twice are returned in `repeated`.
+  static bool realizable(const Layout_embedding& M, const std::vector<int>& nodes, std::vector<int>& repeated) {
+    const auto& mesh = M.mesh();
+    std::vector<int> faces, crossed, along;
+    for(std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+      const int a = nodes[k], b = nodes[k + 1];
+      if(!Path_node::is_midpoint(a) && !Path_node::is_midpoint(b)) {
+        along.push_back(internal::layout::Halfedge_mesh::edge(mesh.find_halfedge(a, b)));
+        continue;
+      }
+      faces.push_back(segment_face(mesh, a, b));
+    }
+    for(int n : nodes)
+      if(Path_node::is_midpoint(n)) crossed.push_back(Path_node::edge_of(n));
+    std::sort(faces.begin(), faces.end());
+    for(std::size_t k = 0; k + 1 < faces.size(); ++k)
+      if(faces[k] == faces[k + 1] && (repeated.empty() || repeated.back() != faces[k])) repeated.push_back(faces[k]);
+    std::sort(crossed.begin(), crossed.end());
+    bool ok = repeated.empty();
+    for(int ed : along)
+      if(std::binary_search(crossed.begin(), crossed.end(), ed)) {
+        ok = false;
+        const int f = mesh.face[2 * ed];
+        if(f >= 0) repeated.push_back(f);
+      }
+    return ok;
+  }
+
+  /// The target face containing the segment between two consecutive path nodes (at least one
+  /// a midpoint), or -1.
+  static int segment_face(const internal::layout::Halfedge_mesh& mesh, int a, int b) {
+    auto on_face = [&](int n, int f) {
+      int h = mesh.face_he[f];
+      do {
+        if(Path_node::is_midpoint(n) ? internal::layout::Halfedge_mesh::edge(h) == Path_node::edge_of(n) : mesh.to[h] == n)
+          return true;
+        h = mesh.next[h];
+      } while(h != mesh.face_he[f]);
+      return false;
+    };
+    const int ea = Path_node::is_midpoint(a) ? Path_node::edge_of(a) : Path_node::edge_of(b);
+    const int other = Path_node::is_midpoint(a) ? b : a;
+    for(int s = 0; s < 2; ++s) {
+      const int f = mesh.face[2 * ea + s];
+      if(f >= 0 && on_face(other, f)) {
+        if(Path_node::is_midpoint(a) && Path_node::is_midpoint(b)) return f;
+        return f;
+      }
+    }
+    return -1;
+  }
+
+private:
+  using Mesh = internal::layout::Halfedge_mesh;
+
+  void mark_sector(const Layout_embedding& M, int lh, int v) {
+    const Mesh& mesh = M.mesh();
+    const auto sec = M.sector(lh);
+    if(sec.first < 0) {
+      const int h0 = mesh.vertex_out[v];
+      int h = h0;
+      do {
+        edge_dir_[h] = stamp_;
+        if(mesh.face[h] >= 0) face_dir_[h] = stamp_;
+        h = mesh.ccw(h);
+      } while(h != h0);
+      return;
+    }
+    int h = sec.first;
+    if(mesh.face[h] >= 0) face_dir_[h] = stamp_;
+    for(h = mesh.ccw(h); h != sec.second; h = mesh.ccw(h)) {
+      edge_dir_[h] = stamp_;
+      if(mesh.face[h] >= 0) face_dir_[h] = stamp_;
+    }
+  }
+
+  Traced_path search(const Layout_embedding& M, int e, const Path_metric& metric) {
+    const Mesh& mesh = M.mesh();
+    const int nv = mesh.number_of_vertices();
+    const int nh = mesh.number_of_halfedges();
+    const int nn = nv + nh;
+    if(static_cast<int>(dist_.size()) < nn) {
+      dist_.resize(nn);
+      parent_.resize(nn);
+      seen_.resize(nn, 0);
+      done_.resize(nn, 0);
+    }
+    if(static_cast<int>(edge_dir_.size()) < nh) {
+      edge_dir_.resize(nh, 0);
+      face_dir_.resize(nh, 0);
+    }
+    if(banned_.size() < static_cast<std::size_t>(mesh.number_of_faces())) banned_.resize(mesh.number_of_faces(), 0);
+    ++stamp_;
+    const int s = M.landmark(M.layout().edge_source(e));
+    const int t = M.landmark(M.layout().edge_target(e));
+    mark_sector(M, 2 * e, s);
+    mark_sector(M, 2 * e + 1, t);
+    const bool weighted = !metric.is_geodesic();
+    if(weighted) metric.weights(M, e, weight_);
+    const auto& P = mesh.point;
+    const internal::layout::Vec3 goal = P[t];
+
+    auto pos = [&](int node) { return node < nv ? P[node] : mesh.midpoint(Mesh::edge(node - nv)); };
+    auto wt = [&](int node) {
+      if(node < nv) return weight_[node];
+      const int h = node - nv;
+      return 0.5 * (weight_[mesh.to[h]] + weight_[mesh.to[h ^ 1]]);
+    };
+    auto face_ok = [&](int f) { return f >= 0 && banned_[f] != banned_stamp_; };
+
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    auto relax = [&](int from, int to, const internal::layout::Vec3& pf, double df) {
+      const internal::layout::Vec3 pt = pos(to);
+      const double len = internal::layout::vdist(pf, pt);
+      const double d = df + (weighted ? len * 0.5 * (wt(from) + wt(to)) : len);
+      if(seen_[to] != stamp_ || d < dist_[to]) {
+        seen_[to] = stamp_;
+        dist_[to] = d;
+        parent_[to] = from;
+        queue.emplace(d + internal::layout::vdist(pt, goal), to);
+      }
+    };
+    auto vertex_free = [&](int w) { return !M.is_vertex_blocked(w); };
+    auto midpoint_free = [&](int h) { return !M.is_edge_embedded(Mesh::edge(h)) && !mesh.is_boundary_edge(Mesh::edge(h)); };
+
+    seen_[s] = stamp_;
+    dist_[s] = 0;
+    parent_[s] = -1;
+    queue.emplace(internal::layout::vdist(P[s], goal), s);
+    bool reached = false;
+    while(!queue.empty()) {
+      const Item it = queue.top();
+      queue.pop();
+      const int u = it.second;
+      if(done_[u] == stamp_) continue;
+      done_[u] = stamp_;
+      ++stats_.settled;
+      if(u == t) { reached = true; break; }
+      const double du = dist_[u];
+      const internal::layout::Vec3 pu = pos(u);
+      if(u < nv) {
+        const bool at_source = (u == s);
+        const int h0 = mesh.vertex_out[u];
+        int h = h0;
+        do {
+          const int w = mesh.to[h];
+          // Edge step u -> w.
+          if((!at_source || edge_dir_[h] == stamp_) && !M.is_edge_embedded(Mesh::edge(h))) {
+            if(w == t ? edge_dir_[h ^ 1] == stamp_ : vertex_free(w)) relax(u, w, pu, du);
+          }
+          // Step across face(h) to the midpoint of the opposite edge.
+          if(face_ok(mesh.face[h]) && (!at_source || face_dir_[h] == stamp_)) {
+            const int o = mesh.next[h];
+            if(midpoint_free(o)) relax(u, nv + o, pu, du);
+          }
+          h = mesh.ccw(h);
+        } while(h != h0);
+      } else {
+        const int k = (u - nv) ^ 1;  // halfedge of the crossed edge in the face we enter
+        if(!face_ok(mesh.face[k])) continue;
+        const int kn = mesh.next[k], kp = mesh.next[kn];
+        const int c = mesh.to[kn];
+        if(c == t ? face_dir_[kp] == stamp_ : vertex_free(c)) relax(u, c, pu, du);
+        if(midpoint_free(kn)) relax(u, nv + kn, pu, du);
+        if(midpoint_free(kp)) relax(u, nv + kp, pu, du);
+      }
+    }
+    Traced_path result;
+    if(!reached) return result;
+    result.found = true;
+    result.cost = dist_[t];
+    std::vector<int> rev;
+    for(int n = t; n >= 0; n = parent_[n]) rev.push_back(n < nv ? Path_node::vertex(n) : Path_node::midpoint(Mesh::edge(n - nv)));
+    result.nodes.assign(rev.rbegin(), rev.rend());
+    result.length = 0;
+    for(std::size_t k = 0; k + 1 < result.nodes.size(); ++k)
+      result.length += internal::layout::vdist(node_point(mesh, result.nodes[k]), node_point(mesh, result.nodes[k + 1]));
+    if(!weighted) result.cost = result.length;  // same sum, summed in path order
+    return result;
+  }
+
+public:
+  /// Position of a path node in the current mesh.
+  static internal::layout::Vec3 node_point(const internal::layout::Halfedge_mesh& mesh, int n) {
+    return Path_node::is_midpoint(n) ? mesh.midpoint(Path_node::edge_of(n)) : mesh.point[n];
+  }
+
+private:
+  std::vector<double> dist_, weight_;
+  std::vector<int> parent_;
+  std::vector<std::uint32_t> seen_, done_, edge_dir_, face_dir_, banned_;
+  std::uint32_t stamp_ = 0, banned_stamp_ = 0;
+  Statistics stats_;
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// p(M, e): shortest valid extension of `M` by layout edge `e` (thesis 4.3.2).
+inline Traced_path find_embedding_path(const Layout_embedding& M, int e, const Path_metric& metric = Path_metric()) {
+  Embedding_path_search search;
+  return search.find(M, e, metric);
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Traces and inserts the shortest path of `e`; returns false (and leaves `M` unchanged) if
+/// the edge is blocked.
+inline bool insert_shortest_path(Layout_embedding& M, int e, const Path_metric& metric = Path_metric()) {
+  Traced_path p = find_embedding_path(M, e, metric);
+  if(!p.found) return false;
+  M.insert_path(e, p.nodes);
+  return true;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Whether two paths traced in the same state `M` (for different layout edges) interfere
+/// (thesis 4.4.5, Fig. 4.10a): they share a vertex other than a common landmark, cross the same
+/// target edge, run through the same target face (two segments in one triangle between its
+/// corners and edge midpoints always share a node or cross), or one runs along an edge the
+/// other crosses or runs along. Ordering conflicts at landmarks are tested separately.
+inline bool paths_interfere(const Layout_embedding& M, const std::vector<int>& a, const std::vector<int>& b) {
+  const auto& mesh = M.mesh();
+  auto collect = [&](const std::vector<int>& p, std::vector<long long>& items) {
+    for(std::size_t k = 0; k < p.size(); ++k) {
+      const int n = p[k];
+      if(Path_node::is_midpoint(n)) items.push_back(2ll * Path_node::edge_of(n));            // edge, crossed
+      else if(k > 0 && k + 1 < p.size()) items.push_back(-1ll - n);                          // vertex
+    }
+    for(std::size_t k = 0; k + 1 < p.size(); ++k) {
+      if(!Path_node::is_midpoint(p[k]) && !Path_node::is_midpoint(p[k + 1]))
+        items.push_back(2ll * internal::layout::Halfedge_mesh::edge(mesh.find_halfedge(p[k], p[k + 1])));  // edge, along
+      else {
+        const int f = Embedding_path_search::segment_face(mesh, p[k], p[k + 1]);
+        items.push_back(2ll * f + 1);  // face
+      }
+    }
+    std::sort(items.begin(), items.end());
+    items.erase(std::unique(items.begin(), items.end()), items.end());
+  };
+  std::vector<long long> ia, ib;
+  collect(a, ia);
+  collect(b, ib);
+  std::size_t i = 0, j = 0;
+  while(i < ia.size() && j < ib.size()) {
+    if(ia[i] == ib[j]) return true;
+    if(ia[i] < ib[j]) ++i; else ++j;
+  }
+  return false;
+}
+
+} // namespace Surface_map_topology
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MAP_TOPOLOGY_SHORTEST_PATHS_H
