@@ -1,0 +1,11 @@
+# Test suite: every test_*.cpp here is one program with many checks, registered with CTest.
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.16)
+project(Surface_map_topology_Tests LANGUAGES CXX)
+file(GLOB smt_test_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_*.cpp)
+list(SORT smt_test_sources)
+foreach(source ${smt_test_sources})
+  smt_add_program(${source} TEST)
+  get_filename_component(name ${source} NAME_WE)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+endforeach()
