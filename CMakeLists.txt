@@ -42,7 +42,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/Surface_map_topologyConfi
 install(FILES ${PROJECT_BINARY_DIR}/Surface_map_topologyConfig.cmake
               ${PROJECT_BINARY_DIR}/Surface_map_topologyConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_DATADIR}/Surface_map_topology/cmake)
-install(FILES package_info/Surface_map_topology/license.txt
+install(FILES LICENSE package_info/Surface_map_topology/license.txt
         DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/Surface_map_topology)
 
 # --- data locations (never absolute paths of a particular machine in the sources) ----------

@@ -6,4 +6,6 @@ file(GLOB smt_example_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEP
 list(SORT smt_example_sources)
 foreach(source ${smt_example_sources})
   smt_add_program(${source})
+  get_filename_component(name ${source} NAME_WE)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 endforeach()

@@ -9,3 +9,11 @@ foreach(source ${smt_test_sources})
   get_filename_component(name ${source} NAME_WE)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 endforeach()
+
+# find_package(Surface_map_topology) from an outside project, against the installed package.
+add_test(NAME install_and_consume
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)

@@ -1,0 +1,20 @@
+# Installs the package from the build tree into a scratch prefix, then configures, builds and
+# runs the outside project in consumer/ against it. Arguments: BUILD_DIR, CONSUMER_DIR, WORK_DIR.
+file(REMOVE_RECURSE "${WORK_DIR}")
+function(run_step name)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT result EQUAL 0)
+    message(FATAL_ERROR "${name} failed (${result}):\n${out}\n${err}")
+  endif()
+  set(step_output "${out}" PARENT_SCOPE)
+endfunction()
+run_step(install ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix")
+run_step(configure ${CMAKE_COMMAND} -S "${CONSUMER_DIR}" -B "${WORK_DIR}/build"
+         -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
+run_step(build ${CMAKE_COMMAND} --build "${WORK_DIR}/build")
+run_step(run "${WORK_DIR}/build/consumer")
+if(NOT step_output MATCHES "genus 1")
+  message(FATAL_ERROR "unexpected output of the consumer:\n${step_output}")
+endif()
+message(STATUS "consumer output:\n${step_output}")
+message(STATUS "1 passed, 0 failed")
