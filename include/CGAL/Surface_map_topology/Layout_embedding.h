@@ -70,11 +70,15 @@ Halfedge_mesh face_graph_to_halfedge_mesh(const FaceGraph& g, const NamedParamet
   using CGAL::get;
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, g));
-  auto vid = CGAL::get(CGAL::dynamic_vertex_property_t<int>(), g);
+  // Positions by the vertex index map, renumbered to iteration order of vertices(g).
+  auto vim = CGAL::get_initialized_vertex_index_map(g, np);
+  std::vector<int> order(num_vertices(g), -1);
   std::vector<Vec3> points;
   int i = 0;
-  for(vertex_descriptor v : CGAL::vertices(g)) {
-    put(vid, v, i++);
+  for(vertex_descriptor v : vertices(g)) {
+    const std::size_t k = static_cast<std::size_t>(get(vim, v));
+    if(k >= order.size()) throw Invalid_mesh(what + ": vertex index map out of range");
+    order[k] = i++;
     const auto& p = get(vpm, v);
     Vec3 q{{CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2])}};
     if(!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]))
@@ -82,9 +86,10 @@ Halfedge_mesh face_graph_to_halfedge_mesh(const FaceGraph& g, const NamedParamet
     points.push_back(q);
   }
   std::vector<std::vector<int>> polygons;
-  for(auto f : CGAL::faces(g)) {
+  for(auto f : faces(g)) {
     std::vector<int> poly;
-    for(vertex_descriptor v : CGAL::vertices_around_face(CGAL::halfedge(f, g), g)) poly.push_back(get(vid, v));
+    for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, g), g))
+      poly.push_back(order[static_cast<std::size_t>(get(vim, v))]);
     polygons.push_back(std::move(poly));
   }
   if(polygons.empty()) throw Invalid_mesh(what + ": the mesh has no faces");
@@ -223,11 +228,7 @@ public:
     verts.reserve(nodes.size());
     for(int n : nodes) {
       if(Path_node::is_midpoint(n)) {
-        const int m = mesh_.split_edge(Path_node::edge_of(n));
-        vertex_landmark_.push_back(-1);
-        vertex_path_.push_back(-1);
-        edge_path_.resize(mesh_.number_of_edges(), -1);
-        verts.push_back(m);
+        verts.push_back(split(Path_node::edge_of(n)));
       } else {
         verts.push_back(n);
       }
@@ -249,6 +250,17 @@ public:
     length_[layout_edge] = len;
     cost_ += len;
     sequence_.push_back(layout_edge);
+  }
+
+  /// Splits the unembedded interior target edge between vertices `u` and `v` at its midpoint
+  /// and returns the new vertex. Replaying the splits recorded in `mesh().parent_a/parent_b`
+  /// in order reproduces the refinement (used by the readers of stored embeddings).
+  int split_target_edge(int u, int v) {
+    const int h = mesh_.find_halfedge(u, v);
+    if(h < 0) throw Invalid_input("split_target_edge: vertices " + std::to_string(u) + " and " + std::to_string(v) + " are not adjacent");
+    if(edge_path_[Mesh::edge(h)] >= 0) throw Invalid_input("split_target_edge: the edge is embedded");
+    if(mesh_.is_boundary_edge(Mesh::edge(h))) throw Invalid_input("split_target_edge: the edge is on the boundary");
+    return split(Mesh::edge(h));
   }
 
   /// Removes the path of `layout_edge` (the refinement stays). Used by retracing (Praun's
@@ -330,6 +342,14 @@ public:
   }
 
 private:
+  int split(int e) {
+    const int m = mesh_.split_edge(e);
+    vertex_landmark_.push_back(-1);
+    vertex_path_.push_back(-1);
+    edge_path_.resize(mesh_.number_of_edges(), -1);
+    return m;
+  }
+
   void check_insertable(int e, const std::vector<int>& nodes) const {
     const std::string who = "Layout_embedding::insert_path: layout edge " + std::to_string(e);
     if(e < 0 || e >= number_of_layout_edges()) throw Invalid_input(who + " out of range");
@@ -488,14 +508,14 @@ std::vector<std::size_t> match_landmarks_by_position(const TargetMesh& target, c
   auto vpl = choose_parameter(get_parameter(np_layout, CGAL::internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, layout));
   std::vector<Vec3> tp;
-  for(auto v : CGAL::vertices(target)) {
+  for(auto v : vertices(target)) {
     const auto& p = get(vpt, v);
     tp.push_back({{CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2])}});
   }
   std::vector<std::size_t> result;
   std::vector<int> owner(tp.size(), -1);
   int i = 0;
-  for(auto v : CGAL::vertices(layout)) {
+  for(auto v : vertices(layout)) {
     const auto& p = get(vpl, v);
     Vec3 q{{CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2])}};
     std::size_t best = 0;

@@ -89,7 +89,8 @@ inline Vec3 node_normal(const Halfedge_mesh& m, int n) {
 
 /// Swirl test of [PSS01] for a path of layout edge `e` (nodes of the current mesh of `M`):
 /// the landmarks of the other corners of the layout face left (right) of `e` must lie left
-/// (right) of the path, judged at the path node closest to them, in the tangent frame there.
+/// (right) of the path, judged at the path node closest to them, in the tangent frame there,
+/// for the corners that the path passes closer than half their distance to the path's ends.
 inline bool path_swirls(const Layout_embedding& M, int e, const std::vector<int>& nodes) {
   if(nodes.size() < 3) return false;
   const Halfedge_mesh& m = M.mesh();
@@ -110,6 +111,9 @@ inline bool path_swirls(const Layout_embedding& M, int e, const std::vector<int>
         const double d = vdist(p[k], q);
         if(d < bd) { bd = d; best = k; }
       }
+      // Proximity check: only a path that passes close by the corner, much closer than its
+      // endpoints are, can wrap around it; far corners say nothing about the local side.
+      if(bd > 0.5 * std::min(vdist(q, p.front()), vdist(q, p.back()))) continue;
       Vec3 T = vsub(p[best + 1], p[best - 1]);
       if(side == 1) T = vscale(T, -1.0);  // walk along lh
       const Vec3 N = node_normal(m, nodes[best]);
