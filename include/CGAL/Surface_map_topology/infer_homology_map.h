@@ -1,0 +1,218 @@
+// Copyright (c) 2026 Surface_map_topology contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Surface map homology inference (thesis chapter 5, pipeline of 5.4.2):
+//  1. homology bases of A and B by tree-cotree (2.3.4) and their intersection forms (2.4.4);
+//  2. harmonic cohomology bases dual to them (5.4.3);
+//  3. periodic encoding z^j = exp(2 pi i phi^j) of A's basis (5.4.4);
+//  4. transfer of the periodic fields to B through the input map (5.4.5);
+//  5. decoding of the transferred fields to cocycles on B (5.4.4);
+//  6. symplectic cohomology matching (5.4.6): the integer matrix Mbar with
+//     Mbar Omega_A Mbar^T = Omega_B that best explains the transferred cocycles, solved to
+//     proven optimality by the package's own solver (symplectic_matching.h);
+//  7. the homology map M = Mbar^{-T} (5.7), checked exactly: M^T Omega_B M = Omega_A.
+#ifndef CGAL_SURFACE_MAP_TOPOLOGY_INFER_HOMOLOGY_MAP_H
+#define CGAL_SURFACE_MAP_TOPOLOGY_INFER_HOMOLOGY_MAP_H
+
+#include <CGAL/Surface_map_topology/cohomology_basis.h>
+#include <CGAL/Surface_map_topology/exceptions.h>
+#include <CGAL/Surface_map_topology/homology_basis.h>
+#include <CGAL/Surface_map_topology/integer_matrix.h>
+#include <CGAL/Surface_map_topology/intersection_form.h>
+#include <CGAL/Surface_map_topology/parameters.h>
+#include <CGAL/Surface_map_topology/periodic_potential.h>
+#include <CGAL/Surface_map_topology/symplectic_matching.h>
+
+#include <chrono>
+#include <sstream>
+#include <string>
+
+namespace CGAL {
+namespace Surface_map_topology {
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Objective of the symplectic cohomology matching (thesis 5.4.6).
+enum class Homology_objective {
+  /// Eq. 5.16: align the transferred cocycles with combinations of B's harmonic basis, globally
+  /// over all edges (the default: robust to local map defects).
+  field_alignment,
+  /// Eq. 5.15: match the cycle integrals of the transferred cocycles along B's basis loops.
+  integral_matching
+};
+
+inline std::string to_string(Homology_objective o) {
+  return o == Homology_objective::field_alignment ? "field_alignment" : "integral_matching";
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Result of `infer_homology_map()`.
+template <class SourceMesh, class TargetMesh>
+struct Homology_inference_result {
+  Homology_inference_result(Homology_basis<SourceMesh> a, Homology_basis<TargetMesh> b)
+      : basis_a(std::move(a)), basis_b(std::move(b)) {}
+
+  int genus = 0;
+  Homology_basis<SourceMesh> basis_a; ///< homology basis of the source (loops a_i)
+  Homology_basis<TargetMesh> basis_b; ///< homology basis of the target (loops b_i)
+  Integer_matrix omega_a, omega_b;    ///< intersection forms of the two bases
+  Harmonic_basis harmonic_a, harmonic_b;
+  /// Homology map: f_*([B_A h]) = [B_B M h] (Eq. 5.4); M^T Omega_B M = Omega_A.
+  Integer_matrix homology_matrix;
+  /// Cohomology map Mbar = M^{-T} (Eq. 5.7); Mbar Omega_A Mbar^T = Omega_B.
+  Integer_matrix cohomology_matrix;
+  /// Unconstrained real solution of the matching (the target of the integer program) and the
+  /// entry-wise rounding of it, which need not be symplectic.
+  Eigen::MatrixXd unconstrained;
+  Integer_matrix rounded;
+  bool rounded_is_symplectic = false;
+  Homology_objective objective_kind = Homology_objective::field_alignment;
+  /// Objective value of the returned matrix (without the constant part), its proven lower bound
+  /// and the relative gap.
+  double objective = 0, lower_bound = 0, gap = 0;
+  /// "optimal", "time_limit", ... (see `Symplectic_matching_status`), "trivial" for genus 0.
+  std::string status;
+  std::uint64_t solver_nodes = 0;
+  /// Exact check of M^T Omega_B M = Omega_A on the returned matrix.
+  bool symplectic = false;
+  /// Edges of B where a transferred field had a modulus near 0 (5.4.5); their values are 0.
+  std::size_t unreliable_edges = 0;
+  double basis_time_s = 0, harmonic_time_s = 0, transfer_time_s = 0, solve_time_s = 0, total_time_s = 0;
+};
+
+namespace internal {
+
+/// Positive per-edge weights of a diagonal Hodge star for edge 1-forms: the area of the two
+/// triangles beside the edge divided by the squared edge length. With them the least-squares
+/// fit of 5.16 approximates the L2 norm of 1-forms, so it does not depend on how finely or
+/// evenly the target is meshed (the published implementation uses unit weights). Unlike the
+/// cotangent weights they are positive on obtuse triangles too.
+inline Eigen::VectorXd one_form_mass(const Indexed_mesh& m) {
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(m.num_edges());
+  for(int f = 0; f < m.num_faces(); ++f) {
+    const auto t = m.triangle(f);
+    const Point &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    int h = m.face_halfedge[f];
+    for(int k = 0; k < 3; ++k, h = m.next(h)) w[Indexed_mesh::edge(h)] += area / 3.0;
+  }
+  double mean = 0;
+  for(int e = 0; e < m.num_edges(); ++e) {
+    const double l = m.length(Indexed_mesh::halfedge(e));
+    w[e] = l > 0 ? w[e] / (l * l) : 0.0;
+    mean += w[e];
+  }
+  mean /= std::max(1, m.num_edges());
+  // Degenerate edges (zero length or area) get the mean weight instead of 0 or infinity.
+  for(int e = 0; e < m.num_edges(); ++e)
+    if(!(w[e] > 0) || !std::isfinite(w[e])) w[e] = mean > 0 ? mean : 1.0;
+  return w;
+}
+
+/// T_ij = integral of the transferred cocycle j along B's loop i (Eq. 5.14).
+template <class Mesh>
+Eigen::MatrixXd loop_integrals(const Homology_basis<Mesh>& basis, const Eigen::MatrixXd& forms) {
+  Eigen::MatrixXd t(basis.size(), forms.cols());
+  for(std::size_t i = 0; i < basis.size(); ++i) t.row(static_cast<Eigen::Index>(i)) = integrate_along(basis.loop_halfedge_indices(i), forms);
+  return t;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Infers the homology map of an imperfect map from surface A to surface B (thesis 5.4).
+///
+/// \tparam SourceMesh, TargetMesh models of `FaceListGraph` (closed triangle surfaces).
+/// \tparam SurfaceMap a model of the concept `SurfaceMap`: `map.transfer(z)` takes complex
+///   fields on A's vertices (one column per field) and returns fields on B's vertices.
+/// \param np named parameters (package parameters of `parameters.h`):
+///   - `base_vertex` (a `std::pair<int,int>`: base vertices on A and B; default (0, 0)),
+///   - `objective` (`Homology_objective`, default `field_alignment`),
+///   - `time_limit` (seconds for the integer program, default 60),
+///   - `progress` (bool, progress lines of the solver on stderr, default false),
+///   - `vertex_point_map` is not taken (each mesh uses its internal point map).
+/// \throws Invalid_mesh if a mesh is not a closed triangle surface, Invalid_input if the genera
+///   differ or the map does not fit the meshes.
+/// Complexity: two sparse factorizations, the transfer, and the integer program.
+template <class SourceMesh, class TargetMesh, class SurfaceMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Homology_inference_result<SourceMesh, TargetMesh> infer_homology_map(const SourceMesh& mesh_a,
+                                                                     const TargetMesh& mesh_b, const SurfaceMap& map,
+                                                                     const NamedParameters& np = parameters::default_values()) {
+  using internal::seconds_since;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::pair<int, int> bases = internal::parameter_or(np, internal_np::base_vertex, std::pair<int, int>(0, 0));
+  Homology_inference_result<SourceMesh, TargetMesh> r(
+      compute_homology_basis(mesh_a, parameters::base_vertex(bases.first)),
+      compute_homology_basis(mesh_b, parameters::base_vertex(bases.second)));
+  if(r.basis_a.genus() != r.basis_b.genus()) {
+    std::ostringstream s;
+    s << "genus mismatch: the source surface has genus " << r.basis_a.genus() << ", the target genus "
+      << r.basis_b.genus() << "; a homeomorphism needs equal genus";
+    throw Invalid_input(s.str());
+  }
+  r.genus = r.basis_a.genus();
+  r.omega_a = intersection_form(r.basis_a);
+  r.omega_b = intersection_form(r.basis_b);
+  r.objective_kind = internal::parameter_or(np, internal_np::objective, Homology_objective::field_alignment);
+  r.basis_time_s = seconds_since(t0);
+  if(r.genus == 0) { // H_1 = 0: the homology map is the empty matrix
+    r.status = "trivial";
+    r.symplectic = true;
+    r.total_time_s = seconds_since(t0);
+    return r;
+  }
+
+  const auto t1 = std::chrono::steady_clock::now();
+  r.harmonic_a = harmonic_cohomology_basis(r.basis_a);
+  r.harmonic_b = harmonic_cohomology_basis(r.basis_b);
+  r.harmonic_time_s = seconds_since(t1);
+
+  const auto t2 = std::chrono::steady_clock::now();
+  const internal::Indexed_mesh& ma = r.basis_a.indexed_mesh();
+  const internal::Indexed_mesh& mb = r.basis_b.indexed_mesh();
+  const Periodic_fields z_a = encode_periodic(ma, r.harmonic_a.forms, r.basis_a.base_vertex_index());
+  const Periodic_fields z_b = map.transfer(z_a);
+  if(z_b.rows() != mb.num_vertices() || z_b.cols() != z_a.cols()) {
+    std::ostringstream s;
+    s << "the map transferred " << z_b.cols() << " fields onto " << z_b.rows() << " vertices; expected "
+      << z_a.cols() << " fields on the target's " << mb.num_vertices() << " vertices";
+    throw Invalid_input(s.str());
+  }
+  const Decoded_cocycles mapped = decode_periodic(mb, z_b);
+  r.unreliable_edges = mapped.unreliable_edges;
+  r.transfer_time_s = seconds_since(t2);
+
+  const auto t3 = std::chrono::steady_clock::now();
+  const Symplectic_matching_problem problem =
+      r.objective_kind == Homology_objective::field_alignment
+          ? field_alignment_problem(r.harmonic_b.forms, mapped.forms, internal::one_form_mass(mb))
+          : integral_matching_problem(internal::loop_integrals(r.basis_b, mapped.forms));
+  Symplectic_matching_parameters solver;
+  solver.time_limit_s = internal::parameter_or(np, internal_np::time_limit, 60.0);
+  solver.verbosity = internal::parameter_or(np, internal_np::progress, false) ? 1 : 0;
+  const Symplectic_matching_result s = solve_symplectic_matching(problem, r.omega_a, r.omega_b, solver);
+  r.solve_time_s = seconds_since(t3);
+
+  r.unconstrained = problem.target;
+  r.rounded = s.rounded;
+  r.rounded_is_symplectic = s.rounded_is_symplectic;
+  r.status = to_string(s.status);
+  r.objective = s.objective;
+  r.lower_bound = s.lower_bound;
+  r.gap = s.gap;
+  r.solver_nodes = s.nodes;
+  if(s.symplectic_verified) {
+    r.cohomology_matrix = s.Mbar;
+    r.homology_matrix = exact_inverse_unimodular(s.Mbar).transpose();
+    r.symplectic = is_symplectic(r.homology_matrix, r.omega_a, r.omega_b);
+  }
+  r.total_time_s = seconds_since(t0);
+  return r;
+}
+
+} // namespace Surface_map_topology
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MAP_TOPOLOGY_INFER_HOMOLOGY_MAP_H

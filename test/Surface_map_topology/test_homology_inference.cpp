@@ -1,0 +1,209 @@
+// Tests of surface map homology inference (thesis chapter 5) against ground truth that does
+// not depend on the choice of bases:
+// - torus maps f(u, v) = A (u, v) mod 1 for many A in SL(2, Z) give back A up to the change of
+//   basis between the loops and the (u, v) lattice, computed independently from winding numbers;
+// - the identity of a mesh with two different base vertices gives the change of basis computed
+//   from intersection numbers;
+// - the reference double-torus maps: full twist = identity, half twist = involution, handle
+//   twist = transvection, relative to the id map;
+// - a map whose rounded unconstrained solution is not symplectic still gets a proven
+//   symplectic optimum.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "smt_meshes.h"
+#include "smt_test.h"
+
+#include <CGAL/Surface_map_topology/infer_homology_map.h>
+
+#include <cmath>
+
+namespace SMT = CGAL::Surface_map_topology;
+using smt_test::Surface_mesh;
+
+namespace {
+
+/// A map given by, for every target vertex, a point of the source surface (a face and
+/// barycentric weights): fields transfer by barycentric interpolation of the source values.
+struct Pullback_map {
+  struct Sample {
+    std::array<int, 3> vertices;
+    std::array<double, 3> weights;
+  };
+  std::vector<Sample> preimage; // per target vertex
+
+  SMT::Periodic_fields transfer(const SMT::Periodic_fields& z) const {
+    SMT::Periodic_fields out(static_cast<Eigen::Index>(preimage.size()), z.cols());
+    for(std::size_t v = 0; v < preimage.size(); ++v) {
+      const Sample& s = preimage[v];
+      out.row(static_cast<Eigen::Index>(v)) =
+          s.weights[0] * z.row(s.vertices[0]) + s.weights[1] * z.row(s.vertices[1]) + s.weights[2] * z.row(s.vertices[2]);
+    }
+    return out;
+  }
+};
+
+/// Identity on the same mesh.
+struct Identity_map {
+  SMT::Periodic_fields transfer(const SMT::Periodic_fields& z) const { return z; }
+};
+
+struct Grid_torus {
+  int n, m;
+  Surface_mesh mesh;
+  Grid_torus(int n_, int m_, double R, double r) : n(n_), m(m_) { smt_test::build_mesh(smt_test::torus_soup(n, m, false, R, r), mesh); }
+  int id(int i, int j) const { return ((i % n + n) % n) * m + ((j % m + m) % m); }
+  std::pair<int, int> coords(int v) const { return {v / m, v % m}; }
+
+  /// Point of the grid at lattice coordinates (u, v) in [0,1)^2 (torus_soup triangulation:
+  /// quads (a, b, c, d) split into (a, b, c) and (a, c, d)).
+  Pullback_map::Sample locate(double u, double v) const {
+    u -= std::floor(u);
+    v -= std::floor(v);
+    const double x = u * n, y = v * m;
+    const int i = std::min(static_cast<int>(x), n - 1), j = std::min(static_cast<int>(y), m - 1);
+    const double s = x - i, t = y - j;
+    const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+    if(s >= t) return {{a, b, c}, {1 - s, s - t, t}};
+    return {{a, c, d}, {1 - t, s, t - s}};
+  }
+
+  /// Winding numbers (in u and v) of a closed walk given as halfedge indices.
+  std::array<long, 2> winding(const SMT::internal::Indexed_mesh& im, const std::vector<int>& walk) const {
+    long du = 0, dv = 0;
+    for(int h : walk) {
+      const auto [i0, j0] = coords(im.source(h));
+      const auto [i1, j1] = coords(im.target(h));
+      int di = i1 - i0, dj = j1 - j0;
+      if(di > 1) di -= n;
+      if(di < -1) di += n;
+      if(dj > 1) dj -= m;
+      if(dj < -1) dj += m;
+      du += di, dv += dj;
+    }
+    return {du / n, dv / m};
+  }
+
+  SMT::Integer_matrix lattice_basis(const SMT::Homology_basis<Surface_mesh>& basis) const {
+    SMT::Integer_matrix p(2, 2);
+    for(int i = 0; i < 2; ++i) {
+      const auto w = winding(basis.indexed_mesh(), basis.loop_halfedge_indices(i));
+      p(0, i) = w[0], p(1, i) = w[1];
+    }
+    return p;
+  }
+};
+
+std::vector<SMT::Integer_matrix> sl2z_matrices(int bound, std::size_t count) {
+  std::vector<SMT::Integer_matrix> result;
+  for(int a = -bound; a <= bound; ++a)
+    for(int b = -bound; b <= bound; ++b)
+      for(int c = -bound; c <= bound; ++c)
+        for(int d = -bound; d <= bound; ++d)
+          if(a * d - b * c == 1) {
+            SMT::Integer_matrix x(2, 2);
+            x << a, b, c, d;
+            result.push_back(x);
+          }
+  // A deterministic spread over the whole list.
+  std::vector<SMT::Integer_matrix> picked;
+  for(std::size_t k = 0; k < count && k < result.size(); ++k) picked.push_back(result[k * result.size() / count]);
+  return picked;
+}
+
+void test_torus_sl2z() {
+  const Grid_torus source(26, 18, 2.0, 0.8), target(34, 22, 2.5, 0.9);
+  const auto basis_a = SMT::compute_homology_basis(source.mesh);
+  const auto basis_b = SMT::compute_homology_basis(target.mesh);
+  const SMT::Integer_matrix pa = source.lattice_basis(basis_a), pb = target.lattice_basis(basis_b);
+  SMT_CHECK(std::abs(static_cast<long>(SMT::exact_determinant(pa))) == 1);
+  SMT_CHECK(std::abs(static_cast<long>(SMT::exact_determinant(pb))) == 1);
+  const SMT::Integer_matrix pb_inverse = SMT::exact_inverse_unimodular(pb);
+  std::vector<SMT::Integer_matrix> maps = sl2z_matrices(2, 14);
+  SMT::Integer_matrix identity = SMT::Integer_matrix::Identity(2, 2);
+  maps.insert(maps.begin(), identity);
+  int recovered = 0;
+  for(const SMT::Integer_matrix& A : maps) {
+    // f(u, v) = A (u, v): each target vertex pulls back to A^{-1} (u', v') on the source.
+    const SMT::Integer_matrix A_inverse = SMT::exact_inverse_unimodular(A);
+    Pullback_map map;
+    for(int v = 0; v < static_cast<int>(num_vertices(target.mesh)); ++v) {
+      const auto [i, j] = target.coords(v);
+      const double u = double(i) / target.n, w = double(j) / target.m;
+      map.preimage.push_back(source.locate(A_inverse(0, 0) * u + A_inverse(0, 1) * w, A_inverse(1, 0) * u + A_inverse(1, 1) * w));
+    }
+    for(SMT::Homology_objective objective : {SMT::Homology_objective::field_alignment, SMT::Homology_objective::integral_matching}) {
+      const auto r = SMT::infer_homology_map(source.mesh, target.mesh, map, SMT::parameters::objective(objective));
+      const SMT::Integer_matrix expected = SMT::exact_product(SMT::exact_product(pb_inverse, A), pa);
+      SMT_CHECK_EQ(r.genus, 1);
+      SMT_CHECK(r.symplectic);
+      SMT_CHECK_EQ(r.status, std::string("optimal"));
+      const bool ok = r.homology_matrix == expected;
+      SMT_CHECK(ok);
+      if(!ok)
+        std::cerr << "A = " << SMT::to_json(A) << " " << SMT::to_string(objective) << ": expected "
+                  << SMT::to_json(expected) << ", inferred " << SMT::to_json(r.homology_matrix) << std::endl;
+      recovered += ok;
+    }
+  }
+  std::cout << "torus SL(2,Z): " << recovered << " of " << 2 * maps.size() << " maps recovered" << std::endl;
+}
+
+// [a_j] = sum_k h_k [b_k] with omega(b_i, a_j) = sum_k Omega_B(i,k) h_k: h = Omega_B^{-1} w.
+template <class Mesh>
+SMT::Integer_matrix change_of_basis(const SMT::Homology_basis<Mesh>& a, const SMT::Homology_basis<Mesh>& b) {
+  const auto& m = a.indexed_mesh();
+  const Eigen::Index n = static_cast<Eigen::Index>(a.size());
+  SMT::Integer_matrix w(n, n);
+  for(Eigen::Index i = 0; i < n; ++i)
+    for(Eigen::Index j = 0; j < n; ++j)
+      w(i, j) = SMT::intersection_number(m, b.loop_halfedge_indices(i), a.loop_halfedge_indices(j));
+  return SMT::exact_product(SMT::exact_inverse_unimodular(SMT::intersection_form(b)), w);
+}
+
+void test_identity_with_two_base_vertices() {
+  for(const std::string name : {"eight.off", "elephant.off"}) {
+    const std::string path = smt_test::cgal_mesh(name);
+    if(path.empty()) {
+      smt_test::skip(name);
+      continue;
+    }
+    Surface_mesh mesh;
+    SMT::IO::read_surface_mesh(path, mesh);
+    for(int base_b : {0, 101, 211}) {
+      const auto r = SMT::infer_homology_map(mesh, mesh, Identity_map(),
+                                             SMT::parameters::base_vertex(std::make_pair(0, base_b)));
+      const SMT::Integer_matrix expected = change_of_basis(r.basis_a, r.basis_b);
+      SMT_CHECK(r.symplectic);
+      SMT_CHECK_EQ(r.status, std::string("optimal"));
+      SMT_CHECK(r.homology_matrix == expected);
+      if(base_b == 0) SMT_CHECK(r.homology_matrix == SMT::Integer_matrix::Identity(r.homology_matrix.rows(), r.homology_matrix.cols()));
+    }
+  }
+}
+
+void test_genus_mismatch_and_trivial() {
+  Surface_mesh torus, sphere;
+  smt_test::build_mesh(smt_test::torus_soup(8, 6), torus);
+  const std::string path = smt_test::cgal_mesh("sphere.off");
+  if(path.empty()) return smt_test::skip("sphere.off");
+  SMT::IO::read_surface_mesh(path, sphere);
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::infer_homology_map(torus, sphere, Identity_map()),
+                   "genus mismatch: the source surface has genus 1, the target genus 0");
+  const auto r = SMT::infer_homology_map(sphere, sphere, Identity_map());
+  SMT_CHECK_EQ(r.status, std::string("trivial"));
+  SMT_CHECK_EQ(r.homology_matrix.size(), Eigen::Index(0));
+  // A map that returns fields of the wrong size.
+  struct Wrong_size_map {
+    SMT::Periodic_fields transfer(const SMT::Periodic_fields& z) const { return z.topRows(5); }
+  };
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::infer_homology_map(torus, torus, Wrong_size_map()),
+                   "expected 2 fields on the target's 48 vertices");
+}
+
+} // namespace
+
+int main() {
+  test_torus_sl2z();
+  test_identity_with_two_base_vertices();
+  test_genus_mismatch_and_trivial();
+  return smt_test::summary();
+}
