@@ -230,6 +230,85 @@ void test_lattice_reduction() {
   }
 }
 
+// Cosets of the pairing equations: x0 satisfies every equation, K spans their integer kernel,
+// and a known integer solution stays in the coset.
+void test_cosets() {
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> coef(-3, 3);
+  for(int trial = 0; trial < 20; ++trial) {
+    const int n = 8;
+    Integer_vector known(n);
+    for(int i = 0; i < n; ++i) known[i] = coef(rng);
+    auto c = SMT::internal::full_coset(n);
+    std::vector<std::vector<std::int64_t>> rows;
+    std::vector<std::int64_t> rhs;
+    for(int e = 0; e < 5; ++e) {
+      std::vector<std::int64_t> a(n);
+      std::int64_t beta = 0;
+      for(int i = 0; i < n; ++i) { a[i] = coef(rng); beta += a[i] * known[i]; }
+      SMT_CHECK(SMT::internal::coset_add_equation(c, a, beta));
+      rows.push_back(a);
+      rhs.push_back(beta);
+    }
+    SMT_CHECK_EQ(int(c.K.cols()), n - 5);
+    for(std::size_t e = 0; e < rows.size(); ++e) {
+      std::int64_t s = 0;
+      for(int i = 0; i < n; ++i) s += rows[e][i] * c.x0[i];
+      SMT_CHECK_EQ(s, rhs[e]);
+      for(int j = 0; j < c.K.cols(); ++j) {
+        std::int64_t z = 0;
+        for(int i = 0; i < n; ++i) z += rows[e][i] * c.K(i, j);
+        SMT_CHECK_EQ(z, std::int64_t(0));
+      }
+    }
+    // known - x0 must be an integer combination of the kernel basis: Smith-free check through
+    // the closest coset vector to `known`, which must be `known` itself at cost 0.
+    SMT::Symplectic_matching_parameters p = quiet();
+    SMT::internal::Solve_budget budget(p);
+    const auto best = SMT::internal::coset_best(c, Eigen::MatrixXd::Identity(n, n), known.cast<double>(), 1, budget);
+    SMT_CHECK(!best.empty() && best[0].first < 1e-12);
+    // An equation with no integer solution empties the coset: 2 x_0 = 1 in the kernel direction.
+    auto c2 = SMT::internal::full_coset(n);
+    std::vector<std::int64_t> a(n, 0);
+    a[0] = 2;
+    SMT_CHECK(!SMT::internal::coset_add_equation(c2, a, 1));
+    SMT_CHECK(c2.empty);
+  }
+}
+
+// The coset dive alone produces feasible (verified) matrices; with informative data the
+// greedy pass already finds the true matrix.
+void test_coset_dive() {
+  for(int g = 2; g <= 4; ++g) {
+    const Instance in = make_instance(g, false, false, 0.1, 7000 + g);
+    const int n = 2 * g;
+    SMT::Symplectic_matching_parameters p = quiet();
+    SMT::internal::Solve_budget budget(p);
+    SMT::internal::Pairing pairing;
+    pairing.n = n;
+    pairing.P = SMT::exact_inverse_unimodular(in.omega_b);
+    pairing.Q = SMT::exact_inverse_unimodular(in.omega_a);
+    pairing.p_max = pairing.P.cwiseAbs().maxCoeff();
+    const auto lat = SMT::internal::make_reduced_lattice(in.G);
+    std::vector<double> mins(n);
+    for(int j = 0; j < n; ++j) mins[j] = SMT::internal::closest_vector(lat, in.T.col(j), budget).first;
+    double ub = std::numeric_limits<double>::infinity();
+    int leaves = 0, valid = 0;
+    Integer_matrix best;
+    SMT::internal::coset_dive(in.G, in.T, pairing, mins, ub, 1000, 2, 1, [&](const Integer_matrix& M) {
+      ++leaves;
+      if(SMT::is_dual_symplectic(M, in.omega_a, in.omega_b)) {
+        ++valid;
+        const double c = SMT::symplectic_matching_objective(in.G, in.T, M);
+        if(c < ub) { ub = c; best = M; }
+      }
+    }, budget);
+    SMT_CHECK(leaves > 0);
+    SMT_CHECK_EQ(valid, leaves);
+    SMT_CHECK(best == in.Mbar);
+  }
+}
+
 // Small noise: the true matrix is recovered and proven optimal.
 void test_recovers_truth() {
   int count = 0;
@@ -488,6 +567,8 @@ int main() {
   };
   test_symplectic_basis();
   test_lattice_reduction();
+  test_cosets();
+  test_coset_dive();
   lap("basis and lattice");
   test_recovers_truth();
   lap("recovers truth");

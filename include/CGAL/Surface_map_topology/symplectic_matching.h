@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -163,7 +164,9 @@ public:
     std::cerr << s.str() << std::endl;
   }
   void note(const std::string& what) {
-    if(params_.verbosity >= 2) std::cerr << "[symplectic_matching] " << what << std::endl;
+    if(params_.verbosity >= 2)
+      std::cerr << "[symplectic_matching] " << std::fixed << std::setprecision(3) << elapsed() << " s: " << what
+                << std::endl;
   }
 
 private:
@@ -288,9 +291,10 @@ inline bool cholesky_upper(const std::vector<std::vector<Real>>& A, std::vector<
 // unimodular transform tracked in U. Gram-Schmidt data are recomputed from index k-1 after a
 // swap, which is plenty fast for 2g <= 64. Returns false if U would leave a safe range (the
 // caller then falls back to U = I: LLL only improves speed, never correctness).
-inline bool lll_reduce(std::vector<std::vector<Real>>& b, Integer_matrix& U) {
+inline bool lll_reduce(std::vector<std::vector<Real>>& b, Integer_matrix& U, Integer_matrix& U_inverse) {
   const int n = static_cast<int>(b.size());
   U = Integer_matrix::Identity(n, n);
+  U_inverse = Integer_matrix::Identity(n, n); // column operation E on U is E^{-1} on the rows of U^{-1}
   if(n <= 1) return true;
   std::vector<std::vector<Real>> mu(n, std::vector<Real>(n, 0)), bstar(n);
   std::vector<Real> bb(n, 0);
@@ -323,7 +327,8 @@ inline bool lll_reduce(std::vector<std::vector<Real>>& b, Integer_matrix& U) {
       for(int r = 0; r < n; ++r) {
         b[k][r] -= qr * b[j][r];
         U(r, k) -= q * U(r, j);
-        if(std::abs(U(r, k)) > safe) return false;
+        U_inverse(j, r) += q * U_inverse(k, r);
+        if(std::abs(U(r, k)) > safe || std::abs(U_inverse(j, r)) > safe) return false;
       }
       for(int l = 0; l < j; ++l) mu[k][l] -= qr * mu[j][l];
       mu[k][j] -= qr;
@@ -333,6 +338,7 @@ inline bool lll_reduce(std::vector<std::vector<Real>>& b, Integer_matrix& U) {
     } else {
       std::swap(b[k], b[k - 1]);
       U.col(k).swap(U.col(k - 1));
+      U_inverse.row(k).swap(U_inverse.row(k - 1));
       gso_from(k - 1);
       k = std::max(k - 1, 1);
     }
@@ -353,8 +359,7 @@ inline Reduced_lattice make_reduced_lattice(const Eigen::MatrixXd& gram) {
   std::vector<std::vector<Real>> b(n, std::vector<Real>(n));
   for(int i = 0; i < n; ++i)
     for(int r = 0; r < n; ++r) b[i][r] = R0[r][i];
-  if(!lll_reduce(b, lat.U)) lat.U = Integer_matrix::Identity(n, n);
-  lat.U_inverse = exact_inverse_unimodular(lat.U);
+  if(!lll_reduce(b, lat.U, lat.U_inverse)) lat.U = lat.U_inverse = Integer_matrix::Identity(n, n);
   // Reduced Gram matrix from the exact U (not from the drifting floating-point basis).
   std::vector<std::vector<Real>> GU(n, std::vector<Real>(n, 0)), Gr(n, std::vector<Real>(n, 0));
   for(int i = 0; i < n; ++i)
@@ -900,6 +905,193 @@ private:
   std::vector<std::vector<std::int64_t>> u_; // P^T m_k of the fixed columns
 };
 
+// ------------------------------------------------------------------------------------------
+// Cosets {x0 + K w : w in Z^r} of the integer vectors satisfying the linear pairing equations
+// a_j . x = beta_j with already fixed columns (a_j = P^T m_j, beta_j = Q_jk). One equation is
+// added at a time by extended-gcd column operations on K (an exact integer kernel basis), so
+// the coset of a column is always exact. Used by the constructive heuristic below.
+// ------------------------------------------------------------------------------------------
+
+struct Coset {
+  std::vector<std::int64_t> x0;
+  Integer_matrix K; // n x r
+  bool empty = false;
+  bool overflow = false; // entries left the safe range: the coset is unusable (heuristic only)
+};
+
+inline Coset full_coset(int n) {
+  Coset c;
+  c.x0.assign(n, 0);
+  c.K = Integer_matrix::Identity(n, n);
+  return c;
+}
+
+inline bool coset_add_equation(Coset& c, const std::vector<std::int64_t>& a, std::int64_t beta) {
+  if(c.empty || c.overflow) return false;
+  const int n = static_cast<int>(c.K.rows()), r = static_cast<int>(c.K.cols());
+  const std::int64_t safe = std::int64_t(1) << 40;
+  long double rhs_ld = (long double)beta;
+  std::int64_t rhs = beta;
+  for(int i = 0; i < n; ++i) {
+    rhs_ld -= (long double)a[i] * c.x0[i];
+    rhs -= a[i] * c.x0[i];
+  }
+  std::vector<std::int64_t> v(r);
+  for(int j = 0; j < r; ++j) {
+    long double s_ld = 0;
+    std::int64_t s = 0;
+    for(int i = 0; i < n; ++i) {
+      s_ld += (long double)a[i] * c.K(i, j);
+      s += a[i] * c.K(i, j);
+    }
+    if(std::abs(s_ld) > (long double)safe) { c.overflow = true; return false; }
+    v[j] = s;
+  }
+  if(std::abs(rhs_ld) > (long double)safe) { c.overflow = true; return false; }
+  for(;;) { // Euclid on v by column operations on K
+    int p = -1, nonzero = 0;
+    for(int j = 0; j < r; ++j)
+      if(v[j] != 0) {
+        ++nonzero;
+        if(p < 0 || std::abs(v[j]) < std::abs(v[p])) p = j;
+      }
+    if(nonzero == 0) {
+      if(rhs != 0) c.empty = true;
+      return !c.empty;
+    }
+    if(nonzero == 1) {
+      if(rhs % v[p] != 0) { c.empty = true; return false; }
+      const std::int64_t f = rhs / v[p];
+      for(int i = 0; i < n; ++i) {
+        c.x0[i] += f * c.K(i, p);
+        if(std::abs(c.x0[i]) > safe) { c.overflow = true; return false; }
+      }
+      Integer_matrix K2(n, r - 1);
+      for(int j = 0, o = 0; j < r; ++j)
+        if(j != p) K2.col(o++) = c.K.col(j);
+      c.K = K2;
+      return true;
+    }
+    for(int j = 0; j < r; ++j)
+      if(j != p && v[j] != 0) {
+        const std::int64_t q = v[j] / v[p];
+        v[j] -= q * v[p];
+        c.K.col(j) -= q * c.K.col(p);
+        if(c.K.col(j).cwiseAbs().maxCoeff() > safe) { c.overflow = true; return false; }
+      }
+  }
+}
+
+// The k cheapest vectors of a coset for target t (k-best Schnorr-Euchner in the LLL-reduced
+// coset lattice with Gram K^T G K). Returns (cost, vector) pairs sorted by cost; empty if the
+// coset is empty or numerically unusable.
+inline std::vector<std::pair<double, std::vector<std::int64_t>>>
+coset_best(const Coset& c, const Eigen::MatrixXd& G, const Eigen::VectorXd& t, std::size_t k, Solve_budget& budget) {
+  std::vector<std::pair<double, std::vector<std::int64_t>>> out;
+  if(c.empty || c.overflow) return out;
+  const int n = static_cast<int>(c.K.rows()), r = static_cast<int>(c.K.cols());
+  if(r == 0) {
+    out.emplace_back(column_cost(G, c.x0, t), c.x0);
+    return out;
+  }
+  const Eigen::MatrixXd Kd = c.K.cast<double>();
+  Eigen::VectorXd d(n);
+  for(int i = 0; i < n; ++i) d[i] = t[i] - double(c.x0[i]);
+  const Eigen::MatrixXd Gk = Kd.transpose() * G * Kd;
+  Eigen::LLT<Eigen::MatrixXd> llt(Gk);
+  if(llt.info() != Eigen::Success) return out;
+  const Eigen::VectorXd w_star = llt.solve(Kd.transpose() * (G * d)); // real optimum in the coset
+  Reduced_lattice lat;
+  try {
+    lat = make_reduced_lattice(Gk);
+  } catch(const Error&) {
+    return out; // numerically unusable: the heuristic simply skips this branch
+  }
+  const std::vector<Real> s = reduced_target(lat, w_star);
+  std::vector<std::pair<Real, std::vector<std::int64_t>>> best; // k best z, by enumeration cost
+  schnorr_euchner(
+      lat, s, std::numeric_limits<Real>::infinity(),
+      [&](const std::vector<std::int64_t>& z, Real dist) -> Real {
+        best.emplace_back(dist, z);
+        std::sort(best.begin(), best.end());
+        if(best.size() > k) best.pop_back();
+        return best.size() < k ? std::numeric_limits<Real>::infinity() : best.back().first;
+      },
+      [&] { return !budget.out_of_time(); });
+  std::vector<std::int64_t> w;
+  for(const auto& b : best) {
+    if(!lift(lat, b.second, w)) continue;
+    std::vector<std::int64_t> x = c.x0;
+    bool ok = true;
+    for(int i = 0; i < n && ok; ++i) {
+      long double s_ld = (long double)x[i];
+      for(int j = 0; j < r; ++j) s_ld += (long double)c.K(i, j) * w[j];
+      if(std::abs(s_ld) > (long double)(std::int64_t(1) << 30)) ok = false;
+      for(int j = 0; j < r && ok; ++j) x[i] += c.K(i, j) * w[j];
+    }
+    if(ok) out.emplace_back(column_cost(G, x, t), x);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Constructive heuristic: a dive over columns. Each step fixes the free column whose coset
+// optimum is most certain (largest margin to its second-best coset vector, the ordering of
+// successive-cancellation decoders); pairing equations with the new column then shrink every
+// other coset. Limited discrepancy search (Harvey & Ginsberg 1995): pass D explores every path
+// that takes, in total, at most D steps away from the cheapest coset vector (choosing the i-th
+// cheapest costs i), so early, least informed decisions are revisited first. `node_budget`
+// bounds the total number of fixed columns over all passes.
+template <class Offer>
+void coset_dive(const Eigen::MatrixXd& G, const Eigen::MatrixXd& T, const Pairing& pairing,
+                const std::vector<double>& min_cost, double& incumbent, std::size_t node_budget,
+                std::size_t width, int max_discrepancy, Offer offer, Solve_budget& budget) {
+  const int n = pairing.n;
+  std::vector<bool> fixed(n, false);
+  Integer_matrix M = Integer_matrix::Zero(n, n);
+  std::size_t nodes = 0;
+  const double all_min = std::accumulate(min_cost.begin(), min_cost.end(), 0.0);
+  std::function<void(int, double, std::vector<Coset>&, double, int)> rec =
+      [&](int depth, double partial, std::vector<Coset>& cs, double rest, int discrepancy) {
+        if(depth == n) { offer(M); return; }
+        if(nodes >= node_budget || budget.out_of_time()) return;
+        int k = -1;
+        double best_margin = -1, regret_sum = 0;
+        std::vector<std::pair<double, std::vector<std::int64_t>>> options;
+        for(int l = 0; l < n; ++l) {
+          if(fixed[l]) continue;
+          auto b = coset_best(cs[l], G, T.col(l), std::max<std::size_t>(width, 2), budget);
+          if(b.empty()) return; // dead end (or unusable coset)
+          regret_sum += b[0].first - min_cost[l];
+          const double margin = b.size() > 1 ? b[1].first - b[0].first : std::numeric_limits<double>::max();
+          if(margin > best_margin) { best_margin = margin; k = l; options = std::move(b); }
+        }
+        if(partial + rest + regret_sum >= incumbent) return; // coset optima bound every free column
+        fixed[k] = true;
+        for(std::size_t i = 0; i < options.size() && i < width && int(i) <= discrepancy; ++i) {
+          const auto& opt = options[i];
+          if(++nodes > node_budget) break;
+          const double rest_k = rest - min_cost[k];
+          if(partial + opt.first + rest_k >= incumbent) break;
+          std::vector<std::int64_t> u(n, 0); // u = P^T m_k: pairing with column k is u . x
+          for(int a = 0; a < n; ++a)
+            for(int r = 0; r < n; ++r) u[a] += pairing.P(r, a) * opt.second[r];
+          std::vector<Coset> next = cs;
+          bool ok = true;
+          for(int l = 0; l < n && ok; ++l)
+            if(!fixed[l]) ok = coset_add_equation(next[l], u, pairing.Q(k, l));
+          if(!ok) continue;
+          for(int a = 0; a < n; ++a) M(a, k) = opt.second[a];
+          rec(depth + 1, partial + opt.first, next, rest_k, discrepancy - int(i));
+        }
+        fixed[k] = false;
+      };
+  for(int D = 0; D <= max_discrepancy && nodes < node_budget && !budget.out_of_time(); ++D) {
+    std::vector<Coset> cosets(n, full_coset(n));
+    rec(0, 0.0, cosets, all_min, D);
+  }
+}
+
 inline Integer_matrix round_matrix(const Eigen::MatrixXd& T) {
   Integer_matrix R(T.rows(), T.cols());
   for(Eigen::Index j = 0; j < T.cols(); ++j)
@@ -1072,6 +1264,14 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
     offer(exact_product(exact_inverse_unimodular(SB), SA), true);
   }
   if(budget.out_of_time()) return finish(Symplectic_matching_status::time_limit, root_bound);
+  {
+    std::vector<double> mins(n);
+    for(int j = 0; j < n; ++j) mins[j] = lists[j].min_cost;
+    coset_dive(G, target, pairing, mins, ub, std::size_t(4) * n, 2, 0, [&](const Integer_matrix& M) { offer(M, true); },
+               budget);
+    budget.note("after the coset dive: incumbent " + std::to_string(ub));
+  }
+  if(budget.out_of_time()) return finish(Symplectic_matching_status::time_limit, root_bound);
 
   // (3) Rounds of branch-and-bound with growing excess Delta over the root bound: lists are
   // complete up to min_j + Delta, which is exactly what a solution of cost <= bound + Delta
@@ -1099,7 +1299,15 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
       total += lists[j].size() - before;
       res.candidates = total;
       if(g == Grow_result::time_limit) return finish(Symplectic_matching_status::time_limit, proven);
-      if(g == Grow_result::candidate_limit) return finish(Symplectic_matching_status::candidate_limit, proven);
+      if(g == Grow_result::candidate_limit) {
+        // The exact search cannot grow its lists: spend the remaining time on wider dives,
+        // which need no lists, so the best matrix keeps improving until the time limit.
+        std::vector<double> mins(n);
+        for(int l = 0; l < n; ++l) mins[l] = lists[l].min_cost;
+        coset_dive(G, target, pairing, mins, ub, std::numeric_limits<std::size_t>::max(), 3, 8,
+                   [&](const Integer_matrix& M) { offer(M, true); }, budget);
+        return finish(Symplectic_matching_status::candidate_limit, proven);
+      }
     }
     budget.note("round " + std::to_string(res.rounds) + ": level " + std::to_string(level) + ", " +
                 std::to_string(total) + " candidates");
