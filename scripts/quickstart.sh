@@ -11,7 +11,7 @@ build=${SMT_BUILD_DIR:-build}
 jobs=$(nproc 2>/dev/null || echo 2)
 
 packages=(cmake g++ make libcgal-dev libcgal-demo libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
-          libopenmesh-dev libspectra-dev libtbb-dev ccache librsvg2-bin)
+          libopenmesh-dev libspectra-dev libtbb-dev ccache librsvg2-bin doxygen)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

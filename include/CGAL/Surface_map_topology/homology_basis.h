@@ -231,6 +231,7 @@ private:
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Computes a homology basis of the closed surface `g` by tree-cotree decomposition (2.3.4).
 /// \tparam FaceGraph a model of `FaceListGraph` (faces may be polygons).
+/// \param g the closed surface
 /// \param np optional named parameters: `base_vertex` (vertex index; default: the first
 ///   non-isolated vertex), `vertex_point_map`, `vertex_index_map`.
 /// \pre `g` is closed, connected and manifold (else `Invalid_mesh` is thrown).

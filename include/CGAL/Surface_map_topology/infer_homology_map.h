@@ -126,6 +126,9 @@ Eigen::MatrixXd loop_integrals(const Homology_basis<Mesh>& basis, const Eigen::M
 /// \tparam SourceMesh, TargetMesh models of `FaceListGraph` (closed triangle surfaces).
 /// \tparam SurfaceMap a model of the concept `SurfaceMap`: `map.transfer(z)` takes complex
 ///   fields on A's vertices (one column per field) and returns fields on B's vertices.
+/// \param mesh_a the source surface A
+/// \param mesh_b the target surface B
+/// \param map the imperfect map from A to B
 /// \param np named parameters (package parameters of `parameters.h`):
 ///   - `base_vertex` (a `std::pair<int,int>`: base vertices on A and B; default (0, 0)),
 ///   - `objective` (`Homology_objective`, default `field_alignment`),

@@ -101,6 +101,7 @@ inline void require_closed_surface(const Indexed_mesh& m, const std::string& wha
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Analyzes the topology of `g`.
 /// \tparam FaceGraph a model of `FaceListGraph`.
+/// \param g the mesh
 /// \param np optional named parameters: `vertex_point_map`, `vertex_index_map`.
 /// Complexity: O(|V| + |E| + |F|) expected.
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -111,6 +112,7 @@ Topology_summary analyze_topology(const FaceGraph& g, const NamedParameters& np 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Throws `Invalid_mesh` with a precise message unless `g` is a closed, connected, manifold
 /// triangle surface (polygon faces are accepted with `triangulate(true)`).
+/// \param g the mesh
 /// \param np optional named parameters: `vertex_point_map`, `vertex_index_map`, `triangulate`.
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 void require_closed_surface(const FaceGraph& g, const NamedParameters& np = parameters::default_values()) {
