@@ -190,6 +190,31 @@ static void run_all_methods(const SMT::Layout_embedding& M0, const std::string& 
   }
 }
 
+// Conflict detection (thesis 4.4.5) must be sound: when no candidate conflicts at a state,
+// inserting all candidates in any order gives a valid embedding of cost = lower bound.
+static int conflict_free_roots = 0, roots = 0;
+static void check_candidates(const SMT::Layout_embedding& M0, const std::string& label) {
+  SMT::Embedding_path_search search;
+  const SMT::Candidate_paths C = SMT::compute_candidate_paths(M0, search);
+  ++roots;
+  SMT_CHECK(!C.dead_end);
+  if(C.dead_end) return;
+  for(int e = 0; e < M0.number_of_layout_edges(); ++e) SMT_CHECK(C.paths[e].found);
+  if(!C.conflicting.empty()) return;
+  ++conflict_free_roots;
+  for(int order = 0; order < 2; ++order) {
+    SMT::Layout_embedding M = M0;
+    for(int k = 0; k < M0.number_of_layout_edges(); ++k) {
+      const int e = order == 0 ? k : M0.number_of_layout_edges() - 1 - k;
+      M.insert_path(e, C.paths[e].nodes);
+    }
+    const SMT::Embedding_validation v = SMT::validate_embedding(M);
+    SMT_CHECK(v.valid && v.complete);
+    if(!v.valid) std::cerr << label << ": conflict-free candidates do not form a valid embedding: " << v.errors.front() << std::endl;
+    SMT_CHECK_NEAR(M.cost(), C.lower_bound, 1e-9);
+  }
+}
+
 static void test_targets() {
   const char* targets[] = {"sphere.off", "larger_sphere.off", "cow.off", "homer.off"};
   const char* layouts[] = {"tetrahedron", "cube", "octahedron"};
@@ -210,12 +235,14 @@ static void test_targets() {
       SMT_CHECK(SMT::validate_embedding(M0).valid);
       SMT_CHECK(!SMT::validate_embedding(M0).complete);
       run_all_methods(M0, label + " extremal", false);
+      check_candidates(M0, label + " extremal");
       // Random landmarks with fixed seeds (thesis 4.5, Fig. 4.8 setting).
       const int seeds = std::string(tn) == "homer.off" ? 3 : 8;
       for(int seed = 0; seed < seeds; ++seed) {
         const auto rl = random_landmarks(num_vertices(target), num_vertices(layout), 1000u * seed + 17u);
         SMT::Layout_embedding R0 = SMT::make_layout_embedding(target, layout, rl, no_orientation_check());
         run_all_methods(R0, label + " seed " + std::to_string(seed), true);
+        check_candidates(R0, label + " seed " + std::to_string(seed));
       }
     }
   }
@@ -521,5 +548,6 @@ int main() {
               << 100.0 * s.failures / s.runs << "%)  swirled " << s.swirly << " (" << 100.0 * s.swirly / s.runs
               << "%)  invalid " << s.invalid << "  mean time " << s.time / s.runs << " s\n";
   }
+  std::cout << "root states without conflicts: " << conflict_free_roots << " of " << roots << "\n";
   return smt_test::summary();
 }

@@ -13,6 +13,7 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -363,39 +364,167 @@ inline bool insert_shortest_path(Layout_embedding& M, int e, const Path_metric& 
 }
 
 /// \ingroup PkgSurfaceMapTopologyRef
+/// The target elements a traced path occupies, as a sorted list of codes (vertices other
+/// than its ends, edges crossed or run along, faces run through), for `paths_interfere()`.
+inline std::vector<long long> path_elements(const Layout_embedding& M, const std::vector<int>& p) {
+  const auto& mesh = M.mesh();
+  std::vector<long long> items;
+  for(std::size_t k = 0; k < p.size(); ++k) {
+    const int n = p[k];
+    if(Path_node::is_midpoint(n)) items.push_back(2ll * Path_node::edge_of(n));  // edge (crossed)
+    else if(k > 0 && k + 1 < p.size()) items.push_back(-1ll - n);                // vertex
+  }
+  for(std::size_t k = 0; k + 1 < p.size(); ++k) {
+    if(!Path_node::is_midpoint(p[k]) && !Path_node::is_midpoint(p[k + 1]))
+      items.push_back(2ll * internal::layout::Halfedge_mesh::edge(mesh.find_halfedge(p[k], p[k + 1])));  // edge (along)
+    else
+      items.push_back(2ll * Embedding_path_search::segment_face(mesh, p[k], p[k + 1]) + 1);  // face
+  }
+  std::sort(items.begin(), items.end());
+  items.erase(std::unique(items.begin(), items.end()), items.end());
+  return items;
+}
+
+inline bool sorted_lists_intersect(const std::vector<long long>& a, const std::vector<long long>& b) {
+  std::size_t i = 0, j = 0;
+  while(i < a.size() && j < b.size()) {
+    if(a[i] == b[j]) return true;
+    if(a[i] < b[j]) ++i; else ++j;
+  }
+  return false;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
 /// Whether two paths traced in the same state `M` (for different layout edges) interfere
 /// (thesis 4.4.5, Fig. 4.10a): they share a vertex other than a common landmark, cross the same
 /// target edge, run through the same target face (two segments in one triangle between its
-/// corners and edge midpoints always share a node or cross), or one runs along an edge the
-/// other crosses or runs along. Ordering conflicts at landmarks are tested separately.
+/// corners and edge midpoints always share a node or cross, so this is exact, not the
+/// conservative same-triangle test of the reference), or one runs along an edge the other
+/// crosses or runs along. Ordering conflicts at landmarks: see `compute_candidate_paths()`.
 inline bool paths_interfere(const Layout_embedding& M, const std::vector<int>& a, const std::vector<int>& b) {
-  const auto& mesh = M.mesh();
-  auto collect = [&](const std::vector<int>& p, std::vector<long long>& items) {
-    for(std::size_t k = 0; k < p.size(); ++k) {
-      const int n = p[k];
-      if(Path_node::is_midpoint(n)) items.push_back(2ll * Path_node::edge_of(n));            // edge, crossed
-      else if(k > 0 && k + 1 < p.size()) items.push_back(-1ll - n);                          // vertex
+  return sorted_lists_intersect(path_elements(M, a), path_elements(M, b));
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Candidate paths p(M, e) of all unembedded edges of a state (thesis 4.4.3) and their
+/// conflicts (4.4.5).
+struct Candidate_paths {
+  std::vector<Traced_path> paths;          ///< per layout edge; not found for embedded edges
+  bool dead_end = false;                   ///< some unembedded edge has no valid path
+  /// c(M) + sum of candidate costs (4.4.3); infinite at a dead end. Note: refinement by later
+  /// insertions can create shortcuts, so descendants may have slightly smaller bounds; a search
+  /// needing monotone bounds must take the maximum along the branch.
+  double lower_bound = std::numeric_limits<double>::infinity();
+  /// Per layout edge, the layout edges whose candidates conflict with its candidate (sorted).
+  std::vector<std::vector<int>> conflicts;
+  /// C(s): unembedded edges with at least one conflict, sorted.
+  std::vector<int> conflicting;
+};
+
+namespace internal {
+namespace layout {
+
+/// Ordering conflicts at landmarks (thesis 4.4.5, Fig. 4.10b and c). With embedded edges at v,
+/// the candidates' linear order counterclockwise from an embedded path must match the layout's
+/// order from the same layout edge; without, every triple must have the layout's cyclic order.
+inline void ordering_conflicts(const Layout_embedding& M, const std::vector<Traced_path>& cand,
+                               std::vector<std::pair<int, int>>& out) {
+  const Halfedge_mesh& mesh = M.mesh();
+  const Halfedge_mesh& L = M.layout().mesh;
+  for(int v = 0; v < M.number_of_layout_vertices(); ++v) {
+    const int w = M.landmark(v);
+    // Layout reference: an embedded halfedge at v if any.
+    int lref = L.vertex_out[v];
+    bool anchored = false;
+    {
+      int lh = lref;
+      do {
+        if(M.outgoing_target_halfedge(lh) >= 0) { lref = lh; anchored = true; break; }
+        lh = L.ccw(lh);
+      } while(lh != L.vertex_out[v]);
     }
-    for(std::size_t k = 0; k + 1 < p.size(); ++k) {
-      if(!Path_node::is_midpoint(p[k]) && !Path_node::is_midpoint(p[k + 1]))
-        items.push_back(2ll * internal::layout::Halfedge_mesh::edge(mesh.find_halfedge(p[k], p[k + 1])));  // edge, along
-      else {
-        const int f = Embedding_path_search::segment_face(mesh, p[k], p[k + 1]);
-        items.push_back(2ll * f + 1);  // face
+    const int mref = anchored ? M.outgoing_target_halfedge(lref) : mesh.vertex_out[w];
+    // Mesh position of each direction counterclockwise from mref: 2k edge, 2k+1 face.
+    std::vector<std::pair<int, int>> items;  // (layout position, mesh position) per candidate halfedge
+    std::vector<int> edges;
+    int lpos = 0;
+    int lh = lref;
+    do {
+      const int e = lh >> 1;
+      if(cand[e].found && cand[e].nodes.size() >= 2) {
+        const auto& nodes = cand[e].nodes;
+        const int first = (lh & 1) ? nodes[nodes.size() - 2] : nodes[1];
+        int mpos = -1, k = 0, h = mref;
+        do {
+          if(!Path_node::is_midpoint(first) && mesh.to[h] == first) { mpos = 2 * k; break; }
+          if(Path_node::is_midpoint(first) && mesh.face[h] >= 0 && Halfedge_mesh::edge(mesh.next[h]) == Path_node::edge_of(first)) { mpos = 2 * k + 1; break; }
+          ++k;
+          h = mesh.ccw(h);
+        } while(h != mref);
+        if(mpos >= 0) { items.push_back({lpos, mpos}); edges.push_back(e); }
       }
+      ++lpos;
+      lh = L.ccw(lh);
+    } while(lh != lref);
+    const int n = static_cast<int>(items.size());
+    if(anchored) {
+      for(int i = 0; i < n; ++i)
+        for(int j = i + 1; j < n; ++j)
+          if((items[i].first < items[j].first) != (items[i].second < items[j].second)) out.push_back({edges[i], edges[j]});
+    } else {
+      auto cyc = [](int a, int b, int c) { return (a < b && b < c) || (b < c && c < a) || (c < a && a < b); };
+      for(int i = 0; i < n; ++i)
+        for(int j = i + 1; j < n; ++j)
+          for(int k = j + 1; k < n; ++k)
+            if(cyc(items[i].first, items[j].first, items[k].first) != cyc(items[i].second, items[j].second, items[k].second)) {
+              out.push_back({edges[i], edges[j]});
+              out.push_back({edges[j], edges[k]});
+              out.push_back({edges[i], edges[k]});
+            }
     }
-    std::sort(items.begin(), items.end());
-    items.erase(std::unique(items.begin(), items.end()), items.end());
-  };
-  std::vector<long long> ia, ib;
-  collect(a, ia);
-  collect(b, ib);
-  std::size_t i = 0, j = 0;
-  while(i < ia.size() && j < ib.size()) {
-    if(ia[i] == ib[j]) return true;
-    if(ia[i] < ib[j]) ++i; else ++j;
   }
-  return false;
+}
+
+} // namespace layout
+} // namespace internal
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Traces p(M, e) for every unembedded edge, the lower bound of 4.4.3 and, if
+/// `with_conflicts`, the conflicts of 4.4.5 (element interference and ordering at landmarks).
+inline Candidate_paths compute_candidate_paths(const Layout_embedding& M, Embedding_path_search& search,
+                                               const Path_metric& metric = Path_metric(), bool with_conflicts = true) {
+  Candidate_paths C;
+  const int ne = M.number_of_layout_edges();
+  C.paths.resize(ne);
+  C.conflicts.assign(ne, {});
+  double sum = M.cost();
+  for(int e = 0; e < ne; ++e) {
+    if(M.is_embedded(e)) continue;
+    C.paths[e] = search.find(M, e, metric);
+    if(!C.paths[e].found) { C.dead_end = true; return C; }
+    sum += C.paths[e].cost;
+  }
+  C.lower_bound = sum;
+  if(!with_conflicts) return C;
+  std::vector<std::vector<long long>> el(ne);
+  for(int e = 0; e < ne; ++e)
+    if(C.paths[e].found) el[e] = path_elements(M, C.paths[e].nodes);
+  std::vector<std::pair<int, int>> pairs;
+  for(int a = 0; a < ne; ++a)
+    for(int b = a + 1; b < ne; ++b)
+      if(C.paths[a].found && C.paths[b].found && sorted_lists_intersect(el[a], el[b])) pairs.push_back({a, b});
+  internal::layout::ordering_conflicts(M, C.paths, pairs);
+  for(const auto& pr : pairs) {
+    C.conflicts[pr.first].push_back(pr.second);
+    C.conflicts[pr.second].push_back(pr.first);
+  }
+  for(int e = 0; e < ne; ++e) {
+    auto& c = C.conflicts[e];
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+    if(!c.empty()) C.conflicting.push_back(e);
+  }
+  return C;
 }
 
 } // namespace Surface_map_topology
