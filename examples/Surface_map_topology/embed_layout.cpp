@@ -190,6 +190,7 @@ int main(int argc, char** argv) {
       std::cerr << "embed_layout: " << r.status << "; cost " << json_number(r.cost) << "; validator " << (v.valid ? "valid" : "INVALID")
                 << (v.complete ? "" : " (incomplete)") << "; " << time_s << " s" << std::endl;
       for(const auto& e : v.errors) std::cerr << "  " << e << std::endl;
+      if(!r.warning.empty()) std::cerr << "embed_layout: warning: " << r.warning << std::endl;
     }
     if(ok && !output_dir.empty()) {
       std::filesystem::create_directories(output_dir);
@@ -223,7 +224,8 @@ int main(int argc, char** argv) {
                 << ", \"target_vertices\": " << M0.original_target().number_of_vertices()
                 << ", \"refined_vertices\": " << r.embedding.mesh().number_of_vertices()
                 << ", \"valid\": " << (v.valid && v.complete ? "true" : "false") << ", \"swirls\": " << SMT::count_swirls(r.embedding)
-                << ", \"postponed_swirls\": " << r.postponed_swirls << ", \"insertion_sequence\": [";
+                << ", \"postponed_swirls\": " << r.postponed_swirls << ", \"warning\": " << json_string(r.warning)
+                << ", \"insertion_sequence\": [";
       const auto& seq = r.embedding.insertion_sequence();
       for(std::size_t k = 0; k < seq.size(); ++k) std::cout << (k ? ", " : "") << seq[k];
       std::cout << "]}" << std::endl;

@@ -146,6 +146,10 @@ public:
     reset();
   }
 
+  /// Genus of the target (boundary loops capped). Above 0 the embedding is still computed,
+  /// but layout faces need not map to disks (thesis 4.6.1); results say so.
+  int target_genus() const { return internal::layout::genus(*original_); }
+
   /// Removes all paths and restores the unrefined target.
   void reset() {
     mesh_ = *original_;

@@ -58,6 +58,8 @@ struct Greedy_result {
   int postponed_swirls = 0;  ///< candidate insertions delayed by swirl detection
   int forced_swirls = 0;     ///< insertions made although every candidate swirled
   int refused_blocking = 0;  ///< Kraevoy: insertions refused because they would block a path
+  /// Non-empty when the result has caveats, e.g. a target of genus > 0 (thesis 4.6.1).
+  std::string warning;
   double time_s = 0;
 };
 
@@ -238,6 +240,9 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
   R.embedding = start;
   Layout_embedding& M = R.embedding;
   const int ne = M.number_of_layout_edges();
+  if(M.target_genus() > 0)
+    R.warning = "target has genus " + std::to_string(M.target_genus()) +
+                ": shortest-path embeddings need not cut it into disks (thesis 4.6.1)";
   const bool tree_first = method != Greedy_method::kraevoy;
   const bool swirl_detection = method == Greedy_method::praun || method == Greedy_method::schreiner;
   const Path_metric geodesic;
