@@ -70,6 +70,9 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
 
 namespace parameters {
 
+/// The type of the empty parameter pack.
+using Default_named_parameters = CGAL::parameters::Default_named_parameters;
+
 /// \ingroup PkgSurfaceMapTopologyRef
 /// The empty parameter pack.
 inline CGAL::parameters::Default_named_parameters default_values() { return CGAL::parameters::default_values(); }

@@ -251,11 +251,14 @@ inline Surface_map_topology::internal::Indexed_mesh check_polygon_soup(const Pol
 /// Reads a surface mesh from `path` into `g` (any model of `MutableFaceGraph` with a vertex
 /// point map), keeping the file's vertex order, so that vertex indices of the file are the
 /// indices of the mesh (maps and landmark files refer to them). Isolated vertices are kept.
+/// With `triangulate`, polygons are split into triangle fans from their first vertex (as
+/// OpenMesh does), which changes face indices but never vertex indices.
 /// Throws `File_error` or `Invalid_mesh` with a precise message; `g` is left empty then.
 template <class FaceGraph>
-void read_surface_mesh(const std::string& path, FaceGraph& g) {
-  const Polygon_soup soup = read_polygon_soup(path);
+void read_surface_mesh(const std::string& path, FaceGraph& g, bool triangulate = false) {
+  Polygon_soup soup = read_polygon_soup(path);
   check_polygon_soup(soup, path);
+  if(triangulate) soup.polygons = Surface_map_topology::internal::fan_triangulate(soup.polygons);
   using Point = typename boost::property_traits<
       typename boost::property_map<FaceGraph, CGAL::vertex_point_t>::type>::value_type;
   std::vector<Point> points;
