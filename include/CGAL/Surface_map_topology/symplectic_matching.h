@@ -1264,14 +1264,18 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
     offer(exact_product(exact_inverse_unimodular(SB), SA), true);
   }
   if(budget.out_of_time()) return finish(Symplectic_matching_status::time_limit, root_bound);
-  {
-    std::vector<double> mins(n);
-    for(int j = 0; j < n; ++j) mins[j] = lists[j].min_cost;
+  std::vector<double> mins(n);
+  for(int j = 0; j < n; ++j) mins[j] = lists[j].min_cost;
+  bool dived = false;
+  // The dive costs about n^2 coset closest-vector searches; informative data is solved by the
+  // first, tiny rounds, so it runs only once they did not suffice.
+  auto dive_once = [&] {
+    if(dived) return;
+    dived = true;
     coset_dive(G, target, pairing, mins, ub, std::size_t(4) * n, 2, 0, [&](const Integer_matrix& M) { offer(M, true); },
                budget);
     budget.note("after the coset dive: incumbent " + std::to_string(ub));
-  }
-  if(budget.out_of_time()) return finish(Symplectic_matching_status::time_limit, root_bound);
+  };
 
   // (3) Rounds of branch-and-bound with growing excess Delta over the root bound: lists are
   // complete up to min_j + Delta, which is exactly what a solution of cost <= bound + Delta
@@ -1287,6 +1291,8 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
   for(;;) {
     const double tol = std::max(params.absolute_gap, params.relative_gap * std::abs(ub));
     if(ub - proven <= tol) return finish(Symplectic_matching_status::optimal, std::max(proven, ub - tol));
+    if(res.rounds >= 6 || total > std::size_t(200) * n) dive_once();
+    if(budget.out_of_time()) return finish(Symplectic_matching_status::time_limit, proven);
     const bool final_round = root_bound + delta >= ub;
     const double level = final_round ? ub : root_bound + delta;
     ++res.rounds;
@@ -1302,8 +1308,6 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
       if(g == Grow_result::candidate_limit) {
         // The exact search cannot grow its lists: spend the remaining time on wider dives,
         // which need no lists, so the best matrix keeps improving until the time limit.
-        std::vector<double> mins(n);
-        for(int l = 0; l < n; ++l) mins[l] = lists[l].min_cost;
         coset_dive(G, target, pairing, mins, ub, std::numeric_limits<std::size_t>::max(), 3, 8,
                    [&](const Integer_matrix& M) { offer(M, true); }, budget);
         return finish(Symplectic_matching_status::candidate_limit, proven);
