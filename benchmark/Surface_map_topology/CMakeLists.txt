@@ -6,4 +6,7 @@ file(GLOB smt_benchmark_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_D
 list(SORT smt_benchmark_sources)
 foreach(source ${smt_benchmark_sources})
   smt_add_program(${source})
+  get_filename_component(name ${source} NAME_WE)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                             ${PROJECT_SOURCE_DIR}/../../examples/Surface_map_topology/include)
 endforeach()

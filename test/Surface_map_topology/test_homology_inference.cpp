@@ -12,9 +12,12 @@
 #include "smt_meshes.h"
 #include "smt_test.h"
 
+#include <CGAL/Surface_map_topology/IO/map_files.h>
 #include <CGAL/Surface_map_topology/infer_homology_map.h>
+#include <CGAL/Surface_map_topology/surface_maps.h>
 
 #include <cmath>
+#include <map>
 
 namespace SMT = CGAL::Surface_map_topology;
 using smt_test::Surface_mesh;
@@ -199,9 +202,90 @@ void test_genus_mismatch_and_trivial() {
                    "expected 2 fields on the target's 48 vertices");
 }
 
+std::string reference(const std::string& name) { return smt_test::shared_data("homology_inference/" + name); }
+
+bool is_identity(const SMT::Integer_matrix& t) { return t == SMT::Integer_matrix::Identity(t.rows(), t.cols()); }
+
+// rank(T - I) = 1: T - I is non-zero and all its 2 x 2 minors vanish.
+bool is_transvection(const SMT::Integer_matrix& t) {
+  const SMT::Integer_matrix d = t - SMT::Integer_matrix::Identity(t.rows(), t.cols());
+  if(d.isZero()) return false;
+  for(Eigen::Index i = 0; i < d.rows(); ++i)
+    for(Eigen::Index k = i + 1; k < d.rows(); ++k)
+      for(Eigen::Index j = 0; j < d.cols(); ++j)
+        for(Eigen::Index l = j + 1; l < d.cols(); ++l)
+          if(d(i, j) * d(k, l) - d(i, l) * d(k, j) != 0) return false;
+  return true;
+}
+
+void test_double_torus_twists() {
+  const std::string a_path = reference("double_torus_round_iso.obj"), b_path = reference("double_torus_blocky.obj");
+  if(a_path.empty() || b_path.empty()) return smt_test::skip("double torus reference data");
+  Surface_mesh a, b;
+  SMT::IO::read_surface_mesh(a_path, a, true);
+  SMT::IO::read_surface_mesh(b_path, b, true);
+  std::map<std::string, SMT::Integer_matrix> M;
+  for(const std::string twist : {"id", "full_twist", "half_twist", "handle_twist"}) {
+    const auto map = SMT::IO::read_vertex_to_point_map(reference("double_torus_round_iso_on_blocky_" + twist + ".vtpm"), a, b);
+    const auto r = SMT::infer_homology_map(a, b, map);
+    SMT_CHECK_EQ(r.genus, 2);
+    SMT_CHECK_EQ(r.status, std::string("optimal"));
+    SMT_CHECK(r.symplectic);
+    M[twist] = r.homology_matrix;
+    // Same input, same output.
+    SMT_CHECK(SMT::infer_homology_map(a, b, map).homology_matrix == r.homology_matrix);
+  }
+  const SMT::Integer_matrix id_inverse = SMT::exact_inverse_unimodular(M["id"]);
+  const SMT::Integer_matrix full = SMT::exact_product(id_inverse, M["full_twist"]);
+  const SMT::Integer_matrix half = SMT::exact_product(id_inverse, M["half_twist"]);
+  const SMT::Integer_matrix handle = SMT::exact_product(id_inverse, M["handle_twist"]);
+  SMT_CHECK(is_identity(full)); // a Dehn twist about a separating curve acts trivially (Fig. 5.18)
+  SMT_CHECK(!is_identity(half));
+  SMT_CHECK(is_identity(SMT::exact_product(half, half)));
+  SMT_CHECK_EQ(half.trace(), std::int64_t(0)); // involution with eigenvalues (-1, -1, 1, 1)
+  SMT_CHECK(is_transvection(handle));
+}
+
+void test_rounding_not_symplectic() {
+  const std::string a_path = reference("dog_on_box.obj"), b_path = reference("elephant_on_box.obj");
+  if(a_path.empty() || b_path.empty()) return smt_test::skip("dog_on_elephant reference data");
+  Surface_mesh a, b;
+  SMT::IO::read_surface_mesh(a_path, a, true);
+  SMT::IO::read_surface_mesh(b_path, b, true);
+  const auto map = SMT::IO::read_vertex_to_point_map(reference("dog_on_elephant.vtpm"), a, b);
+  const auto r = SMT::infer_homology_map(a, b, map);
+  SMT_CHECK_EQ(r.genus, 3);
+  SMT_CHECK(!r.rounded_is_symplectic);
+  SMT_CHECK_EQ(r.status, std::string("optimal"));
+  SMT_CHECK(r.symplectic);
+  SMT_CHECK_LE(r.objective - r.lower_bound, 1e-8 * r.objective); // proven within the solver tolerance
+  SMT_CHECK_LE(r.lower_bound, r.objective);
+}
+
+void test_sparse_landmarks_agree_with_dense_map() {
+  const std::string a_path = reference("bob_tri.obj"), b_path = reference("donut.obj");
+  if(a_path.empty() || b_path.empty()) return smt_test::skip("bob_tri / donut reference data");
+  Surface_mesh a, b;
+  SMT::IO::read_surface_mesh(a_path, a, true);
+  SMT::IO::read_surface_mesh(b_path, b, true);
+  const auto dense = SMT::infer_homology_map(a, b, SMT::IO::read_vertex_to_point_map(reference("bob_tri_on_donut.vtpm"), a, b));
+  const auto sparse = SMT::infer_homology_map(
+      a, b, SMT::IO::read_landmark_map(reference("bob_tri_donut.pinned"), reference("donut_bob.pinned"), a, b));
+  SMT_CHECK(dense.symplectic && sparse.symplectic);
+  SMT_CHECK(dense.homology_matrix == sparse.homology_matrix);
+  for(SMT::Homology_objective o : {SMT::Homology_objective::integral_matching}) {
+    const auto r = SMT::infer_homology_map(a, b, SMT::IO::read_vertex_to_point_map(reference("bob_tri_on_donut.vtpm"), a, b),
+                                           SMT::parameters::objective(o));
+    SMT_CHECK(r.homology_matrix == dense.homology_matrix);
+  }
+}
+
 } // namespace
 
 int main() {
+  test_double_torus_twists();
+  test_rounding_not_symplectic();
+  test_sparse_landmarks_agree_with_dense_map();
   test_torus_sl2z();
   test_identity_with_two_base_vertices();
   test_genus_mismatch_and_trivial();

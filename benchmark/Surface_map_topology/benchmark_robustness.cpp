@@ -1,0 +1,122 @@
+// Robustness of homology inference to map defects, after the protocol of thesis 5.5.2: a
+// dense reference map is degraded by geodesic noise (mean displacement as a fraction of the
+// bounding-box diagonal), by outliers (a fraction of the samples randomly permuted) or by
+// sparsity (only N samples kept), over several seeds; for each level the benchmark reports
+// the fraction of seeds whose inferred homology map equals the one of the undegraded map, and
+// finally the first level at which it changes.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "smt_synthetic.h"
+#include "smt_tool.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Surface_map_topology/IO/map_files.h>
+#include <CGAL/Surface_map_topology/IO/read_surface_mesh.h>
+#include <CGAL/Surface_map_topology/infer_homology_map.h>
+#include <CGAL/Surface_map_topology/surface_maps.h>
+
+#include <iostream>
+#include <sstream>
+
+namespace SMT = CGAL::Surface_map_topology;
+using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+
+namespace {
+
+const char* const usage =
+    "usage: benchmark_robustness [--map-case double_torus_id|bob_tri_on_donut] [--defect noise|outliers|sparsity]\n"
+    "                            [--seeds N] [--levels L1,L2,...] [--time-limit S]\n"
+    "Prints one JSON line per level (level, measured, fraction_equal, mean_time_s) and a summary line\n"
+    "with the first level at which the inferred map changed.";
+
+std::string data(const std::string& name) { return std::string(SMT_SHARED_DATA_DIR) + "/homology_inference/" + name; }
+
+std::vector<double> parse_levels(const std::string& s) {
+  std::vector<double> levels;
+  std::stringstream in(s);
+  for(std::string item; std::getline(in, item, ',');) {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if(item.empty() || end != item.c_str() + item.size()) throw smt_tool::Usage_error("bad level '" + item + "'");
+    levels.push_back(x);
+  }
+  return levels;
+}
+
+int run(int argc, char** argv) {
+  const smt_tool::Arguments args(argc, argv, {"--help", "-h"}, {"--map-case", "--defect", "--seeds", "--levels", "--time-limit"});
+  if(args.flag("--help") || args.flag("-h")) {
+    std::cout << usage << std::endl;
+    return 0;
+  }
+  const std::string map_case = args.value("--map-case", "double_torus_id");
+  const std::string defect = args.value("--defect", "noise");
+  const int seeds = static_cast<int>(args.integer("--seeds", 5));
+  const double time_limit = args.number("--time-limit", 60);
+  std::string source, target, map_file;
+  if(map_case == "double_torus_id")
+    source = "double_torus_round_iso.obj", target = "double_torus_blocky.obj", map_file = "double_torus_round_iso_on_blocky_id.vtpm";
+  else if(map_case == "bob_tri_on_donut")
+    source = "bob_tri.obj", target = "donut.obj", map_file = "bob_tri_on_donut.vtpm";
+  else
+    throw smt_tool::Usage_error("unknown --map-case '" + map_case + "'");
+  std::string default_levels;
+  if(defect == "noise")
+    default_levels = "0,0.05,0.1,0.15,0.2,0.25,0.3,0.35,0.4";
+  else if(defect == "outliers")
+    default_levels = "0,0.2,0.4,0.6,0.7,0.75,0.8,0.85,0.9,0.95";
+  else if(defect == "sparsity")
+    default_levels = "1000,100,30,16,12,10,8,6,4";
+  else
+    throw smt_tool::Usage_error("unknown --defect '" + defect + "' (noise, outliers or sparsity)");
+  const std::vector<double> levels = parse_levels(args.value("--levels", default_levels));
+
+  Mesh a, b;
+  SMT::IO::read_surface_mesh(data(source), a, true);
+  SMT::IO::read_surface_mesh(data(target), b, true);
+  const SMT::Vertex_to_point_map reference = SMT::IO::read_vertex_to_point_map(data(map_file), a, b);
+  const auto np = SMT::parameters::time_limit(time_limit);
+  const SMT::Integer_matrix expected = SMT::infer_homology_map(a, b, reference, np).homology_matrix;
+
+  double first_change = std::numeric_limits<double>::quiet_NaN();
+  for(double level : levels) {
+    int equal = 0;
+    double measured = 0, time = 0;
+    for(int seed = 0; seed < seeds; ++seed) {
+      std::mt19937 random(static_cast<unsigned>(7919 * seed + 17));
+      std::vector<SMT::Barycentric_point> points = reference.points();
+      if(defect == "noise")
+        measured += smt_synthetic::add_geodesic_noise(reference.target_mesh(), points, level, random);
+      else if(defect == "outliers")
+        smt_synthetic::add_outliers(points, level, random), measured += level;
+      else
+        smt_synthetic::keep_samples(points, static_cast<std::size_t>(level), random), measured += level;
+      const SMT::Vertex_to_point_map degraded(a, b, points);
+      const auto r = SMT::infer_homology_map(a, b, degraded, np);
+      equal += r.symplectic && r.homology_matrix == expected;
+      time += r.total_time_s;
+    }
+    const double fraction = double(equal) / seeds;
+    if(fraction < 1 && std::isnan(first_change)) first_change = level;
+    smt_tool::Json_object json;
+    json.add("map_case", map_case)
+        .add("defect", defect)
+        .add("level", level)
+        .add("measured", measured / seeds)
+        .add("seeds", seeds)
+        .add("fraction_equal", fraction)
+        .add("mean_time_s", time / seeds);
+    std::cout << json.str() << std::endl;
+  }
+  smt_tool::Json_object summary;
+  summary.add("map_case", map_case).add("defect", defect).add("first_level_changed", first_change);
+  std::cout << summary.str() << std::endl;
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  return smt_tool::run("benchmark_robustness", usage, [&] { return run(argc, argv); });
+}
