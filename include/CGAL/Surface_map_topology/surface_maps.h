@@ -186,6 +186,97 @@ inline void modulus_statistics(const Indexed_mesh& target, const Periodic_fields
   st.mean_modulus = count ? sum / count : 0;
 }
 
+/// Assembles the normal matrix P^T P + c L D L + delta I of the interpolation (D diagonal) in
+/// compressed column form, one column at a time with a dense accumulator (Gustavson's
+/// algorithm; the matrix is symmetric, so a column is computed as a row). This is an order of
+/// magnitude faster than triplets and a generic sparse product on 31k-vertex meshes, and the
+/// fixed summation order keeps the result deterministic. delta = 1e-12 times the mean diagonal
+/// keeps the matrix definite on components of B that no sample reaches.
+inline Eigen::SparseMatrix<double> interpolation_system(const Indexed_mesh& m, const std::vector<Fit_sample>& samples,
+                                                        double c, const std::vector<double>& edge_weights,
+                                                        const std::vector<double>& d) {
+  const int n = m.num_vertices();
+  // Off-diagonal Laplacian entries -w_e per vertex (CSR), and the diagonal sums.
+  std::vector<int> start(n + 1, 0);
+  for(int e = 0; e < m.num_edges(); ++e) {
+    ++start[m.source(2 * e) + 1];
+    ++start[m.target(2 * e) + 1];
+  }
+  for(int v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<int> neighbour(start[n]), fill(start.begin(), start.end() - 1);
+  std::vector<double> value(start[n]), diagonal(n, 0.0);
+  for(int e = 0; e < m.num_edges(); ++e) {
+    const int a = m.source(2 * e), b = m.target(2 * e);
+    const double w = edge_weights[e];
+    neighbour[fill[a]] = b;
+    value[fill[a]++] = -w;
+    neighbour[fill[b]] = a;
+    value[fill[b]++] = -w;
+    diagonal[a] += w;
+    diagonal[b] += w;
+  }
+  // Samples touching each vertex (sample index, corner).
+  std::vector<int> sample_start(n + 1, 0);
+  for(const Fit_sample& s : samples)
+    for(int a = 0; a < 3; ++a)
+      if(s.weights[a] != 0) ++sample_start[s.vertices[a] + 1];
+  for(int v = 0; v < n; ++v) sample_start[v + 1] += sample_start[v];
+  std::vector<std::pair<int, int>> touching(sample_start[n]);
+  {
+    std::vector<int> at(sample_start.begin(), sample_start.end() - 1);
+    for(std::size_t k = 0; k < samples.size(); ++k)
+      for(int a = 0; a < 3; ++a)
+        if(samples[k].weights[a] != 0) touching[at[samples[k].vertices[a]]++] = {static_cast<int>(k), a};
+  }
+  std::vector<int> outer(n + 1, 0), inner, diagonal_at(n);
+  std::vector<double> values;
+  inner.reserve(static_cast<std::size_t>(n) * 20);
+  values.reserve(static_cast<std::size_t>(n) * 20);
+  std::vector<double> accumulator(n, 0.0);
+  std::vector<int> mark(n, -1), touched;
+  double trace = 0;
+  for(int u = 0; u < n; ++u) {
+    touched.clear();
+    auto add = [&](int v, double x) {
+      if(mark[v] != u) {
+        mark[v] = u;
+        accumulator[v] = 0;
+        touched.push_back(v);
+      }
+      accumulator[v] += x;
+    };
+    add(u, 0.0);
+    // Row u of L D L = sum over w of L_uw d_w (row w of L), w = u and the neighbours of u.
+    auto add_scaled_row = [&](int w, double l_uw) {
+      const double f = c * l_uw * d[w];
+      add(w, f * diagonal[w]);
+      for(int k = start[w]; k < start[w + 1]; ++k) add(neighbour[k], f * value[k]);
+    };
+    add_scaled_row(u, diagonal[u]);
+    for(int k = start[u]; k < start[u + 1]; ++k) add_scaled_row(neighbour[k], value[k]);
+    for(int k = sample_start[u]; k < sample_start[u + 1]; ++k) {
+      const Fit_sample& s = samples[touching[k].first];
+      const double wa = s.weights[touching[k].second];
+      for(int b = 0; b < 3; ++b)
+        if(s.weights[b] != 0) add(s.vertices[b], wa * s.weights[b]);
+    }
+    std::sort(touched.begin(), touched.end());
+    for(int v : touched) {
+      if(v == u) {
+        diagonal_at[u] = static_cast<int>(inner.size());
+        trace += accumulator[v];
+      }
+      inner.push_back(v);
+      values.push_back(accumulator[v]);
+    }
+    outer[u + 1] = static_cast<int>(inner.size());
+  }
+  const double delta = 1e-12 * std::max(trace / std::max(1, n), std::numeric_limits<double>::min());
+  for(int u = 0; u < n; ++u) values[diagonal_at[u]] += delta;
+  return Eigen::Map<const Eigen::SparseMatrix<double>>(n, n, static_cast<Eigen::Index>(inner.size()), outer.data(),
+                                                       inner.data(), values.data());
+}
+
 /// Harmonic least-squares interpolation (5.4.5) of sampled values on the triangle mesh B:
 ///
 ///   minimize  (1/S) sum_s |sum_k w_sk z~(v_sk) - z_A(source_s)|^2
@@ -226,9 +317,7 @@ inline Periodic_fields harmonic_interpolation(const Indexed_mesh& target, const 
   st.samples = samples.size();
   st.smoothness_weight = lambda;
 
-  // Fit terms P^T P and P^T b, and which vertices some sample touches.
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(9 * samples.size() + 2 * static_cast<std::size_t>(n));
+  // Right-hand side P^T b, and which vertices some sample touches.
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2 * columns);
   std::vector<char> covered(n, 0);
   double input_square_sum = 0;
@@ -236,8 +325,6 @@ inline Periodic_fields harmonic_interpolation(const Indexed_mesh& target, const 
     for(int a = 0; a < 3; ++a) {
       if(s.weights[a] == 0) continue;
       covered[s.vertices[a]] = 1;
-      for(int b = 0; b < 3; ++b)
-        if(s.weights[b] != 0) triplets.emplace_back(s.vertices[a], s.vertices[b], s.weights[a] * s.weights[b]);
       for(Eigen::Index j = 0; j < columns; ++j) {
         rhs(s.vertices[a], j) += s.weights[a] * z_a(s.source, j).real();
         rhs(s.vertices[a], columns + j) += s.weights[a] * z_a(s.source, j).imag();
@@ -245,30 +332,17 @@ inline Periodic_fields harmonic_interpolation(const Indexed_mesh& target, const 
     }
     input_square_sum += z_a.row(s.source).squaredNorm();
   }
-  Eigen::SparseMatrix<double> system(n, n);
-  system.setFromTriplets(triplets.begin(), triplets.end());
-  triplets.clear();
-
-  // Smoothness term abar L M^{-1} L, scaled by lambda S / n.
+  // Smoothness term abar L M^{-1} L, scaled by lambda S / n, plus the fit terms P^T P.
   const Cotangent_weights cot = cotangent_weights(target);
-  std::vector<int> identity(n);
-  std::iota(identity.begin(), identity.end(), 0);
-  const Eigen::SparseMatrix<double> L = cotangent_laplacian(target, cot.weights, identity, n);
   const std::vector<double> mass = lumped_mass(target);
   const int used = std::max(1, target.num_used_vertices());
   double mean_mass = 0;
   for(int v = 0; v < n; ++v) mean_mass += mass[v];
   mean_mass /= used;
-  Eigen::VectorXd inverse_mass(n);
-  for(int v = 0; v < n; ++v) inverse_mass[v] = mass[v] > 0 ? mean_mass / mass[v] : 0.0;
-  const Eigen::SparseMatrix<double> L_scaled = L * inverse_mass.asDiagonal();
-  const Eigen::SparseMatrix<double> Q = L_scaled * L;
-  system += (lambda * static_cast<double>(samples.size()) / used) * Q;
-  const double regularization = 1e-12 * std::max(system.diagonal().sum() / n, std::numeric_limits<double>::min());
-  for(int v = 0; v < n; ++v) triplets.emplace_back(v, v, regularization);
-  Eigen::SparseMatrix<double> diagonal(n, n);
-  diagonal.setFromTriplets(triplets.begin(), triplets.end());
-  system += diagonal;
+  std::vector<double> scaled_inverse_mass(n);
+  for(int v = 0; v < n; ++v) scaled_inverse_mass[v] = mass[v] > 0 ? mean_mass / mass[v] : 0.0;
+  const Eigen::SparseMatrix<double> system = interpolation_system(
+      target, samples, lambda * static_cast<double>(samples.size()) / used, cot.weights, scaled_inverse_mass);
   st.assembly_time_s = map_seconds_since(t0);
 
   const auto t1 = std::chrono::steady_clock::now();
