@@ -1,0 +1,554 @@
+// Copyright (c) 2026 Surface_map_topology contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Branch-and-bound layout embedding (thesis 4.4): searches insertion sequences for the
+// shortest shortest-path embedding, with candidate-path lower bounds, redundant-state hashing,
+// delayed non-conflicting insertions, mixed priority, a decision-tree cache, greedy
+// initialization and a deterministic two-thread evaluation of children.
+#ifndef CGAL_SURFACE_MAP_TOPOLOGY_BRANCH_AND_BOUND_H
+#define CGAL_SURFACE_MAP_TOPOLOGY_BRANCH_AND_BOUND_H
+
+#include <CGAL/Surface_map_topology/Layout_embedding.h>
+#include <CGAL/Surface_map_topology/greedy_embedding.h>
+#include <CGAL/Surface_map_topology/shortest_paths.h>
+#include <CGAL/Surface_map_topology/internal/layout/Bnb_tree.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <queue>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_map_topology {
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Settings of `branch_and_bound_embedding()`. The four `use_*` switches disable one feature
+/// each for the ablation study of thesis Fig. 4.13.
+struct Branch_and_bound_settings {
+  /// Wall-clock limit in seconds for the whole call, greedy initialization included.
+  double time_limit = 60.0;
+  /// Relative optimality gap alpha (4.4.2): stop when (UB - LB) / UB <= alpha, and prune every
+  /// state whose lower bound is at least (1 - alpha) UB. 0 asks for a proof of optimality.
+  double relative_gap = 0.01;
+  /// Initial incumbent and upper bound from the greedy baselines (4.5).
+  bool greedy_initialization = true;
+  /// The greedy methods run for the initialization (in parallel when `threads > 1`).
+  std::vector<Greedy_method> greedy_methods = {Greedy_method::shortest_first, Greedy_method::praun,
+                                               Greedy_method::kraevoy, Greedy_method::schreiner};
+  /// Share of `time_limit` the greedy initialization may use in total (wall clock). The
+  /// published code runs all greedy methods one after another without such a cap.
+  double greedy_time_fraction = 0.2;
+  /// Redundant states by embedding hash, compared exactly on equal hashes (4.4.4).
+  bool use_hashing = true;
+  /// Delay non-conflicting insertions and close conflict-free branches (4.4.5).
+  bool use_delayed_insertions = true;
+  /// Priority |C(s)| x lower bound (4.4.6); otherwise the lower bound alone.
+  bool use_mixed_priority = true;
+  /// Lower bound c(M) + sum of candidate path costs (4.4.3); otherwise c(M) alone.
+  bool use_candidate_path_bounds = true;
+  /// Share of the candidate path sum left out of the lower bound: c(M) + (1 - slack) sum.
+  /// Refinement by later insertions can open shortcuts (new midpoints), so the bound of 4.4.3
+  /// is not a proven bound on the discrete problem; a slack at least as large as the shortcut
+  /// gain makes it one (see the manual for measured values). 0 is the thesis bound.
+  double bound_slack = 0.0;
+  /// Children reuse the parent's candidate paths of edges not in conflict with the inserted
+  /// edge (4.4.7); otherwise every child recomputes all its candidate paths.
+  bool cache_candidate_paths = true;
+  /// Worker threads for evaluating children and greedy methods (results merged in a fixed
+  /// order, so the outcome does not depend on the thread count).
+  int threads = 2;
+  /// Memory guard: the search stops with status "memory_limit" when its own data (decision
+  /// tree, queue, hash table) exceeds this many megabytes.
+  double memory_limit_mb = 1024.0;
+  /// Progress lines (elapsed, UB, LB, gap, queue size) on `progress_stream` (std::cerr if null).
+  bool progress = false;
+  /// Seconds between progress lines.
+  double progress_interval_s = 1.0;
+  /// Stream for progress lines; std::cerr when null.
+  std::ostream* progress_stream = nullptr;
+  /// Bits of the embedding hash kept (1..64). Fewer bits force collisions: used by the tests
+  /// to check that collisions are resolved by exact comparison.
+  int hash_bits = 64;
+  /// Stop after this many expanded states (0: no limit); makes runs reproducible across machines.
+  std::size_t max_states = 0;
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// A change of the global upper or lower bound during the search.
+struct Bound_event {
+  double time_s = 0;         ///< seconds since the start of the call
+  double value = 0;          ///< new bound
+  std::size_t states = 0;    ///< states expanded so far
+  std::string source;        ///< what produced it ("greedy", "praun", "bnb", ...)
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// One greedy method run for the initialization.
+struct Greedy_summary {
+  Greedy_method method = Greedy_method::shortest_first;  ///< which method
+  bool success = false;                                   ///< a complete embedding was found
+  double cost = std::numeric_limits<double>::infinity();  ///< its cost
+  double time_s = 0;                                      ///< its run time
+  std::string status;                                     ///< its status message
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Outcome of `branch_and_bound_embedding()`.
+struct Branch_and_bound_result {
+  bool found = false;  ///< a complete embedding is available
+  /// "optimal" (queue exhausted), "gap" (relative gap reached), "time_limit", "state_limit",
+  /// "memory_limit" or "no_solution".
+  std::string status;
+  std::string message;                      ///< human-readable explanation of `status`
+  Layout_embedding embedding;               ///< the incumbent (empty M_0 if none)
+  std::vector<int> insertion_sequence;      ///< its insertion sequence
+  double cost = std::numeric_limits<double>::infinity();  ///< c(M) of the incumbent
+  /// Global lower bound at the end: min over the queue and over states pruned by the tolerance.
+  double lower_bound = 0;
+  /// Reached relative gap (UB - LB) / UB (not the tolerance); infinite without incumbent.
+  double gap = std::numeric_limits<double>::infinity();
+  bool proven = false;                      ///< gap <= relative_gap
+  std::string best_source;                  ///< method that produced the incumbent
+  double time_to_best_s = 0;                ///< when the incumbent was found
+  double time_s = 0;                        ///< total wall-clock time
+  double greedy_time_s = 0;                 ///< wall-clock time of the greedy initialization
+  std::vector<Greedy_summary> greedy;       ///< the greedy runs of the initialization
+  std::vector<Bound_event> upper_bound_events;  ///< incumbent improvements
+  std::vector<Bound_event> lower_bound_events;  ///< global lower bound increases
+  std::size_t states_explored = 0;   ///< states taken from the queue and expanded
+  std::size_t states_generated = 0;  ///< child states evaluated
+  std::size_t pruned = 0;            ///< states discarded by the bound (at creation or pop)
+  std::size_t redundant = 0;         ///< states discarded as duplicates (4.4.4)
+  std::size_t hash_collisions = 0;   ///< equal hashes of different embeddings (resolved)
+  std::size_t dead_ends = 0;         ///< states with a blocked candidate (infinite bound)
+  std::size_t closed_branches = 0;   ///< conflict-free states completed at once (4.4.5)
+  std::size_t solutions = 0;         ///< complete embeddings reached by the search
+  std::size_t path_searches = 0;     ///< constrained shortest path searches
+  /// Children whose freshly computed bound was below their parent's (refinement shortcuts).
+  std::size_t bound_decreases = 0;
+  double max_bound_decrease = 0;     ///< largest such decrease, relative to the parent's bound
+  std::size_t peak_queue = 0;        ///< largest queue size
+  double peak_memory_mb = 0;         ///< largest size of the search's own data
+  int threads = 1;                   ///< threads used
+};
+
+namespace internal {
+namespace layout {
+
+inline double bnb_now_s(const std::chrono::steady_clock::time_point& t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Runs `f(i, thread)` for i in [0, n) on `threads` threads, child i on thread i % threads:
+/// the assignment is fixed, so per-thread state (searchers) never changes the results.
+template <class F>
+void bnb_parallel_for(int n, int threads, F&& f) {
+  if(threads <= 1 || n <= 1) {
+    for(int i = 0; i < n; ++i) f(i, 0);
+    return;
+  }
+  const int T = std::min(threads, n);
+  std::vector<std::thread> pool;
+  for(int t = 1; t < T; ++t)
+    pool.emplace_back([&, t] { for(int i = t; i < n; i += T) f(i, t); });
+  for(int i = 0; i < n; i += T) f(i, 0);
+  for(auto& th : pool) th.join();
+}
+
+} // namespace layout
+} // namespace internal
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Branch-and-bound search (thesis 4.4) for the insertion sequence whose shortest-path
+/// embedding (4.3.2) has minimum total length, starting from the (usually empty) embedding
+/// `start`. Paths are traced by `Embedding_path_search` in the geodesic metric.
+///
+/// The loop of 4.4.1 takes the state of best priority from the queue, rebuilds its embedding
+/// from the decision tree (4.4.7), computes the conflicts of its candidate paths (4.4.5) and
+/// evaluates its children (insert one conflicting edge's candidate path, then compute the
+/// child's candidate paths and lower bound), in parallel and merged in child order. Children
+/// that are complete or conflict-free give solutions; the others enter the queue unless their
+/// bound is within the tolerance of the incumbent, or their embedding is already known.
+///
+/// Lower bounds are taken as the maximum along the branch, so they never decrease from parent
+/// to child; the result counts how often the fresh bound of a child was lower (refinement
+/// can open shortcuts) in `bound_decreases`. The run is deterministic for given input and
+/// settings, except where a time limit interrupts it.
+///
+/// \param start the embedding to complete (all landmarks, usually no edges yet)
+/// \param settings time limit, gap, switches, threads, memory cap and progress output
+inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding& start,
+                                                          const Branch_and_bound_settings& settings = Branch_and_bound_settings()) {
+  using namespace internal::layout;
+  using Tree = Bnb_tree;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double inf = std::numeric_limits<double>::infinity();
+  const double alpha = std::max(0.0, settings.relative_gap);
+  const int T = std::max(1, settings.threads);
+  const double deadline = settings.time_limit > 0 ? settings.time_limit : inf;
+  std::ostream& log = settings.progress_stream ? *settings.progress_stream : std::cerr;
+  const int ne = start.number_of_layout_edges();
+  const std::uint64_t hash_mask = settings.hash_bits >= 64 ? ~0ull : ((1ull << std::max(1, settings.hash_bits)) - 1);
+
+  Branch_and_bound_result R;
+  R.threads = T;
+  R.embedding = start;
+  std::vector<Embedding_path_search> searches(T);
+  std::atomic<bool> out_of_time{false};
+  auto time_up = [&] {
+    if(out_of_time.load(std::memory_order_relaxed)) return true;
+    if(bnb_now_s(t0) >= deadline) { out_of_time = true; return true; }
+    return false;
+  };
+
+  // ---- incumbent and global upper bound (4.4.1) -------------------------------------------
+  double UB = inf;
+  auto offer = [&](const Layout_embedding& M, const std::string& source) {
+    if(!M.is_complete() || !(M.cost() < UB)) return false;
+    UB = M.cost();
+    R.found = true;
+    R.embedding = M;
+    R.cost = UB;
+    R.insertion_sequence = M.insertion_sequence();
+    R.best_source = source;
+    R.time_to_best_s = bnb_now_s(t0);
+    R.upper_bound_events.push_back({R.time_to_best_s, UB, R.states_explored, source});
+    return true;
+  };
+
+  if(settings.greedy_initialization && !settings.greedy_methods.empty() && ne > 0) {
+    // Bounded cost: the methods run in parallel, each with a share of the greedy budget.
+    const int m = static_cast<int>(settings.greedy_methods.size());
+    const int rounds = (m + T - 1) / T;
+    Greedy_settings gs;
+    gs.time_limit = std::isfinite(deadline) ? settings.greedy_time_fraction * deadline / rounds : inf;
+    std::vector<Greedy_result> gr(m);
+    bnb_parallel_for(m, T, [&](int i, int) { gr[i] = greedy_embedding(start, settings.greedy_methods[i], gs); });
+    for(int i = 0; i < m; ++i) {
+      R.greedy.push_back({gr[i].method, gr[i].success, gr[i].cost, gr[i].time_s, gr[i].status});
+      // Ties keep the earlier method, so the result does not depend on thread timing.
+      if(gr[i].success) offer(gr[i].embedding, greedy_method_name(gr[i].method));
+    }
+    R.greedy_time_s = bnb_now_s(t0);
+  }
+
+  // ---- decision tree, queue, hash table ---------------------------------------------------
+  Tree tree(ne);
+  tree.set_base_embedded(start.number_of_embedded_edges());
+  const bool want_candidates = settings.use_candidate_path_bounds || settings.use_delayed_insertions || settings.use_mixed_priority;
+  const bool want_conflicts = settings.use_delayed_insertions || settings.use_mixed_priority;
+
+  struct Entry {
+    double priority, lb;
+    int id;
+    bool operator>(const Entry& o) const {
+      if(priority != o.priority) return priority > o.priority;
+      if(lb != o.lb) return lb > o.lb;
+      return id > o.id;
+    }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  std::multiset<std::pair<double, int>> queue_bounds;  // for the global lower bound (4.4.2)
+  std::unordered_map<std::uint64_t, std::vector<int>> known;  // hash -> nodes (4.4.4)
+  std::size_t known_entries = 0;
+  double pruned_tolerance_min = inf;  // smallest bound of a state pruned only by the tolerance
+
+  auto memory_bytes = [&] {
+    return static_cast<double>(tree.bytes() + queue.size() * (sizeof(Entry) + 48) + known.size() * 64 + known_entries * sizeof(int));
+  };
+  auto global_lb = [&] {
+    double lb = std::min(UB, pruned_tolerance_min);
+    if(!queue_bounds.empty()) lb = std::min(lb, queue_bounds.begin()->first);
+    return lb;
+  };
+  auto prunable = [&](double lb) { return std::isfinite(UB) && lb >= (1.0 - alpha) * UB; };
+  auto note_pruned = [&](double lb) {
+    ++R.pruned;
+    if(lb < UB) pruned_tolerance_min = std::min(pruned_tolerance_min, lb);
+  };
+  auto priority_of = [&](double lb, int nconf, int unembedded) {
+    if(!settings.use_mixed_priority) return lb;
+    return static_cast<double>(want_conflicts ? nconf : unembedded) * lb;
+  };
+
+  // Returns true when `M` (a new state) has an embedding already known; registers it otherwise.
+  auto is_redundant = [&](const Layout_embedding& M, std::uint64_t h, int id) {
+    auto& bucket = known[h & hash_mask];
+    for(int other : bucket) {
+      if(tree.same_embedding(other, M)) return true;
+      ++R.hash_collisions;
+    }
+    bucket.push_back(id);
+    ++known_entries;
+    return false;
+  };
+
+  double last_progress = -inf;
+  double last_lb_event = -inf;
+  auto progress = [&](bool force) {
+    const double now = bnb_now_s(t0);
+    const double lb = global_lb();
+    if(lb > last_lb_event) {
+      R.lower_bound_events.push_back({now, lb, R.states_explored, "bnb"});
+      last_lb_event = lb;
+    }
+    R.peak_memory_mb = std::max(R.peak_memory_mb, memory_bytes() / (1024.0 * 1024.0));
+    if(!settings.progress || (!force && now - last_progress < settings.progress_interval_s)) return;
+    last_progress = now;
+    const double gap = std::isfinite(UB) && UB > 0 ? (UB - lb) / UB : inf;
+    log << "[bnb] " << std::fixed << std::setprecision(2) << now << " s  UB " << std::setprecision(6) << UB << "  LB " << lb
+        << "  gap " << std::setprecision(2) << (std::isfinite(gap) ? 100.0 * gap : inf) << "%  queue " << queue.size()
+        << "  states " << R.states_explored << std::defaultfloat << std::endl;
+  };
+
+  // Evaluation of one state: candidates (some reused from the parent), bound, conflicts, and
+  // the completion of conflict-free states. Thread-safe given its own searcher.
+  struct Eval {
+    Layout_embedding M;
+    std::vector<Bnb_candidate> fresh;  // recomputed candidates (stored in the tree)
+    std::vector<const Bnb_candidate*> all;  // candidate of every unembedded edge
+    bool dead = false, aborted = false, solution = false;
+    double raw_lb = 0;
+    int nconf = 0;
+    std::size_t searches = 0;
+    Layout_embedding completed;
+  };
+  auto evaluate = [&](Eval& ev, const std::vector<const Bnb_candidate*>* parent_cand, const std::vector<int>* stale,
+                      Embedding_path_search& search) {
+    const Layout_embedding& M = ev.M;
+    ev.all.assign(ne, nullptr);
+    if(M.is_complete()) { ev.solution = true; ev.completed = M; return; }
+    if(want_candidates) {
+      // Decide first which candidates are recomputed, so `fresh` never reallocates afterwards.
+      std::vector<int> todo;
+      for(int f = 0; f < ne; ++f) {
+        if(M.is_embedded(f)) continue;
+        const bool reuse = parent_cand && stale && settings.cache_candidate_paths && (*parent_cand)[f] &&
+                           !std::binary_search(stale->begin(), stale->end(), f);
+        if(reuse) ev.all[f] = (*parent_cand)[f];
+        else todo.push_back(f);
+      }
+      ev.fresh.resize(todo.size());
+      for(std::size_t k = 0; k < todo.size(); ++k) {
+        if(time_up()) { ev.aborted = true; return; }
+        Traced_path p = search.find(M, todo[k]);
+        ++ev.searches;
+        if(!p.found) { ev.dead = true; return; }
+        ev.fresh[k].edge = todo[k];
+        ev.fresh[k].cost = p.cost;
+        ev.fresh[k].nodes = std::move(p.nodes);
+        ev.all[todo[k]] = &ev.fresh[k];
+      }
+      double cand_sum = 0;
+      for(int f = 0; f < ne; ++f)
+        if(ev.all[f]) cand_sum += ev.all[f]->cost;
+      ev.raw_lb = settings.use_candidate_path_bounds ? M.cost() + (1.0 - settings.bound_slack) * cand_sum : M.cost();
+    } else {
+      ev.raw_lb = M.cost();
+    }
+    if(want_conflicts) {
+      const std::vector<std::vector<int>> conf = bnb_conflicts(M, ev.all);
+      for(int f = 0; f < ne; ++f)
+        if(!conf[f].empty()) ++ev.nconf;
+      if(settings.use_delayed_insertions && ev.nconf == 0) {
+        // No conflicts (4.4.5): every order of the remaining insertions gives this embedding;
+        // insert them (fresh searches, increasing edge index) and close the branch.
+        Layout_embedding C = M;
+        for(int f = 0; f < ne; ++f) {
+          if(C.is_embedded(f)) continue;
+          if(time_up()) { ev.aborted = true; return; }
+          Traced_path p = search.find(C, f);
+          ++ev.searches;
+          if(!p.found) { ev.dead = true; return; }
+          C.insert_path(f, p.nodes);
+        }
+        ev.solution = true;
+        ev.completed = std::move(C);
+      }
+    }
+  };
+
+  auto finish = [&](const std::string& status, const std::string& message) {
+    R.status = status;
+    R.message = message;
+    R.lower_bound = R.found ? global_lb() : (queue_bounds.empty() ? inf : queue_bounds.begin()->first);
+    if(status == "optimal") R.lower_bound = std::min(UB, pruned_tolerance_min);
+    R.gap = R.found && UB > 0 ? std::max(0.0, (UB - R.lower_bound) / UB) : (R.found ? 0.0 : inf);
+    R.proven = R.found && R.gap <= alpha + 1e-12;
+    R.time_s = bnb_now_s(t0);
+    R.peak_memory_mb = std::max(R.peak_memory_mb, memory_bytes() / (1024.0 * 1024.0));
+    R.path_searches = 0;
+    for(const auto& s : searches) R.path_searches += s.statistics().searches;
+    if(settings.progress) {
+      log << "[bnb] " << status << ": " << message << std::endl;
+    }
+    return R;
+  };
+
+  if(ne == 0) { offer(start, "bnb"); return finish("optimal", "the layout has no edges"); }
+
+  // ---- root ---------------------------------------------------------------------------------
+  {
+    Eval root;
+    root.M = start;
+    evaluate(root, nullptr, nullptr, searches[0]);
+    const int id = tree.add_root(std::move(root.fresh));
+    if(root.aborted) return finish("time_limit", "time limit reached while evaluating the root state");
+    ++R.states_generated;
+    if(settings.use_hashing) is_redundant(start, start.hash(), id);
+    if(root.dead) {
+      ++R.dead_ends;
+      if(!R.found) return finish("no_solution", "dead end at the root: some layout edge has no valid path");
+    } else if(root.solution) {
+      ++R.solutions;
+      if(root.completed.number_of_embedded_edges() > start.number_of_embedded_edges()) ++R.closed_branches;
+      offer(root.completed, "bnb");
+    } else if(prunable(root.raw_lb)) {
+      note_pruned(root.raw_lb);
+    } else {
+      tree.node(id).lb = root.raw_lb;
+      queue.push({priority_of(root.raw_lb, root.nconf, ne - start.number_of_embedded_edges()), root.raw_lb, id});
+      queue_bounds.insert({root.raw_lb, id});
+    }
+  }
+
+  // ---- main loop (4.4.1) --------------------------------------------------------------------
+  std::vector<Eval> evals;
+  while(true) {
+    R.peak_queue = std::max(R.peak_queue, queue.size());
+    progress(false);
+    if(queue.empty()) {
+      if(!R.found) return finish("no_solution", "every branch ends in a dead end");
+      return finish("optimal", "queue exhausted");
+    }
+    if(R.found) {
+      const double lb = global_lb();
+      if(UB <= 0 || (UB - lb) / UB <= alpha)
+        return finish("gap", "relative gap within the tolerance");
+    }
+    if(time_up()) return finish("time_limit", "time limit reached");
+    if(settings.max_states && R.states_explored >= settings.max_states) return finish("state_limit", "state limit reached");
+    if(memory_bytes() > settings.memory_limit_mb * 1024.0 * 1024.0) {
+      std::ostringstream msg;
+      msg << "memory limit of " << settings.memory_limit_mb << " MB reached (search data " << std::setprecision(4)
+          << memory_bytes() / (1024.0 * 1024.0) << " MB, " << tree.size() << " tree nodes, " << queue.size()
+          << " queued); stopped with the incumbent; raise Branch_and_bound_settings::memory_limit_mb";
+      return finish("memory_limit", msg.str());
+    }
+
+    const Entry top = queue.top();
+    queue.pop();
+    queue_bounds.erase({top.lb, top.id});
+    const int sid = top.id;
+    if(prunable(top.lb)) {
+      note_pruned(top.lb);
+      tree.release(sid);
+      continue;
+    }
+    // Rebuild M(s) and its candidates from the decision tree (4.4.7).
+    Layout_embedding Ms = tree.rebuild(start, sid);
+    std::vector<char> own;
+    std::vector<const Bnb_candidate*> cand = tree.candidates(sid, Ms, &own);
+    std::vector<int> children;
+    std::vector<std::vector<int>> conf;
+    if(want_conflicts) conf = bnb_conflicts(Ms, cand);
+    for(int e = 0; e < ne; ++e) {
+      if(Ms.is_embedded(e)) continue;
+      if(settings.use_delayed_insertions && conf[e].empty()) continue;  // delayed (4.4.5)
+      children.push_back(e);
+    }
+    // Children, phase 1 (parallel): insert p(M(s), e). A candidate cached from an ancestor is
+    // valid here but may miss a shortcut opened by refinement since, so it is retraced: the
+    // inserted paths are exactly those of the insertion sequence (4.3.2).
+    evals.clear();
+    evals.resize(children.size());
+    std::vector<std::vector<int>> child_path(children.size());
+    std::vector<char> child_dead(children.size(), 0);
+    bnb_parallel_for(static_cast<int>(children.size()), T, [&](int k, int t) {
+      const int e = children[k];
+      if(cand[e] && own[e]) {
+        child_path[k] = cand[e]->nodes;
+      } else {
+        Traced_path p = searches[t].find(Ms, e);
+        if(!p.found) { child_dead[k] = 1; return; }
+        child_path[k] = std::move(p.nodes);
+      }
+      evals[k].M = Ms;
+      evals[k].M.insert_path(e, child_path[k]);
+    });
+    // Phase 2 (sequential, child order): deduplicate by hash (4.4.4).
+    std::vector<int> live;
+    std::vector<int> child_id(children.size(), -1);
+    for(std::size_t k = 0; k < children.size(); ++k) {
+      const int e = children[k];
+      Eval& ev = evals[k];
+      if(child_dead[k]) { ++R.dead_ends; continue; }
+      ++R.states_generated;
+      const int cid = tree.add_child(sid, e, std::move(child_path[k]), ev.M, settings.use_hashing);
+      child_id[k] = cid;
+      if(settings.use_hashing && is_redundant(ev.M, ev.M.hash(), cid)) {
+        ++R.redundant;
+        tree.release(cid);
+        child_id[k] = -1;
+        continue;
+      }
+      live.push_back(static_cast<int>(k));
+    }
+    // Phase 3 (parallel): candidates, bounds, conflicts, completion of conflict-free states.
+    bnb_parallel_for(static_cast<int>(live.size()), T, [&](int i, int t) {
+      const int k = live[i];
+      evaluate(evals[k], &cand, want_conflicts ? &conf[children[k]] : nullptr, searches[t]);
+    });
+    bool aborted = false;
+    for(int k : live) aborted = aborted || evals[k].aborted;
+    if(aborted) {
+      // Interrupted by the time limit: the parent stays unexpanded and keeps its bound.
+      for(int k : live) tree.release(child_id[k]);
+      queue.push(top);
+      queue_bounds.insert({top.lb, top.id});
+      return finish("time_limit", "time limit reached");
+    }
+    ++R.states_explored;
+    for(int k : live) {
+      Eval& ev = evals[k];
+      const int cid = child_id[k];
+      if(ev.dead) { ++R.dead_ends; tree.release(cid); continue; }
+      if(ev.solution) {
+        ++R.solutions;
+        if(!ev.M.is_complete()) ++R.closed_branches;
+        offer(ev.completed, "bnb");
+        tree.release(cid);
+        continue;
+      }
+      if(ev.raw_lb < top.lb) {
+        ++R.bound_decreases;
+        if(top.lb > 0) R.max_bound_decrease = std::max(R.max_bound_decrease, (top.lb - ev.raw_lb) / top.lb);
+      }
+      // Bounds are kept monotone along the branch (the parent's bound covers its subtree).
+      const double lb = std::max(top.lb, ev.raw_lb);
+      if(prunable(lb)) { note_pruned(lb); tree.release(cid); continue; }
+      tree.set_candidates(cid, std::move(ev.fresh));
+      tree.node(cid).lb = lb;
+      queue.push({priority_of(lb, ev.nconf, ne - ev.M.number_of_embedded_edges()), lb, cid});
+      queue_bounds.insert({lb, cid});
+    }
+    tree.expanded(sid);
+  }
+}
+
+} // namespace Surface_map_topology
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MAP_TOPOLOGY_BRANCH_AND_BOUND_H

@@ -1,0 +1,351 @@
+// Copyright (c) 2026 Surface_map_topology contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of the branch-and-bound layout embedding (thesis 4.4): optimum equal to brute-force
+// enumeration of all insertion orders (same path search) for every ablation setting, exact
+// validity of results, never worse than the greedy baselines, sound bounds, collision
+// handling, determinism across runs and thread counts, memory guard and time limit.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <CGAL/Surface_map_topology/Layout_embedding.h>
+#include <CGAL/Surface_map_topology/branch_and_bound.h>
+#include <CGAL/Surface_map_topology/greedy_embedding.h>
+#include <CGAL/Surface_map_topology/shortest_paths.h>
+#include <CGAL/Surface_map_topology/validate_embedding.h>
+
+#include <smt_test.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace SMT = CGAL::Surface_map_topology;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Surface_mesh = CGAL::Surface_mesh<Point>;
+
+namespace {
+
+struct Soup {
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+};
+
+Soup read_soup(const std::string& path) {
+  Soup s;
+  if(!CGAL::IO::read_polygon_soup(path, s.points, s.polygons) || s.points.empty())
+    throw std::runtime_error("cannot read " + path);
+  return s;
+}
+
+Surface_mesh to_mesh(const Soup& s) {
+  Surface_mesh m;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(s.points, s.polygons, m);
+  return m;
+}
+
+// Random layouts with 7 or 8 edges: the tetrahedron, then random edge splits and face
+// diagonals (each keeps a valid genus-0 cell complex without multi-edges).
+Soup random_layout(int extra_edges, unsigned seed) {
+  Soup s = read_soup(smt_test::test_data("layouts/tetrahedron.off"));
+  std::mt19937 rng(seed);
+  auto has_edge = [&](std::size_t a, std::size_t b) {
+    for(const auto& f : s.polygons)
+      for(std::size_t i = 0; i < f.size(); ++i) {
+        const std::size_t u = f[i], v = f[(i + 1) % f.size()];
+        if((u == a && v == b) || (u == b && v == a)) return true;
+      }
+    return false;
+  };
+  int added = 0, guard = 0;
+  while(added < extra_edges && ++guard < 1000) {
+    if(rng() % 2 == 0) {
+      // Split a random edge (u, v) of a random face with a new vertex.
+      auto& f = s.polygons[rng() % s.polygons.size()];
+      const std::size_t i = rng() % f.size();
+      const std::size_t u = f[i], v = f[(i + 1) % f.size()];
+      const std::size_t w = s.points.size();
+      s.points.push_back(Point(0, 0, 0));
+      for(auto& g : s.polygons)
+        for(std::size_t k = 0; k < g.size(); ++k) {
+          const std::size_t a = g[k], b = g[(k + 1) % g.size()];
+          if((a == u && b == v) || (a == v && b == u)) { g.insert(g.begin() + static_cast<long>(k) + 1, w); break; }
+        }
+      ++added;
+    } else {
+      // A diagonal in a face with at least four corners.
+      std::vector<std::size_t> big;
+      for(std::size_t k = 0; k < s.polygons.size(); ++k)
+        if(s.polygons[k].size() >= 4) big.push_back(k);
+      if(big.empty()) continue;
+      const std::size_t fi = big[rng() % big.size()];
+      const std::vector<std::size_t> f = s.polygons[fi];
+      const std::size_t n = f.size(), i = rng() % n, j = (i + 2 + rng() % (n - 3)) % n;
+      if(has_edge(f[i], f[j])) continue;
+      std::vector<std::size_t> a, b;
+      for(std::size_t k = i;; k = (k + 1) % n) { a.push_back(f[k]); if(k == j) break; }
+      for(std::size_t k = j;; k = (k + 1) % n) { b.push_back(f[k]); if(k == i) break; }
+      s.polygons[fi] = a;
+      s.polygons.push_back(b);
+      ++added;
+    }
+  }
+  return s;
+}
+
+std::vector<std::size_t> random_landmarks(std::size_t nt, std::size_t nl, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<std::size_t> lm;
+  while(lm.size() < nl) {
+    const std::size_t v = static_cast<std::size_t>(rng() % nt);
+    if(std::find(lm.begin(), lm.end(), v) == lm.end()) lm.push_back(v);
+  }
+  return lm;
+}
+
+// Brute force over all insertion orders with the same path search (depth-first, prefixes
+// shared). With `check_bounds`, verifies at every prefix that the candidate lower bound of
+// 4.4.3 does not exceed the cheapest completion below it (soundness, refinement included).
+// Refinement by later insertions opens shortcuts (new midpoints), so the thesis bound
+// c(M) + sum of candidates can exceed the best completion by a few percent on this coarse
+// 162-vertex sphere (measured: up to 3.2% of the candidate sum). The exact comparisons use a
+// bound with this slack, which the brute force verifies to be sound at every prefix.
+const double test_slack = 0.05;
+
+struct Brute_force {
+  double best = std::numeric_limits<double>::infinity();
+  long thesis_violations = 0, retry_violations = 0, leaves = 0, dead = 0, bound_checks = 0, bound_violations = 0;
+  double worst_violation = 0, required_slack = 0;
+  SMT::Embedding_path_search search;
+  bool check_bounds = false;
+
+  double run(const SMT::Layout_embedding& M) {
+    if(M.is_complete()) {
+      ++leaves;
+      best = std::min(best, M.cost());
+      return M.cost();
+    }
+    double lb = -1, cand_sum = 0;
+    std::uint64_t r0 = search.statistics().retries;
+    bool retried = false;
+    if(check_bounds) {
+      const SMT::Candidate_paths C = SMT::compute_candidate_paths(M, search, SMT::Path_metric(), false);
+      lb = C.lower_bound;
+      cand_sum = C.lower_bound - M.cost();
+      retried = search.statistics().retries > r0;
+    }
+    double sub = std::numeric_limits<double>::infinity();
+    for(int e = 0; e < M.number_of_layout_edges(); ++e) {
+      if(M.is_embedded(e)) continue;
+      SMT::Traced_path p = search.find(M, e);
+      if(!p.found) { ++dead; continue; }
+      SMT::Layout_embedding child = M;
+      child.insert_path(e, p.nodes);
+      sub = std::min(sub, run(child));
+    }
+    if(check_bounds && std::isfinite(sub)) {
+      ++bound_checks;
+      if(lb > sub * (1 + 1e-12)) {
+        ++thesis_violations;
+        required_slack = std::max(required_slack, (lb - sub) / cand_sum);
+      }
+      if(lb - test_slack * cand_sum > sub * (1 + 1e-12)) {
+        ++bound_violations;
+        if(retried) ++retry_violations;
+        worst_violation = std::max(worst_violation, (lb - sub) / sub);
+      }
+    }
+    return sub;
+  }
+};
+
+SMT::Branch_and_bound_settings exact_settings() {
+  SMT::Branch_and_bound_settings s;
+  s.relative_gap = 0;  // prove optimality
+  s.bound_slack = test_slack;
+  s.time_limit = 30;
+  s.greedy_initialization = false;
+  s.progress = false;
+  return s;
+}
+
+struct Config {
+  const char* name;
+  void (*apply)(SMT::Branch_and_bound_settings&);
+};
+
+const Config configs[] = {
+    {"full", [](SMT::Branch_and_bound_settings&) {}},
+    {"no hashing", [](SMT::Branch_and_bound_settings& s) { s.use_hashing = false; }},
+    {"no delayed insertions", [](SMT::Branch_and_bound_settings& s) { s.use_delayed_insertions = false; }},
+    {"no mixed priority", [](SMT::Branch_and_bound_settings& s) { s.use_mixed_priority = false; }},
+    {"no candidate bounds", [](SMT::Branch_and_bound_settings& s) { s.use_candidate_path_bounds = false; }},
+    {"no candidate cache", [](SMT::Branch_and_bound_settings& s) { s.cache_candidate_paths = false; }},
+    {"1 thread", [](SMT::Branch_and_bound_settings& s) { s.threads = 1; }},
+    {"4-bit hash (collisions)", [](SMT::Branch_and_bound_settings& s) { s.hash_bits = 4; }},
+};
+
+bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
+
+long total_bound_decreases = 0, instances = 0;
+double max_required_slack = 0;
+double total_bnb_s = 0;
+
+void check_instance(const SMT::Layout_embedding& M0, const std::string& label, bool check_bounds, bool all_configs) {
+  ++instances;
+  Brute_force bf;
+  bf.check_bounds = check_bounds;
+  bf.run(M0);
+  SMT_CHECK(std::isfinite(bf.best));
+  if(!std::isfinite(bf.best)) { std::cerr << label << ": brute force found no embedding" << std::endl; return; }
+  if(check_bounds) {
+    SMT_CHECK(bf.bound_checks > 0);
+    std::cout << label << ": thesis bound above the best completion at " << bf.thesis_violations << " of " << bf.bound_checks
+              << " prefixes; slack needed " << bf.required_slack << std::endl;
+    max_required_slack = std::max(max_required_slack, bf.required_slack);
+    SMT_CHECK_EQ(bf.bound_violations, 0L);
+    if(bf.bound_violations)
+      std::cerr << label << ": " << bf.bound_violations << " of " << bf.bound_checks << " prefix bounds exceed the best completion (worst "
+                 << bf.worst_violation << ") retried " << bf.retry_violations << " slack needed " << bf.required_slack << std::endl;
+  }
+  SMT::Branch_and_bound_result reference;
+  bool first = true;
+  for(const Config& c : configs) {
+    if(!all_configs && std::string(c.name) != "full" && std::string(c.name) != "no delayed insertions") continue;
+    SMT::Branch_and_bound_settings s = exact_settings();
+    c.apply(s);
+    const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+    total_bnb_s += r.time_s;
+    total_bound_decreases += static_cast<long>(r.bound_decreases);
+    SMT_CHECK(r.found);
+    if(!r.found) continue;
+    const bool same = close(r.cost, bf.best);
+    SMT_CHECK(same);
+    if(!same) std::cerr << label << " [" << c.name << "]: bnb cost " << r.cost << " vs brute force " << bf.best << " (" << r.status << ")" << std::endl;
+    SMT_CHECK(r.proven);
+    SMT_CHECK(r.status == "optimal" || r.status == "gap");
+    SMT_CHECK(r.lower_bound <= bf.best * (1 + 1e-12));  // sound global lower bound
+    SMT_CHECK(r.gap <= 1e-12);
+    SMT_CHECK_NEAR(r.embedding.cost(), r.cost, 1e-9);
+    SMT_CHECK_EQ(static_cast<int>(r.insertion_sequence.size()), M0.number_of_layout_edges());
+    const SMT::Embedding_validation v = SMT::validate_embedding(r.embedding);
+    SMT_CHECK(v.valid && v.complete);
+    if(!v.valid) std::cerr << label << " [" << c.name << "]: " << v.errors.front() << std::endl;
+    SMT_CHECK(!r.upper_bound_events.empty());
+    for(std::size_t k = 1; k < r.upper_bound_events.size(); ++k)
+      SMT_CHECK(r.upper_bound_events[k].value < r.upper_bound_events[k - 1].value);
+    for(std::size_t k = 1; k < r.lower_bound_events.size(); ++k)
+      SMT_CHECK(r.lower_bound_events[k].value >= r.lower_bound_events[k - 1].value);
+    if(std::string(c.name) == "4-bit hash (collisions)") SMT_CHECK(r.hash_collisions > 0 || r.redundant == 0);
+    // Determinism: same embedding as the full configuration when nothing but threads differs.
+    if(first) { reference = r; first = false; }
+    else if(std::string(c.name) == "1 thread" || std::string(c.name) == "4-bit hash (collisions)") {
+      SMT_CHECK(r.insertion_sequence == reference.insertion_sequence);
+      SMT_CHECK(r.states_explored == reference.states_explored);
+      SMT_CHECK(r.embedding.same_embedding(reference.embedding));
+    }
+  }
+  // Repeated run: identical result.
+  {
+    const SMT::Branch_and_bound_result again = SMT::branch_and_bound_embedding(M0, exact_settings());
+    SMT_CHECK(again.insertion_sequence == reference.insertion_sequence);
+    SMT_CHECK(again.states_explored == reference.states_explored);
+    SMT_CHECK(again.cost == reference.cost);
+  }
+  // Greedy initialization on, default 1% gap: never worse than the best greedy method, and
+  // within the tolerance of the optimum over insertion orders.
+  {
+    SMT::Branch_and_bound_settings s;
+    s.progress = false;
+    s.time_limit = 30;
+    const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+    SMT_CHECK(r.found);
+    double best_greedy = std::numeric_limits<double>::infinity();
+    for(const auto& g : r.greedy)
+      if(g.success) best_greedy = std::min(best_greedy, g.cost);
+    SMT_CHECK_EQ(r.greedy.size(), s.greedy_methods.size());
+    SMT_CHECK_LE(r.cost, best_greedy);
+    SMT_CHECK(r.cost <= bf.best * 1.01 + 1e-12 || r.cost <= best_greedy);
+    SMT_CHECK(r.lower_bound <= std::min(bf.best, r.cost) * (1 + 1e-12));
+    SMT_CHECK(r.proven);
+    SMT_CHECK(validate_embedding(r.embedding).valid && validate_embedding(r.embedding).complete);
+  }
+}
+
+} // namespace
+
+int main() {
+  const std::string sphere = smt_test::cgal_mesh("sphere.off");
+  if(sphere.empty()) {
+    smt_test::skip("CGAL mesh sphere.off not found: branch-and-bound tests need it");
+    return smt_test::summary();
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const Soup ts = read_soup(sphere);
+  const Surface_mesh target = to_mesh(ts);
+  SMT::Layout_embedding_options opt;
+  opt.check_orientation = false;  // random landmarks: the layout geometry is unrelated
+
+  // Tetrahedron: 6 edges, 720 insertion orders; exhaustive bound soundness at every prefix.
+  const Soup tet = read_soup(smt_test::test_data("layouts/tetrahedron.off"));
+  const Surface_mesh tet_mesh = to_mesh(tet);
+  for(unsigned seed = 0; seed < 4; ++seed) {
+    const auto lm = random_landmarks(num_vertices(target), 4, 31u + 7u * seed);
+    const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, tet_mesh, lm, opt);
+    check_instance(M0, "tetrahedron seed " + std::to_string(seed), true, true);
+  }
+  // Random 7- and 8-edge layouts.
+  for(unsigned seed = 0; seed < 4; ++seed) {
+    const int extra = seed < 2 ? 1 : 2;
+    const Soup ls = random_layout(extra, 100u + seed);
+    const Surface_mesh lmesh = to_mesh(ls);
+    SMT_CHECK_EQ(static_cast<int>(num_edges(lmesh)), 6 + extra);
+    const auto lm = random_landmarks(num_vertices(target), num_vertices(lmesh), 500u + 13u * seed);
+    const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, lmesh, lm, opt);
+    check_instance(M0, "random layout " + std::to_string(6 + extra) + " edges seed " + std::to_string(seed), extra == 1, true);
+  }
+
+  // Memory guard and time limit on the cube (12 edges: no brute force).
+  {
+    const Soup cube = read_soup(smt_test::test_data("layouts/cube.off"));
+    const Surface_mesh cube_mesh = to_mesh(cube);
+    const auto lm = random_landmarks(num_vertices(target), 8, 4242u);
+    const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, cube_mesh, lm, opt);
+    SMT::Branch_and_bound_settings s = exact_settings();
+    s.memory_limit_mb = 1e-3;
+    const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+    SMT_CHECK(r.status == "memory_limit" || r.status == "optimal");
+    if(r.status == "memory_limit") SMT_CHECK(r.message.find("memory limit") != std::string::npos);
+    // A search that cannot finish in time (all pruning off) stops within 10% of the limit.
+    SMT::Branch_and_bound_settings t = exact_settings();
+    t.use_hashing = t.use_delayed_insertions = t.use_candidate_path_bounds = false;
+    t.time_limit = 0.5;
+    const SMT::Branch_and_bound_result q = SMT::branch_and_bound_embedding(M0, t);
+    SMT_CHECK_EQ(q.status, std::string("time_limit"));
+    SMT_CHECK_LE(q.time_s, 0.55);
+    SMT_CHECK(!q.proven);
+    // Progress output goes to the given stream and can be silenced.
+    std::ostringstream out;
+    SMT::Branch_and_bound_settings p = exact_settings();
+    p.progress = true;
+    p.progress_stream = &out;
+    p.progress_interval_s = 0;
+    const SMT::Branch_and_bound_result pr = SMT::branch_and_bound_embedding(M0, p);
+    SMT_CHECK(out.str().find("UB") != std::string::npos && out.str().find("queue") != std::string::npos);
+    SMT_CHECK(pr.found && pr.proven);
+    SMT_CHECK(validate_embedding(pr.embedding).valid);
+  }
+  SMT_CHECK(max_required_slack < test_slack);
+  std::cout << instances << " instances; bnb total " << total_bnb_s << " s; children with a fresh bound below the parent's: "
+            << total_bound_decreases << "; total "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s" << std::endl;
+  return smt_test::summary();
+}
