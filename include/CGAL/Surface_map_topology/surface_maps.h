@@ -469,6 +469,9 @@ public:
   /// Builds the map from points given in the convention of `Barycentric_point`, one per vertex
   /// of the source mesh `a`, on the target mesh `b` (fan-triangulated if it has polygons).
   /// Throws `Invalid_input` naming the first source vertex whose point is invalid.
+  /// \param a the source mesh (only its vertex count is used)
+  /// \param b the target mesh
+  /// \param points one per vertex of `a`
   /// \param np `smoothness_weight` (default 1e-3), `vertex_point_map`, `vertex_index_map` of `b`.
   template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
   Vertex_to_point_map(const SourceGraph& a, const TargetGraph& b, std::vector<Barycentric_point> points,
@@ -580,6 +583,7 @@ public:
   /// the least-squares solution z~ is smooth everywhere on B, also where no sample lands.
   /// The result is not normalized: small |z~| flags unreliable phases (`Transfer_statistics`).
   /// \param z_on_a one row per source vertex, one column per field.
+  /// \param stats filled with the sample counts, the moduli of the result and the timings.
   /// \return one row per target vertex. Complexity: one sparse Cholesky factorization of a
   /// |V_B| x |V_B| matrix with the sparsity of the 2-ring, and one solve for all columns.
   Periodic_fields transfer(const Periodic_fields& z_on_a, Transfer_statistics& stats) const {
@@ -617,6 +621,10 @@ public:
 
   /// Throws `Invalid_input` if the lists differ in length, have fewer than
   /// `minimum_landmarks` entries, repeat a vertex, or name a vertex out of range or isolated.
+  /// \param a the source mesh
+  /// \param b the target mesh
+  /// \param source_landmarks vertex ids of `a`
+  /// \param target_landmarks vertex ids of `b`, the i-th the partner of the i-th source landmark
   /// \param np `smoothness_weight` (default 1e-3), `vertex_point_map`, `vertex_index_map` of `b`.
   template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
   Landmark_map(const SourceGraph& a, const TargetGraph& b, std::vector<int> source_landmarks,
@@ -1054,6 +1062,8 @@ inline std::array<double, 3> barycentric_coordinates(const Point& x, const Point
 /// inference tolerates. Model of `SurfaceMap`.
 class Closest_point_map : public Vertex_to_point_map {
 public:
+  /// \param a the source mesh, whose vertices are projected
+  /// \param b the target mesh
   /// \param alignment applied to A's vertices before projecting.
   /// \param np `smoothness_weight`, `vertex_point_map` and `vertex_index_map` (used for both meshes).
   template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>

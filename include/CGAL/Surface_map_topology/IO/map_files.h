@@ -241,6 +241,9 @@ inline void check_vtpm(const Vertex_to_point_file& file, const std::string& path
 /// \ingroup PkgSurfaceMapTopologyIO
 /// Reads a `.vtpm` file as a map from `a` to `b` (vertex order = the meshes' vertex index
 /// maps, which `read_surface_mesh()` makes the file order). Throws `File_error`.
+/// \param path the `.vtpm` file
+/// \param a the source mesh
+/// \param b the target mesh
 /// \param np `smoothness_weight`, `vertex_point_map`, `vertex_index_map` (of `b`).
 template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Vertex_to_point_map read_vertex_to_point_map(const std::string& path, const SourceGraph& a, const TargetGraph& b,
