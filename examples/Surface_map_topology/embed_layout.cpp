@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Command-line tool: embeds a layout (polygon mesh) into a triangle mesh with landmarks
-// (thesis ch. 4) by one of the greedy baselines, validates the result independently and
+// (thesis ch. 4) by branch-and-bound (4.4, default) or one of the greedy baselines, validates the result independently and
 // writes it (JSON, reference .lem/.inp, OBJ polylines, SVG snapshot).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -11,6 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
+#include <CGAL/Surface_map_topology/branch_and_bound.h>
 #include <CGAL/Surface_map_topology/greedy_embedding.h>
 #include <CGAL/Surface_map_topology/validate_embedding.h>
 #include <CGAL/Surface_map_topology/IO/layout_embedding_io.h>
@@ -40,10 +41,13 @@ static const char* usage =
     "  --landmarks F     text file: target vertex index of each layout vertex, one per line\n"
     "                    (default: the target vertex nearest to each layout vertex position)\n"
     "  --inp F           reference .inp file (lf / tif / mv lines); gives layout, target, landmarks\n"
-    "  --method M        greedy (default; shortest first, spanning tree first) | praun | kraevoy |\n"
-    "                    schreiner | bnb (branch-and-bound: not available yet)\n"
-    "  --time-limit S    seconds (default: none)\n"
+    "  --method M        bnb (default; branch-and-bound, thesis 4.4) | greedy (shortest first,\n"
+    "                    spanning tree first) | praun | kraevoy | schreiner\n"
+    "  --time-limit S    seconds (default: 60 for bnb, none for greedy methods)\n"
     "  --gap G           relative optimality gap for bnb (default 0.01)\n"
+    "  --threads N       bnb worker threads (default 2; results do not depend on it)\n"
+    "  --no-greedy-init  bnb without the greedy initial upper bound\n"
+    "  --memory-limit MB bnb memory guard for the search data (default 1024)\n"
     "  --flip-layout     reverse the layout orientation (when it disagrees with the target)\n"
     "  --output DIR      write DIR/embedding.json, DIR/embedding.lem (+ .inp, OBJ files) and\n"
     "                    DIR/embedding.obj (refined target with paths as polylines)\n"
@@ -112,9 +116,9 @@ static std::string json_string(const std::string& s) {
 }
 
 int main(int argc, char** argv) {
-  std::string target_file, layout_file, landmark_file, inp_file, method = "greedy", output_dir, svg_file;
-  double time_limit = std::numeric_limits<double>::infinity(), gap = 0.01;
-  bool json = false, quiet = false, flip = false;
+  std::string target_file, layout_file, landmark_file, inp_file, method = "bnb", output_dir, svg_file;
+  double time_limit = std::numeric_limits<double>::infinity(), gap = 0.01, threads = 2, memory_limit = 1024;
+  bool json = false, quiet = false, flip = false, greedy_init = true, time_given = false;
   try {
     for(int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -135,8 +139,11 @@ int main(int argc, char** argv) {
       else if(a == "--landmarks") landmark_file = value();
       else if(a == "--inp") inp_file = value();
       else if(a == "--method") method = value();
-      else if(a == "--time-limit") time_limit = number();
+      else if(a == "--time-limit") { time_limit = number(); time_given = true; }
       else if(a == "--gap") gap = number();
+      else if(a == "--threads") threads = number();
+      else if(a == "--memory-limit") memory_limit = number();
+      else if(a == "--no-greedy-init") greedy_init = false;
       else if(a == "--output") output_dir = value();
       else if(a == "--svg") svg_file = value();
       else if(a == "--json") json = true;
@@ -153,15 +160,15 @@ int main(int argc, char** argv) {
       if(layout_file.empty() && !inp.layout_file.empty()) layout_file = dir + inp.layout_file;
     }
     if(target_file.empty() || layout_file.empty()) throw Usage_error("--target and --layout are required (or an --inp file naming them)");
-    SMT::Greedy_method gm;
+    SMT::Greedy_method gm = SMT::Greedy_method::shortest_first;
+    const bool bnb = method == "bnb";
     if(method == "greedy") gm = SMT::Greedy_method::shortest_first;
     else if(method == "praun") gm = SMT::Greedy_method::praun;
     else if(method == "kraevoy") gm = SMT::Greedy_method::kraevoy;
     else if(method == "schreiner") gm = SMT::Greedy_method::schreiner;
-    else if(method == "bnb")
-      throw Usage_error("method bnb (branch-and-bound, thesis 4.4) is not available yet; use --method greedy, praun, kraevoy or schreiner");
-    else throw Usage_error("unknown method '" + method + "'");
-    (void)gap;
+    else if(!bnb) throw Usage_error("unknown method '" + method + "'");
+    if(bnb && !time_given) time_limit = 60;
+    if(threads < 1 || threads != std::floor(threads)) throw Usage_error("--threads needs a positive integer");
 
     const auto t0 = std::chrono::steady_clock::now();
     const Mesh target = read_mesh(target_file, "target");
@@ -180,9 +187,30 @@ int main(int argc, char** argv) {
       std::cerr << "embed_layout: layout " << M0.number_of_layout_vertices() << " vertices, " << M0.number_of_layout_edges()
                 << " edges, " << M0.number_of_layout_faces() << " faces; target " << M0.original_target().number_of_vertices()
                 << " vertices; method " << method << std::endl;
-    SMT::Greedy_settings settings;
-    settings.time_limit = time_limit;
-    const SMT::Greedy_result r = SMT::greedy_embedding(M0, gm, settings);
+    // One result shape for both kinds of method.
+    SMT::Greedy_result r;
+    SMT::Branch_and_bound_result b;
+    if(bnb) {
+      SMT::Branch_and_bound_settings bs;
+      bs.time_limit = time_limit;
+      bs.relative_gap = gap;
+      bs.threads = static_cast<int>(threads);
+      bs.greedy_initialization = greedy_init;
+      bs.memory_limit_mb = memory_limit;
+      bs.progress = !quiet;
+      b = SMT::branch_and_bound_embedding(M0, bs);
+      r.success = b.found;
+      r.status = b.status + (b.message.empty() ? "" : ": " + b.message);
+      r.embedding = b.embedding;
+      r.cost = b.cost;
+      if(M0.target_genus() > 0)
+        r.warning = "target has genus " + std::to_string(M0.target_genus()) +
+                    ": shortest-path embeddings need not cut it into disks (thesis 4.6.1)";
+    } else {
+      SMT::Greedy_settings settings;
+      settings.time_limit = time_limit;
+      r = SMT::greedy_embedding(M0, gm, settings);
+    }
     const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const SMT::Embedding_validation v = SMT::validate_embedding(r.embedding);
     const bool ok = r.success && v.valid && v.complete;
@@ -218,7 +246,11 @@ int main(int argc, char** argv) {
     if(json) {
       std::cout << "{\"method\": " << json_string(method) << ", \"status\": " << json_string(ok ? "ok" : "no_solution")
                 << ", \"message\": " << json_string(r.status) << ", \"cost\": " << json_number(ok ? r.cost : NAN)
-                << ", \"lower_bound\": null, \"gap\": null, \"proven\": false, \"time_s\": " << json_number(time_s)
+                << ", \"lower_bound\": " << json_number(bnb ? b.lower_bound : NAN) << ", \"gap\": " << json_number(bnb ? b.gap : NAN)
+                << ", \"proven\": " << (bnb && b.proven && ok ? "true" : "false") << ", \"time_s\": " << json_number(time_s)
+                << ", \"time_to_best_s\": " << json_number(bnb ? b.time_to_best_s : (ok ? r.time_s : NAN))
+                << ", \"states\": " << (bnb ? b.states_explored : 0) << ", \"peak_memory_mb\": " << json_number(bnb ? b.peak_memory_mb : 0.0)
+                << ", \"best_source\": " << json_string(bnb ? b.best_source : method) << ", \"threads\": " << (bnb ? b.threads : 1)
                 << ", \"layout_vertices\": " << M0.number_of_layout_vertices() << ", \"layout_edges\": " << M0.number_of_layout_edges()
                 << ", \"layout_faces\": " << M0.number_of_layout_faces()
                 << ", \"target_vertices\": " << M0.original_target().number_of_vertices()

@@ -1,0 +1,359 @@
+// Copyright (c) 2026 Surface_map_topology contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Layout embedding benchmark driver (thesis 4.5): runs the instances of a manifest with the
+// branch-and-bound optimizer (4.4), its ablation configurations and the greedy baselines,
+// writes one TSV row per instance and method, and prints a summary table.
+//
+// Manifest: one instance per line, tab- or space-separated, '#' starts a comment:
+//   name  family  target  layout  landmarks
+// target "cgal:NAME" is NAME.off among CGAL's sample meshes, other paths are relative to the
+// manifest; landmarks "random:SEED" (distinct random target vertices, std::mt19937), or
+// "extremal" (layout positions scaled to the target's bounding box, nearest vertices: the same
+// semantic corners on every mesh of a collection, family F3).
+//
+// Methods: greedy, praun, kraevoy, schreiner, bnb (all features, greedy init, 2 threads),
+// bnb_t1 (one thread), and the ablation configurations of Fig. 4.13, all without greedy
+// initialization as in the thesis: abl_full, abl_nohash, abl_nodelay, abl_nomixed,
+// abl_nobounds, abl_nocache.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <CGAL/Surface_map_topology/Layout_embedding.h>
+#include <CGAL/Surface_map_topology/branch_and_bound.h>
+#include <CGAL/Surface_map_topology/greedy_embedding.h>
+#include <CGAL/Surface_map_topology/validate_embedding.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace SMT = CGAL::Surface_map_topology;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+
+namespace {
+
+const char* usage =
+    "usage: benchmark_layout_embedding --manifest F [options]\n"
+    "  --manifest F      instance list (see the header of this file)\n"
+    "  --time-limit S    seconds per instance and method (default 60)\n"
+    "  --gap G           relative gap tolerance of bnb (default 0.01)\n"
+    "  --methods LIST    comma-separated (default bnb,greedy,praun,kraevoy,schreiner);\n"
+    "                    also bnb_t1 and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache\n"
+    "  --shard K/N       run the instances with index i % N == K (0-based)\n"
+    "  --output F.tsv    TSV output (default: stdout only)\n"
+    "  --only NAME,...   run only these instances\n"
+    "  --progress        bnb progress on stderr\n";
+
+struct Instance {
+  std::string name, family, target, layout, landmarks;
+};
+
+std::string dir_of(const std::string& p) {
+  const auto k = p.find_last_of('/');
+  return k == std::string::npos ? std::string() : p.substr(0, k + 1);
+}
+
+std::vector<Instance> read_manifest(const std::string& path) {
+  std::ifstream in(path);
+  if(!in) throw SMT::File_error("cannot open manifest " + path);
+  std::vector<Instance> out;
+  std::string line;
+  int ln = 0;
+  while(std::getline(in, line)) {
+    ++ln;
+    const auto h = line.find('#');
+    if(h != std::string::npos) line.resize(h);
+    std::istringstream ss(line);
+    Instance I;
+    if(!(ss >> I.name)) continue;
+    if(!(ss >> I.family >> I.target >> I.layout >> I.landmarks))
+      throw SMT::File_error(path + ":" + std::to_string(ln) + ": expected 5 fields: name family target layout landmarks");
+    const std::string d = dir_of(path);
+    if(I.target.rfind("cgal:", 0) == 0) I.target = std::string(SMT_CGAL_MESH_DIR) + "/" + I.target.substr(5) + ".off";
+    else if(I.target[0] != '/') I.target = d + I.target;
+    if(I.layout[0] != '/') I.layout = d + I.layout;
+    out.push_back(I);
+  }
+  return out;
+}
+
+Mesh read_mesh(const std::string& path) {
+  std::vector<Point> pts;
+  std::vector<std::vector<std::size_t>> polys;
+  if(!CGAL::IO::read_polygon_soup(path, pts, polys) || pts.empty()) throw SMT::File_error("cannot read mesh " + path);
+  Mesh m;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, m);
+  return m;
+}
+
+std::vector<std::size_t> landmarks_for(const Instance& I, const Mesh& target, const Mesh& layout) {
+  const std::size_t nt = num_vertices(target), nl = num_vertices(layout);
+  if(I.landmarks.rfind("random:", 0) == 0) {
+    std::mt19937 rng(static_cast<unsigned>(std::stoul(I.landmarks.substr(7))));
+    std::vector<std::size_t> lm;
+    while(lm.size() < nl) {
+      const std::size_t v = static_cast<std::size_t>(rng() % nt);
+      if(std::find(lm.begin(), lm.end(), v) == lm.end()) lm.push_back(v);
+    }
+    return lm;
+  }
+  if(I.landmarks == "extremal") {
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for(auto v : vertices(target))
+      for(int j = 0; j < 3; ++j) {
+        lo[j] = std::min(lo[j], target.point(v)[j]);
+        hi[j] = std::max(hi[j], target.point(v)[j]);
+      }
+    Mesh moved = layout;
+    for(auto v : vertices(moved)) {
+      const Point& p = moved.point(v);
+      double q[3];
+      for(int j = 0; j < 3; ++j) q[j] = 0.5 * (lo[j] + hi[j]) + p[j] * (hi[j] - lo[j]);
+      moved.point(v) = Point(q[0], q[1], q[2]);
+    }
+    return SMT::match_landmarks_by_position(target, moved);
+  }
+  throw SMT::Invalid_input("instance " + I.name + ": unknown landmark spec '" + I.landmarks + "'");
+}
+
+/// Peak resident set size of the process in MB since the last reset (Linux; 0 elsewhere).
+double peak_rss_mb() {
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  while(in >> key) {
+    if(key == "VmHWM:") {
+      double kb;
+      in >> kb;
+      return kb / 1024.0;
+    }
+  }
+  return 0;
+}
+void reset_peak_rss() {
+  std::ofstream out("/proc/self/clear_refs");
+  if(out) out << "5";
+}
+
+struct Row {
+  std::string instance, family, method, status;
+  int target_vertices = 0, layout_edges = 0;
+  double cost = NAN, lower_bound = NAN, gap = NAN, time_to_best = NAN, time = NAN, memory = 0, rss = 0;
+  bool proven = false, valid = false;
+  std::size_t states = 0;
+};
+
+std::string num(double x, int prec = 6) {
+  if(!std::isfinite(x)) return "nan";
+  std::ostringstream o;
+  o << std::setprecision(prec) << x;
+  return o.str();
+}
+
+double median(std::vector<double> v) {
+  if(v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+bool is_bnb(const std::string& m) { return m.rfind("bnb", 0) == 0 || m.rfind("abl_", 0) == 0; }
+
+Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& method, double time_limit, double gap, bool progress) {
+  Row row;
+  row.instance = I.name;
+  row.family = I.family;
+  row.method = method;
+  row.target_vertices = M0.original_target().number_of_vertices();
+  row.layout_edges = M0.number_of_layout_edges();
+  reset_peak_rss();
+  const auto t0 = std::chrono::steady_clock::now();
+  SMT::Layout_embedding result;
+  if(is_bnb(method)) {
+    SMT::Branch_and_bound_settings s;
+    s.time_limit = time_limit;
+    s.relative_gap = gap;
+    s.progress = progress;
+    if(method == "bnb_t1") s.threads = 1;
+    else if(method.rfind("abl_", 0) == 0) {
+      s.greedy_initialization = false;  // as in the thesis' ablation study
+      if(method == "abl_nohash") s.use_hashing = false;
+      else if(method == "abl_nodelay") s.use_delayed_insertions = false;
+      else if(method == "abl_nomixed") s.use_mixed_priority = false;
+      else if(method == "abl_nobounds") s.use_candidate_path_bounds = false;
+      else if(method == "abl_nocache") s.cache_candidate_paths = false;
+      else if(method != "abl_full") throw SMT::Invalid_input("unknown method " + method);
+    } else if(method != "bnb") throw SMT::Invalid_input("unknown method " + method);
+    const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+    row.status = r.status;
+    row.cost = r.found ? r.cost : NAN;
+    row.lower_bound = r.lower_bound;
+    row.gap = r.gap;
+    row.proven = r.proven;
+    row.time_to_best = r.found ? r.time_to_best_s : NAN;
+    row.states = r.states_explored;
+    row.memory = r.peak_memory_mb;
+    result = r.embedding;
+  } else {
+    SMT::Greedy_method gm;
+    if(method == "greedy") gm = SMT::Greedy_method::shortest_first;
+    else if(method == "praun") gm = SMT::Greedy_method::praun;
+    else if(method == "kraevoy") gm = SMT::Greedy_method::kraevoy;
+    else if(method == "schreiner") gm = SMT::Greedy_method::schreiner;
+    else throw SMT::Invalid_input("unknown method " + method);
+    SMT::Greedy_settings gs;
+    gs.time_limit = time_limit;
+    const SMT::Greedy_result r = SMT::greedy_embedding(M0, gm, gs);
+    row.status = r.success ? "ok" : "failed";
+    row.cost = r.success ? r.cost : NAN;
+    row.time_to_best = r.success ? r.time_s : NAN;
+    result = r.embedding;
+  }
+  row.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  row.rss = peak_rss_mb();
+  if(std::isfinite(row.cost)) {
+    const SMT::Embedding_validation v = SMT::validate_embedding(result);
+    row.valid = v.valid && v.complete;
+    if(!row.valid) row.status += ",INVALID";
+  }
+  return row;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::string manifest, output, methods_arg = "bnb,greedy,praun,kraevoy,schreiner", only;
+  double time_limit = 60, gap = 0.01;
+  int shard_k = 0, shard_n = 1;
+  bool progress = false;
+  try {
+    for(int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if(i + 1 >= argc) throw SMT::Invalid_input("option " + a + " needs a value");
+        return argv[++i];
+      };
+      if(a == "--manifest") manifest = value();
+      else if(a == "--time-limit") time_limit = std::stod(value());
+      else if(a == "--gap") gap = std::stod(value());
+      else if(a == "--methods") methods_arg = value();
+      else if(a == "--output") output = value();
+      else if(a == "--only") only = "," + value() + ",";
+      else if(a == "--progress") progress = true;
+      else if(a == "--shard") {
+        const std::string v = value();
+        const auto slash = v.find('/');
+        if(slash == std::string::npos) throw SMT::Invalid_input("--shard needs K/N");
+        shard_k = std::stoi(v.substr(0, slash));
+        shard_n = std::stoi(v.substr(slash + 1));
+        if(shard_n < 1 || shard_k < 0 || shard_k >= shard_n) throw SMT::Invalid_input("--shard K/N needs 0 <= K < N");
+      } else if(a == "--help" || a == "-h") { std::cout << usage; return 0; }
+      else throw SMT::Invalid_input("unknown option " + a);
+    }
+    if(manifest.empty()) throw SMT::Invalid_input("--manifest is required");
+    std::vector<std::string> methods;
+    {
+      std::stringstream ss(methods_arg);
+      std::string m;
+      while(std::getline(ss, m, ',')) if(!m.empty()) methods.push_back(m);
+    }
+    const std::vector<Instance> all = read_manifest(manifest);
+    std::vector<Row> rows;
+    std::ofstream tsv;
+    const char* header = "instance\tfamily\tmethod\ttarget_vertices\tlayout_edges\tcost\tlower_bound\tgap\tproven\ttime_to_best_s\ttime_s\tstates\tpeak_memory_mb\tpeak_rss_mb\tvalid\tstatus\n";
+    if(!output.empty()) {
+      tsv.open(output + ".part");
+      if(!tsv) throw SMT::File_error("cannot write " + output);
+      tsv << header;
+    }
+    std::map<std::string, Mesh> meshes;
+    for(std::size_t i = 0; i < all.size(); ++i) {
+      if(static_cast<int>(i % static_cast<std::size_t>(shard_n)) != shard_k) continue;
+      const Instance& I = all[i];
+      if(!only.empty() && only.find("," + I.name + ",") == std::string::npos) continue;
+      if(!meshes.count(I.target)) {
+        std::ifstream probe(I.target);
+        if(!probe) { std::cerr << "skip " << I.name << ": missing " << I.target << std::endl; continue; }
+        meshes[I.target] = read_mesh(I.target);
+      }
+      const Mesh& target = meshes[I.target];
+      const Mesh layout = read_mesh(I.layout);
+      SMT::Layout_embedding_options opt;
+      opt.check_orientation = false;  // random landmarks need not follow the layout geometry
+      const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, layout, landmarks_for(I, target, layout), opt);
+      for(const std::string& m : methods) {
+        const Row r = run(I, M0, m, time_limit, gap, progress);
+        std::cerr << std::left << std::setw(28) << r.instance << std::setw(13) << r.method << " cost " << std::setw(10) << num(r.cost)
+                  << " lb " << std::setw(10) << num(r.lower_bound) << " gap " << std::setw(9) << num(r.gap, 3) << (r.proven ? " proven" : "       ")
+                  << " best@" << num(r.time_to_best, 3) << "s total " << num(r.time, 3) << "s states " << r.states << " mem "
+                  << num(r.memory, 3) << "MB rss " << num(r.rss, 4) << "MB " << r.status << std::endl;
+        if(tsv) {
+          tsv << r.instance << '\t' << r.family << '\t' << r.method << '\t' << r.target_vertices << '\t' << r.layout_edges << '\t'
+              << num(r.cost, 10) << '\t' << num(r.lower_bound, 10) << '\t' << num(r.gap, 6) << '\t' << (r.proven ? 1 : 0) << '\t'
+              << num(r.time_to_best, 4) << '\t' << num(r.time, 4) << '\t' << r.states << '\t' << num(r.memory, 4) << '\t' << num(r.rss, 4)
+              << '\t' << (r.valid ? 1 : 0) << '\t' << r.status << '\n';
+          tsv.flush();
+        }
+        rows.push_back(r);
+      }
+    }
+    if(tsv) {
+      tsv.close();
+      std::rename((output + ".part").c_str(), output.c_str());
+    }
+    // Summary: per family and method, against the best cost found by any method.
+    std::map<std::string, double> best;
+    for(const Row& r : rows)
+      if(r.valid) best[r.instance] = best.count(r.instance) ? std::min(best[r.instance], r.cost) : r.cost;
+    std::vector<std::string> families;
+    for(const Row& r : rows)
+      if(std::find(families.begin(), families.end(), r.family) == families.end()) families.push_back(r.family);
+    std::cout << "family\tmethod\tinstances\tvalid\tproven\tshare_proven\tmedian_time_to_best_s\tmedian_proof_time_s\tmedian_gap\t"
+                 "mean_cost_over_best\tmax_cost_over_best\tworse_than_best_greedy\tmax_peak_memory_mb\tmax_peak_rss_mb\n";
+    for(const std::string& fam : families)
+      for(const std::string& m : methods) {
+        int n = 0, valid = 0, proven = 0, worse = 0;
+        std::vector<double> ttb, tt, gaps;
+        double ratio_sum = 0, ratio_max = 0, mem = 0, rss = 0;
+        for(const Row& r : rows) {
+          if(r.family != fam || r.method != m) continue;
+          ++n;
+          mem = std::max(mem, r.memory);
+          rss = std::max(rss, r.rss);
+          if(!r.valid) continue;
+          ++valid;
+          if(r.proven) { ++proven; tt.push_back(r.time); }
+          ttb.push_back(r.time_to_best);
+          if(std::isfinite(r.gap)) gaps.push_back(r.gap);
+          const double q = r.cost / best[r.instance];
+          ratio_sum += q;
+          ratio_max = std::max(ratio_max, q);
+          double bg = INFINITY;
+          for(const Row& g : rows)
+            if(g.instance == r.instance && !is_bnb(g.method) && g.valid) bg = std::min(bg, g.cost);
+          if(r.cost > bg * (1 + 1e-12)) ++worse;
+        }
+        if(n == 0) continue;
+        std::cout << fam << '\t' << m << '\t' << n << '\t' << valid << '\t' << proven << '\t' << num(100.0 * proven / n, 3) << "%\t"
+                  << num(median(ttb), 3) << '\t' << num(median(tt), 3) << '\t' << num(median(gaps), 3) << '\t'
+                  << num(valid ? ratio_sum / valid : NAN, 5) << '\t' << num(ratio_max, 5) << '\t' << worse << '\t' << num(mem, 4) << '\t'
+                  << num(rss, 4) << '\n';
+      }
+    return 0;
+  } catch(const std::exception& e) {
+    std::cerr << "benchmark_layout_embedding: error: " << e.what() << "\n" << usage;
+    return 1;
+  }
+}
