@@ -39,7 +39,7 @@ struct Options {
   double noise = 0.02, outliers = 0.2;
 };
 
-std::string data(const std::string& name) {
+std::string reference_path(const std::string& name) {
   return std::string(SMT_SHARED_DATA_DIR) + "/homology_inference/" + name;
 }
 
@@ -51,21 +51,7 @@ void report(const std::string& name, const Mesh& a, const Mesh& b, const Map& ma
             const SMT::Integer_matrix& expected = SMT::Integer_matrix()) {
   const auto r = SMT::infer_homology_map(a, b, map, SMT::parameters::time_limit(options.time_limit));
   smt_tool::Json_object json;
-  json.add("case", name)
-      .add("genus", r.genus)
-      .add("vertices", r.basis_a.indexed_mesh().num_used_vertices())
-      .add("target_vertices", r.basis_b.indexed_mesh().num_used_vertices())
-      .add("time_s", r.total_time_s)
-      .add("status", r.status)
-      .add("nodes", r.solver_nodes)
-      .add("symplectic", r.symplectic)
-      .add("rounded_is_symplectic", r.rounded_is_symplectic)
-      .add("gap", r.gap)
-      .add("basis_time_s", r.basis_time_s)
-      .add("harmonic_time_s", r.harmonic_time_s)
-      .add("transfer_time_s", r.transfer_time_s)
-      .add("solve_time_s", r.solve_time_s)
-      .raw("homology_matrix", SMT::to_json(r.homology_matrix));
+  json.add("case", name).add("vertices", r.basis_a.indexed_mesh().num_used_vertices()).merge(SMT::to_json(r));
   if(expected.size()) json.add("expected_map_recovered", r.homology_matrix == expected);
   std::cout << json.str() << std::endl;
 }
@@ -75,20 +61,20 @@ struct Reference_case {
 };
 
 void run_reference(const Reference_case& c, const Options& options) {
-  if(!exists(data(c.source)) || !exists(data(c.target)) || !exists(data(c.file_a))) {
+  if(!exists(reference_path(c.source)) || !exists(reference_path(c.target)) || !exists(reference_path(c.file_a))) {
     std::cerr << "skipping " << c.name << ": reference data not found" << std::endl;
     return;
   }
   Mesh a, b;
-  SMT::IO::read_surface_mesh(data(c.source), a, true);
-  SMT::IO::read_surface_mesh(data(c.target), b, true);
+  SMT::IO::read_surface_mesh(reference_path(c.source), a, true);
+  SMT::IO::read_surface_mesh(reference_path(c.target), b, true);
   if(c.kind == "vtpm")
-    report(c.name, a, b, SMT::IO::read_vertex_to_point_map(data(c.file_a), a, b), options);
+    report(c.name, a, b, SMT::IO::read_vertex_to_point_map(reference_path(c.file_a), a, b), options);
   else if(c.kind == "landmarks")
-    report(c.name, a, b, SMT::IO::read_landmark_map(data(c.file_a), data(c.file_b), a, b), options);
+    report(c.name, a, b, SMT::IO::read_landmark_map(reference_path(c.file_a), reference_path(c.file_b), a, b), options);
   else { // closest-point projection after rigid alignment from the landmark pairs
     const auto alignment =
-        SMT::rigid_alignment(a, b, SMT::IO::read_landmarks(data(c.file_a), a), SMT::IO::read_landmarks(data(c.file_b), b));
+        SMT::rigid_alignment(a, b, SMT::IO::read_landmarks(reference_path(c.file_a), a), SMT::IO::read_landmarks(reference_path(c.file_b), b));
     report(c.name, a, b, SMT::Closest_point_map(a, b, alignment), options);
   }
 }

@@ -30,7 +30,7 @@ const char* const usage =
     "Prints one JSON line per level (level, measured, fraction_equal, mean_time_s) and a summary line\n"
     "with the first level at which the inferred map changed.";
 
-std::string data(const std::string& name) { return std::string(SMT_SHARED_DATA_DIR) + "/homology_inference/" + name; }
+std::string reference_path(const std::string& name) { return std::string(SMT_SHARED_DATA_DIR) + "/homology_inference/" + name; }
 
 std::vector<double> parse_levels(const std::string& s) {
   std::vector<double> levels;
@@ -73,9 +73,9 @@ int run(int argc, char** argv) {
   const std::vector<double> levels = parse_levels(args.value("--levels", default_levels));
 
   Mesh a, b;
-  SMT::IO::read_surface_mesh(data(source), a, true);
-  SMT::IO::read_surface_mesh(data(target), b, true);
-  const SMT::Vertex_to_point_map reference = SMT::IO::read_vertex_to_point_map(data(map_file), a, b);
+  SMT::IO::read_surface_mesh(reference_path(source), a, true);
+  SMT::IO::read_surface_mesh(reference_path(target), b, true);
+  const SMT::Vertex_to_point_map reference = SMT::IO::read_vertex_to_point_map(reference_path(map_file), a, b);
   const auto np = SMT::parameters::time_limit(time_limit);
   const SMT::Integer_matrix expected = SMT::infer_homology_map(a, b, reference, np).homology_matrix;
 

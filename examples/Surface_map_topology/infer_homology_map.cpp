@@ -44,16 +44,6 @@ const char* const usage =
     "\n"
     "Exit codes: 0 success, 1 usage or input error, 2 no solution within the time limit.";
 
-std::string real_matrix_json(const Eigen::MatrixXd& m) {
-  std::string s = "[";
-  for(Eigen::Index i = 0; i < m.rows(); ++i) {
-    s += i ? ",[" : "[";
-    for(Eigen::Index j = 0; j < m.cols(); ++j) s += (j ? "," : "") + smt_tool::Json_object::number(m(i, j));
-    s += "]";
-  }
-  return s + "]";
-}
-
 void print_matrix(const char* name, const SMT::Integer_matrix& m) {
   std::cout << name << ":\n";
   for(Eigen::Index i = 0; i < m.rows(); ++i) {
@@ -70,31 +60,7 @@ int infer_and_report(const Mesh& a, const Mesh& b, const Map& map, const Params&
   const bool solved = r.status == "optimal" || r.status == "trivial" || r.symplectic;
   if(args.flag("--json")) {
     smt_tool::Json_object json;
-    json.add("source", args.value("--source"))
-        .add("target", args.value("--target"))
-        .add("map", map_kind)
-        .add("genus", r.genus)
-        .raw("homology_matrix", SMT::to_json(r.homology_matrix))
-        .raw("cohomology_matrix", SMT::to_json(r.cohomology_matrix))
-        .raw("omega_a", SMT::to_json(r.omega_a))
-        .raw("omega_b", SMT::to_json(r.omega_b))
-        .add("objective_kind", SMT::to_string(r.objective_kind))
-        .add("objective", r.objective)
-        .add("lower_bound", r.lower_bound)
-        .add("gap", r.gap)
-        .add("status", r.status)
-        .add("symplectic", r.symplectic)
-        .add("solver_nodes", r.solver_nodes)
-        .raw("unconstrained", real_matrix_json(r.unconstrained))
-        .add("rounded_is_symplectic", r.rounded_is_symplectic)
-        .add("unreliable_edges", r.unreliable_edges)
-        .add("source_vertices", r.basis_a.indexed_mesh().num_used_vertices())
-        .add("target_vertices", r.basis_b.indexed_mesh().num_used_vertices())
-        .add("basis_time_s", r.basis_time_s)
-        .add("harmonic_time_s", r.harmonic_time_s)
-        .add("transfer_time_s", r.transfer_time_s)
-        .add("solve_time_s", r.solve_time_s)
-        .add("time_s", r.total_time_s);
+    json.add("source", args.value("--source")).add("target", args.value("--target")).add("map", map_kind).merge(SMT::to_json(r));
     std::cout << json.str() << std::endl;
   } else if(!args.flag("--quiet")) {
     std::cout << "genus " << r.genus << "; map: " << map_kind << "\n";

@@ -130,10 +130,18 @@ public:
     for(std::size_t i = 0; i < values.size(); ++i) s += (i ? "," : "") + number(values[i]);
     return raw(key, s + "]");
   }
+  /// Appends all members of another JSON object (given as text, "{...}").
+  Json_object& merge(const std::string& object) {
+    const std::size_t open = object.find('{'), close = object.rfind('}');
+    if(open != std::string::npos && close != std::string::npos && close > open + 1)
+      merged_.push_back(object.substr(open + 1, close - open - 1));
+    return *this;
+  }
   std::string str() const {
     std::string s = "{";
     for(std::size_t i = 0; i < items_.size(); ++i)
       s += (i ? "," : "") + std::string("\"") + json_escape(items_[i].first) + "\":" + items_[i].second;
+    for(std::size_t i = 0; i < merged_.size(); ++i) s += (items_.empty() && i == 0 ? "" : ",") + merged_[i];
     return s + "}";
   }
 
@@ -151,6 +159,7 @@ public:
 
 private:
   std::vector<std::pair<std::string, std::string>> items_;
+  std::vector<std::string> merged_;
 };
 
 /// Runs a tool's body and turns errors into messages and exit codes: usage errors and input

@@ -24,6 +24,7 @@
 #include <CGAL/Surface_map_topology/symplectic_matching.h>
 
 #include <chrono>
+#include <iomanip>
 #include <sstream>
 #include <string>
 
@@ -213,6 +214,53 @@ Homology_inference_result<SourceMesh, TargetMesh> infer_homology_map(const Sourc
   }
   r.total_time_s = seconds_since(t0);
   return r;
+}
+
+namespace internal {
+
+inline std::string json_number(double x) {
+  if(!std::isfinite(x)) return "null";
+  std::ostringstream s;
+  s << std::setprecision(12) << x;
+  return s.str();
+}
+
+inline std::string json_real_matrix(const Eigen::MatrixXd& m) {
+  std::string s = "[";
+  for(Eigen::Index i = 0; i < m.rows(); ++i) {
+    s += i ? ",[" : "[";
+    for(Eigen::Index j = 0; j < m.cols(); ++j) s += (j ? "," : "") + json_number(m(i, j));
+    s += "]";
+  }
+  return s + "]";
+}
+
+} // namespace internal
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// One JSON object with the result of `infer_homology_map()`: genus, homology_matrix,
+/// cohomology_matrix, omega_a, omega_b, objective_kind, objective, lower_bound, gap, status,
+/// symplectic (the exact check), solver_nodes, unconstrained, rounded_is_symplectic,
+/// unreliable_edges, source_vertices, target_vertices and the timings (time_s is the total).
+template <class SourceMesh, class TargetMesh>
+std::string to_json(const Homology_inference_result<SourceMesh, TargetMesh>& r) {
+  using internal::json_number;
+  std::ostringstream s;
+  s << "{\"genus\":" << r.genus << ",\"homology_matrix\":" << to_json(r.homology_matrix)
+    << ",\"cohomology_matrix\":" << to_json(r.cohomology_matrix) << ",\"omega_a\":" << to_json(r.omega_a)
+    << ",\"omega_b\":" << to_json(r.omega_b) << ",\"objective_kind\":\"" << to_string(r.objective_kind)
+    << "\",\"objective\":" << json_number(r.objective) << ",\"lower_bound\":" << json_number(r.lower_bound)
+    << ",\"gap\":" << json_number(r.gap) << ",\"status\":\"" << r.status << "\",\"symplectic\":"
+    << (r.symplectic ? "true" : "false") << ",\"solver_nodes\":" << r.solver_nodes
+    << ",\"unconstrained\":" << internal::json_real_matrix(r.unconstrained)
+    << ",\"rounded_is_symplectic\":" << (r.rounded_is_symplectic ? "true" : "false")
+    << ",\"unreliable_edges\":" << r.unreliable_edges
+    << ",\"source_vertices\":" << r.basis_a.indexed_mesh().num_used_vertices()
+    << ",\"target_vertices\":" << r.basis_b.indexed_mesh().num_used_vertices()
+    << ",\"basis_time_s\":" << json_number(r.basis_time_s) << ",\"harmonic_time_s\":" << json_number(r.harmonic_time_s)
+    << ",\"transfer_time_s\":" << json_number(r.transfer_time_s) << ",\"solve_time_s\":" << json_number(r.solve_time_s)
+    << ",\"time_s\":" << json_number(r.total_time_s) << "}";
+  return s.str();
 }
 
 } // namespace Surface_map_topology
