@@ -82,3 +82,15 @@ endif()
 if(SMT_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Surface_map_topology)
 endif()
+
+# The documentation: `cmake --build build --target doc`; the test fails on any Doxygen warning.
+find_program(SMT_DOXYGEN doxygen)
+if(SMT_DOXYGEN)
+  add_custom_target(doc COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${SMT_DOXYGEN} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                            -DOUTPUT_DIR=${PROJECT_BINARY_DIR}/doc -P ${PROJECT_SOURCE_DIR}/doc/Surface_map_topology/check_doc.cmake)
+  if(SMT_BUILD_TESTS)
+    add_test(NAME doc_builds_without_warnings
+             COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${SMT_DOXYGEN} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                     -DOUTPUT_DIR=${PROJECT_BINARY_DIR}/doc_test -P ${PROJECT_SOURCE_DIR}/doc/Surface_map_topology/check_doc.cmake)
+  endif()
+endif()

@@ -1172,6 +1172,7 @@ inline Symplectic_matching_problem integral_matching_problem(const Eigen::Matrix
 /// \param gram symmetric positive definite n x n Gram matrix, n = 2g
 /// \param target n x n real target, column j is t_j
 /// \param omega_a, omega_b antisymmetric unimodular integer intersection forms (n x n)
+/// \param params time, node and candidate limits, gap tolerances, verbosity
 /// \throws Invalid_input for size mismatches, non-finite entries, a non-symmetric or non positive
 ///   definite Gram matrix, non-antisymmetric or non-unimodular forms.
 inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixXd& gram,
