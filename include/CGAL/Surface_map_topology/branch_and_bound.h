@@ -49,7 +49,7 @@ struct Branch_and_bound_settings {
                                                Greedy_method::kraevoy, Greedy_method::schreiner};
   /// Share of `time_limit` the greedy initialization may use in total (wall clock). The
   /// published code runs all greedy methods one after another without such a cap.
-  double greedy_time_fraction = 0.2;
+  double greedy_time_fraction = 0.5;
   /// Redundant states by embedding hash, compared exactly on equal hashes (4.4.4).
   bool use_hashing = true;
   /// Delay non-conflicting insertions and close conflict-free branches (4.4.5).
