@@ -45,7 +45,7 @@ static const char* usage =
     "                    spanning tree first) | praun | kraevoy | schreiner\n"
     "  --time-limit S    seconds (default: 60 for bnb, none for greedy methods)\n"
     "  --gap G           relative optimality gap for bnb (default 0.01)\n"
-    "  --threads N       bnb worker threads (default 2; results do not depend on it)\n"
+    "  --threads N       bnb worker threads (default 1; results do not depend on it)\n"
     "  --no-greedy-init  bnb without the greedy initial upper bound\n"
     "  --memory-limit MB bnb memory guard for the search data (default 1024)\n"
     "  --flip-layout     reverse the layout orientation (when it disagrees with the target)\n"
@@ -117,7 +117,7 @@ static std::string json_string(const std::string& s) {
 
 int main(int argc, char** argv) {
   std::string target_file, layout_file, landmark_file, inp_file, method = "bnb", output_dir, svg_file;
-  double time_limit = std::numeric_limits<double>::infinity(), gap = 0.01, threads = 2, memory_limit = 1024;
+  double time_limit = std::numeric_limits<double>::infinity(), gap = 0.01, threads = 1, memory_limit = 1024;
   bool json = false, quiet = false, flip = false, greedy_init = true, time_given = false;
   try {
     for(int i = 1; i < argc; ++i) {

@@ -68,7 +68,7 @@ struct Branch_and_bound_settings {
   bool cache_candidate_paths = true;
   /// Worker threads for evaluating children and greedy methods (results merged in a fixed
   /// order, so the outcome does not depend on the thread count).
-  int threads = 2;
+  int threads = 1; // 1 by default: the current per-expansion threads cost more than they gain (issue 7)
   /// Memory guard: the search stops with status "memory_limit" when its own data (decision
   /// tree, queue, hash table) exceeds this many megabytes.
   double memory_limit_mb = 1024.0;
