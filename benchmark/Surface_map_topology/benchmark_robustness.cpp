@@ -26,7 +26,7 @@ namespace {
 
 const char* const usage =
     "usage: benchmark_robustness [--map-case double_torus_id|bob_tri_on_donut] [--defect noise|outliers|sparsity]\n"
-    "                            [--seeds N] [--levels L1,L2,...] [--time-limit S]\n"
+    "                            [--seeds N] [--levels L1,L2,...] [--time-limit S] [--smoothness W]\n"
     "Prints one JSON line per level (level, measured, fraction_equal, mean_time_s) and a summary line\n"
     "with the first level at which the inferred map changed.";
 
@@ -45,7 +45,7 @@ std::vector<double> parse_levels(const std::string& s) {
 }
 
 int run(int argc, char** argv) {
-  const smt_tool::Arguments args(argc, argv, {"--help", "-h"}, {"--map-case", "--defect", "--seeds", "--levels", "--time-limit"});
+  const smt_tool::Arguments args(argc, argv, {"--help", "-h"}, {"--map-case", "--defect", "--seeds", "--levels", "--time-limit", "--smoothness"});
   if(args.flag("--help") || args.flag("-h")) {
     std::cout << usage << std::endl;
     return 0;
@@ -54,6 +54,7 @@ int run(int argc, char** argv) {
   const std::string defect = args.value("--defect", "noise");
   const int seeds = static_cast<int>(args.integer("--seeds", 5));
   const double time_limit = args.number("--time-limit", 60);
+  const auto map_np = SMT::parameters::smoothness_weight(args.number("--smoothness", SMT::Interpolation_options().smoothness_weight));
   std::string source, target, map_file;
   if(map_case == "double_torus_id")
     source = "double_torus_round_iso.obj", target = "double_torus_blocky.obj", map_file = "double_torus_round_iso_on_blocky_id.vtpm";
@@ -75,7 +76,7 @@ int run(int argc, char** argv) {
   Mesh a, b;
   SMT::IO::read_surface_mesh(reference_path(source), a, true);
   SMT::IO::read_surface_mesh(reference_path(target), b, true);
-  const SMT::Vertex_to_point_map reference = SMT::IO::read_vertex_to_point_map(reference_path(map_file), a, b);
+  const SMT::Vertex_to_point_map reference = SMT::IO::read_vertex_to_point_map(reference_path(map_file), a, b, map_np);
   const auto np = SMT::parameters::time_limit(time_limit);
   const SMT::Integer_matrix expected = SMT::infer_homology_map(a, b, reference, np).homology_matrix;
 
@@ -92,7 +93,7 @@ int run(int argc, char** argv) {
         smt_synthetic::add_outliers(points, level, random), measured += level;
       else
         smt_synthetic::keep_samples(points, static_cast<std::size_t>(level), random), measured += level;
-      const SMT::Vertex_to_point_map degraded(a, b, points);
+      const SMT::Vertex_to_point_map degraded(a, b, points, map_np);
       const auto r = SMT::infer_homology_map(a, b, degraded, np);
       equal += r.symplectic && r.homology_matrix == expected;
       time += r.total_time_s;

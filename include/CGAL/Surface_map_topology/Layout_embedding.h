@@ -64,8 +64,8 @@ struct Layout_data {
 /// Reads any FaceListGraph into the compact structure. Vertex indices follow `vertices(g)`.
 template <class FaceGraph, class NamedParameters>
 Halfedge_mesh face_graph_to_halfedge_mesh(const FaceGraph& g, const NamedParameters& np, const std::string& what) {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
   using vertex_descriptor = typename boost::graph_traits<FaceGraph>::vertex_descriptor;
   using CGAL::get;
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
@@ -504,8 +504,8 @@ std::vector<std::size_t> match_landmarks_by_position(const TargetMesh& target, c
                                                      const NPT& np_target = CGAL::parameters::default_values(),
                                                      const NPL& np_layout = CGAL::parameters::default_values()) {
   using namespace internal::layout;
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
   using CGAL::get;
   auto vpt = choose_parameter(get_parameter(np_target, CGAL::internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, target));

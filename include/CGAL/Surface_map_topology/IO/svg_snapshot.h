@@ -296,10 +296,10 @@ private:
 template <class FaceGraph, class NamedParameters>
 void read_face_graph(const FaceGraph& g, const NamedParameters& np, std::vector<Vec3>& points,
                      std::vector<std::array<int, 3>>& triangles, std::vector<std::size_t>& face_of) {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
   using vertex_descriptor = typename boost::graph_traits<FaceGraph>::vertex_descriptor;
-  auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, g));
   // Unqualified get/put: the overloads for each graph type are found by argument-dependent
   // lookup at instantiation; a qualified CGAL::get would bind to the generic fallbacks

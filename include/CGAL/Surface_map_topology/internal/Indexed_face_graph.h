@@ -37,9 +37,9 @@ public:
   Indexed_face_graph(const FaceGraph& g, bool triangulate = false,
                      const NamedParameters& np = parameters::default_values())
       : graph_(&g) {
-    using parameters::choose_parameter;
-    using parameters::get_parameter;
-    auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, g));
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(vertex_point, g));
     auto vim = CGAL::get_initialized_vertex_index_map(g, np);
 
     vertices_.assign(num_vertices(g), Graph_traits::null_vertex());
