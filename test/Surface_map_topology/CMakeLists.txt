@@ -17,3 +17,11 @@ add_test(NAME install_and_consume
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
+
+# Command-line tools against a corpus of bad inputs (exit codes, messages, no partial output).
+include(${CMAKE_CURRENT_SOURCE_DIR}/tools/tool_tests.cmake OPTIONAL)
+
+# libFuzzer harnesses of the file parsers (built with clang only; see fuzz/CMakeLists.txt).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
