@@ -4,19 +4,10 @@
 // Tests of the layout embedding core (thesis 4.3, 4.5): refinement, constrained shortest
 // paths, the independent validator, the greedy baselines, identical results on Surface_mesh,
 // Polyhedron_3 and OpenMesh, input errors, and the JSON / .lem / .inp round trips.
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polyhedron_3.h>
-#include <CGAL/Polyhedron_items_with_id_3.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 
-#ifdef SMT_HAS_OPENMESH
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-#include <CGAL/boost/graph/graph_traits_PolyMesh_ArrayKernelT.h>
-#endif
+#include "smt_meshes.h" // mesh types: Surface_mesh, Polyhedron, Open_mesh
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/greedy_embedding.h>
@@ -32,16 +23,12 @@
 #include <random>
 
 namespace SMT = CGAL::Surface_map_topology;
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = K::Point_3;
-using Surface_mesh = CGAL::Surface_mesh<Point>;
-using Polyhedron = CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3>;
+using K = smt_test::Kernel;
+using Point = smt_test::Point_3;
+using smt_test::Polyhedron;
+using smt_test::Surface_mesh;
 #ifdef SMT_HAS_OPENMESH
-struct Om_traits : public OpenMesh::DefaultTraits {
-  typedef OpenMesh::Vec3d Point;
-  typedef OpenMesh::Vec3d Normal;
-};
-using Open_mesh = OpenMesh::PolyMesh_ArrayKernelT<Om_traits>;
+using smt_test::Open_mesh;
 #endif
 
 struct Soup {

@@ -157,7 +157,7 @@ inline const Json& json_field(const Json& o, const std::string& k, const std::st
 }
 
 /// Minimal OBJ polygon reader (v and f lines; "f 1/2/3" index forms; negative indices).
-inline void read_obj(const std::string& path, std::vector<internal::layout::Vec3>& pts, std::vector<std::vector<int>>& polys) {
+inline void read_obj(const std::string& path, std::vector<Surface_map_topology::internal::layout::Vec3>& pts, std::vector<std::vector<int>>& polys) {
   std::ifstream in(path);
   if(!in) throw File_error("cannot open " + path);
   std::string line;
@@ -168,7 +168,7 @@ inline void read_obj(const std::string& path, std::vector<internal::layout::Vec3
     std::string tag;
     if(!(ss >> tag) || tag[0] == '#') continue;
     if(tag == "v") {
-      internal::layout::Vec3 p;
+      Surface_map_topology::internal::layout::Vec3 p;
       if(!(ss >> p[0] >> p[1] >> p[2])) throw File_error(path + ":" + std::to_string(ln) + ": malformed vertex");
       pts.push_back(p);
     } else if(tag == "f") {
@@ -186,7 +186,7 @@ inline void read_obj(const std::string& path, std::vector<internal::layout::Vec3
   }
 }
 
-inline std::string obj_text(const internal::layout::Halfedge_mesh& m, const std::vector<std::vector<int>>* lines = nullptr) {
+inline std::string obj_text(const Surface_map_topology::internal::layout::Halfedge_mesh& m, const std::vector<std::vector<int>>* lines = nullptr) {
   std::ostringstream o;
   o << std::setprecision(17);
   for(const auto& p : m.point) o << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
@@ -379,7 +379,7 @@ inline void write_lem(const std::string& lem_path, const Layout_embedding& M) {
 /// original target is that refined mesh), with the layout and landmarks of the `.inp` file.
 inline Layout_embedding read_lem(const std::string& lem_path) {
   using namespace internal_io;
-  using namespace internal::layout;
+  using namespace Surface_map_topology::internal::layout;
   std::ifstream in(lem_path);
   if(!in) throw File_error("cannot open " + lem_path);
   const std::string dir = directory_of(lem_path);
