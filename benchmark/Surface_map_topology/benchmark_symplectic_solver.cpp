@@ -25,37 +25,6 @@ using SMT::Integer_vector;
 
 namespace {
 
-Integer_matrix standard_form(int g) {
-  Integer_matrix J = Integer_matrix::Zero(2 * g, 2 * g);
-  for(int i = 0; i < g; ++i) {
-    J(i, g + i) = 1;
-    J(g + i, i) = -1;
-  }
-  return J;
-}
-
-Integer_matrix random_symplectic(const Integer_matrix& omega, int steps, std::int64_t max_entry, std::mt19937_64& rng) {
-  const int n = static_cast<int>(omega.rows());
-  const Integer_matrix W = SMT::exact_inverse_unimodular(omega);
-  Integer_matrix S = Integer_matrix::Identity(n, n);
-  std::uniform_int_distribution<int> idx(0, n - 1), coin(0, 1), kind(0, 2);
-  for(int s = 0; s < steps; ++s) {
-    Integer_vector v = Integer_vector::Zero(n);
-    const int i = idx(rng);
-    v[i] = 1;
-    const int k = kind(rng);
-    if(k > 0) {
-      int j = idx(rng);
-      if(j == i) j = (i + 1) % n;
-      v[j] = k == 1 ? 1 : -1;
-    }
-    const std::int64_t l = coin(rng) ? 1 : -1;
-    const Integer_matrix next = (Integer_matrix::Identity(n, n) + l * v * (v.transpose() * W)) * S;
-    if(next.cwiseAbs().maxCoeff() <= max_entry) S = next;
-  }
-  return S;
-}
-
 Integer_matrix random_unimodular(int n, int steps, std::mt19937_64& rng) {
   Integer_matrix P = Integer_matrix::Identity(n, n);
   std::uniform_int_distribution<int> idx(0, n - 1), coin(0, 1);
@@ -83,8 +52,8 @@ int main(int argc, char** argv) {
     for(int seed = 0; seed < seeds; ++seed) {
       std::mt19937_64 rng(1000003ull * g + seed);
       const int n = 2 * g;
-      const Integer_matrix J = standard_form(g);
-      const Integer_matrix S = random_symplectic(J, 6 * n, 3, rng);
+      const Integer_matrix J = SMT::standard_symplectic_form(g);
+      const Integer_matrix S = SMT::random_symplectic_matrix(J, 6 * n, 3, rng);
       const Integer_matrix PB = random_unimodular(n, n, rng);
       const Integer_matrix omega_a = J, omega_b = PB.transpose() * J * PB;
       const Integer_matrix truth = PB.transpose() * S; // truth J truth^T = PB^T J PB

@@ -23,42 +23,6 @@ using SMT::Integer_vector;
 
 namespace {
 
-Integer_matrix standard_form(int g) {
-  Integer_matrix J = Integer_matrix::Zero(2 * g, 2 * g);
-  for(int i = 0; i < g; ++i) {
-    J(i, g + i) = 1;
-    J(g + i, i) = -1;
-  }
-  return J;
-}
-
-// Random element S of the symplectic group of `omega` (S omega S^T = omega): a product of
-// transvections I + l v v^T omega^{-1} with v = e_i or e_i +- e_k, l = +-1, keeping entries
-// at most `max_entry` in absolute value.
-Integer_matrix random_symplectic(const Integer_matrix& omega, int steps, std::int64_t max_entry, std::mt19937_64& rng) {
-  const int n = static_cast<int>(omega.rows());
-  const Integer_matrix W = SMT::exact_inverse_unimodular(omega);
-  Integer_matrix S = Integer_matrix::Identity(n, n);
-  std::uniform_int_distribution<int> idx(0, n - 1), coin(0, 1), kind(0, 2);
-  for(int s = 0; s < steps; ++s) {
-    Integer_vector v = Integer_vector::Zero(n);
-    const int i = idx(rng);
-    v[i] = 1;
-    const int k = kind(rng);
-    if(k > 0) {
-      int j = idx(rng);
-      if(j == i) j = (i + 1) % n;
-      v[j] = k == 1 ? 1 : -1;
-    }
-    const std::int64_t l = coin(rng) ? 1 : -1;
-    const Integer_matrix Tv = Integer_matrix::Identity(n, n) + l * v * (v.transpose() * W);
-    const Integer_matrix next = Tv * S;
-    if(next.cwiseAbs().maxCoeff() <= max_entry) S = next;
-  }
-  return S;
-}
-
-// Random unimodular matrix: elementary row additions, a permutation and sign flips.
 Integer_matrix random_unimodular(int n, int steps, std::mt19937_64& rng) {
   Integer_matrix P = Integer_matrix::Identity(n, n);
   std::uniform_int_distribution<int> idx(0, n - 1), coin(0, 1);
@@ -98,9 +62,9 @@ Instance make_instance(int g, bool standard, bool identity_gram, double noise, s
                        std::int64_t max_entry = 3) {
   std::mt19937_64 rng(seed);
   const int n = 2 * g;
-  const Integer_matrix J = standard_form(g);
+  const Integer_matrix J = SMT::standard_symplectic_form(g);
   Instance in;
-  const Integer_matrix S = random_symplectic(J, 6 * n, max_entry, rng);
+  const Integer_matrix S = SMT::random_symplectic_matrix(J, 6 * n, max_entry, rng);
   if(standard) {
     in.omega_a = J;
     in.omega_b = J;
@@ -207,9 +171,9 @@ void test_symplectic_basis() {
     for(std::uint64_t seed = 1; seed <= 3; ++seed) {
       std::mt19937_64 rng(seed * 31 + g);
       const Integer_matrix P = random_unimodular(2 * g, 4 * g, rng);
-      const Integer_matrix omega = P.transpose() * standard_form(g) * P;
+      const Integer_matrix omega = P.transpose() * SMT::standard_symplectic_form(g) * P;
       const Integer_matrix S = SMT::internal::symplectic_basis(omega);
-      SMT_CHECK(S * omega * S.transpose() == standard_form(g));
+      SMT_CHECK(S * omega * S.transpose() == SMT::standard_symplectic_form(g));
     }
 }
 
@@ -392,7 +356,7 @@ void test_brute_force_genus2() {
 // A target whose rounding is singular (hence not symplectic) still yields the proven optimum.
 void test_rounding_not_symplectic() {
   Instance in;
-  in.omega_a = in.omega_b = standard_form(1);
+  in.omega_a = in.omega_b = SMT::standard_symplectic_form(1);
   in.G = Eigen::MatrixXd::Identity(2, 2);
   in.T.resize(2, 2);
   in.T << 1.0, 0.6, 0.0, 0.45; // rounds to [[1,1],[0,0]], determinant 0
@@ -424,10 +388,10 @@ void test_time_limit() {
   std::mt19937_64 rng(77);
   const int g = 4, n = 8;
   Instance in;
-  in.omega_a = standard_form(g);
+  in.omega_a = SMT::standard_symplectic_form(g);
   std::mt19937_64 rng2(78);
   const Integer_matrix P = random_unimodular(n, 20, rng2);
-  in.omega_b = P.transpose() * standard_form(g) * P;
+  in.omega_b = P.transpose() * SMT::standard_symplectic_form(g) * P;
   in.G = random_spd(n, 20.0, rng);
   std::uniform_real_distribution<double> U(-6.0, 6.0);
   in.T.resize(n, n);
@@ -527,7 +491,7 @@ void test_bad_input() {
   SMT_CHECK_THROWS(SMT::Invalid_input, SMT::solve_symplectic_matching(in.G, in.T, singular, in.omega_b, p),
                    "not unimodular (determinant 0");
   SMT_CHECK_THROWS(SMT::Invalid_input,
-                   SMT::solve_symplectic_matching(in.G, in.T, standard_form(3), in.omega_b, p),
+                   SMT::solve_symplectic_matching(in.G, in.T, SMT::standard_symplectic_form(3), in.omega_b, p),
                    "omega_a has size 6 x 6, expected 4 x 4");
   SMT_CHECK_THROWS(SMT::Invalid_input,
                    SMT::solve_symplectic_matching(in.G, in.T.leftCols(3), in.omega_a, in.omega_b, p),

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -186,6 +187,46 @@ inline bool is_dual_symplectic(const Integer_matrix& Mbar, const Integer_matrix&
   const internal::Exact_matrix lhs =
       internal::exact_product(internal::exact_product(e, internal::to_exact(omega_a)), internal::exact_transpose(e));
   return lhs == internal::to_exact(omega_b);
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// The standard symplectic form J = [[0, I], [-I, 0]] of genus g (2g x 2g).
+inline Integer_matrix standard_symplectic_form(int g) {
+  Integer_matrix J = Integer_matrix::Zero(2 * g, 2 * g);
+  for(int i = 0; i < g; ++i) {
+    J(i, g + i) = 1;
+    J(g + i, i) = -1;
+  }
+  return J;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// A random element S of the symplectic group of `omega` (S omega S^T = omega): a product of
+/// `steps` transvections I + l v v^T omega^{-1} with v = e_i or e_i +- e_k and l = +-1, keeping
+/// entries at most `max_entry` in absolute value (a step that would exceed it is skipped).
+/// For tests and benchmarks; deterministic for a given generator state.
+/// \tparam Random a uniform random bit generator such as std::mt19937_64
+template <class Random>
+Integer_matrix random_symplectic_matrix(const Integer_matrix& omega, int steps, std::int64_t max_entry, Random& rng) {
+  const int n = static_cast<int>(omega.rows());
+  const Integer_matrix W = exact_inverse_unimodular(omega);
+  Integer_matrix S = Integer_matrix::Identity(n, n);
+  std::uniform_int_distribution<int> idx(0, n - 1), coin(0, 1), kind(0, 2);
+  for(int s = 0; s < steps; ++s) {
+    Integer_vector v = Integer_vector::Zero(n);
+    const int i = idx(rng);
+    v[i] = 1;
+    const int k = kind(rng);
+    if(k > 0) {
+      int j = idx(rng);
+      if(j == i) j = (i + 1) % n;
+      v[j] = k == 1 ? 1 : -1;
+    }
+    const std::int64_t l = coin(rng) ? 1 : -1;
+    const Integer_matrix next = (Integer_matrix::Identity(n, n) + l * v * (v.transpose() * W)) * S;
+    if(next.cwiseAbs().maxCoeff() <= max_entry) S = next;
+  }
+  return S;
 }
 
 /// \ingroup PkgSurfaceMapTopologyRef
