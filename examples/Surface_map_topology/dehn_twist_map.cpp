@@ -104,6 +104,8 @@ int run(int argc, char** argv) {
   const SMT::Vertex_to_point_map G = twist->compose(F, direction);
   std::size_t moved = 0;
   for(std::size_t v = 0; v < G.points().size(); ++v) moved += G.point(v) != F.point(v);
+  smt_tool::Output_files outputs; // a failed --svg removes the map written before it
+  outputs.add(args.value("--output-vtpm"));
   SMT::IO::write_vertex_to_point_map(args.value("--output-vtpm"), G); // atomic: temporary file + rename
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -119,8 +121,10 @@ int run(int argc, char** argv) {
         svg.add_polyline({F.position(v), G.position(v)}, "#1f77b4", 1.0, false);
         svg.add_marker(G.position(v), "#1f77b4", 1.5);
       }
+    outputs.add(args.value("--svg"));
     svg.write_file(args.value("--svg"));
   }
+  outputs.commit();
   if(args.flag("--json")) {
     smt_tool::Json_object json;
     json.add("source", args.value("--source"))

@@ -4,6 +4,8 @@
 // Command-line tool: embeds a layout (polygon mesh) into a triangle mesh with landmarks
 // (thesis ch. 4) by branch-and-bound (4.4, default) or one of the greedy baselines, validates the result independently and
 // writes it (JSON, reference .lem/.inp, OBJ polylines, SVG snapshot).
+#include "smt_tool.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -220,9 +222,13 @@ int main(int argc, char** argv) {
       for(const auto& e : v.errors) std::cerr << "  " << e << std::endl;
       if(!r.warning.empty()) std::cerr << "embed_layout: warning: " << r.warning << std::endl;
     }
+    // A failed output removes the outputs written before it (no partial results).
+    smt_tool::Output_files outputs;
     if(ok && !output_dir.empty()) {
       std::filesystem::create_directories(output_dir);
       const std::string base = output_dir + "/embedding";
+      for(const char* file : {".json", ".lem", ".inp", "_layout.obj", "_target_input.obj", "_target.obj", ".obj"})
+        outputs.add(base + file); // the files write_lem() writes beside the others
       SMT::IO::write_embedding_json(base + ".json", r.embedding);
       SMT::IO::write_lem(base + ".lem", r.embedding);
       SMT::IO::write_embedding_obj(base + ".obj", r.embedding);
@@ -241,8 +247,10 @@ int main(int argc, char** argv) {
           svg.add_polyline(r.embedding.path_points(e), SMT::IO::palette_color(static_cast<std::size_t>(e)), 2.0);
       for(int l = 0; l < r.embedding.number_of_layout_vertices(); ++l)
         svg.add_marker(m.point[r.embedding.landmark(l)], "#000000", 4.0, std::to_string(l));
+      outputs.add(svg_file);
       svg.write_file(svg_file);
     }
+    outputs.commit();
     if(json) {
       std::cout << "{\"method\": " << json_string(method) << ", \"status\": " << json_string(ok ? "ok" : "no_solution")
                 << ", \"message\": " << json_string(r.status) << ", \"cost\": " << json_number(ok ? r.cost : NAN)

@@ -306,6 +306,23 @@ void test_cohomology(const std::string& name, double max_coclosed) {
   }
 }
 
+// Genus 0: empty bases everywhere, no crash (H_1 = H^1 = 0).
+void test_genus_zero() {
+  const std::string path = smt_test::cgal_mesh("sphere.off");
+  if(path.empty()) return smt_test::skip("sphere.off");
+  Surface_mesh sphere;
+  read(path, sphere);
+  const auto basis = SMT::compute_homology_basis(sphere);
+  SMT_CHECK_EQ(basis.size(), std::size_t(0));
+  SMT_CHECK_EQ(SMT::intersection_form(basis).size(), Eigen::Index(0));
+  SMT_CHECK_EQ(SMT::combinatorial_cohomology_basis(basis).cols(), Eigen::Index(0));
+  const SMT::Harmonic_basis hb = SMT::harmonic_cohomology_basis(basis);
+  SMT_CHECK_EQ(hb.forms.cols(), Eigen::Index(0));
+  SMT_CHECK_EQ(hb.forms.rows(), Eigen::Index(basis.indexed_mesh().num_edges()));
+  const SMT::Periodic_fields z = SMT::encode_periodic(basis.indexed_mesh(), hb.forms, 0);
+  SMT_CHECK_EQ(SMT::decode_periodic(basis.indexed_mesh(), z).forms.cols(), Eigen::Index(0));
+}
+
 void test_periodic_guard() {
   Surface_mesh torus;
   smt_test::build_mesh(smt_test::torus_soup(10, 6), torus);
@@ -391,6 +408,7 @@ int main() {
   test_cohomology("eight.off", 1e-8);
   test_cohomology("elephant.off", 1e-8);
   test_cohomology("refined_elephant.off", 1e-7);
+  test_genus_zero();
   test_periodic_guard();
   test_degenerate_triangles();
   test_bad_input();

@@ -8,6 +8,7 @@
 #include <CGAL/Surface_map_topology/exceptions.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <iomanip>
@@ -160,6 +161,28 @@ public:
 private:
   std::vector<std::pair<std::string, std::string>> items_;
   std::vector<std::string> merged_;
+};
+
+/// The output files of one run: each file is registered before it is written, and unless the
+/// run calls `commit()`, all of them are removed when the object goes out of scope (for example
+/// when a later output fails), so that a failed run leaves no partial output.
+class Output_files {
+public:
+  Output_files() = default;
+  Output_files(const Output_files&) = delete;
+  Output_files& operator=(const Output_files&) = delete;
+  ~Output_files() {
+    if(committed_) return;
+    for(auto it = written_.rbegin(); it != written_.rend(); ++it) std::remove(it->c_str());
+  }
+  /// Records a file the run is about to write.
+  void add(const std::string& path) { written_.push_back(path); }
+  /// All outputs were written: keep them.
+  void commit() { committed_ = true; }
+
+private:
+  std::vector<std::string> written_;
+  bool committed_ = false;
 };
 
 /// Runs a tool's body and turns errors into messages and exit codes: usage errors and input

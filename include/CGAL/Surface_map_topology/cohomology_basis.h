@@ -188,6 +188,10 @@ Harmonic_basis harmonic_cohomology_basis(const Homology_basis<FaceGraph>& basis)
   const internal::Indexed_mesh& m = basis.indexed_mesh();
   internal::require_closed_surface(m, "harmonic cohomology basis");
   Harmonic_basis result;
+  if(basis.size() == 0) { // genus 0: H^1 = 0, the basis is empty
+    result.forms = Eigen::MatrixXd::Zero(m.num_edges(), 0);
+    return result;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const Eigen::MatrixXd a = combinatorial_cohomology_basis(basis).template cast<double>();
   internal::Cotangent_weights cot = internal::cotangent_weights(m);

@@ -82,9 +82,9 @@ smt_tool_case(hb_open_mesh        homology_basis 1 "mesh has 1 boundary cycle (f
 smt_tool_case(hb_wrong_extension_xyz homology_basis 1 "points.xyz: unsupported mesh format 'xyz' (expected off, obj, ply or stl)"                 ${SVG} ${BAD}/points.xyz --svg ${SVG})
 smt_tool_case(hb_truncated        homology_basis 1 "truncated.off: file ends after 3 of 4 vertices"                                              ${SVG} ${BAD}/truncated.off --svg ${SVG})
 smt_tool_case(hb_two_components   homology_basis 1 "mesh has 2 connected components; homology basis needs a connected surface"                  ${SVG} ${BAD}/two_components.off --svg ${SVG})
-# data/bad/isolated_vertex.off is missing here on purpose: homology_basis crashes on it (and on
-# every closed genus-0 mesh) in harmonic_cohomology_basis; add the row once that is fixed:
-#   smt_tool_case(hb_isolated_vertex homology_basis 0 "" "" ${BAD}/isolated_vertex.off)
+# Genus 0 (isolated vertices ignored): an empty basis, exit 0.
+smt_tool_case(hb_isolated_vertex homology_basis 0 "stdout:genus 0" "" ${BAD}/isolated_vertex.off)
+smt_tool_case(hb_octahedron_genus0 homology_basis 0 "stdout:genus 0" "+${SVG}" ${OCTA} --svg ${SVG})
 smt_tool_case(hb_missing_file     homology_basis 1 "does_not_exist.off: cannot open file"                                                        ${SVG} ${BAD}/does_not_exist.off --svg ${SVG})
 smt_tool_case(hb_wrong_extension_txt homology_basis 1 "torus_6x4.txt: unsupported mesh format 'txt'"                                             ${SVG} ${TD}/torus_6x4.txt --svg ${SVG})
 smt_tool_case(hb_duplicate_vertices homology_basis 1 "mesh has 1 boundary cycle (first at vertex 0)"                                             ${SVG} ${TD}/duplicate_vertices.off --svg ${SVG})
@@ -169,8 +169,7 @@ smt_tool_case(el_unknown_method      embed_layout 1 "unknown method 'foo'"      
 smt_tool_case(el_landmarks_and_inp   embed_layout 1 "give --landmarks or --inp, not both"                                                       ${EGONE} ${ES} --landmarks ${TD}/tetra_sphere.landmarks --inp ${TD}/none.inp ${EOUT})
 smt_tool_case(el_svg_unwritable      embed_layout 1 "(does the folder exist and is it writable?)"                                               @WORK@/blocker/out.svg ${ES} --landmarks ${TD}/tetra_sphere.landmarks --method greedy --svg @WORK@/blocker/out.svg --quiet)
 smt_tool_case(el_output_unwritable   embed_layout 1 "cannot create directories"                                                                 "${SVG}|@WORK@/blocker/out" ${ES} --landmarks ${TD}/tetra_sphere.landmarks --method greedy --svg ${SVG} --output @WORK@/blocker/out --quiet)
-# Missing on purpose (fails today): --output @WORK@/out with an unwritable --svg exits 1 but leaves
-# the seven @WORK@/out/embedding* files behind.
+smt_tool_case(el_svg_unwritable_after_output embed_layout 1 "(does the folder exist and is it writable?)"                                   "@WORK@/out/embedding.json|@WORK@/out/embedding.lem|@WORK@/out/embedding.obj|@WORK@/out/embedding_target.obj" ${ES} --landmarks ${TD}/tetra_sphere.landmarks --method greedy --output @WORK@/out --svg @WORK@/blocker/out.svg --quiet)
 smt_tool_case(el_greedy_ok           embed_layout 0 ""                                                                                          "+${SVG}|+@WORK@/out/embedding.json" ${ES} --landmarks ${TD}/tetra_sphere.landmarks --method greedy ${EOUT})
 
 # --- homology_constrained_path ----------------------------------------------------------------
@@ -199,8 +198,7 @@ smt_tool_case(dtm_output_unwritable  dehn_twist_map 1 "blocker/g.vtpm: cannot cr
 smt_tool_case(dtm_output_missing     dehn_twist_map 1 "--output-vtpm is required"                                                               "" ${DT} --loop 0)
 smt_tool_case(dtm_vtpm_nan           dehn_twist_map 1 "nan.vtpm:6: barycentric weights (nan, 0.1) are not finite"                               ${DGONE} --source ${TORUS} --target ${TORUS} --vtpm ${MAPS}/nan.vtpm --loop 0 ${DOUT})
 smt_tool_case(dtm_vtpm_target_mismatch dehn_twist_map 1 "torus_6x4.vtpm:2: header says 24 target vertices, the target mesh has 6"               ${DGONE} --source ${TORUS} --target ${OCTA} --vtpm ${TORUS_MAP} --loop 0 ${DOUT})
-# Missing on purpose (fails today): --output-vtpm @WORK@/g.vtpm with an unwritable --svg exits 1
-# but leaves g.vtpm behind.
+smt_tool_case(dtm_svg_unwritable_after_vtpm dehn_twist_map 1 "(does the folder exist and is it writable?)" @WORK@/g.vtpm ${DT} --loop 0 --output-vtpm @WORK@/g.vtpm --svg @WORK@/blocker/x.svg --quiet)
 smt_tool_case(dtm_ok                 dehn_twist_map 0 ""                                                                                        "+@WORK@/g.vtpm|+${SVG}" ${DT} --loop 0 ${DOUT} --quiet)
 
 # --- functional_map_homology ------------------------------------------------------------------
