@@ -18,6 +18,8 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -61,7 +63,15 @@ private:
   void skip() { while(i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_; }
   bool eat(char c) { skip(); if(i_ < s_.size() && s_[i_] == c) { ++i_; return true; } return false; }
   void expect(char c) { if(!eat(c)) fail(std::string("expected '") + c + "'"); }
+  // Nesting guard: the parser is recursive, and no file of ours nests deeper than a few levels.
+  struct Depth {
+    int& depth;
+    explicit Depth(int& d) : depth(d) { ++depth; }
+    ~Depth() { --depth; }
+  };
   Json value() {
+    const Depth guard(depth_);
+    if(depth_ > 256) fail("nesting deeper than 256 levels");
     skip();
     if(i_ >= s_.size()) fail("unexpected end of file");
     Json v;
@@ -109,6 +119,7 @@ private:
   const std::string& s_;
   std::string file_;
   std::size_t i_ = 0;
+  int depth_ = 0;
 };
 
 inline std::string read_text(const std::string& path) {
@@ -145,8 +156,10 @@ inline void write_text(const std::string& path, const std::string& text) {
 }
 
 inline int json_int(const Json& v, const std::string& file, const std::string& what) {
-  if(v.kind != Json::number_k || v.number != static_cast<double>(static_cast<long long>(v.number)))
-    throw File_error(file + ": " + what + " is not an integer");
+  // Range check first: casting a non-finite or huge double to an integer is undefined.
+  if(v.kind != Json::number_k || !(std::abs(v.number) <= std::numeric_limits<int>::max()) ||
+     v.number != std::floor(v.number))
+    throw File_error(file + ": " + what + " is not an integer in the range of int");
   return static_cast<int>(v.number);
 }
 

@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <locale>
 #include <sstream>
@@ -486,6 +487,16 @@ inline Eigen::MatrixXd read_matrix(const std::string& path, long expected_rows =
   }
   if(dims[0] > 0 && dims[1] > std::numeric_limits<Eigen::Index>::max() / 8 / dims[0])
     throw File_error(internal::at_line(path, size_line) + "matrix size is too large");
+  // Every value takes at least two bytes (a digit and a separator): a header that promises more
+  // values than the file can hold is refused before anything is allocated.
+  std::error_code size_error;
+  const auto file_bytes = std::filesystem::file_size(path, size_error);
+  if(!size_error && dims[0] > 0 && static_cast<unsigned long long>(dims[1]) > (file_bytes / 2 + 1) / static_cast<unsigned long long>(dims[0])) {
+    std::ostringstream s;
+    s << internal::at_line(path, size_line) << "header says " << dims[0] << " x " << dims[1] << " values, but the file has only "
+      << file_bytes << " bytes";
+    throw File_error(s.str());
+  }
   Eigen::MatrixXd m(dims[0], dims[1]);
   const long total = dims[0] * dims[1];
   for(long k = 0; k < total; ++k) {

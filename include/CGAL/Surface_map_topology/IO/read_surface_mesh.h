@@ -18,6 +18,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <limits>
 #include <cctype>
 #include <fstream>
 #include <sstream>
@@ -60,11 +62,13 @@ inline bool parse_double(const std::string& token, double& value) {
   return end == token.c_str() + token.size();
 }
 
+// Parses an integer; fails on overflow (strtol would clamp it silently).
 inline bool parse_int(const std::string& token, long& value) {
   if(token.empty()) return false;
   char* end = nullptr;
+  errno = 0;
   value = std::strtol(token.c_str(), &end, 10);
-  return end == token.c_str() + token.size();
+  return end == token.c_str() + token.size() && errno != ERANGE;
 }
 
 // Reads the next line that is not blank or a comment; returns false at the end of the file.
@@ -73,7 +77,9 @@ inline bool next_content_line(std::istream& in, std::string& line, std::size_t& 
     ++number;
     const std::size_t hash = line.find('#');
     if(hash != std::string::npos) line.erase(hash);
-    if(line.find_first_not_of(" \t\r") != std::string::npos) return true;
+    // Content means a character that is not white space of any kind (\f and \v included),
+    // so that tokens() of a content line is never empty.
+    if(std::any_of(line.begin(), line.end(), [](unsigned char c) { return !std::isspace(c); })) return true;
   }
   return false;
 }
@@ -108,16 +114,21 @@ inline Polygon_soup read_off(std::istream& in, const std::string& path) {
   long nv = 0, nf = 0;
   if(t.size() < 2 || !parse_int(t[0], nv) || !parse_int(t[1], nf) || nv < 0 || nf < 0)
     throw File_error(at_line(path, n) + "expected 'vertices faces edges' counts");
-  soup.points.resize(static_cast<std::size_t>(nv));
+  if(nv > std::numeric_limits<int>::max() || nf > std::numeric_limits<int>::max())
+    throw File_error(at_line(path, n) + "vertex or face count too large");
+  // Storage grows with what is actually read: a header must not make us allocate terabytes.
+  constexpr long chunk = 1 << 20;
+  soup.points.reserve(static_cast<std::size_t>(std::min(nv, chunk)));
   for(long v = 0; v < nv; ++v) {
     if(!next_content_line(in, line, n)) {
       std::ostringstream s;
       s << path << ": file ends after " << v << " of " << nv << " vertices";
       throw File_error(s.str());
     }
-    read_point(tokens(line), 0, at_line(path, n), soup.points[static_cast<std::size_t>(v)]);
+    soup.points.emplace_back();
+    read_point(tokens(line), 0, at_line(path, n), soup.points.back());
   }
-  soup.polygons.resize(static_cast<std::size_t>(nf));
+  soup.polygons.reserve(static_cast<std::size_t>(std::min(nf, chunk)));
   for(long f = 0; f < nf; ++f) {
     if(!next_content_line(in, line, n)) {
       std::ostringstream s;
@@ -128,7 +139,8 @@ inline Polygon_soup read_off(std::istream& in, const std::string& path) {
     long k = 0;
     if(!parse_int(t[0], k) || k < 3 || t.size() < static_cast<std::size_t>(k) + 1)
       throw File_error(at_line(path, n) + "expected a face: a vertex count of at least 3 and that many indices");
-    auto& polygon = soup.polygons[static_cast<std::size_t>(f)];
+    soup.polygons.emplace_back();
+    auto& polygon = soup.polygons.back();
     for(long i = 1; i <= k; ++i) {
       long index = 0;
       if(!parse_int(t[i], index)) throw File_error(at_line(path, n) + "cannot read vertex index '" + t[i] + "'");
