@@ -164,11 +164,8 @@ SMT::Integer_matrix change_of_basis(const SMT::Homology_basis<Mesh>& a, const SM
 
 void test_identity_with_two_base_vertices() {
   for(const std::string name : {"eight.off", "elephant.off"}) {
-    const std::string path = smt_test::cgal_mesh(name);
-    if(path.empty()) {
-      smt_test::skip(name);
-      continue;
-    }
+    const std::string path = smt_test::cgal_mesh_or_skip(name);
+    if(path.empty()) continue;
     Surface_mesh mesh;
     SMT::IO::read_surface_mesh(path, mesh);
     for(int base_b : {0, 101, 211}) {

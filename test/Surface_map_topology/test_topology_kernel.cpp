@@ -64,11 +64,8 @@ void test_genus_on_cgal_meshes() {
       {"sphere.off", 0}, {"knot1.off", 1}, {"eight.off", 2}, {"elephant.off", 3},
       {"anchor.off", 4}, {"couplingdown.off", 9}, {"turbine.off", 11}};
   for(const auto& [name, expected] : meshes) {
-    const std::string path = smt_test::cgal_mesh(name);
-    if(path.empty()) {
-      smt_test::skip("CGAL sample mesh " + name);
-      continue;
-    }
+    const std::string path = smt_test::cgal_mesh_or_skip(name);
+    if(path.empty()) continue;
     Surface_mesh sm;
     Polyhedron poly;
     SMT_CHECK(read(path, sm));
@@ -191,11 +188,8 @@ void test_bilinearity() {
   smt_test::build_mesh(smt_test::torus_soup(9, 5), torus);
   check_bilinearity(torus, "torus");
   for(const std::string name : {"eight.off", "anchor.off", "elephant.off"}) {
-    const std::string path = smt_test::cgal_mesh(name);
-    if(path.empty()) {
-      smt_test::skip(name);
-      continue;
-    }
+    const std::string path = smt_test::cgal_mesh_or_skip(name);
+    if(path.empty()) continue;
     Surface_mesh sm;
     read(path, sm);
     check_bilinearity(sm, name);
@@ -231,11 +225,8 @@ void test_homotopy_oracle() {
   smt_test::build_mesh(smt_test::torus_soup(8, 5), torus);
   check_loops_with_oracle(torus, "torus");
   for(const std::string name : {"eight.off", "anchor.off", "knot1.off", "elephant.off"}) {
-    const std::string path = smt_test::cgal_mesh(name);
-    if(path.empty()) {
-      smt_test::skip(name);
-      continue;
-    }
+    const std::string path = smt_test::cgal_mesh_or_skip(name);
+    if(path.empty()) continue;
     Surface_mesh sm;
     read(path, sm);
     check_loops_with_oracle(sm, name);

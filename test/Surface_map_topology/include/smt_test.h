@@ -60,6 +60,13 @@ inline std::string cgal_mesh(const std::string& name) {
   return in ? path : std::string();
 }
 
+/// Path of a CGAL sample mesh, or "" after recording that the checks that need it are skipped.
+inline std::string cgal_mesh_or_skip(const std::string& name) {
+  const std::string path = cgal_mesh(name);
+  if(path.empty()) skip("CGAL sample mesh " + name);
+  return path;
+}
+
 /// Path of a file of the shared reference data ("homology_inference/donut.obj"), or "".
 inline std::string shared_data(const std::string& name) {
   std::string path = std::string(SMT_SHARED_DATA_DIR) + "/" + name;
