@@ -299,10 +299,13 @@ inline Eigen::SparseMatrix<double> interpolation_system(const Indexed_mesh& m, c
 /// solved for the real and imaginary parts of all columns together. A regularization of 1e-12
 /// times the mean diagonal keeps the matrix definite when a component of B has no sample
 /// (its values are then 0 and counted as weak).
+/// `st` is reset and filled; `source_vertices` is recorded in it.
 inline Periodic_fields harmonic_interpolation(const Indexed_mesh& target, const std::vector<Fit_sample>& samples,
                                               const Periodic_fields& z_a, const Interpolation_options& options,
-                                              Transfer_statistics& st) {
+                                              std::size_t source_vertices, Transfer_statistics& st) {
   const auto t0 = std::chrono::steady_clock::now();
+  st = Transfer_statistics();
+  st.source_vertices = source_vertices;
   const double lambda = options.smoothness_weight;
   if(!(lambda > 0) || !std::isfinite(lambda)) {
     std::ostringstream s;
@@ -592,9 +595,7 @@ public:
     samples.reserve(mapped_);
     for(std::size_t v = 0; v < points_.size(); ++v)
       if(points_[v].is_mapped()) samples.push_back({triangle(v), weights(v), static_cast<int>(v)});
-    stats = Transfer_statistics();
-    stats.source_vertices = source_vertices_;
-    return internal::harmonic_interpolation(*target_, samples, z_on_a, options_, stats);
+    return internal::harmonic_interpolation(*target_, samples, z_on_a, options_, source_vertices_, stats);
   }
   Periodic_fields transfer(const Periodic_fields& z_on_a) const {
     Transfer_statistics stats;
@@ -676,9 +677,7 @@ public:
     std::vector<internal::Fit_sample> samples;
     for(std::size_t i = 0; i < source_.size(); ++i)
       samples.push_back({{target_ids_[i], target_ids_[i], target_ids_[i]}, {1.0, 0.0, 0.0}, source_[i]});
-    stats = Transfer_statistics();
-    stats.source_vertices = source_vertices_;
-    return internal::harmonic_interpolation(*target_, samples, z_on_a, options_, stats);
+    return internal::harmonic_interpolation(*target_, samples, z_on_a, options_, source_vertices_, stats);
   }
   Periodic_fields transfer(const Periodic_fields& z_on_a) const {
     Transfer_statistics stats;
