@@ -267,6 +267,25 @@ public:
     return split(Mesh::edge(h));
   }
 
+  /// Splits the unembedded interior target edge between adjacent vertices `u` and `v` at the
+  /// point `(1 - t) p(u) + t p(v)`, `0 < t < 1`, and returns the new vertex (numbered as by
+  /// `split_target_edge()`). Used to insert smoothed paths that cross edges at arbitrary
+  /// positions (thesis 4.3.4, Fig. 4.7c).
+  int split_target_edge_at(int u, int v, double t) {
+    const int h = mesh_.find_halfedge(u, v);
+    if(h < 0) throw Invalid_input("split_target_edge_at: vertices " + std::to_string(u) + " and " + std::to_string(v) + " are not adjacent");
+    if(edge_path_[Mesh::edge(h)] >= 0) throw Invalid_input("split_target_edge_at: the edge is embedded");
+    if(mesh_.is_boundary_edge(Mesh::edge(h))) throw Invalid_input("split_target_edge_at: the edge is on the boundary");
+    if(!(t > 0 && t < 1)) throw Invalid_input("split_target_edge_at: parameter " + std::to_string(t) + " is not in (0, 1)");
+    using internal::layout::vadd;
+    using internal::layout::vscale;
+    const int m = mesh_.split_edge_at(Mesh::edge(h), vadd(vscale(mesh_.point[u], 1 - t), vscale(mesh_.point[v], t)));
+    vertex_landmark_.push_back(-1);
+    vertex_path_.push_back(-1);
+    edge_path_.resize(mesh_.number_of_edges(), -1);
+    return m;
+  }
+
   /// Removes the path of `layout_edge` (the refinement stays). Used by retracing (Praun's
   /// final geodesic pass) and by tentative insertions.
   void remove_path(int layout_edge) {

@@ -94,6 +94,12 @@ struct Halfedge_mesh {
   /// face[2e+1]) are appended, and faces |F|, |F|+1 are appended. Every other element keeps
   /// its index. Returns the new vertex.
   int split_edge(int e) {
+    return split_edge_at(e, vscale(vadd(point[to[2 * e + 1]], point[to[2 * e]]), 0.5));
+  }
+
+  /// Splits interior edge `e` like `split_edge()`, with the new vertex at position `p` (a point
+  /// of the edge, e.g. where a smoothed path crosses it, thesis 4.3.4 Fig. 4.7c). Same numbering.
+  int split_edge_at(int e, const Vec3& p) {
     const int h0 = 2 * e, h1 = 2 * e + 1;
     if(face[h0] < 0 || face[h1] < 0)
       throw Error("internal error: split of a boundary edge " + std::to_string(e));
@@ -107,7 +113,7 @@ struct Halfedge_mesh {
     const int h2 = H, h3 = H + 1, h4 = H + 2, h5 = H + 3, h6 = H + 4, h7 = H + 5;
     const int g0 = number_of_faces(), g1 = g0 + 1;
     to.resize(H + 6); next.resize(H + 6); prev.resize(H + 6); face.resize(H + 6);
-    point.push_back(vscale(vadd(point[a], point[b]), 0.5));
+    point.push_back(p);
     vertex_out.push_back(h2);
     parent_a.push_back(a);
     parent_b.push_back(b);
