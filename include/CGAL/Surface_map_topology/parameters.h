@@ -27,6 +27,8 @@ namespace internal_np {
   X(time_limit_t, time_limit)               /* seconds */                                            \
   X(relative_gap_t, relative_gap)           /* optimality gap at which a search may stop */          \
   X(progress_t, progress)                   /* print progress to stderr */                           \
+  X(length_tolerance_t, length_tolerance)   /* relative length a path may gain (smoothing) */         \
+  X(parametrization_weights_t, parametrization_weights) /* Parametrization_weights of a solve */  \
   X(objective_t, objective)                 /* which objective an optimizer uses */                  \
   X(smoothness_weight_t, smoothness_weight) /* weight of a regularizing Laplacian term */            \
   X(seed_t, seed)                           /* seed of a pseudo-random generator */                  \
