@@ -1,0 +1,213 @@
+// Tests of the disk patch parametrization (patch_parametrization.h), the surface maps from
+// compatible layouts (surface_map_from_layouts.h, thesis 4.5.4) and the quad meshing with a
+// prescribed base complex (quad_mesh_from_layout.h, thesis 4.5.3), on Surface_mesh,
+// Polyhedron_3 and OpenMesh.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "smt_meshes.h"
+#include "smt_test.h"
+
+#include <CGAL/Surface_map_topology/patch_parametrization.h>
+#include <CGAL/Surface_map_topology/greedy_embedding.h>
+#include <CGAL/Surface_map_topology/IO/read_surface_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace SMT = CGAL::Surface_map_topology;
+using smt_test::Polyhedron;
+using smt_test::Surface_mesh;
+#ifdef SMT_HAS_OPENMESH
+using smt_test::Open_mesh;
+#endif
+
+// Builds any of the three mesh types from a soup, keeping double coordinates (CGAL's generic
+// builder goes through float points for OpenMesh).
+template <class Mesh>
+static void build(const SMT::IO::Polygon_soup& s, Mesh& m) {
+  smt_test::build_mesh(s, m);
+}
+#ifdef SMT_HAS_OPENMESH
+static void build(const SMT::IO::Polygon_soup& s, Open_mesh& m) {
+  std::vector<Open_mesh::VertexHandle> vh;
+  for(const auto& p : s.points) vh.push_back(m.add_vertex(OpenMesh::Vec3d(p[0], p[1], p[2])));
+  for(const auto& poly : s.polygons) {
+    std::vector<Open_mesh::VertexHandle> f;
+    for(int i : poly) f.push_back(vh[static_cast<std::size_t>(i)]);
+    m.add_face(f);
+  }
+}
+#endif
+
+// ------------------------------------------------------------------------------------------
+// A bumpy n x n grid over [0,1]^2: a disk with the four grid corners as corners.
+static SMT::IO::Polygon_soup bumpy_grid(int n) {
+  SMT::IO::Polygon_soup s;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) {
+      const double x = double(i) / n, y = double(j) / n;
+      s.points.push_back({x, y, 0.3 * std::sin(3 * x) * std::cos(2 * y)});
+    }
+  auto id = [n](int i, int j) { return j * (n + 1) + i; };
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      s.polygons.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      s.polygons.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return s;
+}
+
+template <class Mesh>
+static SMT::Patch_parametrization grid_parametrization(int n, SMT::Parametrization_weights w) {
+  Mesh m;
+  build(bumpy_grid(n), m);
+  using vd = typename boost::graph_traits<Mesh>::vertex_descriptor;
+  std::vector<vd> vs(vertices(m).begin(), vertices(m).end());
+  std::vector<typename boost::graph_traits<Mesh>::face_descriptor> fs(faces(m).begin(), faces(m).end());
+  const std::vector<vd> corners = {vs[0], vs[n], vs[(n + 1) * (n + 1) - 1], vs[n * (n + 1)]};
+  SMT::Parametrization_options o;
+  o.weights = w;
+  return SMT::parametrize_patch(m, fs, corners, SMT::unit_square(), o);
+}
+
+static void test_grid_parametrization() {
+  const int n = 12;
+  for(auto w : {SMT::Parametrization_weights::uniform, SMT::Parametrization_weights::mean_value,
+                SMT::Parametrization_weights::cotangent}) {
+    const SMT::Patch_parametrization p = grid_parametrization<Surface_mesh>(n, w);
+    SMT_CHECK_EQ(p.number_of_vertices(), (n + 1) * (n + 1));
+    SMT_CHECK_EQ(p.boundary.size(), std::size_t(4 * n));
+    SMT_CHECK(p.is_injective());
+    SMT_CHECK_EQ(p.inverted_faces, std::size_t(0));
+    // Corners exactly on the square's vertices, boundary on its sides.
+    SMT_CHECK(p.uv_of(0) == (SMT::Uv{{0., 0.}}));
+    SMT_CHECK(p.uv_of(n) == (SMT::Uv{{1., 0.}}));
+    bool on_sides = true;
+    for(int b : p.boundary) {
+      const SMT::Uv& q = p.uv[b];
+      on_sides = on_sides && (q[0] == 0 || q[0] == 1 || q[1] == 0 || q[1] == 1);
+    }
+    SMT_CHECK(on_sides);
+    // Point location: every triangle centroid is found in its own triangle, weights 1/3.
+    SMT::Patch_point_locator loc(p);
+    bool all_found = true;
+    double max_dev = 0;
+    for(std::size_t t = 0; t < p.triangles.size(); ++t) {
+      SMT::Uv c{{0., 0.}};
+      for(int k = 0; k < 3; ++k)
+        for(int d = 0; d < 2; ++d) c[d] += p.uv[p.triangles[t][k]][d] / 3;
+      const SMT::Patch_location l = loc.locate(c);
+      all_found = all_found && l.inside && l.triangle == int(t);
+      for(double x : l.weights) max_dev = std::max(max_dev, std::abs(x - 1.0 / 3));
+    }
+    SMT_CHECK(all_found);
+    SMT_CHECK_LE(max_dev, 1e-9);
+    // A point outside the square falls back to the nearest triangle, flagged as outside.
+    const SMT::Patch_location out = loc.locate({{1.5, 0.5}});
+    SMT_CHECK(out.is_valid() && !out.inside);
+  }
+  // Tutte on a flat grid with uniform weights reproduces the grid itself.
+  {
+    SMT::IO::Polygon_soup s = bumpy_grid(4);
+    for(auto& q : s.points) q[2] = 0;
+    Surface_mesh m;
+    build(s, m);
+    std::vector<Surface_mesh::Vertex_index> vs(vertices(m).begin(), vertices(m).end());
+    std::vector<Surface_mesh::Face_index> fs(faces(m).begin(), faces(m).end());
+    SMT::Parametrization_options o;
+    o.weights = SMT::Parametrization_weights::cotangent;
+    const auto p = SMT::parametrize_patch(m, fs, {vs[0], vs[4], vs[24], vs[20]}, SMT::unit_square(), o);
+    double err = 0;
+    for(int v = 0; v < 25; ++v) err = std::max({err, std::abs(p.uv_of(v)[0] - s.points[v][0]), std::abs(p.uv_of(v)[1] - s.points[v][1])});
+    SMT_CHECK_LE(err, 1e-12);
+  }
+  // Identical on the three mesh types.
+  const auto ref = grid_parametrization<Surface_mesh>(n, SMT::Parametrization_weights::mean_value);
+  const auto poly = grid_parametrization<Polyhedron>(n, SMT::Parametrization_weights::mean_value);
+  SMT_CHECK(ref.uv == poly.uv && ref.vertices == poly.vertices);
+#ifdef SMT_HAS_OPENMESH
+  const auto om = grid_parametrization<Open_mesh>(n, SMT::Parametrization_weights::mean_value);
+  SMT_CHECK(ref.vertices == om.vertices);
+  double om_diff = 0;
+  for(std::size_t i = 0; i < ref.uv.size() && i < om.uv.size(); ++i)
+    om_diff = std::max({om_diff, std::abs(ref.uv[i][0] - om.uv[i][0]), std::abs(ref.uv[i][1] - om.uv[i][1])});
+  SMT_CHECK_EQ(om_diff, 0.0);
+#endif
+}
+
+static void test_parametrization_errors() {
+  Surface_mesh m;
+  build(bumpy_grid(3), m);
+  std::vector<Surface_mesh::Vertex_index> vs(vertices(m).begin(), vertices(m).end());
+  std::vector<Surface_mesh::Face_index> fs(faces(m).begin(), faces(m).end());
+  const SMT::Parametrization_options o;
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::parametrize_patch(m, fs, {vs[0], vs[3], vs[15]}, SMT::unit_square(), o),
+                   "3 corners but the polygon has 4");
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::parametrize_patch(m, fs, {vs[0], vs[3], vs[15], vs[5]}, SMT::unit_square(), o),
+                   "is not a boundary vertex");
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::parametrize_patch(m, fs, {vs[0], vs[12], vs[15], vs[3]}, SMT::unit_square(), o),
+                   "out of counterclockwise boundary order");
+  std::vector<SMT::Uv> bad = SMT::unit_square();
+  std::swap(bad[1], bad[3]);
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::parametrize_patch(m, fs, {vs[0], vs[3], vs[15], vs[12]}, bad, o),
+                   "not strictly convex");
+  // A closed mesh is not a disk.
+  const std::string sp = smt_test::cgal_mesh_or_skip("sphere.off");
+  if(!sp.empty()) {
+    Surface_mesh s;
+    SMT::IO::read_surface_mesh(sp, s);
+    std::vector<Surface_mesh::Face_index> sf(faces(s).begin(), faces(s).end());
+    auto v0 = *vertices(s).begin();
+    SMT_CHECK_THROWS(SMT::Invalid_input, SMT::parametrize_patch(s, sf, {v0, v0, v0}, SMT::regular_polygon(3), o), "closed");
+  }
+  // Injectivity is never silently accepted: a flipped interior vertex is counted.
+  SMT::Patch_parametrization p = SMT::parametrize_patch(m, fs, {vs[0], vs[3], vs[15], vs[12]}, SMT::unit_square(), o);
+  SMT_CHECK(p.is_injective());
+  const int inner = p.local_index(5);
+  p.uv[inner] = {{0.9, 0.9}};
+  SMT_CHECK(!SMT::check_injectivity(p));
+  SMT_CHECK(p.inverted_faces > 0);
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::regular_polygon(2), "at least 3");
+}
+
+// Patches of a cube layout embedded into a sphere: every patch onto the square, injective
+// with uniform and mean-value weights once the chords are split.
+static void test_layout_patches() {
+  const std::string sp = smt_test::cgal_mesh_or_skip("sphere.off");
+  if(sp.empty()) return;
+  Surface_mesh target, layout;
+  SMT::IO::read_surface_mesh(sp, target);
+  SMT::IO::read_surface_mesh(smt_test::test_data("layouts/cube.off"), layout);
+  const auto lm = SMT::match_landmarks_by_position(target, layout);
+  SMT::Greedy_result g = SMT::greedy_embedding(SMT::make_layout_embedding(target, layout, lm), SMT::Greedy_method::shortest_first);
+  SMT_CHECK(g.success);
+  if(!g.success) return;
+  SMT::Layout_embedding M = g.embedding;
+  const int before = M.mesh().number_of_vertices();
+  const int splits = SMT::split_patch_chords(M);
+  SMT_CHECK_EQ(M.mesh().number_of_vertices(), before + splits);
+  std::size_t covered = 0;
+  for(int f = 0; f < M.number_of_layout_faces(); ++f) {
+    for(auto w : {SMT::Parametrization_weights::uniform, SMT::Parametrization_weights::mean_value}) {
+      SMT::Parametrization_options o;
+      o.weights = w;
+      const SMT::Patch_parametrization p = SMT::parametrize_layout_face(M, f, SMT::unit_square(), o);
+      SMT_CHECK(p.is_injective());
+      if(w == SMT::Parametrization_weights::uniform) covered += p.faces.size();
+      // Corners are the landmarks of the face, on the square's vertices in order.
+      const auto corners = SMT::layout_face_corners(M, f);
+      SMT_CHECK_EQ(corners.size(), std::size_t(4));
+      for(std::size_t c = 0; c < corners.size() && c < 4; ++c) SMT_CHECK(p.uv_of(corners[c]) == SMT::unit_square()[c]);
+    }
+  }
+  SMT_CHECK_EQ(covered, std::size_t(M.mesh().number_of_faces()));
+}
+
+int main() {
+  test_grid_parametrization();
+  test_parametrization_errors();
+  test_layout_patches();
+  return smt_test::summary();
+}
