@@ -12,10 +12,11 @@
 // "extremal" (layout positions scaled to the target's bounding box, nearest vertices: the same
 // semantic corners on every mesh of a collection, family F3).
 //
-// Methods: greedy, praun, kraevoy, schreiner, bnb (all features, greedy init, 2 threads),
-// bnb_t1 (one thread), and the ablation configurations of Fig. 4.13, all without greedy
-// initialization as in the thesis: abl_full, abl_nohash, abl_nodelay, abl_nomixed,
-// abl_nobounds, abl_nocache.
+// Methods: greedy, praun, kraevoy, schreiner, bnb (all features, greedy init, default
+// threads), bnb_t1 / bnb_t2 (one / two threads), and the ablation configurations of Fig. 4.13,
+// all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
+// abl_nomixed, abl_nobounds, abl_nocache. A suffix ":original" or ":refined" selects the path
+// model (SMT::Path_model) of any method; without it each method uses its library default.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -51,7 +52,8 @@ const char* usage =
     "  --time-limit S    seconds per instance and method (default 60)\n"
     "  --gap G           relative gap tolerance of bnb (default 0.01)\n"
     "  --methods LIST    comma-separated (default bnb,greedy,praun,kraevoy,schreiner);\n"
-    "                    also bnb_t1 and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache\n"
+    "                    also bnb_t1, bnb_t2 and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
+    "                    METHOD:original or METHOD:refined selects the path model\n"
     "  --shard K/N       run the instances with index i % N == K (0-based)\n"
     "  --output F.tsv    TSV output (default: stdout only)\n"
     "  --only NAME,...   run only these instances\n"
@@ -152,7 +154,9 @@ struct Row {
   int target_vertices = 0, layout_edges = 0;
   double cost = NAN, lower_bound = NAN, gap = NAN, time_to_best = NAN, time = NAN, memory = 0, rss = 0;
   bool proven = false, valid = false;
-  std::size_t states = 0;
+  std::size_t states = 0, generated = 0, dead_ends = 0, bound_decreases = 0;
+  std::string path_model;
+  std::string profile;  // bnb: seconds in rebuild/insert/candidates/conflicts/closure
 };
 
 std::string num(double x, int prec = 6) {
@@ -171,11 +175,24 @@ double median(std::vector<double> v) {
 
 bool is_bnb(const std::string& m) { return m.rfind("bnb", 0) == 0 || m.rfind("abl_", 0) == 0; }
 
-Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& method, double time_limit, double gap, bool progress) {
+Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& method_arg, double time_limit, double gap, bool progress) {
   Row row;
   row.instance = I.name;
   row.family = I.family;
-  row.method = method;
+  row.method = method_arg;
+  // Optional ":original" / ":refined" suffix: the path model.
+  std::string method = method_arg;
+  bool model_given = false;
+  SMT::Path_model model = SMT::Path_model::original_midpoints;
+  const auto colon = method_arg.find(':');
+  if(colon != std::string::npos) {
+    method = method_arg.substr(0, colon);
+    const std::string m = method_arg.substr(colon + 1);
+    if(m == "original") model = SMT::Path_model::original_midpoints;
+    else if(m == "refined") model = SMT::Path_model::refined_midpoints;
+    else throw SMT::Invalid_input("unknown path model '" + m + "' in method " + method_arg);
+    model_given = true;
+  }
   row.target_vertices = M0.original_target().number_of_vertices();
   row.layout_edges = M0.number_of_layout_edges();
   reset_peak_rss();
@@ -186,7 +203,10 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     s.time_limit = time_limit;
     s.relative_gap = gap;
     s.progress = progress;
+    if(model_given) s.path_model = model;
+    row.path_model = SMT::path_model_name(s.path_model);
     if(method == "bnb_t1") s.threads = 1;
+    else if(method == "bnb_t2") s.threads = 2;
     else if(method.rfind("abl_", 0) == 0) {
       s.greedy_initialization = false;  // as in the thesis' ablation study
       if(method == "abl_nohash") s.use_hashing = false;
@@ -204,7 +224,15 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     row.proven = r.proven;
     row.time_to_best = r.found ? r.time_to_best_s : NAN;
     row.states = r.states_explored;
+    row.generated = r.states_generated;
+    row.dead_ends = r.dead_ends;
+    row.bound_decreases = r.bound_decreases;
     row.memory = r.peak_memory_mb;
+    std::ostringstream prof;
+    prof << std::setprecision(3) << "rebuild " << r.time_rebuild_s << " insert " << r.time_insert_s << " cand " << r.time_candidates_s
+         << " conf " << r.time_conflicts_s << " close " << r.time_closure_s << " greedy " << r.greedy_time_s << " searches " << r.path_searches
+         << " reused " << r.reused_candidates << " unrealizable " << r.unrealizable;
+    row.profile = prof.str();
     result = r.embedding;
   } else {
     SMT::Greedy_method gm;
@@ -215,8 +243,13 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     else throw SMT::Invalid_input("unknown method " + method);
     SMT::Greedy_settings gs;
     gs.time_limit = time_limit;
+    if(model_given) gs.path_model = model;
+    row.path_model = SMT::path_model_name(gs.path_model);
     const SMT::Greedy_result r = SMT::greedy_embedding(M0, gm, gs);
     row.status = r.success ? "ok" : "failed";
+    // For the dead-end share, a greedy run is one state, and a dead end if it ended in one.
+    row.generated = r.success ? 1 : 0;
+    row.dead_ends = r.status.rfind("dead end", 0) == 0 ? 1 : 0;
     row.cost = r.success ? r.cost : NAN;
     row.time_to_best = r.success ? r.time_s : NAN;
     result = r.embedding;
@@ -272,7 +305,8 @@ int main(int argc, char** argv) {
     const std::vector<Instance> all = read_manifest(manifest);
     std::vector<Row> rows;
     std::ofstream tsv;
-    const char* header = "instance\tfamily\tmethod\ttarget_vertices\tlayout_edges\tcost\tlower_bound\tgap\tproven\ttime_to_best_s\ttime_s\tstates\tpeak_memory_mb\tpeak_rss_mb\tvalid\tstatus\n";
+    const char* header = "instance\tfamily\tmethod\ttarget_vertices\tlayout_edges\tcost\tlower_bound\tgap\tproven\ttime_to_best_s\ttime_s\tstates\tpeak_memory_mb\tpeak_rss_mb\tvalid\tstatus\t"
+                         "path_model\tstates_generated\tdead_ends\tbound_decreases\n";
     if(!output.empty()) {
       tsv.open(output + ".part");
       if(!tsv) throw SMT::File_error("cannot write " + output);
@@ -298,12 +332,14 @@ int main(int argc, char** argv) {
         std::cerr << std::left << std::setw(28) << r.instance << std::setw(13) << r.method << " cost " << std::setw(10) << num(r.cost)
                   << " lb " << std::setw(10) << num(r.lower_bound) << " gap " << std::setw(9) << num(r.gap, 3) << (r.proven ? " proven" : "       ")
                   << " best@" << num(r.time_to_best, 3) << "s total " << num(r.time, 3) << "s states " << r.states << " mem "
-                  << num(r.memory, 3) << "MB rss " << num(r.rss, 4) << "MB " << r.status << std::endl;
+                  << num(r.memory, 3) << "MB rss " << num(r.rss, 4) << "MB " << r.status << (r.profile.empty() ? "" : " [" + r.profile + "]")
+                  << std::endl;
         if(tsv) {
           tsv << r.instance << '\t' << r.family << '\t' << r.method << '\t' << r.target_vertices << '\t' << r.layout_edges << '\t'
               << num(r.cost, 10) << '\t' << num(r.lower_bound, 10) << '\t' << num(r.gap, 6) << '\t' << (r.proven ? 1 : 0) << '\t'
               << num(r.time_to_best, 4) << '\t' << num(r.time, 4) << '\t' << r.states << '\t' << num(r.memory, 4) << '\t' << num(r.rss, 4)
-              << '\t' << (r.valid ? 1 : 0) << '\t' << r.status << '\n';
+              << '\t' << (r.valid ? 1 : 0) << '\t' << r.status << '\t' << r.path_model << '\t' << r.generated << '\t' << r.dead_ends
+              << '\t' << r.bound_decreases << '\n';
           tsv.flush();
         }
         rows.push_back(r);
@@ -321,17 +357,21 @@ int main(int argc, char** argv) {
     for(const Row& r : rows)
       if(std::find(families.begin(), families.end(), r.family) == families.end()) families.push_back(r.family);
     std::cout << "family\tmethod\tinstances\tvalid\tproven\tshare_proven\tmedian_time_to_best_s\tmedian_proof_time_s\tmedian_gap\t"
-                 "mean_cost_over_best\tmax_cost_over_best\tworse_than_best_greedy\tmax_peak_memory_mb\tmax_peak_rss_mb\n";
+                 "mean_cost_over_best\tmax_cost_over_best\tworse_than_best_greedy\tmax_peak_memory_mb\tmax_peak_rss_mb\t"
+                 "dead_end_share\tmedian_states_per_s\n";
     for(const std::string& fam : families)
       for(const std::string& m : methods) {
         int n = 0, valid = 0, proven = 0, worse = 0;
-        std::vector<double> ttb, tt, gaps;
-        double ratio_sum = 0, ratio_max = 0, mem = 0, rss = 0;
+        std::vector<double> ttb, tt, gaps, rate;
+        double ratio_sum = 0, ratio_max = 0, mem = 0, rss = 0, dead = 0, generated = 0;
         for(const Row& r : rows) {
           if(r.family != fam || r.method != m) continue;
           ++n;
           mem = std::max(mem, r.memory);
           rss = std::max(rss, r.rss);
+          dead += static_cast<double>(r.dead_ends);
+          generated += static_cast<double>(r.generated + r.dead_ends);
+          if(is_bnb(r.method) && r.time > 0) rate.push_back(static_cast<double>(r.states) / r.time);
           if(!r.valid) continue;
           ++valid;
           if(r.proven) { ++proven; tt.push_back(r.time); }
@@ -349,7 +389,8 @@ int main(int argc, char** argv) {
         std::cout << fam << '\t' << m << '\t' << n << '\t' << valid << '\t' << proven << '\t' << num(100.0 * proven / n, 3) << "%\t"
                   << num(median(ttb), 3) << '\t' << num(median(tt), 3) << '\t' << num(median(gaps), 3) << '\t'
                   << num(valid ? ratio_sum / valid : NAN, 5) << '\t' << num(ratio_max, 5) << '\t' << worse << '\t' << num(mem, 4) << '\t'
-                  << num(rss, 4) << '\n';
+                  << num(rss, 4) << '\t' << (generated > 0 ? num(dead / generated, 3) : std::string("nan")) << '\t' << num(median(rate), 4)
+                  << '\n';
       }
     return 0;
   } catch(const std::exception& e) {

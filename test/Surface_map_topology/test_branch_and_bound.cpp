@@ -112,35 +112,37 @@ std::vector<std::size_t> random_landmarks(std::size_t nt, std::size_t nl, unsign
 }
 
 // Brute force over all insertion orders with the same path search (depth-first, prefixes
-// shared). With `check_bounds`, verifies at every prefix that the candidate lower bound of
-// 4.4.3 does not exceed the cheapest completion below it (soundness, refinement included).
-// Refinement by later insertions opens shortcuts (new midpoints), so the thesis bound
-// c(M) + sum of candidates can exceed the best completion by a few percent on this coarse
-// 162-vertex sphere (measured: up to 3.2% of the candidate sum). The exact comparisons use a
-// bound with this slack, which the brute force verifies to be sound at every prefix.
-const double test_slack = 0.05;
-
+// shared). With `check_bounds`, it also verifies at every prefix that the candidate lower bound
+// of 4.4.3 does not exceed the cheapest completion below it (soundness, refinement included),
+// and that no child's bound is below its parent's (monotonicity). Both hold by construction
+// with Path_model::original_midpoints; with the thesis model (refined_midpoints) refinement
+// opens shortcuts and the checks find violations, which the counters report.
 struct Brute_force {
+  explicit Brute_force(SMT::Path_model m) : search(m) {}
   double best = std::numeric_limits<double>::infinity();
-  long thesis_violations = 0, retry_violations = 0, leaves = 0, dead = 0, bound_checks = 0, bound_violations = 0;
-  double worst_violation = 0, required_slack = 0;
+  long leaves = 0, dead = 0, bound_checks = 0, bound_violations = 0, monotone_checks = 0, decreases = 0;
+  double worst_violation = 0, worst_decrease = 0, required_slack = 0;
   SMT::Embedding_path_search search;
   bool check_bounds = false;
 
-  double run(const SMT::Layout_embedding& M) {
+  double run(const SMT::Layout_embedding& M, double parent_lb = -1) {
     if(M.is_complete()) {
       ++leaves;
       best = std::min(best, M.cost());
       return M.cost();
     }
     double lb = -1, cand_sum = 0;
-    std::uint64_t r0 = search.statistics().retries;
-    bool retried = false;
     if(check_bounds) {
       const SMT::Candidate_paths C = SMT::compute_candidate_paths(M, search, SMT::Path_metric(), false);
       lb = C.lower_bound;
       cand_sum = C.lower_bound - M.cost();
-      retried = search.statistics().retries > r0;
+      if(parent_lb >= 0 && std::isfinite(lb)) {
+        ++monotone_checks;
+        if(lb < parent_lb * (1 - 1e-10)) {
+          ++decreases;
+          worst_decrease = std::max(worst_decrease, (parent_lb - lb) / parent_lb);
+        }
+      }
     }
     double sub = std::numeric_limits<double>::infinity();
     for(int e = 0; e < M.number_of_layout_edges(); ++e) {
@@ -149,28 +151,29 @@ struct Brute_force {
       if(!p.found) { ++dead; continue; }
       SMT::Layout_embedding child = M;
       child.insert_path(e, p.nodes);
-      sub = std::min(sub, run(child));
+      sub = std::min(sub, run(child, lb));
     }
     if(check_bounds && std::isfinite(sub)) {
       ++bound_checks;
-      if(lb > sub * (1 + 1e-12)) {
-        ++thesis_violations;
-        required_slack = std::max(required_slack, (lb - sub) / cand_sum);
-      }
-      if(lb - test_slack * cand_sum > sub * (1 + 1e-12)) {
+      if(lb > sub * (1 + 1e-10)) {
         ++bound_violations;
-        if(retried) ++retry_violations;
         worst_violation = std::max(worst_violation, (lb - sub) / sub);
+        required_slack = std::max(required_slack, (lb - sub) / cand_sum);
       }
     }
     return sub;
   }
 };
 
-SMT::Branch_and_bound_settings exact_settings() {
+// The slack that makes the thesis model's bound hold on these instances (measured by the
+// brute force below: at most 3.2% of the candidate sum); the sound model needs none.
+const double refined_slack = 0.05;
+
+SMT::Branch_and_bound_settings exact_settings(SMT::Path_model model = SMT::Path_model::original_midpoints) {
   SMT::Branch_and_bound_settings s;
   s.relative_gap = 0;  // prove optimality
-  s.bound_slack = test_slack;
+  s.path_model = model;
+  s.bound_slack = model == SMT::Path_model::original_midpoints ? 0.0 : refined_slack;
   s.time_limit = 30;
   s.greedy_initialization = false;
   s.progress = false;
@@ -189,32 +192,52 @@ const Config configs[] = {
     {"no mixed priority", [](SMT::Branch_and_bound_settings& s) { s.use_mixed_priority = false; }},
     {"no candidate bounds", [](SMT::Branch_and_bound_settings& s) { s.use_candidate_path_bounds = false; }},
     {"no candidate cache", [](SMT::Branch_and_bound_settings& s) { s.cache_candidate_paths = false; }},
-    {"1 thread", [](SMT::Branch_and_bound_settings& s) { s.threads = 1; }},
+    {"2 threads", [](SMT::Branch_and_bound_settings& s) { s.threads = 2; }},
     {"4-bit hash (collisions)", [](SMT::Branch_and_bound_settings& s) { s.hash_bits = 4; }},
 };
 
 bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
 
 long total_bound_decreases = 0, instances = 0;
+long refined_violations = 0, refined_decreases = 0, refined_checks = 0;
 double max_required_slack = 0;
 double total_bnb_s = 0;
 
 void check_instance(const SMT::Layout_embedding& M0, const std::string& label, bool check_bounds, bool all_configs) {
   ++instances;
-  Brute_force bf;
+  Brute_force bf(SMT::Path_model::original_midpoints);
   bf.check_bounds = check_bounds;
   bf.run(M0);
   SMT_CHECK(std::isfinite(bf.best));
   if(!std::isfinite(bf.best)) { std::cerr << label << ": brute force found no embedding" << std::endl; return; }
   if(check_bounds) {
-    SMT_CHECK(bf.bound_checks > 0);
-    std::cout << label << ": thesis bound above the best completion at " << bf.thesis_violations << " of " << bf.bound_checks
-              << " prefixes; slack needed " << bf.required_slack << std::endl;
-    max_required_slack = std::max(max_required_slack, bf.required_slack);
+    // Sound model: the bound never exceeds the cheapest completion, and never decreases.
+    SMT_CHECK(bf.bound_checks > 0 && bf.monotone_checks > 0);
     SMT_CHECK_EQ(bf.bound_violations, 0L);
-    if(bf.bound_violations)
-      std::cerr << label << ": " << bf.bound_violations << " of " << bf.bound_checks << " prefix bounds exceed the best completion (worst "
-                 << bf.worst_violation << ") retried " << bf.retry_violations << " slack needed " << bf.required_slack << std::endl;
+    SMT_CHECK_EQ(bf.decreases, 0L);
+    if(bf.bound_violations || bf.decreases)
+      std::cerr << label << " [original]: " << bf.bound_violations << " of " << bf.bound_checks << " prefix bounds above the best completion (worst "
+                << bf.worst_violation << "), " << bf.decreases << " of " << bf.monotone_checks << " children below their parent" << std::endl;
+    // Thesis model, same checks: refinement shortcuts make both fail (reported, and required
+    // to happen on some instance below, which shows that the checks can fail).
+    Brute_force br(SMT::Path_model::refined_midpoints);
+    br.check_bounds = true;
+    br.run(M0);
+    refined_violations += br.bound_violations;
+    refined_decreases += br.decreases;
+    refined_checks += br.monotone_checks;
+    max_required_slack = std::max(max_required_slack, br.required_slack);
+    std::cout << label << ": sound model optimum " << bf.best << " (" << bf.leaves << " leaves, " << bf.dead << " dead ends), thesis model "
+              << br.best << " (" << br.leaves << " leaves, " << br.dead << " dead ends); thesis bound above the best completion at "
+              << br.bound_violations << " of " << br.bound_checks << " prefixes (worst " << br.worst_violation << ", slack needed "
+              << br.required_slack << "), child below parent at " << br.decreases << " of " << br.monotone_checks << " (worst "
+              << br.worst_decrease << ")" << std::endl;
+    // The thesis model with a measured slack still finds its own brute-force optimum.
+    SMT::Branch_and_bound_settings s = exact_settings(SMT::Path_model::refined_midpoints);
+    const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+    SMT_CHECK(r.found && close(r.cost, br.best));
+    if(!(r.found && close(r.cost, br.best)))
+      std::cerr << label << " [refined, slack]: bnb cost " << r.cost << " vs brute force " << br.best << std::endl;
   }
   SMT::Branch_and_bound_result reference;
   bool first = true;
@@ -225,6 +248,8 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
     total_bnb_s += r.time_s;
     total_bound_decreases += static_cast<long>(r.bound_decreases);
+    SMT_CHECK_EQ(r.bound_decreases, std::size_t(0));  // monotone by construction (sound model)
+    if(r.bound_decreases) std::cerr << label << " [" << c.name << "]: max decrease " << r.max_bound_decrease << std::endl;
     SMT_CHECK(r.found);
     if(!r.found) continue;
     const bool same = close(r.cost, bf.best);
@@ -247,7 +272,7 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     if(std::string(c.name) == "4-bit hash (collisions)") SMT_CHECK(r.hash_collisions > 0 || r.redundant == 0);
     // Determinism: same embedding as the full configuration when nothing but threads differs.
     if(first) { reference = r; first = false; }
-    else if(std::string(c.name) == "1 thread" || std::string(c.name) == "4-bit hash (collisions)") {
+    else if(std::string(c.name) == "2 threads" || std::string(c.name) == "4-bit hash (collisions)") {
       SMT_CHECK(r.insertion_sequence == reference.insertion_sequence);
       SMT_CHECK(r.states_explored == reference.states_explored);
       SMT_CHECK(r.embedding.same_embedding(reference.embedding));
@@ -273,7 +298,8 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
       if(g.success) best_greedy = std::min(best_greedy, g.cost);
     SMT_CHECK_EQ(r.greedy.size(), s.greedy_methods.size());
     SMT_CHECK_LE(r.cost, best_greedy);
-    SMT_CHECK(r.cost <= bf.best * 1.01 + 1e-12 || r.cost <= best_greedy);
+    // Proven 1% gap with a sound bound: UB <= LB / (1 - alpha) <= optimum / 0.99.
+    SMT_CHECK_LE(r.cost, bf.best / 0.99 + 1e-12);
     SMT_CHECK(r.lower_bound <= std::min(bf.best, r.cost) * (1 + 1e-12));
     SMT_CHECK(r.proven);
     SMT_CHECK(validate_embedding(r.embedding).valid && validate_embedding(r.embedding).complete);
@@ -322,16 +348,27 @@ int main() {
     SMT::Branch_and_bound_settings s = exact_settings();
     s.memory_limit_mb = 1e-3;
     const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
-    SMT_CHECK(r.status == "memory_limit" || r.status == "optimal");
-    if(r.status == "memory_limit") SMT_CHECK(r.message.find("memory limit") != std::string::npos);
-    // A search that cannot finish in time (all pruning off) stops within 10% of the limit.
-    SMT::Branch_and_bound_settings t = exact_settings();
-    t.use_hashing = t.use_delayed_insertions = t.use_candidate_path_bounds = false;
-    t.time_limit = 0.5;
-    const SMT::Branch_and_bound_result q = SMT::branch_and_bound_embedding(M0, t);
-    SMT_CHECK_EQ(q.status, std::string("time_limit"));
-    SMT_CHECK_LE(q.time_s, 0.55);
-    SMT_CHECK(!q.proven);
+    SMT_CHECK_EQ(r.status, std::string("memory_limit"));
+    SMT_CHECK(r.message.find("memory limit of 0.001 MB reached") != std::string::npos);
+    SMT_CHECK(r.message.find("memory_limit_mb") != std::string::npos);  // says what to raise
+    SMT_CHECK(!r.proven);
+    // Searches that cannot finish in time (all pruning off) stop within 10% of the limit
+    // (plus 50 ms for the machine's load), measured outside the call; with and without the
+    // greedy initialization, on 1 and 2 threads.
+    for(int variant = 0; variant < 3; ++variant) {
+      SMT::Branch_and_bound_settings t = exact_settings();
+      t.use_hashing = t.use_delayed_insertions = t.use_candidate_path_bounds = false;
+      t.time_limit = variant == 0 ? 0.5 : 0.8;
+      t.greedy_initialization = variant > 0;
+      t.threads = variant == 2 ? 2 : 1;
+      const auto c0 = std::chrono::steady_clock::now();
+      const SMT::Branch_and_bound_result q = SMT::branch_and_bound_embedding(M0, t);
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+      SMT_CHECK_EQ(q.status, std::string("time_limit"));
+      SMT_CHECK_LE(elapsed, 1.1 * t.time_limit + 0.05);
+      SMT_CHECK_LE(q.time_s, elapsed);
+      SMT_CHECK(!q.proven);
+    }
     // Progress output goes to the given stream and can be silenced.
     std::ostringstream out;
     SMT::Branch_and_bound_settings p = exact_settings();
@@ -343,7 +380,12 @@ int main() {
     SMT_CHECK(pr.found && pr.proven);
     SMT_CHECK(validate_embedding(pr.embedding).valid);
   }
-  SMT_CHECK(max_required_slack < test_slack);
+  // The monotonicity check fails for the thesis model on these instances (it can fail), and
+  // the slack used for that model covers the measured overshoot.
+  SMT_CHECK(refined_decreases > 0);
+  SMT_CHECK(max_required_slack < refined_slack);
+  std::cout << "thesis model: " << refined_violations << " prefix bounds above the best completion, " << refined_decreases << " of "
+            << refined_checks << " children below their parent; slack needed " << max_required_slack << std::endl;
   std::cout << instances << " instances; bnb total " << total_bnb_s << " s; children with a fresh bound below the parent's: "
             << total_bound_decreases << "; total "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s" << std::endl;

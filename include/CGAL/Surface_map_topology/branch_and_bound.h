@@ -17,10 +17,14 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdint>
+#include <exception>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <mutex>
 #include <queue>
 #include <set>
 #include <sstream>
@@ -47,6 +51,9 @@ struct Branch_and_bound_settings {
   /// The greedy methods run for the initialization (in parallel when `threads > 1`).
   std::vector<Greedy_method> greedy_methods = {Greedy_method::shortest_first, Greedy_method::praun,
                                                Greedy_method::kraevoy, Greedy_method::schreiner};
+  /// Path model of the greedy initialization. Any complete embedding is a valid incumbent, so
+  /// the default runs the greedy baselines exactly as they run alone (thesis model).
+  Path_model greedy_path_model = Path_model::refined_midpoints;
   /// Share of `time_limit` the greedy initialization may use in total (wall clock). The
   /// published code runs all greedy methods one after another without such a cap.
   double greedy_time_fraction = 0.5;
@@ -58,17 +65,23 @@ struct Branch_and_bound_settings {
   bool use_mixed_priority = true;
   /// Lower bound c(M) + sum of candidate path costs (4.4.3); otherwise c(M) alone.
   bool use_candidate_path_bounds = true;
+  /// Nodes the traced paths may use. With `Path_model::original_midpoints` (default) the
+  /// search graph of a state is a subgraph of its parent's, so the bound of 4.4.3 is a proven
+  /// lower bound of every completion and a reported proof is a proof; with the thesis model
+  /// `Path_model::refined_midpoints` refinement can open shortcuts and the bound can exceed
+  /// the cheapest completion (by up to 2% measured, see the manual): proofs are then heuristic.
+  Path_model path_model = Path_model::original_midpoints;
   /// Share of the candidate path sum left out of the lower bound: c(M) + (1 - slack) sum.
-  /// Refinement by later insertions can open shortcuts (new midpoints), so the bound of 4.4.3
-  /// is not a proven bound on the discrete problem; a slack at least as large as the shortcut
-  /// gain makes it one (see the manual for measured values). 0 is the thesis bound.
+  /// Only useful with `Path_model::refined_midpoints`, where a slack at least as large as
+  /// the shortcut gain makes the bound hold on the measured instances. 0 is the thesis bound.
   double bound_slack = 0.0;
   /// Children reuse the parent's candidate paths of edges not in conflict with the inserted
   /// edge (4.4.7); otherwise every child recomputes all its candidate paths.
   bool cache_candidate_paths = true;
-  /// Worker threads for evaluating children and greedy methods (results merged in a fixed
-  /// order, so the outcome does not depend on the thread count).
-  int threads = 1; // 1 by default: the current per-expansion threads cost more than they gain (issue 7)
+  /// Worker threads (a pool created once per call) for evaluating children and greedy
+  /// methods; results are merged in child order, so the outcome does not depend on the thread
+  /// count.
+  int threads = 1;
   /// Memory guard: the search stops with status "memory_limit" when its own data (decision
   /// tree, queue, hash table) exceeds this many megabytes.
   double memory_limit_mb = 1024.0;
@@ -136,12 +149,23 @@ struct Branch_and_bound_result {
   std::size_t closed_branches = 0;   ///< conflict-free states completed at once (4.4.5)
   std::size_t solutions = 0;         ///< complete embeddings reached by the search
   std::size_t path_searches = 0;     ///< constrained shortest path searches
-  /// Children whose freshly computed bound was below their parent's (refinement shortcuts).
+  /// Candidates reused from the parent (exactly: the inserted path leaves them valid and shortest).
+  std::size_t reused_candidates = 0;
+  /// States dropped without a proof that they have no completion (no realizable path although
+  /// the search graph had one, or a failed completion of a conflict-free state); their parent's
+  /// bound stays in the global lower bound.
+  std::size_t unrealizable = 0;
+  /// Children whose freshly computed bound was below their parent's (refinement shortcuts;
+  /// always 0 with `Path_model::original_midpoints`).
   std::size_t bound_decreases = 0;
   double max_bound_decrease = 0;     ///< largest such decrease, relative to the parent's bound
   std::size_t peak_queue = 0;        ///< largest queue size
   double peak_memory_mb = 0;         ///< largest size of the search's own data
   int threads = 1;                   ///< threads used
+  Path_model path_model = Path_model::original_midpoints;  ///< path model of the search
+  /// Seconds spent in the parts of the search (profile): rebuilding states, inserting child
+  /// paths, tracing candidate paths, conflicts, completing conflict-free states.
+  double time_rebuild_s = 0, time_insert_s = 0, time_candidates_s = 0, time_conflicts_s = 0, time_closure_s = 0;
 };
 
 namespace internal {
@@ -151,21 +175,105 @@ inline double bnb_now_s(const std::chrono::steady_clock::time_point& t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// Runs `f(i, thread)` for i in [0, n) on `threads` threads, child i on thread i % threads:
-/// the assignment is fixed, so per-thread state (searchers) never changes the results.
-template <class F>
-void bnb_parallel_for(int n, int threads, F&& f) {
-  if(threads <= 1 || n <= 1) {
-    for(int i = 0; i < n; ++i) f(i, 0);
-    return;
+/// A persistent pool of worker threads for the branch-and-bound (created once per call:
+/// spawning threads per expansion cost more than it gained). `run(n, f)` calls `f(i, worker)`
+/// for every i in [0, n), the calling thread being worker 0, and returns when all are done.
+/// Items are taken dynamically; callers write results to slot i and merge them in index
+/// order, and per-worker state (path searchers) never influences a result, so the outcome does
+/// not depend on the number of threads or on scheduling.
+class Bnb_worker_pool {
+public:
+  explicit Bnb_worker_pool(int threads) {
+    for(int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
   }
-  const int T = std::min(threads, n);
-  std::vector<std::thread> pool;
-  for(int t = 1; t < T; ++t)
-    pool.emplace_back([&, t] { for(int i = t; i < n; i += T) f(i, t); });
-  for(int i = 0; i < n; i += T) f(i, 0);
-  for(auto& th : pool) th.join();
-}
+  ~Bnb_worker_pool() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for(auto& w : workers_) w.join();
+  }
+  Bnb_worker_pool(const Bnb_worker_pool&) = delete;
+  Bnb_worker_pool& operator=(const Bnb_worker_pool&) = delete;
+
+  int size() const { return static_cast<int>(workers_.size()) + 1; }
+
+  template <class F>
+  void run(int n, F&& f) {
+    if(workers_.empty() || n <= 1) {
+      for(int i = 0; i < n; ++i) f(i, 0);
+      return;
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      job_ = [&f](int i, int t) { f(i, t); };
+      n_ = n;
+      next_ = 0;
+      busy_ = static_cast<int>(workers_.size());
+      error_ = nullptr;
+      ++generation_;
+    }
+    wake_.notify_all();
+    drain(0);
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [this] { return busy_ == 0; });
+    job_ = nullptr;
+    if(error_) std::rethrow_exception(error_);
+  }
+
+private:
+  void drain(int t) {
+    for(int i = next_++; i < n_; i = next_++) {
+      try {
+        job_(i, t);
+      } catch(...) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if(!error_) error_ = std::current_exception();
+      }
+    }
+  }
+  void work(int t) {
+    std::uint64_t seen = 0;
+    while(true) {
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+        if(stop_) return;
+        seen = generation_;
+      }
+      drain(t);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        --busy_;
+      }
+      done_.notify_one();
+    }
+  }
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  std::function<void(int, int)> job_;
+  int n_ = 0, busy_ = 0;
+  std::atomic<int> next_{0};
+  std::uint64_t generation_ = 0;
+  bool stop_ = false;
+  std::exception_ptr error_;
+};
+
+/// Accumulates wall-clock seconds of a scope into `target` (profile of the search).
+class Bnb_timer {
+public:
+  explicit Bnb_timer(double& target) : target_(target), t0_(std::chrono::steady_clock::now()) {}
+  ~Bnb_timer() { target_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  Bnb_timer(const Bnb_timer&) = delete;
+  Bnb_timer& operator=(const Bnb_timer&) = delete;
+
+private:
+  double& target_;
+  std::chrono::steady_clock::time_point t0_;
+};
 
 } // namespace layout
 } // namespace internal
@@ -204,8 +312,10 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
 
   Branch_and_bound_result R;
   R.threads = T;
+  R.path_model = settings.path_model;
   R.embedding = start;
-  std::vector<Embedding_path_search> searches(T);
+  std::vector<Embedding_path_search> searches(T, Embedding_path_search(settings.path_model));
+  Bnb_worker_pool pool(T);
   std::atomic<bool> out_of_time{false};
   auto time_up = [&] {
     if(out_of_time.load(std::memory_order_relaxed)) return true;
@@ -234,8 +344,9 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     const int rounds = (m + T - 1) / T;
     Greedy_settings gs;
     gs.time_limit = std::isfinite(deadline) ? settings.greedy_time_fraction * deadline / rounds : inf;
+    gs.path_model = settings.greedy_path_model;
     std::vector<Greedy_result> gr(m);
-    bnb_parallel_for(m, T, [&](int i, int) { gr[i] = greedy_embedding(start, settings.greedy_methods[i], gs); });
+    pool.run(m, [&](int i, int) { gr[i] = greedy_embedding(start, settings.greedy_methods[i], gs); });
     for(int i = 0; i < m; ++i) {
       R.greedy.push_back({gr[i].method, gr[i].success, gr[i].cost, gr[i].time_s, gr[i].status});
       // Ties keep the earlier method, so the result does not depend on thread timing.
@@ -264,12 +375,15 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   std::unordered_map<std::uint64_t, std::vector<int>> known;  // hash -> nodes (4.4.4)
   std::size_t known_entries = 0;
   double pruned_tolerance_min = inf;  // smallest bound of a state pruned only by the tolerance
+  // Smallest valid bound of the states dropped without a proof that they have no completion
+  // (no realizable path although the search graph has one): kept in the global lower bound.
+  double dropped_min = inf;
 
   auto memory_bytes = [&] {
     return static_cast<double>(tree.bytes() + queue.size() * (sizeof(Entry) + 48) + known.size() * 64 + known_entries * sizeof(int));
   };
   auto global_lb = [&] {
-    double lb = std::min(UB, pruned_tolerance_min);
+    double lb = std::min(std::min(UB, pruned_tolerance_min), dropped_min);
     if(!queue_bounds.empty()) lb = std::min(lb, queue_bounds.begin()->first);
     return lb;
   };
@@ -319,10 +433,11 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     Layout_embedding M;
     std::vector<Bnb_candidate> fresh;  // recomputed candidates (stored in the tree)
     std::vector<const Bnb_candidate*> all;  // candidate of every unembedded edge
-    bool dead = false, aborted = false, solution = false;
+    bool dead = false, unrealizable = false, aborted = false, solution = false;
     double raw_lb = 0;
     int nconf = 0;
-    std::size_t searches = 0;
+    std::size_t searches = 0, reused = 0;
+    double t_candidates = 0, t_conflicts = 0, t_closure = 0;  // profile
     Layout_embedding completed;
   };
   auto evaluate = [&](Eval& ev, const std::vector<const Bnb_candidate*>* parent_cand, const std::vector<int>* stale,
@@ -331,13 +446,14 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     ev.all.assign(ne, nullptr);
     if(M.is_complete()) { ev.solution = true; ev.completed = M; return; }
     if(want_candidates) {
+      Bnb_timer timer(ev.t_candidates);
       // Decide first which candidates are recomputed, so `fresh` never reallocates afterwards.
       std::vector<int> todo;
       for(int f = 0; f < ne; ++f) {
         if(M.is_embedded(f)) continue;
         const bool reuse = parent_cand && stale && settings.cache_candidate_paths && (*parent_cand)[f] &&
                            !std::binary_search(stale->begin(), stale->end(), f);
-        if(reuse) ev.all[f] = (*parent_cand)[f];
+        if(reuse) { ev.all[f] = (*parent_cand)[f]; ++ev.reused; }
         else todo.push_back(f);
       }
       ev.fresh.resize(todo.size());
@@ -345,33 +461,38 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         if(time_up()) { ev.aborted = true; return; }
         Traced_path p = search.find(M, todo[k]);
         ++ev.searches;
-        if(!p.found) { ev.dead = true; return; }
+        if(!p.found) { ev.dead = true; ev.unrealizable = p.unrealizable; return; }
         ev.fresh[k].edge = todo[k];
         ev.fresh[k].cost = p.cost;
+        ev.fresh[k].bound = p.graph_cost;
         ev.fresh[k].nodes = std::move(p.nodes);
         ev.all[todo[k]] = &ev.fresh[k];
       }
       double cand_sum = 0;
       for(int f = 0; f < ne; ++f)
-        if(ev.all[f]) cand_sum += ev.all[f]->cost;
+        if(ev.all[f]) cand_sum += ev.all[f]->bound;
       ev.raw_lb = settings.use_candidate_path_bounds ? M.cost() + (1.0 - settings.bound_slack) * cand_sum : M.cost();
     } else {
       ev.raw_lb = M.cost();
     }
     if(want_conflicts) {
-      const std::vector<std::vector<int>> conf = bnb_conflicts(M, ev.all);
-      for(int f = 0; f < ne; ++f)
-        if(!conf[f].empty()) ++ev.nconf;
+      {
+        Bnb_timer timer(ev.t_conflicts);
+        const std::vector<std::vector<int>> conf = bnb_conflicts(M, ev.all);
+        for(int f = 0; f < ne; ++f)
+          if(!conf[f].empty()) ++ev.nconf;
+      }
       if(settings.use_delayed_insertions && ev.nconf == 0) {
         // No conflicts (4.4.5): every order of the remaining insertions gives this embedding;
         // insert them (fresh searches, increasing edge index) and close the branch.
+        Bnb_timer timer(ev.t_closure);
         Layout_embedding C = M;
         for(int f = 0; f < ne; ++f) {
           if(C.is_embedded(f)) continue;
           if(time_up()) { ev.aborted = true; return; }
           Traced_path p = search.find(C, f);
           ++ev.searches;
-          if(!p.found) { ev.dead = true; return; }
+          if(!p.found) { ev.dead = true; ev.unrealizable = true; return; }
           C.insert_path(f, p.nodes);
         }
         ev.solution = true;
@@ -384,7 +505,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     R.status = status;
     R.message = message;
     R.lower_bound = R.found ? global_lb() : (queue_bounds.empty() ? inf : queue_bounds.begin()->first);
-    if(status == "optimal") R.lower_bound = std::min(UB, pruned_tolerance_min);
+    if(status == "optimal") R.lower_bound = std::min(std::min(UB, pruned_tolerance_min), dropped_min);
     R.gap = R.found && UB > 0 ? std::max(0.0, (UB - R.lower_bound) / UB) : (R.found ? 0.0 : inf);
     R.proven = R.found && R.gap <= alpha + 1e-12;
     R.time_s = bnb_now_s(t0);
@@ -408,7 +529,11 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     if(root.aborted) return finish("time_limit", "time limit reached while evaluating the root state");
     ++R.states_generated;
     if(settings.use_hashing) is_redundant(start, start.hash(), id);
-    if(root.dead) {
+    if(root.dead && root.unrealizable) {
+      ++R.unrealizable;
+      dropped_min = std::min(dropped_min, start.cost());
+      if(!R.found) return finish("no_solution", "no realizable path at the root (not a proven dead end)");
+    } else if(root.dead) {
       ++R.dead_ends;
       if(!R.found) return finish("no_solution", "dead end at the root: some layout edge has no valid path");
     } else if(root.solution) {
@@ -458,12 +583,20 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       continue;
     }
     // Rebuild M(s) and its candidates from the decision tree (4.4.7).
-    Layout_embedding Ms = tree.rebuild(start, sid);
+    Layout_embedding Ms;
     std::vector<char> own;
-    std::vector<const Bnb_candidate*> cand = tree.candidates(sid, Ms, &own);
+    std::vector<const Bnb_candidate*> cand;
+    {
+      Bnb_timer timer(R.time_rebuild_s);
+      Ms = tree.rebuild(start, sid);
+      cand = tree.candidates(sid, Ms, &own);
+    }
     std::vector<int> children;
     std::vector<std::vector<int>> conf;
-    if(want_conflicts) conf = bnb_conflicts(Ms, cand);
+    if(want_conflicts) {
+      Bnb_timer timer(R.time_conflicts_s);
+      conf = bnb_conflicts(Ms, cand);
+    }
     for(int e = 0; e < ne; ++e) {
       if(Ms.is_embedded(e)) continue;
       if(settings.use_delayed_insertions && conf[e].empty()) continue;  // delayed (4.4.5)
@@ -476,24 +609,28 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     evals.resize(children.size());
     std::vector<std::vector<int>> child_path(children.size());
     std::vector<char> child_dead(children.size(), 0);
-    bnb_parallel_for(static_cast<int>(children.size()), T, [&](int k, int t) {
-      const int e = children[k];
-      if(cand[e] && own[e]) {
-        child_path[k] = cand[e]->nodes;
-      } else {
-        Traced_path p = searches[t].find(Ms, e);
-        if(!p.found) { child_dead[k] = 1; return; }
-        child_path[k] = std::move(p.nodes);
-      }
-      evals[k].M = Ms;
-      evals[k].M.insert_path(e, child_path[k]);
-    });
+    {
+      Bnb_timer timer(R.time_insert_s);
+      pool.run(static_cast<int>(children.size()), [&](int k, int t) {
+        const int e = children[k];
+        if(cand[e] && own[e]) {
+          child_path[k] = cand[e]->nodes;
+        } else {
+          Traced_path p = searches[t].find(Ms, e);
+          if(!p.found) { child_dead[k] = p.unrealizable ? 2 : 1; return; }
+          child_path[k] = std::move(p.nodes);
+        }
+        evals[k].M = Ms;
+        evals[k].M.insert_path(e, child_path[k]);
+      });
+    }
     // Phase 2 (sequential, child order): deduplicate by hash (4.4.4).
     std::vector<int> live;
     std::vector<int> child_id(children.size(), -1);
     for(std::size_t k = 0; k < children.size(); ++k) {
       const int e = children[k];
       Eval& ev = evals[k];
+      if(child_dead[k] == 2) { ++R.unrealizable; dropped_min = std::min(dropped_min, top.lb); continue; }
       if(child_dead[k]) { ++R.dead_ends; continue; }
       ++R.states_generated;
       const int cid = tree.add_child(sid, e, std::move(child_path[k]), ev.M, settings.use_hashing);
@@ -507,10 +644,16 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       live.push_back(static_cast<int>(k));
     }
     // Phase 3 (parallel): candidates, bounds, conflicts, completion of conflict-free states.
-    bnb_parallel_for(static_cast<int>(live.size()), T, [&](int i, int t) {
+    pool.run(static_cast<int>(live.size()), [&](int i, int t) {
       const int k = live[i];
       evaluate(evals[k], &cand, want_conflicts ? &conf[children[k]] : nullptr, searches[t]);
     });
+    for(int k : live) {
+      R.time_candidates_s += evals[k].t_candidates;
+      R.time_conflicts_s += evals[k].t_conflicts;
+      R.time_closure_s += evals[k].t_closure;
+      R.reused_candidates += evals[k].reused;
+    }
     bool aborted = false;
     for(int k : live) aborted = aborted || evals[k].aborted;
     if(aborted) {
@@ -524,6 +667,13 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     for(int k : live) {
       Eval& ev = evals[k];
       const int cid = child_id[k];
+      if(ev.dead && ev.unrealizable) {
+        // Not a proven dead end: the parent's bound still covers this subtree.
+        ++R.unrealizable;
+        dropped_min = std::min(dropped_min, top.lb);
+        tree.release(cid);
+        continue;
+      }
       if(ev.dead) { ++R.dead_ends; tree.release(cid); continue; }
       if(ev.solution) {
         ++R.solutions;
@@ -532,7 +682,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         tree.release(cid);
         continue;
       }
-      if(ev.raw_lb < top.lb) {
+      if(ev.raw_lb < top.lb * (1 - 1e-12)) {  // beyond rounding (sums in another order)
         ++R.bound_decreases;
         if(top.lb > 0) R.max_bound_decrease = std::max(R.max_bound_decrease, (top.lb - ev.raw_lb) / top.lb);
       }

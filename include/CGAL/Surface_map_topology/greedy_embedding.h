@@ -44,6 +44,7 @@ inline const char* greedy_method_name(Greedy_method m) {
 struct Greedy_settings {
   double time_limit = std::numeric_limits<double>::infinity();  ///< seconds
   double repulsion_strength = 4.0;  ///< Praun's metric: weight 1 + strength * r (see Path_metric)
+  Path_model path_model = Path_model::refined_midpoints;  ///< nodes paths may use (see Path_model)
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -258,7 +259,7 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
   Layout_components comps(M.number_of_layout_vertices());
   for(int e = 0; e < ne; ++e)
     if(M.is_embedded(e)) comps.unite(M.layout().edge_source(e), M.layout().edge_target(e));
-  Embedding_path_search search;
+  Embedding_path_search search(settings.path_model);
   std::vector<Traced_path> cand(ne);
   while(!M.is_complete()) {
     if(elapsed() > settings.time_limit) {

@@ -31,12 +31,14 @@ namespace internal_np {
   X(parametrization_weights_t, parametrization_weights) /* Parametrization_weights of a solve */  \
   X(objective_t, objective)                 /* which objective an optimizer uses */                  \
   X(smoothness_weight_t, smoothness_weight) /* weight of a regularizing Laplacian term */            \
+  X(smoothness_energy_t, smoothness_energy) /* which regularizing term (Smoothness_energy) */         \
   X(seed_t, seed)                           /* seed of a pseudo-random generator */                  \
   X(metric_t, metric)                       /* path metric of the layout embedding */                \
   X(memory_limit_mb_t, memory_limit_mb)     /* cap on the memory of a search */                      \
   X(node_limit_t, node_limit)               /* cap on the nodes of a search */                       \
   X(threads_t, threads)                     /* number of worker threads */                           \
-  X(edge_weights_t, edge_weights)           /* a std::vector<double> of weights per edge */
+  X(edge_weights_t, edge_weights)           /* a std::vector<double> of weights per edge */        \
+  X(path_model_t, path_model)               /* layout embedding: Path_model of traced paths */
 #define CGAL_SMT_DECLARE_TAG(TAG, NAME) enum TAG { NAME };
 CGAL_SMT_PARAMETER_LIST(CGAL_SMT_DECLARE_TAG)
 #undef CGAL_SMT_DECLARE_TAG

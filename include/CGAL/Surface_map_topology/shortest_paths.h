@@ -9,6 +9,7 @@
 #define CGAL_SURFACE_MAP_TOPOLOGY_SHORTEST_PATHS_H
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
+#include <CGAL/Surface_map_topology/parameters.h>
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -25,6 +26,30 @@ namespace CGAL {
 namespace Surface_map_topology {
 
 /// \ingroup PkgSurfaceMapTopologyRef
+/// Which points of the refined target a traced path may pass through (thesis 4.3.4).
+enum class Path_model {
+  /// The thesis model: the vertices and the midpoints of all edges of the current, refined
+  /// mesh. Edges created by earlier insertions (halves of split edges, edges to the apexes)
+  /// carry midpoints too, so later paths may cross a triangle at finer positions than any
+  /// node of an earlier state: candidate lengths can shrink under refinement and the lower
+  /// bound c(M) + sum of candidates (4.4.3) is not a proven bound.
+  refined_midpoints,
+  /// Only the original target vertices and the midpoints of edges of the original target
+  /// that are not split. Every vertex created by a split lies on an embedded path (it is
+  /// blocked), and every arc between two usable nodes lies in one original triangle with the
+  /// same length in every state, so the search graph of a state is a subgraph of the graph of
+  /// any earlier state on its branch: candidate lengths never decrease and the bound of 4.4.3
+  /// is a valid lower bound for every completion (see the branch-and-bound manual page).
+  original_midpoints
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Name of a path model ("refined" or "original"), as used by the tools.
+inline const char* path_model_name(Path_model m) {
+  return m == Path_model::original_midpoints ? "original" : "refined";
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
 /// A path traced for a layout edge in a given embedding state, not yet inserted.
 /// `nodes` uses the `Path_node` encoding (vertices and edge midpoints of the current mesh).
 struct Traced_path {
@@ -32,6 +57,14 @@ struct Traced_path {
   std::vector<int> nodes;
   double cost = std::numeric_limits<double>::infinity();    ///< accumulated metric cost
   double length = std::numeric_limits<double>::infinity();  ///< Euclidean length
+  /// Cost of the shortest path in the search graph (the first search, before faces used twice
+  /// were banned): a lower bound of the cost of every valid path of the edge in this state.
+  /// Equals `cost` unless a retry was needed; finite while `found` is false when the retries
+  /// were exhausted although the graph has a path (`unrealizable`).
+  double graph_cost = std::numeric_limits<double>::infinity();
+  /// No inserted path was found although the search graph connects the landmarks (every
+  /// retry used a target face twice): not a proven dead end.
+  bool unrealizable = false;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -131,19 +164,33 @@ public:
     std::uint64_t searches = 0, settled = 0, retries = 0;
   };
 
+  /// A searcher for paths of the given model (the thesis model by default).
+  explicit Embedding_path_search(Path_model model = Path_model::refined_midpoints) : model_(model) {}
+
+  /// The path model of the searches.
+  Path_model path_model() const { return model_; }
+  /// Changes the path model of later searches.
+  void set_path_model(Path_model model) { model_ = model; }
+
   Traced_path find(const Layout_embedding& M, int e, const Path_metric& metric = Path_metric()) {
     ++stats_.searches;
     banned_stamp_++;
+    double graph_cost = std::numeric_limits<double>::infinity();
     for(int attempt = 0; attempt < 8; ++attempt) {
       Traced_path p = search(M, e, metric);
-      if(!p.found) return p;
+      if(attempt == 0) graph_cost = p.cost;
+      p.graph_cost = graph_cost;
+      if(!p.found) { p.unrealizable = attempt > 0; return p; }
       std::vector<int> repeated;
       if(realizable(M, p.nodes, repeated)) return p;
       ++stats_.retries;
       if(banned_.size() < static_cast<std::size_t>(M.mesh().number_of_faces())) banned_.resize(M.mesh().number_of_faces(), 0);
       for(int f : repeated) banned_[f] = banned_stamp_;
     }
-    return Traced_path();
+    Traced_path none;
+    none.graph_cost = graph_cost;
+    none.unrealizable = true;
+    return none;
   }
 
   const Statistics& statistics() const { return stats_; }
@@ -273,8 +320,15 @@ private:
         queue.emplace(d + internal::layout::vdist(pt, goal), to);
       }
     };
-    auto vertex_free = [&](int w) { return !M.is_vertex_blocked(w); };
-    auto midpoint_free = [&](int h) { return !M.is_edge_embedded(Mesh::edge(h)) && !mesh.is_boundary_edge(Mesh::edge(h)); };
+    // Path_model::original_midpoints: no vertex created by a split (all lie on paths anyway)
+    // and no midpoint of an edge created by refinement (it has a new vertex as an end).
+    const bool original_only = model_ == Path_model::original_midpoints;
+    const int n0 = mesh.original_vertices;
+    auto vertex_free = [&](int w) { return !M.is_vertex_blocked(w) && (!original_only || w < n0); };
+    auto midpoint_free = [&](int h) {
+      return !M.is_edge_embedded(Mesh::edge(h)) && !mesh.is_boundary_edge(Mesh::edge(h)) &&
+             (!original_only || (mesh.to[h] < n0 && mesh.to[h ^ 1] < n0));
+    };
 
     seen_[s] = stamp_;
     dist_[s] = 0;
@@ -344,6 +398,7 @@ private:
   std::vector<std::uint32_t> seen_, done_, edge_dir_, face_dir_, banned_;
   std::uint32_t stamp_ = 0, banned_stamp_ = 0;
   Statistics stats_;
+  Path_model model_ = Path_model::refined_midpoints;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -351,6 +406,20 @@ private:
 inline Traced_path find_embedding_path(const Layout_embedding& M, int e, const Path_metric& metric = Path_metric()) {
   Embedding_path_search search;
   return search.find(M, e, metric);
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// p(M, e) with named parameters: `parameters::path_model(Path_model)` (default
+/// `Path_model::refined_midpoints`) and `parameters::metric(Path_metric)` (default geodesic).
+/// \tparam NamedParameters a sequence of named parameters
+/// \param M the embedding state
+/// \param e an unembedded layout edge
+/// \param np the named parameters
+/// Complexity: one A* search (a few with faces banned) over the vertices and midpoints of `M`.
+template <class NamedParameters>
+Traced_path find_embedding_path(const Layout_embedding& M, int e, const NamedParameters& np) {
+  Embedding_path_search search(internal::parameter_or(np, internal_np::path_model, Path_model::refined_midpoints));
+  return search.find(M, e, internal::parameter_or(np, internal_np::metric, Path_metric()));
 }
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -411,9 +480,10 @@ inline bool paths_interfere(const Layout_embedding& M, const std::vector<int>& a
 struct Candidate_paths {
   std::vector<Traced_path> paths;          ///< per layout edge; not found for embedded edges
   bool dead_end = false;                   ///< some unembedded edge has no valid path
-  /// c(M) + sum of candidate costs (4.4.3); infinite at a dead end. Note: refinement by later
-  /// insertions can create shortcuts, so descendants may have slightly smaller bounds; a search
-  /// needing monotone bounds must take the maximum along the branch.
+  /// c(M) + sum of the candidates' `graph_cost` (4.4.3); infinite at a dead end. With
+  /// `Path_model::original_midpoints` a lower bound of every completion of `M`; with the thesis
+  /// model refinement by later insertions can open shortcuts, so descendants may have smaller
+  /// bounds and the bound may exceed the cheapest completion.
   double lower_bound = std::numeric_limits<double>::infinity();
   /// Per layout edge, the layout edges whose candidates conflict with its candidate (sorted).
   std::vector<std::vector<int>> conflicts;
@@ -502,7 +572,7 @@ inline Candidate_paths compute_candidate_paths(const Layout_embedding& M, Embedd
     if(M.is_embedded(e)) continue;
     C.paths[e] = search.find(M, e, metric);
     if(!C.paths[e].found) { C.dead_end = true; return C; }
-    sum += C.paths[e].cost;
+    sum += C.paths[e].graph_cost;
   }
   C.lower_bound = sum;
   if(!with_conflicts) return C;

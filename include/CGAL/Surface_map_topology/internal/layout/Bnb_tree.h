@@ -23,7 +23,8 @@ namespace layout {
 /// A candidate path p(M(s), e) (thesis 4.4.3) as cached in the decision tree.
 struct Bnb_candidate {
   int edge = -1;
-  double cost = 0;
+  double cost = 0;   // cost of the path
+  double bound = 0;  // shortest distance in the search graph (Traced_path::graph_cost), <= cost
   std::vector<int> nodes;  // Path_node encoding of the mesh of the state that computed it
 };
 
