@@ -238,6 +238,7 @@ inline bool trace_segment(const Halfedge_mesh& R, const Edge_disk& D, const Patc
     const int x = R.from(h), y = R.to[h];
     const double ax = area(x), ay = area(y);
     double t = ax / (ax - ay);
+    if(!std::isfinite(t)) t = 0.5;  // both areas rounded to zero: the exact signs still differ
     t = std::min(std::max(t, tau), 1 - tau);
     Trace_node n;
     n.u = x; n.v = y; n.t = t;
@@ -417,6 +418,7 @@ inline Embedding_validation validate_smoothed_embedding(const Smoothing_result& 
 /// simple disk (a layout edge with the same face on both sides, two faces sharing another
 /// corner, a target of genus > 0 whose patches are not disks) are left as they are.
 ///
+/// \tparam NamedParameters a sequence of named parameters (CGAL's or the package's)
 /// \param M a complete embedding (not modified)
 /// \param np optional named parameters:
 ///   - `CGAL::parameters::number_of_iterations(n)`: rounds, default 3; a round that replaces
