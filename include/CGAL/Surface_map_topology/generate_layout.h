@@ -1,0 +1,737 @@
+// Copyright (c) 2026 Surface_map_topology contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Layout generation (thesis 4.5.1): a triangular layout of a closed genus-0 triangle mesh made
+// by constrained decimation. Halfedge collapses u -> v remove non-landmark vertices only, so the
+// coarse mesh that remains has exactly the landmarks as vertices; "the resulting coarse mesh
+// connectivity defines our prototypical template layout" (4.5.1, Dataset). Landmarks are given,
+// or sampled by geodesic farthest-point sampling (Dijkstra on the edge graph).
+//
+// Every collapse is checked combinatorially (the link condition keeps the surface a simplicial
+// 2-manifold of the same topology) and geometrically (no face around u may flip or become
+// degenerate when u moves onto v; the sign is computed exactly). Vertex positions never change
+// (a halfedge collapse keeps v where it is), so every priority is a function of the input and
+// the decimation is deterministic.
+#ifndef CGAL_SURFACE_MAP_TOPOLOGY_GENERATE_LAYOUT_H
+#define CGAL_SURFACE_MAP_TOPOLOGY_GENERATE_LAYOUT_H
+
+#include <CGAL/Surface_map_topology/exceptions.h>
+#include <CGAL/Surface_map_topology/internal/Indexed_face_graph.h>
+#include <CGAL/Surface_map_topology/internal/Indexed_mesh.h>
+#include <CGAL/Surface_map_topology/parameters.h>
+#include <CGAL/Surface_map_topology/topology.h>
+
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <boost/graph/graph_traits.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <queue>
+#include <random>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_map_topology {
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Order in which `generate_layout()` tries halfedge collapses.
+enum class Collapse_priority {
+  /// Each vertex belongs to the region of its geodesically nearest landmark (multi-source
+  /// Dijkstra on edges). Vertices are removed farthest first, each collapsed towards its own
+  /// landmark (onto a neighbor of the same region that is closer to it). The regions shrink
+  /// onto their landmarks, so two landmarks end up adjacent where their regions touch: the
+  /// layout approximates the dual of the geodesic Voronoi diagram (a Delaunay-like layout).
+  /// A collapse that leaves its region is only tried when no collapse inside a region is valid.
+  geodesic_regions,
+  /// Shortest edge first (any halfedge from a non-landmark vertex).
+  shortest_edge
+};
+
+namespace internal_np {
+/// Tag of the named parameter `collapse_priority` (a `Collapse_priority`).
+enum collapse_priority_t { collapse_priority };
+} // namespace internal_np
+
+namespace parameters {
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Named parameter of `generate_layout()`: the `Collapse_priority`. It starts a parameter
+/// chain (`collapse_priority(p).vertex_point_map(vpm)`); it is declared here rather than in
+/// parameters.h because only layout generation reads it.
+/// \param p the priority
+inline Named_parameters<Collapse_priority, internal_np::collapse_priority_t> collapse_priority(Collapse_priority p) {
+  return Named_parameters<Collapse_priority, internal_np::collapse_priority_t>(p);
+}
+} // namespace parameters
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Constrained decimation stopped with non-landmark vertices left: no remaining halfedge
+/// collapse of a non-landmark vertex passes the link condition and the normal test.
+class Decimation_stuck : public Error {
+public:
+  explicit Decimation_stuck(const std::string& what) : Error(what) {}
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// A triangular layout produced by `generate_layout()`: layout vertex `i` is the target vertex
+/// `landmarks[i]` (index in the vertex index map of the input mesh, by default the order of
+/// `vertices(mesh)`), at its position; `triangles` are oriented like the input faces.
+/// \tparam TriangleMesh the input mesh type
+template <class TriangleMesh>
+struct Generated_layout {
+  /// Vertex descriptor of the input mesh.
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  /// Position of each layout vertex (the position of its landmark).
+  std::vector<std::array<double, 3>> points;
+  /// Layout faces as triples of layout vertex indices.
+  std::vector<std::array<std::size_t, 3>> triangles;
+  /// Target vertex index of each layout vertex (the landmarks in the given order).
+  std::vector<std::size_t> landmarks;
+  /// Target vertex of each layout vertex.
+  std::vector<vertex_descriptor> landmark_vertices;
+  /// Vertices of the input mesh (isolated vertices not counted).
+  std::size_t target_vertices = 0;
+  /// Halfedge collapses performed.
+  std::size_t collapses = 0;
+  /// Attempts rejected by the link condition.
+  std::size_t link_rejections = 0;
+  /// Attempts rejected because a face would flip or degenerate.
+  std::size_t geometry_rejections = 0;
+  /// Collapses with the fallback priority (`Collapse_priority::geodesic_regions`: onto a vertex
+  /// of another region or farther from the landmark).
+  std::size_t fallback_collapses = 0;
+  /// Times the rejected candidates were tried again after other collapses.
+  std::size_t retry_rounds = 0;
+  /// Edge flips done when no collapse was valid (each lowers the degree of a remaining
+  /// non-landmark vertex; not part of the thesis' plain decimation).
+  std::size_t flips = 0;
+  /// Those of the flips that passed no normal test (only non-degeneracy), done when no flip
+  /// passes it; the layout's connectivity is what matters to the embedding, not its geometry.
+  std::size_t unchecked_flips = 0;
+
+  /// Number of layout vertices (= number of landmarks).
+  std::size_t number_of_vertices() const { return points.size(); }
+  /// Number of layout faces (2k - 4 for k landmarks on a sphere).
+  std::size_t number_of_faces() const { return triangles.size(); }
+};
+
+namespace internal {
+namespace layout_generation {
+
+using Vec = std::array<double, 3>;
+
+/// ((b - a) x (c - a)) . ((e - d) x (f - d)): the dot product of the (unnormalized) normals of
+/// triangles (a, b, c) and (d, e, f); positive iff both are non-degenerate and their normals
+/// make an acute angle.
+template <class NT>
+NT normal_dot(const Vec& a, const Vec& b, const Vec& c, const Vec& d, const Vec& e, const Vec& f) {
+  NT p[3], q[3], r[3], t[3];
+  for(int i = 0; i < 3; ++i) {
+    p[i] = NT(b[i]) - NT(a[i]);
+    q[i] = NT(c[i]) - NT(a[i]);
+    r[i] = NT(e[i]) - NT(d[i]);
+    t[i] = NT(f[i]) - NT(d[i]);
+  }
+  const NT n0 = p[1] * q[2] - p[2] * q[1], n1 = p[2] * q[0] - p[0] * q[2], n2 = p[0] * q[1] - p[1] * q[0];
+  const NT m0 = r[1] * t[2] - r[2] * t[1], m1 = r[2] * t[0] - r[0] * t[2], m2 = r[0] * t[1] - r[1] * t[0];
+  return n0 * m0 + n1 * m1 + n2 * m2;
+}
+
+/// Exact test that `normal_dot()` is positive: interval arithmetic first, exact rationals (the
+/// double inputs are exact rationals) only when the interval contains zero.
+inline bool normals_agree(const Vec& a, const Vec& b, const Vec& c, const Vec& d, const Vec& e, const Vec& f) {
+  const CGAL::Interval_nt<true> r = normal_dot<CGAL::Interval_nt<true>>(a, b, c, d, e, f);
+  if(r.inf() > 0) return true;
+  if(r.sup() <= 0) return false;
+  return CGAL::sign(normal_dot<CGAL::Exact_rational>(a, b, c, d, e, f)) == CGAL::POSITIVE;
+}
+
+inline double distance(const Vec& a, const Vec& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+/// Dijkstra on the edge graph (edge length = Euclidean length) from `sources`, lowering `dist`
+/// and setting `owner` to the index (in `sources`) of the nearest source; entries that are
+/// already smaller are kept, so repeated calls give distances to a growing set (farthest-point
+/// sampling). Ties go to the smaller vertex index and to the earlier source.
+inline void dijkstra(const Indexed_mesh& m, const std::vector<int>& sources, int first_owner, std::vector<double>& dist,
+                     std::vector<int>& owner) {
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for(std::size_t i = 0; i < sources.size(); ++i) {
+    dist[sources[i]] = 0;
+    owner[sources[i]] = first_owner + static_cast<int>(i);
+    queue.emplace(0.0, sources[i]);
+  }
+  while(!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if(d > dist[v]) continue;
+    const int start = m.out_halfedge[v];
+    int h = start;
+    do {
+      const int w = m.target(h);
+      const double dw = d + m.length(h);
+      if(dw < dist[w]) {
+        dist[w] = dw;
+        owner[w] = owner[v];
+        queue.emplace(dw, w);
+      }
+      h = m.cw_rotated(h);
+    } while(h != start);
+  }
+}
+
+/// The mesh under decimation: triangles with their vertex-face incidences. Only what a
+/// halfedge collapse changes is stored; positions stay those of the input.
+class Constrained_decimation {
+public:
+  Constrained_decimation(const Indexed_mesh& m, const std::vector<int>& landmarks, Collapse_priority priority)
+      : m_(m), priority_(priority), landmarks_(landmarks) {
+    const int n = m.num_vertices();
+    alive_.assign(n, 0);
+    is_landmark_.assign(n, 0);
+    vertex_faces_.assign(n, {});
+    for(int f = 0; f < m.num_faces(); ++f) {
+      face_.push_back(m.triangle(f));
+      for(int v : face_.back()) vertex_faces_[v].push_back(f);
+    }
+    face_alive_.assign(face_.size(), 1);
+    for(int v = 0; v < n; ++v) alive_[v] = m.is_isolated(v) ? 0 : 1;
+    alive_count_ = m.num_used_vertices();
+    for(int l : landmarks) is_landmark_[l] = 1;
+    if(priority_ == Collapse_priority::geodesic_regions) {
+      dist_.assign(n, std::numeric_limits<double>::infinity());
+      owner_.assign(n, -1);
+      dijkstra(m, landmarks, 0, dist_, owner_);
+    }
+  }
+
+  /// Collapses until only the landmarks remain. Throws Decimation_stuck.
+  template <class Result>
+  void run(Result& stats, bool progress) {
+    const int goal = static_cast<int>(landmarks_.size());
+    const int total = alive_count_ - goal;
+    for(int v = 0; v < m_.num_vertices(); ++v)
+      if(alive_[v] && !is_landmark_[v])
+        for(int w : neighbors(v)) queue_.push(candidate(v, w));
+    std::vector<Candidate> retry;
+    int retry_class = std::numeric_limits<int>::max();
+    bool progress_since_retry = false;
+    int next_report = 1;
+    std::size_t flips_left = 10 * static_cast<std::size_t>(m_.num_vertices()) + 100; // termination guard
+    while(alive_count_ > goal) {
+      // Rejected candidates may become valid after neighboring collapses: retry them before a
+      // worse class of candidates is tried, or when nothing else is left.
+      const bool exhausted = queue_.empty();
+      if((exhausted || queue_.top().cls > retry_class) && progress_since_retry && !retry.empty()) {
+        for(const Candidate& c : retry) queue_.push(c);
+        retry.clear();
+        retry_class = std::numeric_limits<int>::max();
+        progress_since_retry = false;
+        ++stats.retry_rounds;
+        continue;
+      }
+      if(exhausted) {
+        // Stuck: flip an edge at a remaining non-landmark vertex to lower its degree (a vertex of
+        // degree 3 always passes the link condition), then retry everything.
+        bool unchecked = false;
+        if(flips_left == 0 || !flip_somewhere(unchecked)) throw_stuck(retry);
+        --flips_left;
+        ++stats.flips;
+        if(unchecked) ++stats.unchecked_flips;
+        for(const Candidate& c : retry) queue_.push(c);
+        retry.clear();
+        retry_class = std::numeric_limits<int>::max();
+        continue;
+      }
+      const Candidate c = queue_.top();
+      queue_.pop();
+      if(!alive_[c.u] || !alive_[c.v]) continue;
+      const Check r = check(c.u, c.v);
+      if(r == Check::gone) continue;
+      if(r != Check::ok) {
+        (r == Check::link ? stats.link_rejections : stats.geometry_rejections) += 1;
+        retry.push_back(c);
+        retry_class = std::min(retry_class, c.cls);
+        continue;
+      }
+      collapse(c.u, c.v);
+      ++stats.collapses;
+      if(c.cls > 0) ++stats.fallback_collapses;
+      progress_since_retry = true;
+      if(progress && total > 0 && static_cast<int>(stats.collapses) * 10 >= next_report * total) {
+        std::cerr << "generate_layout: " << stats.collapses << " / " << total << " collapses, " << alive_count_
+                  << " vertices left" << std::endl;
+        ++next_report;
+      }
+    }
+  }
+
+  /// The remaining triangles, in face order.
+  std::vector<std::array<int, 3>> triangles() const {
+    std::vector<std::array<int, 3>> out;
+    for(std::size_t f = 0; f < face_.size(); ++f)
+      if(face_alive_[f]) out.push_back(face_[f]);
+    return out;
+  }
+
+private:
+  enum class Check { ok, gone, link, geometry };
+
+  /// A halfedge collapse u -> v with its priority key (smaller first); u, v end the tie-break.
+  struct Candidate {
+    int cls;
+    double key1, key2;
+    int u, v;
+    bool operator>(const Candidate& o) const {
+      return std::tie(cls, key1, key2, u, v) > std::tie(o.cls, o.key1, o.key2, o.u, o.v);
+    }
+  };
+
+  Candidate candidate(int u, int v) const {
+    if(priority_ == Collapse_priority::shortest_edge) return {0, distance(m_.points[u], m_.points[v]), 0.0, u, v};
+    // Farthest vertex first, onto the neighbor nearest to the common landmark.
+    const bool inward = owner_[u] == owner_[v] && dist_[v] < dist_[u];
+    return {inward ? 0 : 1, -dist_[u], dist_[v], u, v};
+  }
+
+  std::vector<int> neighbors(int v) const {
+    std::vector<int> out;
+    for(int f : vertex_faces_[v])
+      for(int w : face_[f])
+        if(w != v) out.push_back(w);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+  static bool has(const std::array<int, 3>& t, int v) { return t[0] == v || t[1] == v || t[2] == v; }
+
+  /// Third vertex of triangle t after the directed edge a -> b, or -1 if t has no such edge.
+  static int apex_after(const std::array<int, 3>& t, int a, int b) {
+    for(int i = 0; i < 3; ++i)
+      if(t[i] == a && t[(i + 1) % 3] == b) return t[(i + 2) % 3];
+    return -1;
+  }
+
+  Check check(int u, int v) const {
+    int a = -1, b = -1, shared = 0;
+    for(int f : vertex_faces_[u])
+      if(has(face_[f], v)) {
+        ++shared;
+        const int x = apex_after(face_[f], u, v), y = apex_after(face_[f], v, u);
+        if(x >= 0) a = x;
+        if(y >= 0) b = y;
+      }
+    if(shared == 0) return Check::gone;
+    // Link condition (Dey et al.; Hoppe's progressive meshes): on a closed simplicial surface
+    // with more than four vertices the collapse keeps a simplicial 2-manifold iff u and v have
+    // exactly the two apices of their common faces as common neighbors.
+    const std::vector<int> nu = neighbors(u), nv = neighbors(v);
+    std::vector<int> common;
+    std::set_intersection(nu.begin(), nu.end(), nv.begin(), nv.end(), std::back_inserter(common));
+    if(shared != 2 || a < 0 || b < 0 || common.size() != 2 || !std::binary_search(common.begin(), common.end(), a) ||
+       !std::binary_search(common.begin(), common.end(), b))
+      return Check::link;
+    // Geometry: every face that keeps u (as v) must keep its orientation and not degenerate.
+    for(int f : vertex_faces_[u]) {
+      const std::array<int, 3>& t = face_[f];
+      if(has(t, v)) continue;
+      const int i = t[0] == u ? 0 : (t[1] == u ? 1 : 2);
+      const Vec &x = m_.points[t[(i + 1) % 3]], &y = m_.points[t[(i + 2) % 3]];
+      if(!normals_agree(m_.points[u], x, y, m_.points[v], x, y)) return Check::geometry;
+    }
+    return Check::ok;
+  }
+
+  bool adjacent(int x, int y) const {
+    for(int f : vertex_faces_[x])
+      if(has(face_[f], y)) return true;
+    return false;
+  }
+
+  /// Flips edge u - w if that keeps a simplicial surface (the new diagonal x - y is not an edge
+  /// yet, u and w keep degree >= 3) and both new triangles are non-degenerate with normals
+  /// agreeing with both old ones (exact test).
+  bool try_flip(int u, int w, bool strict) {
+    int f1 = -1, f2 = -1, x = -1, y = -1;
+    for(int f : vertex_faces_[u]) {
+      const int a = apex_after(face_[f], u, w), b = apex_after(face_[f], w, u);
+      if(a >= 0) f1 = f, x = a;
+      if(b >= 0) f2 = f, y = b;
+    }
+    if(f1 < 0 || f2 < 0 || x == y || adjacent(x, y) || neighbors(u).size() <= 3 || neighbors(w).size() <= 3) return false;
+    const auto& P = m_.points;
+    const std::array<int, 3> g1{{u, y, x}}, g2{{y, w, x}};
+    for(const auto& g : {g1, g2}) {
+      // Non-strict flips only require non-degenerate new triangles.
+      if(!normals_agree(P[g[0]], P[g[1]], P[g[2]], P[g[0]], P[g[1]], P[g[2]])) return false;
+      for(int f : {f1, f2})
+        if(strict && !normals_agree(P[g[0]], P[g[1]], P[g[2]], P[face_[f][0]], P[face_[f][1]], P[face_[f][2]])) return false;
+    }
+    face_[f1] = g1;  // was (u, w, x)
+    face_[f2] = g2;  // was (w, u, y)
+    remove_incidence(w, f1);
+    vertex_faces_[y].push_back(f1);
+    remove_incidence(u, f2);
+    vertex_faces_[x].push_back(f2);
+    if(!is_landmark_[x]) queue_.push(candidate(x, y));
+    if(!is_landmark_[y]) queue_.push(candidate(y, x));
+    return true;
+  }
+
+  /// One flip at the first remaining non-landmark vertex (by index) that admits one: a flip
+  /// that passes the normal test if there is one anywhere, else one that only keeps the
+  /// triangles non-degenerate (counted in `unchecked`).
+  bool flip_somewhere(bool& unchecked) {
+    for(bool strict : {true, false})
+      for(int u = 0; u < m_.num_vertices(); ++u) {
+        if(!alive_[u] || is_landmark_[u]) continue;
+        for(int w : neighbors(u))
+          if(try_flip(u, w, strict)) {
+            unchecked = !strict;
+            return true;
+          }
+      }
+    return false;
+  }
+
+  void remove_incidence(int v, int f) {
+    auto& list = vertex_faces_[v];
+    list.erase(std::find(list.begin(), list.end(), f));
+  }
+
+  void collapse(int u, int v) {
+    const std::vector<int> before_u = neighbors(u), before_v = neighbors(v);
+    const std::vector<int> faces = vertex_faces_[u];
+    for(int f : faces) {
+      std::array<int, 3>& t = face_[f];
+      if(has(t, v)) {
+        face_alive_[f] = 0;
+        for(int w : t)
+          if(w != u) remove_incidence(w, f);
+      } else {
+        for(int& w : t)
+          if(w == u) w = v;
+        vertex_faces_[v].push_back(f);
+      }
+    }
+    vertex_faces_[u].clear();
+    alive_[u] = 0;
+    --alive_count_;
+    // New edges v - w for the former neighbors w of u: new candidates both ways.
+    for(int w : before_u) {
+      if(w == v || std::binary_search(before_v.begin(), before_v.end(), w)) continue;
+      if(!is_landmark_[w]) queue_.push(candidate(w, v));
+      if(!is_landmark_[v]) queue_.push(candidate(v, w));
+    }
+  }
+
+  [[noreturn]] void throw_stuck(const std::vector<Candidate>& rejected) const {
+    std::ostringstream s;
+    s << "constrained decimation is stuck with " << alive_count_ << " vertices for " << landmarks_.size()
+      << " landmarks: no remaining halfedge collapse of a non-landmark vertex passes the link condition and the "
+         "normal test";
+    for(const Candidate& c : rejected)
+      if(alive_[c.u] && alive_[c.v]) {
+        s << " (first rejected: vertex " << c.u << " onto vertex " << c.v << ", "
+          << (check(c.u, c.v) == Check::link ? "link condition" : "a face would flip or degenerate") << ")";
+        break;
+      }
+    throw Decimation_stuck(s.str());
+  }
+
+  const Indexed_mesh& m_;
+  Collapse_priority priority_;
+  std::vector<int> landmarks_;
+  std::vector<std::array<int, 3>> face_;
+  std::vector<char> face_alive_, alive_, is_landmark_;
+  std::vector<std::vector<int>> vertex_faces_;
+  int alive_count_ = 0;
+  std::vector<double> dist_;
+  std::vector<int> owner_;
+  std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue_;
+};
+
+/// The checks shared by sampling and decimation: a closed connected manifold triangle surface
+/// of genus 0.
+inline void require_genus_zero(const Indexed_mesh& m, const std::string& what) {
+  require_closed_surface(m, what);
+  const int g = summarize(m).genus;
+  if(g != 0) {
+    std::ostringstream s;
+    s << what << " needs a genus-0 surface; the mesh has genus " << g;
+    throw Invalid_mesh(s.str());
+  }
+}
+
+/// Independent check of the result: a closed manifold triangle surface of genus 0 whose vertex
+/// count is the number of landmarks (built from scratch, not from the decimation's data).
+inline void check_layout(const std::vector<Vec>& points, const std::vector<std::array<int, 3>>& triangles) {
+  std::vector<std::vector<int>> polygons;
+  for(const auto& t : triangles) polygons.push_back({t[0], t[1], t[2]});
+  const Indexed_mesh layout = build_indexed_mesh(points, polygons, false, "generated layout: ");
+  const Topology_summary s = summarize(layout);
+  if(!s.is_closed() || !s.is_manifold() || !s.is_connected() || s.isolated_vertices != 0 || s.genus != 0 ||
+     s.vertices != points.size())
+    throw Error("internal error: the generated layout is not a closed genus-0 triangle surface on all landmarks");
+}
+
+} // namespace layout_generation
+} // namespace internal
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Geodesic farthest-point sampling of `k` landmarks (used by thesis 4.5.1-style layout
+/// generation when no landmarks are given): distances are shortest edge-path lengths
+/// (Dijkstra). The first landmark is the vertex farthest from a start vertex drawn with
+/// `std::mt19937(seed)` among the non-isolated vertices; each next one is the vertex farthest
+/// from all landmarks chosen so far. Ties go to the smaller vertex index, so the result is
+/// deterministic.
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param mesh a closed, connected, manifold triangle mesh of genus 0
+/// \param k the number of landmarks, at least 4 and at most the number of vertices
+/// \param np optional: `vertex_point_map`, `vertex_index_map`, `seed` (default 0)
+/// \return the landmark vertex indices (in the vertex index map), in sampling order
+/// \pre `mesh` is closed, connected, manifold, triangulated, genus 0 (else `Invalid_mesh`);
+/// 4 <= k <= number of vertices (else `Invalid_input`).
+/// Complexity: O(k |E| log |V|).
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+std::vector<std::size_t> farthest_point_landmarks(const TriangleMesh& mesh, std::size_t k,
+                                                  const NamedParameters& np = CGAL::parameters::default_values()) {
+  const internal::Indexed_face_graph<TriangleMesh> indexed(mesh, false, np);
+  const internal::Indexed_mesh& m = indexed.mesh();
+  internal::layout_generation::require_genus_zero(m, "farthest-point sampling");
+  const std::size_t n = static_cast<std::size_t>(m.num_used_vertices());
+  if(k < 4 || k > n) {
+    std::ostringstream s;
+    s << "farthest-point sampling: " << k << " landmarks requested, the mesh has " << n
+      << " vertices (a triangular layout needs 4 to " << n << ")";
+    throw Invalid_input(s.str());
+  }
+  std::vector<int> used;
+  for(int v = 0; v < m.num_vertices(); ++v)
+    if(!m.is_isolated(v)) used.push_back(v);
+  const unsigned seed = internal::parameter_or(np, internal_np::seed, 0u);
+  std::mt19937 rng(seed);
+  const int start = used[static_cast<std::size_t>(rng() % used.size())];
+  std::vector<double> dist(m.num_vertices(), std::numeric_limits<double>::infinity());
+  std::vector<int> owner(m.num_vertices(), -1);
+  std::vector<char> chosen(m.num_vertices(), 0);
+  // Farthest unchosen vertex, ties to the smaller index (zero-length edges cannot select a
+  // landmark twice).
+  auto farthest = [&] {
+    int best = -1;
+    for(int v : used)
+      if(!chosen[v] && (best < 0 || dist[v] > dist[best])) best = v;
+    return best;
+  };
+  internal::layout_generation::dijkstra(m, {start}, 0, dist, owner);
+  int next = farthest();
+  std::fill(dist.begin(), dist.end(), std::numeric_limits<double>::infinity());
+  std::vector<std::size_t> result;
+  while(result.size() < k) {
+    result.push_back(static_cast<std::size_t>(next));
+    chosen[next] = 1;
+    // Distances to the growing set: a Dijkstra from the new landmark lowers what it can.
+    internal::layout_generation::dijkstra(m, {next}, static_cast<int>(result.size() - 1), dist, owner);
+    if(result.size() < k) next = farthest();
+  }
+  return result;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Constrained decimation of a closed genus-0 triangle mesh into a triangular layout whose
+/// vertices are exactly `landmarks`, in that order (thesis 4.5.1: "we incrementally perform
+/// halfedge collapses until only the landmark vertices remain"). A collapse u -> v is only
+/// done if u is not a landmark, the link condition holds (the surface stays a simplicial
+/// 2-manifold of genus 0) and no face around u flips or degenerates (exact sign of the dot
+/// product of its normals before and after). Candidates are ordered by `collapse_priority`
+/// with the vertex indices as the final tie-break; rejected candidates are retried after
+/// other collapses. Near the end, a remaining vertex can be blocked by separating triangles
+/// (link condition) on every edge; then one edge at it is flipped (if the flip keeps the
+/// surface simplicial and passes the same exact normal test), which lowers its degree, and
+/// the collapses are retried. The result is checked independently: a closed, connected, manifold
+/// triangle surface of genus 0 with one vertex per landmark.
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param mesh a closed, connected, manifold triangle mesh of genus 0 (only read)
+/// \param landmarks target vertex indices (in the vertex index map, by default the order of
+///        `vertices(mesh)`); layout vertex i is `landmarks[i]`
+/// \param np optional: `vertex_point_map`, `vertex_index_map`, `collapse_priority`
+///        (a `Collapse_priority`, default `geodesic_regions`), `progress` (default false:
+///        progress lines on stderr)
+/// \return the layout (positions, triangles, landmarks, statistics)
+/// \pre `mesh` is closed, connected, manifold, triangulated, genus 0 (else `Invalid_mesh`);
+/// at least 4 landmarks, all in range, not isolated, pairwise distinct (else `Invalid_input`).
+/// Throws `Decimation_stuck` if non-landmark vertices remain that no valid collapse removes.
+/// Complexity: O(|E| log |E|) heap operations and O(d^2) per collapse test, d the vertex
+/// degree, times the number of retry rounds (few in practice).
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Generated_layout<TriangleMesh> generate_layout(const TriangleMesh& mesh, const std::vector<std::size_t>& landmarks,
+                                               const NamedParameters& np = CGAL::parameters::default_values()) {
+  namespace lg = internal::layout_generation;
+  const internal::Indexed_face_graph<TriangleMesh> indexed(mesh, false, np);
+  const internal::Indexed_mesh& m = indexed.mesh();
+  lg::require_genus_zero(m, "layout generation");
+  const std::size_t n = static_cast<std::size_t>(m.num_used_vertices());
+  if(landmarks.size() < 4 || landmarks.size() > n) {
+    std::ostringstream s;
+    s << "layout generation: " << landmarks.size() << " landmarks given, a triangular layout of this mesh needs 4 to "
+      << n << " (its vertex count)";
+    throw Invalid_input(s.str());
+  }
+  std::vector<int> lm, owner(m.num_vertices(), -1);
+  for(std::size_t i = 0; i < landmarks.size(); ++i) {
+    std::ostringstream s;
+    const std::size_t v = landmarks[i];
+    if(v >= static_cast<std::size_t>(m.num_vertices()))
+      s << "landmark " << i << " is out of range: vertex " << v << " (the mesh has " << m.num_vertices() << " vertices)";
+    else if(m.is_isolated(static_cast<int>(v)))
+      s << "landmark " << i << " is vertex " << v << ", an isolated vertex of the mesh";
+    else if(owner[v] >= 0)
+      s << "duplicate landmark: landmarks " << owner[v] << " and " << i << " are both vertex " << v;
+    if(!s.str().empty()) throw Invalid_input(s.str());
+    owner[v] = static_cast<int>(i);
+    lm.push_back(static_cast<int>(v));
+  }
+  const Collapse_priority priority =
+      internal::parameter_or(np, internal_np::collapse_priority, Collapse_priority::geodesic_regions);
+  Generated_layout<TriangleMesh> result;
+  result.target_vertices = n;
+  lg::Constrained_decimation decimation(m, lm, priority);
+  decimation.run(result, internal::parameter_or(np, internal_np::progress, false));
+  for(std::size_t i = 0; i < landmarks.size(); ++i) {
+    result.points.push_back(m.points[lm[i]]);
+    result.landmarks.push_back(landmarks[i]);
+    result.landmark_vertices.push_back(indexed.vertex(lm[i]));
+  }
+  std::vector<std::array<int, 3>> local;
+  for(const auto& t : decimation.triangles()) {
+    local.push_back({owner[t[0]], owner[t[1]], owner[t[2]]});
+    result.triangles.push_back(
+        {static_cast<std::size_t>(owner[t[0]]), static_cast<std::size_t>(owner[t[1]]), static_cast<std::size_t>(owner[t[2]])});
+  }
+  lg::check_layout(result.points, local);
+  return result;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Moves each landmark along a random walk on the edge graph (the perturbation experiment of
+/// thesis 4.5.2): landmark i, in order, steps to a neighbor drawn uniformly with
+/// `std::mt19937(seed)` (neighbors sorted by index) among those not occupied by another
+/// landmark, until the walked length reaches `length` or no free neighbor is left. Landmarks
+/// stay pairwise distinct.
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param mesh a closed, connected, manifold triangle mesh
+/// \param landmarks distinct, non-isolated vertex indices (in the vertex index map)
+/// \param length walked length per landmark (sum of the edge lengths of its steps), >= 0
+/// \param np optional: `vertex_point_map`, `vertex_index_map`, `seed` (default 0)
+/// \return the moved landmarks, in the same order
+/// \pre landmarks in range, not isolated, distinct; `length` finite and >= 0 (else `Invalid_input`).
+/// Complexity: O(s d) for s steps in total and vertex degree d.
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+std::vector<std::size_t> random_walk_landmarks(const TriangleMesh& mesh, const std::vector<std::size_t>& landmarks,
+                                               double length,
+                                               const NamedParameters& np = CGAL::parameters::default_values()) {
+  const internal::Indexed_face_graph<TriangleMesh> indexed(mesh, false, np);
+  const internal::Indexed_mesh& m = indexed.mesh();
+  internal::require_closed_surface(m, "a random walk of landmarks");
+  if(!(length >= 0) || !std::isfinite(length))
+    throw Invalid_input("random walk of landmarks: the length must be finite and non-negative");
+  std::vector<int> occupied(m.num_vertices(), -1);
+  std::vector<std::size_t> out = landmarks;
+  for(std::size_t i = 0; i < out.size(); ++i) {
+    std::ostringstream s;
+    if(out[i] >= static_cast<std::size_t>(m.num_vertices()) || m.is_isolated(static_cast<int>(out[i])))
+      s << "random walk of landmarks: landmark " << i << " is vertex " << out[i] << ", not a vertex of the surface";
+    else if(occupied[out[i]] >= 0)
+      s << "random walk of landmarks: duplicate landmark: landmarks " << occupied[out[i]] << " and " << i
+        << " are both vertex " << out[i];
+    if(!s.str().empty()) throw Invalid_input(s.str());
+    occupied[out[i]] = static_cast<int>(i);
+  }
+  std::mt19937 rng(internal::parameter_or(np, internal_np::seed, 0u));
+  for(std::size_t i = 0; i < out.size(); ++i) {
+    int v = static_cast<int>(out[i]);
+    double walked = 0;
+    // The step cap only matters for zero-length edges.
+    for(std::size_t steps = 0; walked < length && steps < 10 * static_cast<std::size_t>(m.num_vertices()); ++steps) {
+      std::vector<int> free;
+      const int start = m.out_halfedge[v];
+      int h = start;
+      do {
+        if(occupied[m.target(h)] < 0) free.push_back(m.target(h));
+        h = m.cw_rotated(h);
+      } while(h != start);
+      if(free.empty()) break;
+      std::sort(free.begin(), free.end());
+      const int w = free[static_cast<std::size_t>(rng() % free.size())];
+      walked += internal::layout_generation::distance(m.points[v], m.points[w]);
+      occupied[v] = -1;
+      occupied[w] = static_cast<int>(i);
+      v = w;
+    }
+    out[i] = static_cast<std::size_t>(v);
+  }
+  return out;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Builds a generated layout into an empty polygon mesh: vertex i of `out` (in `vertices(out)`
+/// order) is layout vertex i, placed at its landmark's position; faces are added with
+/// `CGAL::Euler::add_face()`. Returns the vertex descriptors of `out`, in layout order.
+/// \tparam TriangleMesh the input mesh type of the layout
+/// \tparam PolygonMesh a model of `MutableFaceGraph` whose vertices iterate in creation order
+///         (CGAL::Surface_mesh, CGAL::Polyhedron_3, OpenMesh)
+/// \tparam NamedParameters a sequence of named parameters
+/// \param layout the result of `generate_layout()`
+/// \param out an empty mesh
+/// \param np optional: `vertex_point_map` of `out`
+/// \pre `out` is empty (else `Invalid_input`).
+/// Complexity: O(k) for k layout vertices.
+template <class TriangleMesh, class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>
+copy_layout_to_face_graph(const Generated_layout<TriangleMesh>& layout, PolygonMesh& out,
+                          const NamedParameters& np = CGAL::parameters::default_values()) {
+  using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  if(num_vertices(out) != 0 || num_faces(out) != 0) throw Invalid_input("copy_layout_to_face_graph: the output mesh is not empty");
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_property_map(CGAL::vertex_point, out));
+  using Point = typename boost::property_traits<decltype(vpm)>::value_type;
+  std::vector<vertex_descriptor> vs;
+  for(const auto& p : layout.points) {
+    vs.push_back(add_vertex(out));
+    put(vpm, vs.back(), Point(p[0], p[1], p[2]));
+  }
+  for(const auto& t : layout.triangles) {
+    const std::array<vertex_descriptor, 3> f = {vs[t[0]], vs[t[1]], vs[t[2]]};
+    if(CGAL::Euler::add_face(f, out) == boost::graph_traits<PolygonMesh>::null_face())
+      throw Error("internal error: copy_layout_to_face_graph could not add a layout face");
+  }
+  std::size_t i = 0;
+  for(vertex_descriptor v : vertices(out))
+    if(i >= vs.size() || vs[i++] != v) throw Error("copy_layout_to_face_graph: the mesh type does not keep vertex order");
+  return vs;
+}
+
+} // namespace Surface_map_topology
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MAP_TOPOLOGY_GENERATE_LAYOUT_H

@@ -1,0 +1,201 @@
+// Layout generation by constrained decimation (thesis 4.5.1): valid layouts whose vertices are
+// exactly the landmarks in order, identical on Surface_mesh, Polyhedron_3 and OpenMesh,
+// embedded back into their mesh by the greedy method and by branch-and-bound (validated
+// independently), farthest-point sampling, random walks (4.5.2) and bad inputs.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "smt_meshes.h" // mesh types: Surface_mesh, Polyhedron, Open_mesh
+
+#include <CGAL/Surface_map_topology/Layout_embedding.h>
+#include <CGAL/Surface_map_topology/branch_and_bound.h>
+#include <CGAL/Surface_map_topology/generate_layout.h>
+#include <CGAL/Surface_map_topology/greedy_embedding.h>
+#include <CGAL/Surface_map_topology/topology.h>
+#include <CGAL/Surface_map_topology/validate_embedding.h>
+
+#include <smt_test.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+namespace SMT = CGAL::Surface_map_topology;
+using smt_test::Polyhedron;
+using smt_test::Surface_mesh;
+#ifdef SMT_HAS_OPENMESH
+using smt_test::Open_mesh;
+#endif
+
+namespace {
+
+template <class Mesh>
+Mesh read(const std::string& path) {
+  Mesh m;
+  SMT::IO::read_surface_mesh(path, m);
+  return m;
+}
+
+/// The layout as a Surface_mesh through the generic builder, checked as a surface: closed,
+/// manifold, connected, genus 0, triangles only, one vertex per landmark at its position.
+template <class Target>
+Surface_mesh check_layout(const Target& target, const SMT::Generated_layout<Target>& L,
+                          const std::vector<std::size_t>& landmarks, const std::string& what) {
+  SMT_CHECK(L.landmarks == landmarks);
+  SMT_CHECK_EQ(L.number_of_vertices(), landmarks.size());
+  SMT_CHECK_EQ(L.number_of_faces(), 2 * landmarks.size() - 4);
+  Surface_mesh out;
+  const auto vs = SMT::copy_layout_to_face_graph(L, out);
+  SMT_CHECK_EQ(vs.size(), landmarks.size());
+  const SMT::Topology_summary s = SMT::analyze_topology(out);
+  SMT_CHECK(s.is_closed() && s.is_manifold() && s.is_connected() && s.is_triangle_mesh());
+  SMT_CHECK_EQ(s.genus, 0);
+  SMT_CHECK_EQ(s.vertices, landmarks.size());
+  // Vertex i of the output is landmark i, at the landmark's position.
+  auto vpm = get(CGAL::vertex_point, target);
+  bool positions = true;
+  for(std::size_t i = 0; i < landmarks.size(); ++i) {
+    const auto& p = get(vpm, L.landmark_vertices[i]);
+    const auto& q = out.point(vs[i]);
+    positions = positions && CGAL::to_double(p[0]) == q.x() && CGAL::to_double(p[1]) == q.y() && CGAL::to_double(p[2]) == q.z();
+  }
+  if(!positions) std::cerr << what << ": layout vertex positions differ from the landmarks" << std::endl;
+  SMT_CHECK(positions);
+  return out;
+}
+
+/// Embeds the layout back into its mesh (greedy, and branch-and-bound when asked) and validates
+/// the embeddings with the exact validator.
+void embed_back(const Surface_mesh& target, const Surface_mesh& layout, const std::vector<std::size_t>& landmarks,
+                bool bnb, const std::string& what) {
+  const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, layout, landmarks);
+  const SMT::Greedy_result g = SMT::greedy_embedding(M0, SMT::Greedy_method::shortest_first);
+  if(!g.success) std::cerr << what << ": greedy failed: " << g.status << std::endl;
+  SMT_CHECK(g.success);
+  if(g.success) {
+    const SMT::Embedding_validation v = SMT::validate_embedding(g.embedding);
+    SMT_CHECK(v.valid && v.complete);
+  }
+  if(!bnb) return;
+  SMT::Branch_and_bound_settings s;
+  s.time_limit = 5;
+  s.max_states = 400;  // reproducible across machines
+  s.progress = false;
+  const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+  SMT_CHECK(r.found);
+  if(r.found) {
+    const SMT::Embedding_validation v = SMT::validate_embedding(r.embedding);
+    SMT_CHECK(v.valid && v.complete);
+    if(g.success) SMT_CHECK_LE(r.cost, g.cost * (1 + 1e-12));
+  }
+}
+
+template <class Layout_a, class Layout_b>
+bool same_layout(const Layout_a& a, const Layout_b& b) {
+  return a.triangles == b.triangles && a.landmarks == b.landmarks && a.points == b.points && a.collapses == b.collapses;
+}
+
+void test_mesh(const std::string& name, bool bnb_all) {
+  const std::string path = smt_test::cgal_mesh_or_skip(name + ".off");
+  if(path.empty()) return;
+  const Surface_mesh sm = read<Surface_mesh>(path);
+  const Polyhedron ph = read<Polyhedron>(path);
+#ifdef SMT_HAS_OPENMESH
+  const Open_mesh om = read<Open_mesh>(path);
+#endif
+  for(std::size_t k : {8, 16, 24}) {
+    const std::string what = name + " k=" + std::to_string(k);
+    const std::vector<std::size_t> lm = SMT::farthest_point_landmarks(sm, k, SMT::parameters::seed(0u));
+    SMT_CHECK_EQ(lm.size(), k);
+    SMT_CHECK_EQ(std::set<std::size_t>(lm.begin(), lm.end()).size(), k);
+    SMT_CHECK(SMT::farthest_point_landmarks(ph, k, SMT::parameters::seed(0u)) == lm);
+    const auto L = SMT::generate_layout(sm, lm);
+    const Surface_mesh layout = check_layout(sm, L, lm, what);
+    SMT_CHECK(same_layout(L, SMT::generate_layout(ph, lm)));
+#ifdef SMT_HAS_OPENMESH
+    SMT_CHECK(SMT::farthest_point_landmarks(om, k, SMT::parameters::seed(0u)) == lm);
+    SMT_CHECK(same_layout(L, SMT::generate_layout(om, lm)));
+#endif
+    // Landmarks in another order: the same surface, vertices renumbered accordingly.
+    std::vector<std::size_t> reversed(lm.rbegin(), lm.rend());
+    const auto R = SMT::generate_layout(sm, reversed);
+    check_layout(sm, R, reversed, what + " reversed");
+    embed_back(sm, layout, lm, bnb_all || k == 8, what);
+  }
+  // The other priority gives a valid layout as well.
+  const std::vector<std::size_t> lm = SMT::farthest_point_landmarks(sm, 8);
+  const auto S = SMT::generate_layout(sm, lm, SMT::parameters::collapse_priority(SMT::Collapse_priority::shortest_edge));
+  embed_back(sm, check_layout(sm, S, lm, name + " shortest_edge"), lm, false, name + " shortest_edge");
+}
+
+void test_sampling_and_walks() {
+  const std::string path = smt_test::cgal_mesh_or_skip("sphere.off");
+  if(path.empty()) return;
+  const Surface_mesh sm = read<Surface_mesh>(path);
+  // Farthest-point sampling: each new landmark maximizes the distance to the previous ones,
+  // so the distance of landmark i to landmarks 0..i-1 does not increase with i.
+  const std::vector<std::size_t> lm = SMT::farthest_point_landmarks(sm, 12, SMT::parameters::seed(3u));
+  SMT_CHECK(lm == SMT::farthest_point_landmarks(sm, 12, SMT::parameters::seed(3u)));
+  const std::vector<std::size_t> prefix = SMT::farthest_point_landmarks(sm, 6, SMT::parameters::seed(3u));
+  SMT_CHECK(std::equal(prefix.begin(), prefix.end(), lm.begin()));
+  // Random walks: deterministic, distinct, and they move.
+  const auto w1 = SMT::random_walk_landmarks(sm, lm, 0.5, SMT::parameters::seed(7u));
+  SMT_CHECK(w1 == SMT::random_walk_landmarks(sm, lm, 0.5, SMT::parameters::seed(7u)));
+  SMT_CHECK_EQ(std::set<std::size_t>(w1.begin(), w1.end()).size(), lm.size());
+  std::size_t moved = 0;
+  for(std::size_t i = 0; i < lm.size(); ++i) moved += w1[i] != lm[i];
+  SMT_CHECK(moved > 0);
+  SMT_CHECK(SMT::random_walk_landmarks(sm, lm, 0.0) == lm);
+  // The generated layout embeds at the walked landmarks too (the F2 benchmark setting).
+  const auto L = SMT::generate_layout(sm, lm);
+  Surface_mesh layout;
+  SMT::copy_layout_to_face_graph(L, layout);
+  SMT::Layout_embedding_options opt;
+  opt.check_orientation = false;
+  const SMT::Layout_embedding M0 = SMT::make_layout_embedding(sm, layout, w1, opt);
+  const SMT::Greedy_result g = SMT::greedy_embedding(M0, SMT::Greedy_method::shortest_first);
+  SMT_CHECK(g.success && SMT::validate_embedding(g.embedding).valid);
+  // k equal to the vertex count: nothing to collapse, the layout is the mesh.
+  std::vector<std::size_t> all;
+  for(std::size_t v = 0; v < num_vertices(sm); ++v) all.push_back(v);
+  const auto A = SMT::generate_layout(sm, all);
+  SMT_CHECK_EQ(A.collapses, std::size_t(0));
+  SMT_CHECK_EQ(A.number_of_faces(), num_faces(sm));
+}
+
+void test_bad_inputs() {
+  const std::string path = smt_test::cgal_mesh_or_skip("sphere.off");
+  if(path.empty()) return;
+  const Surface_mesh sm = read<Surface_mesh>(path);
+  Surface_mesh torus;
+  smt_test::build_mesh(smt_test::torus_soup(8, 6), torus);
+  SMT_CHECK_THROWS(SMT::Invalid_mesh, SMT::generate_layout(torus, {0, 1, 2, 3}), "needs a genus-0 surface; the mesh has genus 1");
+  SMT_CHECK_THROWS(SMT::Invalid_mesh, SMT::farthest_point_landmarks(torus, 8), "needs a genus-0 surface; the mesh has genus 1");
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::generate_layout(sm, {0, 1, 2, 162}),
+                   "landmark 3 is out of range: vertex 162 (the mesh has 162 vertices)");
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::generate_layout(sm, {0, 5, 9, 5}),
+                   "duplicate landmark: landmarks 1 and 3 are both vertex 5");
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::generate_layout(sm, {0, 5, 9}), "3 landmarks given, a triangular layout of this mesh needs 4 to 162");
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::farthest_point_landmarks(sm, 163), "163 landmarks requested, the mesh has 162 vertices");
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::farthest_point_landmarks(sm, 3), "3 landmarks requested");
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::random_walk_landmarks(sm, {1, 1}, 1.0), "duplicate landmark: landmarks 0 and 1 are both vertex 1");
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::random_walk_landmarks(sm, {1, 2}, -1.0), "finite and non-negative");
+  // An open mesh (the sphere with one face removed).
+  Surface_mesh open = sm;
+  CGAL::Euler::remove_face(halfedge(*faces(open).begin(), open), open);
+  SMT_CHECK_THROWS(SMT::Invalid_mesh, SMT::generate_layout(open, {0, 1, 2, 3}), "boundary");
+  // The output mesh must be empty.
+  const auto L = SMT::generate_layout(sm, SMT::farthest_point_landmarks(sm, 6));
+  Surface_mesh nonempty = sm;
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::copy_layout_to_face_graph(L, nonempty), "not empty");
+}
+
+} // namespace
+
+int main() {
+  test_bad_inputs();
+  test_sampling_and_walks();
+  test_mesh("sphere", true);
+  test_mesh("cow", false);
+  test_mesh("homer", false);
+  test_mesh("triceratops", false);
+  return smt_test::summary();
+}
