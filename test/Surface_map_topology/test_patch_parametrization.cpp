@@ -8,6 +8,9 @@
 
 #include <CGAL/Surface_map_topology/patch_parametrization.h>
 #include <CGAL/Surface_map_topology/greedy_embedding.h>
+#include <CGAL/Surface_map_topology/surface_map_from_layouts.h>
+#include <CGAL/Surface_map_topology/infer_homology_map.h>
+#include <CGAL/Surface_map_topology/IO/map_files.h>
 #include <CGAL/Surface_map_topology/IO/read_surface_mesh.h>
 
 #include <algorithm>
@@ -205,9 +208,129 @@ static void test_layout_patches() {
   SMT_CHECK_EQ(covered, std::size_t(M.mesh().number_of_faces()));
 }
 
+// ------------------------------------------------------------------------------------------
+// Surface maps from compatible layouts (4.5.4)
+
+/// Landmarks at extremal points: layout positions (unit cube corners) scaled to the bounding
+/// box of the mesh about its center, then matched to the nearest vertex.
+static std::vector<std::size_t> extremal_landmarks(const Surface_mesh& mesh, const Surface_mesh& layout) {
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for(auto v : vertices(mesh))
+    for(int j = 0; j < 3; ++j) { lo[j] = std::min(lo[j], mesh.point(v)[j]); hi[j] = std::max(hi[j], mesh.point(v)[j]); }
+  Surface_mesh moved = layout;
+  for(auto v : vertices(moved)) {
+    const auto p = moved.point(v);
+    double q[3];
+    for(int j = 0; j < 3; ++j) q[j] = 0.5 * (lo[j] + hi[j]) + p[j] * (hi[j] - lo[j]);
+    moved.point(v) = smt_test::Point_3(q[0], q[1], q[2]);
+  }
+  return SMT::match_landmarks_by_position(mesh, moved);
+}
+
+static SMT::Surface_map_from_layouts_options greedy_options() {
+  SMT::Surface_map_from_layouts_options o;
+  o.method.branch_and_bound = false;  // deterministic and fast; B&B is exercised by its own test
+  return o;
+}
+
+struct Map_case {
+  std::string a, b;
+  std::vector<std::size_t> la, lb;
+};
+
+template <class Mesh>
+static SMT::Surface_map_from_layouts_result map_on(const Map_case& c, const Surface_mesh& layout) {
+  Mesh a, b;
+  SMT::IO::read_surface_mesh(c.a, a);
+  SMT::IO::read_surface_mesh(c.b, b);
+  return SMT::surface_map_from_layouts(a, b, layout, c.la, c.lb, greedy_options());
+}
+
+static bool is_vertex_point(const SMT::Barycentric_point& p, int v) { return p.from == v && p.alpha == 0 && p.beta == 0; }
+
+// `bound`: generous bounds on the round-trip error relative to the bounding-box diagonals
+// (max, mean); the cow's legs are squeezed into small regions of the sphere, so that pair only
+// gets a loose bound.
+static void test_surface_map_from_layouts(const char* name_a, const char* name_b, double max_bound, double mean_bound,
+                                          bool all_mesh_types) {
+  const std::string pa = smt_test::cgal_mesh_or_skip(name_a), pb = smt_test::cgal_mesh_or_skip(name_b);
+  if(pa.empty() || pb.empty()) return;
+  Surface_mesh a, b, layout;
+  SMT::IO::read_surface_mesh(pa, a);
+  SMT::IO::read_surface_mesh(pb, b);
+  SMT::IO::read_surface_mesh(smt_test::test_data("layouts/cube.off"), layout);
+  const Map_case c{pa, pb, extremal_landmarks(a, layout), extremal_landmarks(b, layout)};
+  const SMT::Surface_map_from_layouts_result r = map_on<Surface_mesh>(c, layout);
+  SMT_CHECK(r.success);
+  if(!r.success) return;
+  SMT_CHECK(r.is_injective());
+  SMT_CHECK_EQ(r.inverted_faces, std::size_t(0));
+  SMT_CHECK_EQ(r.degenerate_faces, std::size_t(0));
+  SMT_CHECK_EQ(r.patches, 6);
+  SMT_CHECK_EQ(r.forward.size(), std::size_t(num_vertices(a)));
+  SMT_CHECK_EQ(r.inverse.size(), std::size_t(num_vertices(b)));
+  for(std::size_t i = 0; i < c.la.size(); ++i) {
+    SMT_CHECK(is_vertex_point(r.forward[c.la[i]], int(c.lb[i])));
+    SMT_CHECK(is_vertex_point(r.inverse[c.lb[i]], int(c.la[i])));
+  }
+  // Round trip A -> B -> A (inverse interpolated on B's triangles): close to every vertex.
+  const SMT::Layout_embedding Ea = SMT::make_layout_embedding(a, layout, c.la);
+  const SMT::Layout_embedding Eb = SMT::make_layout_embedding(b, layout, c.lb);
+  const auto err_ab = SMT::map_round_trip_error(Ea.original_target(), Eb.original_target(), r.forward, r.inverse);
+  const auto err_ba = SMT::map_round_trip_error(Eb.original_target(), Ea.original_target(), r.inverse, r.forward);
+  std::cerr << name_a << " -> " << name_b << ": round trip A->B->A: max " << err_ab.first << " mean " << err_ab.second << "; B->A->B: max " << err_ba.first
+            << " mean " << err_ba.second << "; outside " << r.outside_locations << ", chord splits " << r.chord_splits << "\n";
+  double diag_a = 0, diag_b = 0;
+  {
+    auto bb = CGAL::bbox_3(a.points().begin(), a.points().end());
+    diag_a = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) + CGAL::square(bb.zmax() - bb.zmin()));
+    auto cb = CGAL::bbox_3(b.points().begin(), b.points().end());
+    diag_b = std::sqrt(CGAL::square(cb.xmax() - cb.xmin()) + CGAL::square(cb.ymax() - cb.ymin()) + CGAL::square(cb.zmax() - cb.zmin()));
+  }
+  std::cerr << "  relative to the diagonals: A->B->A max " << err_ab.first / diag_a << " mean " << err_ab.second / diag_a
+            << "; B->A->B max " << err_ba.first / diag_b << " mean " << err_ba.second / diag_b << "\n";
+  SMT_CHECK_LE(err_ab.first, max_bound * diag_a);
+  SMT_CHECK_LE(err_ab.second, mean_bound * diag_a);
+  SMT_CHECK_LE(err_ba.first, max_bound * diag_b);
+  SMT_CHECK_LE(err_ba.second, mean_bound * diag_b);
+  // The map is a valid vertex-to-point map; written and read back as .vtpm it is unchanged;
+  // its homology map (genus 0) is the empty matrix.
+  const std::string file = "test_patch_parametrization_map.vtpm";
+  SMT::IO::write_vtpm(file, r.source_vertices, r.target_vertices, r.forward);
+  const SMT::Vertex_to_point_map back = SMT::IO::read_vertex_to_point_map(file, a, b);
+  SMT_CHECK(back.points() == r.forward);
+  std::remove(file.c_str());
+  const auto h = SMT::infer_homology_map(a, b, back);
+  SMT_CHECK_EQ(h.genus, 0);
+  SMT_CHECK_EQ(h.homology_matrix.rows(), 0);
+  SMT::Vertex_to_point_map inverse(b, a, r.inverse);
+  SMT_CHECK_EQ(inverse.number_of_source_vertices(), std::size_t(num_vertices(b)));
+  if(!all_mesh_types) return;
+  // Identical on the three mesh types.
+  const auto rp = map_on<Polyhedron>(c, layout);
+  SMT_CHECK(rp.forward == r.forward && rp.inverse == r.inverse);
+#ifdef SMT_HAS_OPENMESH
+  const auto ro = map_on<Open_mesh>(c, layout);
+  SMT_CHECK(ro.forward == r.forward && ro.inverse == r.inverse);
+#endif
+  // Bad input: landmark count mismatch, genus > 0.
+  std::vector<std::size_t> short_lm(c.la.begin(), c.la.end() - 1);
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::surface_map_from_layouts(a, b, layout, short_lm, c.lb, greedy_options()),
+                   "landmark count mismatch");
+  const std::string torus = smt_test::cgal_mesh_or_skip("knot1.off");
+  if(!torus.empty()) {
+    Surface_mesh t;
+    SMT::IO::read_surface_mesh(torus, t);
+    SMT_CHECK_THROWS(SMT::Invalid_input, SMT::surface_map_from_layouts(t, b, layout, extremal_landmarks(t, layout), c.lb, greedy_options()),
+                     "genus");
+  }
+}
+
 int main() {
   test_grid_parametrization();
   test_parametrization_errors();
   test_layout_patches();
+  test_surface_map_from_layouts("sphere966.off", "larger_sphere.off", 0.05, 0.005, true);
+  test_surface_map_from_layouts("sphere966.off", "cow.off", 0.5, 0.05, false);
   return smt_test::summary();
 }
