@@ -1,0 +1,897 @@
+// Copyright (c) 2026 Surface_map_topology contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Layout transfer (thesis 5.5.5, Fig. 5.17): a layout embedded on a surface A of genus g >= 1
+// is embedded on a surface B so that every layout edge runs, relative to its endpoints, in the
+// homology class that a map A -> B prescribes, instead of along whatever shortest path the
+// geometry of B suggests. The class of the path of a layout edge on B is prescribed by the
+// image of its path on A: consecutive points of that image are joined by short paths on B and
+// the integer cocycles of B (cohomology_basis.h) are summed along the result; the constrained
+// path (non-crossing, sector-respecting, thesis 4.3.4) is then searched on the refined B in the
+// covering graph (nodes x Z^{2g}) with that lattice offset as its goal (5.5.4).
+//
+// Cocycles on refined meshes: every vertex of a refined mesh lies on the closure of one
+// triangle of the original mesh; sending it to one corner of its carrier simplex is a simplicial
+// approximation of the identity, so pulling the original integer cocycles back along it gives
+// integer cocycles of the refined mesh in the same classes (no fractional midpoint values).
+//
+// The result is checked for cellularity, which the published shortest-path method does not
+// guarantee on surfaces of positive genus (thesis 4.6.1): every layout face must map to a disk.
+#ifndef CGAL_SURFACE_MAP_TOPOLOGY_TRANSFER_LAYOUT_H
+#define CGAL_SURFACE_MAP_TOPOLOGY_TRANSFER_LAYOUT_H
+
+#include <CGAL/Surface_map_topology/Layout_embedding.h>
+#include <CGAL/Surface_map_topology/cohomology_basis.h>
+#include <CGAL/Surface_map_topology/exceptions.h>
+#include <CGAL/Surface_map_topology/greedy_embedding.h>
+#include <CGAL/Surface_map_topology/homology_basis.h>
+#include <CGAL/Surface_map_topology/integer_matrix.h>
+#include <CGAL/Surface_map_topology/shortest_paths.h>
+#include <CGAL/Surface_map_topology/surface_maps.h>
+#include <CGAL/Surface_map_topology/validate_embedding.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_map_topology {
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Integer cocycles of an original triangle mesh, pulled back to a refined copy of it (a
+/// `Layout_embedding`'s working mesh, refined by edge splits). Every refined vertex is sent to a
+/// corner of the original simplex that carries it (the corner of largest barycentric weight,
+/// ties to the smaller index); the value of a refined edge is the original cocycle along the
+/// original edge between the corners of its ends (0 if they coincide). This simplicial
+/// approximation of the identity preserves homology, so lattice offsets of walks on the refined
+/// mesh are their classes in the original basis, in exact integers.
+class Refined_cochain {
+public:
+  /// \param original the indexed mesh the cocycles live on (for example a basis' `indexed_mesh()`)
+  /// \param cocycles one column per cocycle, one row per edge of `original` (value along 2e)
+  /// \param refined the unrefined working mesh whose vertex indices are those of `original`
+  /// \pre `refined` has the vertices of `original` at the same positions (checked: `Invalid_input`)
+  Refined_cochain(const internal::Indexed_mesh& original, const Integer_cochains& cocycles,
+                  const internal::layout::Halfedge_mesh& refined)
+      : original_(&original), dimension_(static_cast<int>(cocycles.cols())) {
+    if(refined.original_vertices != original.num_vertices()) {
+      std::ostringstream s;
+      s << "refined cochain: the working mesh has " << refined.original_vertices << " original vertices, the basis mesh "
+        << original.num_vertices();
+      throw Invalid_input(s.str());
+    }
+    for(int v = 0; v < original.num_vertices(); ++v)
+      for(int c = 0; c < 3; ++c)
+        if(refined.point[v][c] != original.points[v][c]) {
+          std::ostringstream s;
+          s << "refined cochain: vertex " << v << " is not at the same position in the working mesh and the basis mesh "
+               "(different vertex orders?)";
+          throw Invalid_input(s.str());
+        }
+    values_.resize(static_cast<std::size_t>(original.num_edges()) * dimension_);
+    for(int e = 0; e < original.num_edges(); ++e)
+      for(int i = 0; i < dimension_; ++i) {
+        const long a = cocycles(e, i);
+        if(a > std::numeric_limits<int>::max() || a < std::numeric_limits<int>::min())
+          throw Numerical_error("cocycle value does not fit into 32 bits");
+        values_[static_cast<std::size_t>(e) * dimension_ + i] = static_cast<int>(a);
+      }
+    update(refined);
+  }
+
+  /// Number of cocycles (2g).
+  int dimension() const { return dimension_; }
+
+  /// Extends the carrier information to vertices created by splits since the last call.
+  /// \param refined the working mesh (a refinement of the one given at construction)
+  void update(const internal::layout::Halfedge_mesh& refined) {
+    const int n0 = refined.original_vertices;
+    while(static_cast<int>(support_.size()) < refined.number_of_vertices()) {
+      const int v = static_cast<int>(support_.size());
+      if(v < n0) {
+        Support s;
+        s.vertex[0] = v;
+        s.weight[0] = 1.0;
+        s.size = 1;
+        support_.push_back(s);
+      } else {
+        support_.push_back(average(support_[refined.parent_a[v - n0]], support_[refined.parent_b[v - n0]]));
+      }
+      corner_.push_back(corner(support_.back()));
+    }
+  }
+
+  /// The original vertex a refined vertex is sent to.
+  /// \param v a vertex of the refined mesh (after `update()`)
+  int vertex_corner(int v) const { return corner_[v]; }
+  /// The original vertex the midpoint of refined edge `e` is sent to.
+  /// \param refined the refined mesh
+  /// \param e an edge of it
+  int midpoint_corner(const internal::layout::Halfedge_mesh& refined, int e) const {
+    return corner(average(support_[refined.to[2 * e]], support_[refined.to[2 * e + 1]]));
+  }
+  /// The original vertex a path node (`Path_node` encoding) is sent to.
+  /// \param refined the refined mesh
+  /// \param node a vertex or an edge midpoint of it
+  int node_corner(const internal::layout::Halfedge_mesh& refined, int node) const {
+    return Path_node::is_midpoint(node) ? midpoint_corner(refined, Path_node::edge_of(node)) : corner_[node];
+  }
+
+  /// Adds the cocycle values of the step between two corners (equal or adjacent original
+  /// vertices) to `offset`.
+  /// \param from corner of the first node
+  /// \param to corner of the second node
+  /// \param offset `dimension()` integers, updated
+  void add_step(int from, int to, int* offset) const {
+    if(from == to) return;
+    const int h = original_->find_halfedge(from, to);
+    if(h == internal::Indexed_mesh::null) {
+      std::ostringstream s;
+      s << "refined cochain: corners " << from << " and " << to << " of a refined edge are not adjacent";
+      throw Numerical_error(s.str());
+    }
+    const int* a = &values_[static_cast<std::size_t>(internal::Indexed_mesh::edge(h)) * dimension_];
+    const int sign = (h & 1) ? -1 : 1;
+    for(int i = 0; i < dimension_; ++i) offset[i] += sign * a[i];
+  }
+
+  /// Lattice offset of a walk of path nodes of `refined` (vertices and midpoints): its class
+  /// relative to its endpoints; for a closed walk its homology class.
+  /// \param refined the refined mesh
+  /// \param nodes consecutive nodes share a face of `refined`
+  Integer_vector offset_of_nodes(const internal::layout::Halfedge_mesh& refined, const std::vector<int>& nodes) const {
+    std::vector<int> o(dimension_, 0);
+    for(std::size_t k = 0; k + 1 < nodes.size(); ++k)
+      add_step(node_corner(refined, nodes[k]), node_corner(refined, nodes[k + 1]), o.data());
+    Integer_vector r(dimension_);
+    for(int i = 0; i < dimension_; ++i) r(i) = o[i];
+    return r;
+  }
+
+  /// Lattice offset of a walk along vertices of `refined` (an embedded path).
+  /// \param refined the refined mesh
+  /// \param vertices consecutive vertices are adjacent in `refined`
+  Integer_vector offset_of_vertices(const internal::layout::Halfedge_mesh& refined, const std::vector<int>& vertices) const {
+    return offset_of_nodes(refined, vertices);
+  }
+
+  /// Lattice offset of a walk of halfedges of the original mesh.
+  /// \param walk halfedge indices of the original indexed mesh
+  Integer_vector offset_of_original_walk(const std::vector<int>& walk) const {
+    std::vector<int> o(dimension_, 0);
+    for(int h : walk) add_step(original_->source(h), original_->target(h), o.data());
+    Integer_vector r(dimension_);
+    for(int i = 0; i < dimension_; ++i) r(i) = o[i];
+    return r;
+  }
+
+  /// The original mesh.
+  const internal::Indexed_mesh& original() const { return *original_; }
+
+private:
+  struct Support {
+    std::array<int, 3> vertex{{-1, -1, -1}};
+    std::array<double, 3> weight{{0, 0, 0}};
+    int size = 0;
+  };
+
+  // Barycentric coordinates of a midpoint: dyadic, hence exact in double for any practical depth.
+  static Support average(const Support& a, const Support& b) {
+    Support r;
+    auto add = [&r](int v, double w) {
+      for(int k = 0; k < r.size; ++k)
+        if(r.vertex[k] == v) { r.weight[k] += w; return; }
+      if(r.size == 3) throw Numerical_error("refined cochain: a refined vertex is carried by more than one triangle");
+      r.vertex[r.size] = v;
+      r.weight[r.size] = w;
+      ++r.size;
+    };
+    for(int k = 0; k < a.size; ++k) add(a.vertex[k], 0.5 * a.weight[k]);
+    for(int k = 0; k < b.size; ++k) add(b.vertex[k], 0.5 * b.weight[k]);
+    return r;
+  }
+
+  static int corner(const Support& s) {
+    int best = 0;
+    for(int k = 1; k < s.size; ++k)
+      if(s.weight[k] > s.weight[best] || (s.weight[k] == s.weight[best] && s.vertex[k] < s.vertex[best])) best = k;
+    return s.vertex[best];
+  }
+
+  const internal::Indexed_mesh* original_;
+  int dimension_;
+  std::vector<int> values_; // |E| x 2g, row-major
+  std::vector<Support> support_;
+  std::vector<int> corner_;
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Constrained shortest paths of thesis 4.3.4 in a prescribed class relative to their endpoints
+/// (5.5.4): the search graph of `Embedding_path_search` (vertices and edge midpoints of the
+/// working mesh, the same blocked elements and landmark sectors, read through the public
+/// predicates of `Layout_embedding`) lifted to the covering graph: a state is a node together
+/// with the lattice offset of the walk that reached it under a `Refined_cochain`. The goal is
+/// the target landmark at the prescribed offset. A* with the exact (unconstrained) distance to
+/// the target over the points of the working mesh as heuristic, which is admissible and
+/// consistent for every lift. Paths that would use a triangle or a vertex twice are rejected and
+/// the search is repeated with those elements banned, as in `Embedding_path_search`.
+class Homology_constrained_embedding_search {
+public:
+  /// Search statistics, accumulated over calls.
+  struct Statistics {
+    std::uint64_t searches = 0, states = 0, expanded = 0, retries = 0, state_limit_hits = 0;
+  };
+
+  /// \param max_states largest number of states one search may create
+  /// \param attempts searches per call before giving up on realizable paths
+  explicit Homology_constrained_embedding_search(std::size_t max_states = 4000000, int attempts = 8)
+      : max_states_(max_states), attempts_(attempts) {}
+
+  /// The shortest valid extension of `M` by layout edge `e` whose walk from the source
+  /// landmark to the target landmark has lattice offset `goal` under `cochain`; `found` is
+  /// false if there is none within the limits.
+  /// \param M the current embedding
+  /// \param e an unembedded layout edge
+  /// \param cochain cocycles of M's target, updated to M's working mesh by this call
+  /// \param goal the prescribed offset (cochain.dimension() integers)
+  Traced_path find(const Layout_embedding& M, int e, Refined_cochain& cochain, const Integer_vector& goal) {
+    ++stats_.searches;
+    cochain.update(M.mesh());
+    if(goal.size() != cochain.dimension()) {
+      std::ostringstream s;
+      s << "homology-constrained embedding: goal has " << goal.size() << " coefficients, expected " << cochain.dimension();
+      throw Invalid_input(s.str());
+    }
+    ++banned_stamp_;
+    const auto& mesh = M.mesh();
+    if(banned_face_.size() < static_cast<std::size_t>(mesh.number_of_faces())) banned_face_.resize(mesh.number_of_faces(), 0);
+    if(banned_vertex_.size() < static_cast<std::size_t>(mesh.number_of_vertices())) banned_vertex_.resize(mesh.number_of_vertices(), 0);
+    for(int attempt = 0; attempt < attempts_; ++attempt) {
+      Traced_path p = search(M, e, cochain, goal);
+      if(!p.found) return p;
+      std::vector<int> repeated_faces, repeated_vertices;
+      const bool faces_ok = Embedding_path_search::realizable(M, p.nodes, repeated_faces);
+      std::vector<int> vs;
+      for(int n : p.nodes)
+        if(!Path_node::is_midpoint(n)) vs.push_back(n);
+      std::sort(vs.begin(), vs.end());
+      for(std::size_t k = 0; k + 1 < vs.size(); ++k)
+        if(vs[k] == vs[k + 1]) repeated_vertices.push_back(vs[k]);
+      if(faces_ok && repeated_vertices.empty()) return p;
+      ++stats_.retries;
+      for(int f : repeated_faces) banned_face_[f] = banned_stamp_;
+      for(int v : repeated_vertices) banned_vertex_[v] = banned_stamp_;
+    }
+    return Traced_path();
+  }
+
+  /// Statistics of all searches so far.
+  const Statistics& statistics() const { return stats_; }
+  /// Whether the last search stopped at the state limit.
+  bool hit_state_limit() const { return last_hit_limit_; }
+
+private:
+  using Mesh = internal::layout::Halfedge_mesh;
+  using Vec3 = internal::layout::Vec3;
+
+  // Directions allowed at a landmark by the sector of layout halfedge lh (thesis 4.3.4), as in
+  // Embedding_path_search: edges strictly inside the sector and faces from its first boundary.
+  void mark_sector(const Layout_embedding& M, int lh, int v) {
+    const Mesh& mesh = M.mesh();
+    const auto sec = M.sector(lh);
+    if(sec.first < 0) {
+      const int h0 = mesh.vertex_out[v];
+      int h = h0;
+      do {
+        edge_dir_[h] = stamp_;
+        if(mesh.face[h] >= 0) face_dir_[h] = stamp_;
+        h = mesh.ccw(h);
+      } while(h != h0);
+      return;
+    }
+    int h = sec.first;
+    if(mesh.face[h] >= 0) face_dir_[h] = stamp_;
+    for(h = mesh.ccw(h); h != sec.second; h = mesh.ccw(h)) {
+      edge_dir_[h] = stamp_;
+      if(mesh.face[h] >= 0) face_dir_[h] = stamp_;
+    }
+  }
+
+  // Exact distances to vertex t over the points (vertices and edge midpoints) of the mesh,
+  // moving along straight segments inside triangles: every step of the search is such a
+  // segment, so this is an admissible, consistent heuristic for every lift.
+  void distances_to(const Mesh& mesh, int t) {
+    const int nv = mesh.number_of_vertices(), ne = mesh.number_of_edges();
+    heuristic_.assign(nv + ne, std::numeric_limits<double>::infinity());
+    auto pos = [&](int p) { return p < nv ? mesh.point[p] : mesh.midpoint(p - nv); };
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+    heuristic_[t] = 0;
+    q.emplace(0.0, t);
+    std::vector<int> faces;
+    while(!q.empty()) {
+      const auto [d, p] = q.top();
+      q.pop();
+      if(d > heuristic_[p]) continue;
+      faces.clear();
+      if(p < nv) {
+        const int h0 = mesh.vertex_out[p];
+        int h = h0;
+        do {
+          if(mesh.face[h] >= 0) faces.push_back(mesh.face[h]);
+          h = mesh.ccw(h);
+        } while(h != h0);
+      } else {
+        for(int s = 0; s < 2; ++s)
+          if(mesh.face[2 * (p - nv) + s] >= 0) faces.push_back(mesh.face[2 * (p - nv) + s]);
+      }
+      const Vec3 x = pos(p);
+      for(int f : faces) {
+        int h = mesh.face_he[f];
+        for(int k = 0; k < 3; ++k, h = mesh.next[h]) {
+          for(int r : {mesh.to[h], nv + Mesh::edge(h)}) {
+            const double dr = d + internal::layout::vdist(x, pos(r));
+            if(dr < heuristic_[r]) {
+              heuristic_[r] = dr;
+              q.emplace(dr, r);
+            }
+          }
+        }
+      }
+    }
+  }
+
+  struct Key_hash {
+    std::size_t operator()(const std::vector<int>& k) const {
+      std::uint64_t x = 1469598103934665603ull;
+      for(int c : k) x = (x ^ static_cast<std::uint32_t>(c)) * 1099511628211ull;
+      return static_cast<std::size_t>(x ^ (x >> 29));
+    }
+  };
+
+  Traced_path search(const Layout_embedding& M, int e, const Refined_cochain& cochain, const Integer_vector& goal) {
+    last_hit_limit_ = false;
+    const Mesh& mesh = M.mesh();
+    const int nv = mesh.number_of_vertices();
+    const int nh = mesh.number_of_halfedges();
+    const int dim = cochain.dimension();
+    const int stride = dim + 1;
+    if(static_cast<int>(edge_dir_.size()) < nh) {
+      edge_dir_.resize(nh, 0);
+      face_dir_.resize(nh, 0);
+    }
+    ++stamp_;
+    const int s = M.landmark(M.layout().edge_source(e));
+    const int t = M.landmark(M.layout().edge_target(e));
+    mark_sector(M, 2 * e, s);
+    mark_sector(M, 2 * e + 1, t);
+    distances_to(mesh, t);
+    // Search nodes as in Embedding_path_search: vertex v, or nv + h for the midpoint of edge(h)
+    // entered from face(h). Heuristic points: vertex v, or nv + edge for a midpoint.
+    auto point_of = [&](int node) { return node < nv ? node : nv + Mesh::edge(node - nv); };
+    auto pos = [&](int node) { return node < nv ? mesh.point[node] : mesh.midpoint(Mesh::edge(node - nv)); };
+    auto corner_of = [&](int node) {
+      return node < nv ? cochain.vertex_corner(node) : cochain.midpoint_corner(mesh, Mesh::edge(node - nv));
+    };
+    auto face_ok = [&](int f) { return f >= 0 && banned_face_[f] != banned_stamp_; };
+    auto vertex_free = [&](int w) { return !M.is_vertex_blocked(w) && banned_vertex_[w] != banned_stamp_; };
+    auto midpoint_free = [&](int h) { return !M.is_edge_embedded(Mesh::edge(h)) && !mesh.is_boundary_edge(Mesh::edge(h)); };
+
+    std::vector<int> keys, parent;
+    std::vector<double> dist;
+    std::vector<char> closed;
+    std::unordered_map<std::vector<int>, int, Key_hash> index;
+    std::vector<int> key(stride, 0);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    auto relax = [&](int from_state, int to_node) {
+      const double d = dist[from_state] + internal::layout::vdist(pos(keys[static_cast<std::size_t>(from_state) * stride]), pos(to_node));
+      const double h = heuristic_[point_of(to_node)];
+      if(!(h < std::numeric_limits<double>::infinity())) return;
+      key[0] = to_node;
+      for(int i = 0; i < dim; ++i) key[1 + i] = keys[static_cast<std::size_t>(from_state) * stride + 1 + i];
+      cochain.add_step(corner_of(keys[static_cast<std::size_t>(from_state) * stride]), corner_of(to_node), key.data() + 1);
+      auto it = index.find(key);
+      int st;
+      if(it == index.end()) {
+        if(index.size() >= max_states_) { last_hit_limit_ = true; return; }
+        st = static_cast<int>(dist.size());
+        index.emplace(key, st);
+        keys.insert(keys.end(), key.begin(), key.end());
+        dist.push_back(std::numeric_limits<double>::infinity());
+        parent.push_back(-1);
+        closed.push_back(0);
+      } else {
+        st = it->second;
+      }
+      if(!closed[st] && d < dist[st]) {
+        dist[st] = d;
+        parent[st] = from_state;
+        queue.emplace(d + h, st);
+      }
+    };
+    key.assign(stride, 0);
+    key[0] = s;
+    index.emplace(key, 0);
+    keys = key;
+    dist.push_back(0);
+    parent.push_back(-1);
+    closed.push_back(0);
+    queue.emplace(heuristic_[s], 0);
+    int reached = -1;
+    while(!queue.empty()) {
+      const int st = queue.top().second;
+      queue.pop();
+      if(closed[st]) continue;
+      closed[st] = 1;
+      ++stats_.expanded;
+      const int u = keys[static_cast<std::size_t>(st) * stride];
+      if(u == t) {
+        bool at_goal = true;
+        for(int i = 0; i < dim; ++i) at_goal = at_goal && keys[static_cast<std::size_t>(st) * stride + 1 + i] == goal(i);
+        if(at_goal) { reached = st; break; }
+        continue; // the target landmark cannot be passed through
+      }
+      if(u < nv) {
+        const bool at_source = (u == s);
+        const int h0 = mesh.vertex_out[u];
+        int h = h0;
+        do {
+          const int w = mesh.to[h];
+          if((!at_source || edge_dir_[h] == stamp_) && !M.is_edge_embedded(Mesh::edge(h))) {
+            if(w == t ? edge_dir_[h ^ 1] == stamp_ : vertex_free(w)) relax(st, w);
+          }
+          if(face_ok(mesh.face[h]) && (!at_source || face_dir_[h] == stamp_)) {
+            const int o = mesh.next[h];
+            if(midpoint_free(o)) relax(st, nv + o);
+          }
+          h = mesh.ccw(h);
+        } while(h != h0);
+      } else {
+        const int k = (u - nv) ^ 1;
+        if(!face_ok(mesh.face[k])) continue;
+        const int kn = mesh.next[k], kp = mesh.next[kn];
+        const int c = mesh.to[kn];
+        if(c == t ? face_dir_[kp] == stamp_ : vertex_free(c)) relax(st, c);
+        if(midpoint_free(kn)) relax(st, nv + kn);
+        if(midpoint_free(kp)) relax(st, nv + kp);
+      }
+    }
+    stats_.states += index.size();
+    if(last_hit_limit_ && reached < 0) ++stats_.state_limit_hits;
+    Traced_path result;
+    if(reached < 0) return result;
+    result.found = true;
+    std::vector<int> rev;
+    for(int st = reached; st >= 0; st = parent[st]) {
+      const int n = keys[static_cast<std::size_t>(st) * stride];
+      rev.push_back(n < nv ? Path_node::vertex(n) : Path_node::midpoint(Mesh::edge(n - nv)));
+    }
+    result.nodes.assign(rev.rbegin(), rev.rend());
+    result.length = 0;
+    for(std::size_t k = 0; k + 1 < result.nodes.size(); ++k)
+      result.length += internal::layout::vdist(Embedding_path_search::node_point(mesh, result.nodes[k]),
+                                               Embedding_path_search::node_point(mesh, result.nodes[k + 1]));
+    result.cost = result.length;
+    return result;
+  }
+
+  std::size_t max_states_;
+  int attempts_;
+  std::vector<double> heuristic_;
+  std::vector<std::uint32_t> edge_dir_, face_dir_, banned_face_, banned_vertex_;
+  std::uint32_t stamp_ = 0, banned_stamp_ = 0;
+  bool last_hit_limit_ = false;
+  Statistics stats_;
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Topology of the patch of one layout face in a complete embedding.
+struct Layout_face_topology {
+  int face = -1;               ///< layout face
+  int triangles = 0;           ///< refined target triangles in the patch
+  long euler_characteristic = 0; ///< V - E + F of the open patch (1 for a disk)
+  int boundary_loops = 0;      ///< boundary cycles of the patch along embedded paths (1 for a disk)
+  bool disk = false;           ///< Euler characteristic 1 and one boundary loop
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// The topology of every layout face patch of a complete embedding (thesis 4.6.1: on surfaces
+/// of positive genus a shortest-path embedding need not be cellular). The patch of a face is the
+/// set of refined triangles reached from its side of its boundary paths without crossing a path
+/// (`Layout_embedding::face_patch()`); its open cell has the triangles, the edges not on paths
+/// and the vertices neither landmarks nor on paths. A connected open surface with Euler
+/// characteristic 1 is a disk. Returns an empty vector for incomplete embeddings.
+/// \param M a complete embedding
+/// Complexity: linear in the size of the refined mesh.
+inline std::vector<Layout_face_topology> layout_face_topology(const Layout_embedding& M) {
+  std::vector<Layout_face_topology> result;
+  if(!M.is_complete()) return result;
+  const auto& mesh = M.mesh();
+  using Mesh = internal::layout::Halfedge_mesh;
+  std::vector<char> in(mesh.number_of_faces(), 0), edge_seen(mesh.number_of_edges(), 0), vertex_seen(mesh.number_of_vertices(), 0);
+  std::vector<char> boundary_seen(mesh.number_of_halfedges(), 0);
+  for(int f = 0; f < M.number_of_layout_faces(); ++f) {
+    Layout_face_topology t;
+    t.face = f;
+    const std::vector<int> patch = M.face_patch(f);
+    for(int g : patch) in[g] = 1;
+    long V = 0, E = 0;
+    std::vector<int> boundary;
+    for(int g : patch) {
+      int h = mesh.face_he[g];
+      for(int k = 0; k < 3; ++k, h = mesh.next[h]) {
+        const int ed = Mesh::edge(h);
+        if(M.is_edge_embedded(ed)) {
+          boundary.push_back(h);
+        } else if(!edge_seen[ed]) {
+          edge_seen[ed] = 1;
+          ++E;
+        }
+        const int v = mesh.to[h];
+        if(!M.is_vertex_blocked(v) && !vertex_seen[v]) {
+          vertex_seen[v] = 1;
+          ++V;
+        }
+      }
+    }
+    t.triangles = static_cast<int>(patch.size());
+    t.euler_characteristic = V - E + t.triangles;
+    // Boundary cycles: after boundary halfedge h, turn clockwise around its target through the
+    // patch until the next embedded edge.
+    for(int h : boundary) {
+      if(boundary_seen[h]) continue;
+      ++t.boundary_loops;
+      int g = h;
+      int guard = 0;
+      do {
+        boundary_seen[g] = 1;
+        int n = mesh.next[g];
+        while(!M.is_edge_embedded(Mesh::edge(n)) && guard++ < 4 * mesh.number_of_halfedges()) n = mesh.next[n ^ 1];
+        g = n;
+      } while(g != h && !boundary_seen[g] && guard++ < 4 * mesh.number_of_halfedges());
+    }
+    t.disk = t.euler_characteristic == 1 && t.boundary_loops == 1;
+    for(int g : patch) {
+      in[g] = 0;
+      int h = mesh.face_he[g];
+      for(int k = 0; k < 3; ++k, h = mesh.next[h]) {
+        edge_seen[Mesh::edge(h)] = 0;
+        vertex_seen[mesh.to[h]] = 0;
+      }
+    }
+    for(int h : boundary) boundary_seen[h] = 0;
+    result.push_back(t);
+  }
+  return result;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Whether every layout face of a complete embedding is a disk (see `layout_face_topology()`).
+/// \param M a complete embedding
+inline bool is_cellular_embedding(const Layout_embedding& M) {
+  if(!M.is_complete()) return false;
+  for(const auto& t : layout_face_topology(M))
+    if(!t.disk) return false;
+  return true;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Options of `transfer_layout()`.
+struct Layout_transfer_options {
+  /// Largest number of cover states of one path search.
+  std::size_t max_states = 4000000;
+  /// Searches per layout edge before a path that uses a triangle twice is given up.
+  int attempts = 8;
+  /// Also embed the layout on B by plain shortest paths (the shortest-first greedy method) and
+  /// report the classes of its paths, for comparison (thesis Fig. 5.17 d).
+  bool compare_with_shortest_paths = true;
+  /// Refuse (success false) embeddings with a layout face that is not a disk (thesis 4.6.1).
+  bool require_disk_faces = true;
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Result of `transfer_layout()`.
+struct Layout_transfer_result {
+  bool success = false;
+  /// "ok", or why the transfer failed ("dead end: ...", "face 3 is not a disk", ...).
+  std::string status;
+  /// The embedding on B (possibly partial when `success` is false).
+  Layout_embedding embedding;
+  /// Landmark of every layout vertex on B: the vertex of B nearest to the image of its landmark on A.
+  std::vector<int> target_landmarks;
+  /// Per layout edge: the lattice offset prescribed by the map (cocycles of B summed along the
+  /// image of its path on A), and the offset of its transferred path (equal when embedded).
+  std::vector<Integer_vector> prescribed_offsets, achieved_offsets;
+  /// Per layout edge: the offset of its path in the plain shortest-path embedding of B (empty
+  /// if not computed or not embedded there), and whether that embedding succeeded.
+  std::vector<Integer_vector> shortest_path_offsets;
+  bool shortest_path_embedding_complete = false;
+  /// Layout edges whose plain shortest path lies in another class than the prescribed one.
+  int edges_in_other_class = 0;
+  /// Lengths of the transferred and of the plain embedding (total Euclidean length).
+  double length = 0, shortest_path_length = 0;
+  /// Face topology of the transferred embedding and the validator's verdict.
+  std::vector<Layout_face_topology> faces;
+  Embedding_validation validation;
+  /// Cover search statistics.
+  Homology_constrained_embedding_search::Statistics search;
+  double time_s = 0;
+};
+
+namespace internal {
+
+/// Nearest vertex of the target to a barycentric point: the corner of largest weight (ties to
+/// the smaller index).
+inline int snapped_vertex(const Vertex_to_point_map& map, std::size_t v) {
+  const std::array<int, 3> t = map.triangle(v);
+  const std::array<double, 3> w = map.weights(v);
+  int best = 0;
+  for(int k = 1; k < 3; ++k)
+    if(w[k] > w[best] || (w[k] == w[best] && t[k] < t[best])) best = k;
+  return t[best];
+}
+
+/// Shortest edge walk (halfedges) from u to w on m, by Dijkstra stopped at w.
+inline std::vector<int> local_shortest_walk(const Indexed_mesh& m, int u, int w, std::vector<double>& d,
+                                            std::vector<int>& parent, std::vector<int>& touched) {
+  for(int v : touched) { d[v] = std::numeric_limits<double>::infinity(); parent[v] = Indexed_mesh::null; }
+  touched.clear();
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> q;
+  d[u] = 0;
+  touched.push_back(u);
+  q.emplace(0.0, u);
+  while(!q.empty()) {
+    const auto [dv, v] = q.top();
+    q.pop();
+    if(dv > d[v]) continue;
+    if(v == w) break;
+    const int start = m.out_halfedge[v];
+    int h = start;
+    do {
+      const int x = m.target(h);
+      const double dx = dv + m.length(h);
+      if(dx < d[x]) {
+        if(d[x] == std::numeric_limits<double>::infinity()) touched.push_back(x);
+        d[x] = dx;
+        parent[x] = h;
+        q.emplace(dx, x);
+      }
+      h = m.cw_rotated(h);
+    } while(h != start);
+  }
+  std::vector<int> walk;
+  for(int v = w; v != u; v = m.source(parent[v])) walk.push_back(parent[v]);
+  std::reverse(walk.begin(), walk.end());
+  return walk;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// The landmarks on B of a layout embedded on A: the vertex of B nearest to the image of each
+/// landmark (the corner of largest barycentric weight). Throws `Invalid_input` if a landmark is
+/// unmapped or two landmarks land on the same vertex of B.
+/// \param source a layout embedding on A (only its landmarks are used)
+/// \param map a map from A to B whose source vertices are A's vertices
+inline std::vector<int> transferred_landmarks(const Layout_embedding& source, const Vertex_to_point_map& map) {
+  std::vector<int> result;
+  std::vector<int> owner(map.number_of_target_vertices(), -1);
+  for(int l = 0; l < source.number_of_layout_vertices(); ++l) {
+    const int a = source.landmark(l);
+    if(a < 0 || static_cast<std::size_t>(a) >= map.number_of_source_vertices()) {
+      std::ostringstream s;
+      s << "layout transfer: landmark " << a << " of layout vertex " << l << " is not a source vertex of the map ("
+        << map.number_of_source_vertices() << " vertices)";
+      throw Invalid_input(s.str());
+    }
+    if(!map.point(a).is_mapped()) {
+      std::ostringstream s;
+      s << "layout transfer: the map leaves landmark " << a << " (layout vertex " << l << ") unmapped";
+      throw Invalid_input(s.str());
+    }
+    const int b = internal::snapped_vertex(map, a);
+    if(owner[b] >= 0) {
+      std::ostringstream s;
+      s << "layout transfer: layout vertices " << owner[b] << " and " << l << " both land on vertex " << b << " of the target";
+      throw Invalid_input(s.str());
+    }
+    owner[b] = l;
+    result.push_back(b);
+  }
+  return result;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// The lattice offset, under the integer cocycles `cochain_b` of B, that the map prescribes for
+/// the path of every layout edge of `source` (thesis 5.5.5): the path's vertices on A's refined
+/// mesh are sent to original vertices of A (`cochain_a`'s corners), those to B by the map
+/// (nearest vertex of the image point), consecutive images are joined by shortest edge walks of
+/// B and the cocycles are summed along the result. Throws `Invalid_input` if a path vertex is
+/// unmapped. Edges without path get an empty vector.
+/// \param source a complete embedding on A
+/// \param cochain_a a `Refined_cochain` on A's original mesh (only its corners are used; its
+///   cocycles may be empty)
+/// \param map the map from A to B
+/// \param cochain_b integer cocycles of B's original mesh (the map's target)
+inline std::vector<Integer_vector> prescribed_layout_offsets(const Layout_embedding& source, Refined_cochain& cochain_a,
+                                                             const Vertex_to_point_map& map, const Refined_cochain& cochain_b) {
+  cochain_a.update(source.mesh());
+  const internal::Indexed_mesh& mb = cochain_b.original();
+  if(mb.num_vertices() != static_cast<int>(map.number_of_target_vertices())) {
+    std::ostringstream s;
+    s << "layout transfer: the map has " << map.number_of_target_vertices() << " target vertices, the target mesh "
+      << mb.num_vertices();
+    throw Invalid_input(s.str());
+  }
+  std::vector<double> d(mb.num_vertices(), std::numeric_limits<double>::infinity());
+  std::vector<int> parent(mb.num_vertices(), internal::Indexed_mesh::null), touched;
+  std::vector<Integer_vector> result(source.number_of_layout_edges());
+  for(int e = 0; e < source.number_of_layout_edges(); ++e) {
+    if(!source.is_embedded(e)) continue;
+    std::vector<int> images;
+    for(int v : source.path(e)) {
+      const int a = cochain_a.vertex_corner(v);
+      if(!map.point(a).is_mapped()) {
+        std::ostringstream s;
+        s << "layout transfer: vertex " << a << " of A on the path of layout edge " << e << " is unmapped";
+        throw Invalid_input(s.str());
+      }
+      const int b = internal::snapped_vertex(map, a);
+      if(images.empty() || images.back() != b) images.push_back(b);
+    }
+    std::vector<int> walk;
+    for(std::size_t k = 0; k + 1 < images.size(); ++k) {
+      const std::vector<int> piece = internal::local_shortest_walk(mb, images[k], images[k + 1], d, parent, touched);
+      walk.insert(walk.end(), piece.begin(), piece.end());
+    }
+    result[e] = cochain_b.offset_of_original_walk(walk);
+  }
+  return result;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Embeds the layout of `source` (a complete embedding on A) into B so that the path of every
+/// layout edge has the lattice offset `prescribed[e]` under `cochain_b` (thesis 5.5.5): edges
+/// are inserted in the insertion order of `source`, each along its homology-constrained
+/// shortest path (`Homology_constrained_embedding_search`). The result is validated
+/// (`validate_embedding()`) and its faces checked to be disks.
+/// \param source the complete embedding on A (its insertion order is reused)
+/// \param start the empty embedding of the same layout on B, landmarks on B
+/// \param cochain_b integer cocycles of B, built on `start`'s unrefined working mesh
+/// \param prescribed per layout edge the offset its path on B must have
+/// \param options state limit, attempts, disk requirement (`compare_with_shortest_paths` is
+///   not used here)
+inline Layout_transfer_result embed_with_prescribed_offsets(const Layout_embedding& source, const Layout_embedding& start,
+                                                            Refined_cochain& cochain_b,
+                                                            const std::vector<Integer_vector>& prescribed,
+                                                            const Layout_transfer_options& options = Layout_transfer_options()) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Layout_transfer_result R;
+  R.embedding = start;
+  R.target_landmarks = start.landmarks();
+  R.prescribed_offsets = prescribed;
+  const int ne = start.number_of_layout_edges();
+  if(static_cast<int>(prescribed.size()) != ne || source.number_of_layout_edges() != ne) {
+    std::ostringstream s;
+    s << "layout transfer: " << prescribed.size() << " prescribed offsets and " << source.number_of_layout_edges()
+      << " source edges for a layout of " << ne << " edges";
+    throw Invalid_input(s.str());
+  }
+  R.achieved_offsets.assign(ne, Integer_vector());
+  Homology_constrained_embedding_search search(options.max_states, options.attempts);
+  std::vector<int> order = source.insertion_sequence();
+  for(int e = 0; e < ne; ++e)
+    if(std::find(order.begin(), order.end(), e) == order.end()) order.push_back(e);
+  Layout_embedding& M = R.embedding;
+  for(int e : order) {
+    if(prescribed[e].size() == 0) {
+      R.status = "layout edge " + std::to_string(e) + " has no prescribed class (not embedded on the source)";
+      break;
+    }
+    const Traced_path p = search.find(M, e, cochain_b, prescribed[e]);
+    if(!p.found) {
+      R.status = std::string(search.hit_state_limit() ? "state limit: " : "dead end: ") + "no valid path of layout edge " +
+                 std::to_string(e) + " in its prescribed class after " + std::to_string(M.number_of_embedded_edges()) +
+                 " insertions";
+      break;
+    }
+    M.insert_path(e, p.nodes);
+    cochain_b.update(M.mesh());
+    R.achieved_offsets[e] = cochain_b.offset_of_vertices(M.mesh(), M.path(e));
+  }
+  R.search = search.statistics();
+  R.length = M.cost();
+  R.validation = validate_embedding(M);
+  if(M.is_complete()) {
+    R.faces = layout_face_topology(M);
+    R.success = R.validation.valid;
+    R.status = R.success ? "ok" : "invalid embedding: " + (R.validation.errors.empty() ? std::string() : R.validation.errors.front());
+    for(const auto& f : R.faces)
+      if(!f.disk && options.require_disk_faces) {
+        R.success = false;
+        R.status = "layout face " + std::to_string(f.face) + " is not a disk (Euler characteristic " +
+                   std::to_string(f.euler_characteristic) + ", " + std::to_string(f.boundary_loops) + " boundary loops)";
+        break;
+      }
+  }
+  R.time_s = internal::seconds_since(t0);
+  return R;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Layout transfer (thesis 5.5.5, Fig. 5.17): embeds the layout of the complete embedding
+/// `source` on A into B = the target of `map` so that every layout edge lies, relative to its
+/// endpoints, in the homology class that the map prescribes (`prescribed_layout_offsets()`),
+/// via `embed_with_prescribed_offsets()`. Optionally also embeds the layout into B by plain
+/// shortest paths and counts the edges whose class differs (the twist those miss).
+/// \tparam SourceGraph, TargetGraph models of `FaceListGraph`
+/// \param source a complete embedding on A (checked to be cellular: `Invalid_input` otherwise)
+/// \param basis_a a homology basis of A (vertex indices of `source`'s target)
+/// \param map a map from A to B
+/// \param basis_b a homology basis of B (its indexed mesh is the map's target)
+/// \param start_b the empty embedding of the layout on B with `transferred_landmarks()`
+/// \param options see `Layout_transfer_options`
+/// \throws Invalid_input on a genus mismatch, a map that does not fit, or a non-cellular source.
+template <class SourceGraph, class TargetGraph>
+Layout_transfer_result transfer_layout(const Layout_embedding& source, const Homology_basis<SourceGraph>& basis_a,
+                                       const Vertex_to_point_map& map, const Homology_basis<TargetGraph>& basis_b,
+                                       const Layout_embedding& start_b,
+                                       const Layout_transfer_options& options = Layout_transfer_options()) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if(basis_a.genus() != basis_b.genus()) {
+    std::ostringstream s;
+    s << "layout transfer: genus mismatch, the source has genus " << basis_a.genus() << ", the target genus " << basis_b.genus();
+    throw Invalid_input(s.str());
+  }
+  if(map.number_of_source_vertices() != static_cast<std::size_t>(basis_a.indexed_mesh().num_vertices()) ||
+     map.number_of_target_vertices() != static_cast<std::size_t>(basis_b.indexed_mesh().num_vertices())) {
+    std::ostringstream s;
+    s << "layout transfer: the map goes from " << map.number_of_source_vertices() << " to " << map.number_of_target_vertices()
+      << " vertices, the surfaces have " << basis_a.indexed_mesh().num_vertices() << " and "
+      << basis_b.indexed_mesh().num_vertices();
+    throw Invalid_input(s.str());
+  }
+  if(!source.is_complete()) throw Invalid_input("layout transfer: the source embedding is not complete");
+  for(const auto& f : layout_face_topology(source))
+    if(!f.disk) {
+      std::ostringstream s;
+      s << "layout transfer: layout face " << f.face << " is not a disk on the source (Euler characteristic "
+        << f.euler_characteristic << ", " << f.boundary_loops << " boundary loops; thesis 4.6.1)";
+      throw Invalid_input(s.str());
+    }
+  const Integer_cochains a_b = combinatorial_cohomology_basis(basis_b);
+  Refined_cochain cochain_a(basis_a.indexed_mesh(), Integer_cochains(basis_a.indexed_mesh().num_edges(), 0), source.original_target());
+  Refined_cochain cochain_b(basis_b.indexed_mesh(), a_b, start_b.original_target());
+  const std::vector<Integer_vector> prescribed = prescribed_layout_offsets(source, cochain_a, map, cochain_b);
+  Layout_transfer_result R = embed_with_prescribed_offsets(source, start_b, cochain_b, prescribed, options);
+  if(options.compare_with_shortest_paths) {
+    const Greedy_result plain = greedy_embedding(start_b, Greedy_method::shortest_first);
+    R.shortest_path_embedding_complete = plain.success;
+    R.shortest_path_length = plain.success ? plain.cost : 0;
+    Refined_cochain cochain_plain(basis_b.indexed_mesh(), a_b, start_b.original_target());
+    cochain_plain.update(plain.embedding.mesh());
+    R.shortest_path_offsets.assign(start_b.number_of_layout_edges(), Integer_vector());
+    for(int e = 0; e < start_b.number_of_layout_edges(); ++e) {
+      if(!plain.embedding.is_embedded(e)) continue;
+      R.shortest_path_offsets[e] = cochain_plain.offset_of_vertices(plain.embedding.mesh(), plain.embedding.path(e));
+      if(R.shortest_path_offsets[e] != prescribed[e]) ++R.edges_in_other_class;
+    }
+  }
+  R.time_s = internal::seconds_since(t0);
+  return R;
+}
+
+} // namespace Surface_map_topology
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MAP_TOPOLOGY_TRANSFER_LAYOUT_H

@@ -1,0 +1,319 @@
+// Layout transfer (thesis 5.5.5, Fig. 5.17) and cellularity of higher-genus layout embeddings
+// (4.6.1): a layout embedded on a torus A is transferred to a torus B through a parametric map
+// and through the same map composed with a Dehn twist of B; the transferred paths have exactly
+// the prescribed classes, the twisted classes differ from those of plain shortest paths, the
+// embeddings are valid with disk faces, the classes of layout cycles agree with the inferred
+// homology map, and the results are identical on Surface_mesh, Polyhedron_3 and OpenMesh.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "smt_meshes.h"
+#include "smt_test.h"
+
+#include <CGAL/Surface_map_topology/IO/map_files.h>
+#include <CGAL/Surface_map_topology/infer_homology_map.h>
+#include <CGAL/Surface_map_topology/mapping_class.h>
+#include <CGAL/Surface_map_topology/transfer_layout.h>
+
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <numeric>
+
+namespace SMT = CGAL::Surface_map_topology;
+using smt_test::Surface_mesh;
+
+namespace {
+
+struct Torus_shape {
+  int n, m;
+  double R, r, shift; // shift: offset of the grid in u, in cells
+};
+
+SMT::IO::Polygon_soup torus(const Torus_shape& t) {
+  SMT::IO::Polygon_soup soup = smt_test::torus_soup(t.n, t.m, false, t.R, t.r);
+  for(int i = 0; i < t.n; ++i)
+    for(int j = 0; j < t.m; ++j) {
+      const double u = 2 * M_PI * (i + t.shift) / t.n, v = 2 * M_PI * j / t.m;
+      soup.points[i * t.m + j] = {(t.R + t.r * std::cos(v)) * std::cos(u), (t.R + t.r * std::cos(v)) * std::sin(u), t.r * std::sin(v)};
+    }
+  return soup;
+}
+
+/// The map A -> B sending parameter (u, v) to the point of B's triangulation at (u, v), in the
+/// convention of `Barycentric_point` (faces (a, b, c) and (a, c, d) of every grid cell).
+std::vector<SMT::Barycentric_point> parametric_map(const Torus_shape& a, const Torus_shape& b) {
+  std::vector<SMT::Barycentric_point> points;
+  auto id = [&](int i, int j) { return ((i % b.n + b.n) % b.n) * b.m + ((j % b.m + b.m) % b.m); };
+  for(int i = 0; i < a.n; ++i)
+    for(int j = 0; j < a.m; ++j) {
+      double x = (i + a.shift) / a.n * b.n - b.shift, y = static_cast<double>(j) / a.m * b.m;
+      x -= b.n * std::floor(x / b.n);
+      const int I = static_cast<int>(std::floor(x)), J = static_cast<int>(std::floor(y));
+      const double s = x - I, t = y - J;
+      const int va = id(I, J), vb = id(I + 1, J), vc = id(I + 1, J + 1), vd = id(I, J + 1);
+      if(t <= s)
+        points.push_back({va, vb, s - t, t});   // (1-s) a + (s-t) b + t c
+      else
+        points.push_back({va, vc, s, t - s});   // (1-t) a + s c + (t-s) d
+    }
+  return points;
+}
+
+/// Fundamental cycles of the layout graph (spanning tree by BFS from vertex 0): per non-tree
+/// edge, the signed layout edges of the cycle (+1 along, -1 against).
+std::vector<std::vector<std::pair<int, int>>> fundamental_cycles(const SMT::Layout_embedding& M) {
+  const auto& L = M.layout();
+  const int nv = L.number_of_vertices(), ne = L.number_of_edges();
+  std::vector<int> parent_edge(nv, -2), order{0};
+  parent_edge[0] = -1;
+  for(std::size_t k = 0; k < order.size(); ++k)
+    for(int e = 0; e < ne; ++e) {
+      const int a = L.edge_source(e), b = L.edge_target(e);
+      const int u = order[k];
+      const int w = a == u ? b : b == u ? a : -1;
+      if(w >= 0 && parent_edge[w] == -2) { parent_edge[w] = e; order.push_back(w); }
+    }
+  auto root_path = [&](int v) { // signed edges from the root to v
+    std::vector<std::pair<int, int>> p;
+    while(parent_edge[v] >= 0) {
+      const int e = parent_edge[v];
+      const bool along = L.edge_target(e) == v;
+      p.push_back({e, along ? 1 : -1});
+      v = along ? L.edge_source(e) : L.edge_target(e);
+    }
+    std::reverse(p.begin(), p.end());
+    return p;
+  };
+  std::vector<std::vector<std::pair<int, int>>> cycles;
+  for(int e = 0; e < ne; ++e) {
+    if(parent_edge[L.edge_target(e)] == e || parent_edge[L.edge_source(e)] == e) continue;
+    std::vector<std::pair<int, int>> c = root_path(L.edge_source(e));
+    c.push_back({e, 1});
+    const auto back = root_path(L.edge_target(e));
+    for(auto it = back.rbegin(); it != back.rend(); ++it) c.push_back({it->first, -it->second});
+    cycles.push_back(c);
+  }
+  return cycles;
+}
+
+bool same(const SMT::Integer_vector& a, const SMT::Integer_vector& b) { return a.size() == b.size() && a == b; }
+
+bool same(const std::vector<SMT::Integer_vector>& a, const std::vector<SMT::Integer_vector>& b) {
+  if(a.size() != b.size()) return false;
+  for(std::size_t k = 0; k < a.size(); ++k)
+    if(!same(a[k], b[k])) return false;
+  return true;
+}
+
+SMT::Integer_vector cycle_class(const std::vector<std::pair<int, int>>& cycle, const std::vector<SMT::Integer_vector>& offsets) {
+  SMT::Integer_vector h = SMT::Integer_vector::Zero(offsets.front().size());
+  for(const auto& [e, sign] : cycle) h += sign * offsets[e];
+  return h;
+}
+
+struct Scenario_result {
+  std::vector<SMT::Integer_vector> prescribed_plain, prescribed_twisted, achieved_twisted;
+  int other_class_plain = -1, other_class_twisted = -1;
+  double length_twisted = 0;
+};
+
+/// The torus scenario on one mesh type.
+template <class Mesh>
+Scenario_result torus_scenario(const std::string& type, bool infer) {
+  Scenario_result out;
+  const Torus_shape sa{48, 24, 2.0, 0.7, 0.0}, sb{40, 20, 2.5, 0.9, 0.37}, sl{4, 3, 2.0, 0.7, 0.5};
+  Mesh a, b, layout;
+  smt_test::build_mesh(torus(sa), a);
+  smt_test::build_mesh(torus(sb), b);
+  smt_test::build_mesh(torus(sl), layout);
+  std::vector<std::size_t> landmarks;
+  for(int i = 0; i < sl.n; ++i)
+    for(int j = 0; j < sl.m; ++j) landmarks.push_back(static_cast<std::size_t>((12 * i + 6) * sa.m + 8 * j));
+  SMT::Layout_embedding M0 = SMT::make_layout_embedding(a, layout, landmarks);
+  const SMT::Greedy_result on_a = SMT::greedy_embedding(M0, SMT::Greedy_method::shortest_first);
+  SMT_CHECK(on_a.success);
+  SMT_CHECK(SMT::validate_embedding(on_a.embedding).valid);
+  SMT_CHECK(SMT::is_cellular_embedding(on_a.embedding));
+  const auto faces_a = SMT::layout_face_topology(on_a.embedding);
+  SMT_CHECK_EQ(faces_a.size(), std::size_t(24));
+
+  const SMT::Homology_basis<Mesh> basis_a(a), basis_b(b);
+  const SMT::Vertex_to_point_map F(a, b, parametric_map(sa, sb));
+  const std::vector<int> lm_b = SMT::transferred_landmarks(on_a.embedding, F);
+  std::vector<std::size_t> lm_b_sz(lm_b.begin(), lm_b.end());
+  const SMT::Layout_embedding start_b = SMT::make_layout_embedding(b, layout, lm_b_sz);
+  // Cocycle pull-back: basis loops on the unrefined mesh have the unit classes.
+  {
+    SMT::Refined_cochain cb(basis_b.indexed_mesh(), SMT::combinatorial_cohomology_basis(basis_b), start_b.original_target());
+    for(std::size_t i = 0; i < basis_b.size(); ++i) {
+      SMT::Integer_vector unit = SMT::Integer_vector::Zero(2);
+      unit(static_cast<Eigen::Index>(i)) = 1;
+      SMT_CHECK(cb.offset_of_original_walk(basis_b.loop_halfedge_indices(i)) == unit);
+    }
+  }
+
+  // Untwisted map: the prescribed classes are those of plain shortest paths on B.
+  const SMT::Layout_transfer_result plain = SMT::transfer_layout(on_a.embedding, basis_a, F, basis_b, start_b);
+  SMT_CHECK(plain.success);
+  SMT_CHECK(plain.validation.valid);
+  SMT_CHECK(plain.shortest_path_embedding_complete);
+  out.prescribed_plain = plain.prescribed_offsets;
+  out.other_class_plain = plain.edges_in_other_class;
+  std::cout << type << " untwisted: " << plain.status << ", length " << plain.length << " (plain shortest paths "
+            << plain.shortest_path_length << "), " << plain.edges_in_other_class << " edges in another class" << std::endl;
+
+  // Twisted map T o F, T the Dehn twist along B's shortest basis loop (around the tube, near
+  // u = 0), on a ribbon of 3 rings that lies between two columns of landmarks.
+  const SMT::Vertex_to_point_map G = SMT::dehn_twist_of_map(F, basis_b, 0, 1, 3);
+  const SMT::Layout_transfer_result twisted = SMT::transfer_layout(on_a.embedding, basis_a, G, basis_b, start_b);
+  std::cout << type << " twisted: " << twisted.status << ", length " << twisted.length << " (plain shortest paths "
+            << twisted.shortest_path_length << "), " << twisted.edges_in_other_class << " of " << twisted.prescribed_offsets.size()
+            << " edges in another class; " << twisted.search.states << " cover states, " << twisted.search.retries
+            << " retries, " << twisted.time_s << " s" << std::endl;
+  SMT_CHECK(twisted.success);
+  SMT_CHECK(twisted.validation.valid);
+  SMT_CHECK(twisted.embedding.is_complete());
+  SMT_CHECK_EQ(twisted.faces.size(), std::size_t(24));
+  for(const auto& f : twisted.faces) SMT_CHECK(f.disk && f.euler_characteristic == 1 && f.boundary_loops == 1);
+  bool all_equal = true;
+  for(std::size_t e = 0; e < twisted.prescribed_offsets.size(); ++e)
+    all_equal = all_equal && same(twisted.achieved_offsets[e], twisted.prescribed_offsets[e]);
+  SMT_CHECK(all_equal);
+  SMT_CHECK(twisted.edges_in_other_class > 0); // the twist that plain shortest paths miss (Fig. 5.17 d)
+  SMT_CHECK(twisted.length > twisted.shortest_path_length);
+  out.prescribed_twisted = twisted.prescribed_offsets;
+  out.achieved_twisted = twisted.achieved_offsets;
+  out.other_class_twisted = twisted.edges_in_other_class;
+  out.length_twisted = twisted.length;
+
+  if(infer) {
+    // Classes of layout cycles on A and on B agree with the independently inferred homology map.
+    SMT::Refined_cochain ca(basis_a.indexed_mesh(), SMT::combinatorial_cohomology_basis(basis_a), on_a.embedding.original_target());
+    ca.update(on_a.embedding.mesh());
+    std::vector<SMT::Integer_vector> offsets_a(on_a.embedding.number_of_layout_edges());
+    for(int e = 0; e < on_a.embedding.number_of_layout_edges(); ++e)
+      offsets_a[e] = ca.offset_of_vertices(on_a.embedding.mesh(), on_a.embedding.path(e));
+    for(const auto* r : {&plain, &twisted}) {
+      const SMT::Vertex_to_point_map& map = r == &plain ? F : G;
+      const auto inferred = SMT::infer_homology_map(a, b, map);
+      SMT_CHECK(inferred.symplectic);
+      int cycles = 0, agree = 0, nonzero = 0;
+      for(const auto& c : fundamental_cycles(on_a.embedding)) {
+        const SMT::Integer_vector ha = cycle_class(c, offsets_a), hb = cycle_class(c, r->achieved_offsets);
+        ++cycles;
+        agree += same(SMT::Integer_vector(inferred.homology_matrix * ha), hb);
+        nonzero += ha != SMT::Integer_vector::Zero(ha.size());
+      }
+      std::cout << type << (r == &plain ? " untwisted" : " twisted") << ": " << agree << " of " << cycles
+                << " fundamental layout cycles (" << nonzero << " non-trivial) have class M h_A on B, M = "
+                << SMT::to_json(inferred.homology_matrix) << std::endl;
+      SMT_CHECK_EQ(agree, cycles);
+      SMT_CHECK(nonzero >= 2);
+    }
+  }
+  return out;
+}
+
+void bad_inputs() {
+  const Torus_shape sa{24, 12, 2.0, 0.7, 0.0}, sl{4, 3, 2.0, 0.7, 0.0};
+  Surface_mesh a, b, layout, sphere;
+  smt_test::build_mesh(torus(sa), a);
+  smt_test::build_mesh(torus({20, 10, 2.5, 0.9, 0.0}), b);
+  smt_test::build_mesh(torus(sl), layout);
+  std::vector<std::size_t> landmarks;
+  for(int i = 0; i < sl.n; ++i)
+    for(int j = 0; j < sl.m; ++j) landmarks.push_back(static_cast<std::size_t>((6 * i) * sa.m + 4 * j));
+  const SMT::Greedy_result on_a = SMT::greedy_embedding(SMT::make_layout_embedding(a, layout, landmarks), SMT::Greedy_method::shortest_first);
+  SMT_CHECK(on_a.success);
+  const SMT::Homology_basis<Surface_mesh> basis_a(a), basis_b(b);
+  const SMT::Vertex_to_point_map F(a, b, parametric_map(sa, {20, 10, 2.5, 0.9, 0.0}));
+  const std::vector<int> lm = SMT::transferred_landmarks(on_a.embedding, F);
+  const SMT::Layout_embedding start_b = SMT::make_layout_embedding(b, layout, std::vector<std::size_t>(lm.begin(), lm.end()));
+  // Genus mismatch: a sphere as B.
+  const std::string sphere_path = smt_test::cgal_mesh("sphere.off");
+  if(!sphere_path.empty()) {
+    SMT::IO::read_surface_mesh(sphere_path, sphere, true);
+    const SMT::Homology_basis<Surface_mesh> basis_s(sphere);
+    SMT_CHECK_THROWS(SMT::Invalid_input, SMT::transfer_layout(on_a.embedding, basis_a, F, basis_s, start_b), "genus mismatch");
+  } else {
+    smt_test::skip("sphere.off not available (genus mismatch case)");
+  }
+  // A map of the wrong size: from B to B.
+  const SMT::Vertex_to_point_map wrong = SMT::Vertex_to_point_map::from_vertex_map(b, b, std::vector<int>(num_vertices(b), 0));
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::transfer_layout(on_a.embedding, basis_a, wrong, basis_b, start_b), "the map goes from");
+  // Incomplete source embedding.
+  SMT::Layout_embedding partial = on_a.embedding;
+  partial.remove_path(0);
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::transfer_layout(partial, basis_a, F, basis_b, start_b), "not complete");
+  // Two landmarks landing on the same vertex of B.
+  std::vector<int> collapse(num_vertices(a), 0);
+  const SMT::Vertex_to_point_map constant = SMT::Vertex_to_point_map::from_vertex_map(a, b, collapse);
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::transferred_landmarks(on_a.embedding, constant), "both land on vertex");
+  // Cocycles of another mesh.
+  SMT_CHECK_THROWS(SMT::Invalid_input,
+                   SMT::Refined_cochain(basis_b.indexed_mesh(), SMT::combinatorial_cohomology_basis(basis_b), on_a.embedding.original_target()),
+                   "original vertices");
+  // Wrong number of prescribed offsets.
+  SMT::Refined_cochain cb(basis_b.indexed_mesh(), SMT::combinatorial_cohomology_basis(basis_b), start_b.original_target());
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::embed_with_prescribed_offsets(on_a.embedding, start_b, cb, {}), "prescribed offsets");
+}
+
+void write_off(const std::string& path, const SMT::IO::Polygon_soup& soup) {
+  std::ofstream out(path);
+  out << std::setprecision(17) << "OFF\n" << soup.points.size() << " " << soup.polygons.size() << " 0\n";
+  for(const auto& p : soup.points) out << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for(const auto& f : soup.polygons) {
+    out << f.size();
+    for(auto v : f) out << " " << v;
+    out << "\n";
+  }
+}
+
+/// Writes the inputs of the torus scenario for the transfer_layout tool (the manual's figure):
+/// A.off, B.off, layout.off, landmarks.txt, twisted.vtpm (the Dehn-twisted map), id.vtpm.
+void write_demo(const std::string& dir) {
+  const Torus_shape sa{48, 24, 2.0, 0.7, 0.0}, sb{40, 20, 2.5, 0.9, 0.37}, sl{4, 3, 2.0, 0.7, 0.5};
+  write_off(dir + "/A.off", torus(sa));
+  write_off(dir + "/B.off", torus(sb));
+  write_off(dir + "/layout.off", torus(sl));
+  std::vector<int> landmarks;
+  for(int i = 0; i < sl.n; ++i)
+    for(int j = 0; j < sl.m; ++j) landmarks.push_back((12 * i + 6) * sa.m + 8 * j);
+  SMT::IO::write_landmarks(dir + "/landmarks.txt", landmarks);
+  Surface_mesh a, b;
+  smt_test::build_mesh(torus(sa), a);
+  smt_test::build_mesh(torus(sb), b);
+  const SMT::Homology_basis<Surface_mesh> basis_b(b);
+  const SMT::Vertex_to_point_map F(a, b, parametric_map(sa, sb));
+  SMT::IO::write_vertex_to_point_map(dir + "/id.vtpm", F);
+  SMT::IO::write_vertex_to_point_map(dir + "/twisted.vtpm", SMT::dehn_twist_of_map(F, basis_b, 0, 1, 3));
+  std::cout << "wrote the demo inputs into " << dir << std::endl;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  if(argc == 3 && std::string(argv[1]) == "--write-demo") {
+    write_demo(argv[2]);
+    return EXIT_SUCCESS;
+  }
+  const Scenario_result sm = torus_scenario<Surface_mesh>("Surface_mesh", true);
+  SMT_CHECK_EQ(sm.other_class_plain, 0);
+  const Scenario_result ph = torus_scenario<smt_test::Polyhedron>("Polyhedron_3", false);
+  SMT_CHECK(same(ph.prescribed_twisted, sm.prescribed_twisted));
+  SMT_CHECK(same(ph.achieved_twisted, sm.achieved_twisted));
+  SMT_CHECK_EQ(ph.other_class_twisted, sm.other_class_twisted);
+  SMT_CHECK_EQ(ph.length_twisted, sm.length_twisted);
+#ifdef SMT_HAS_OPENMESH
+  const Scenario_result om = torus_scenario<smt_test::Open_mesh>("OpenMesh", false);
+  SMT_CHECK(same(om.prescribed_twisted, sm.prescribed_twisted));
+  SMT_CHECK(same(om.achieved_twisted, sm.achieved_twisted));
+  // Same classes; OpenMesh orders halfedges differently, which can change ties between
+  // equally short refined paths, hence the length is compared with a tolerance.
+  SMT_CHECK_NEAR(om.length_twisted, sm.length_twisted, 1e-3 * sm.length_twisted);
+#else
+  smt_test::skip("OpenMesh not available");
+#endif
+  bad_inputs();
+  return smt_test::summary();
+}
