@@ -17,6 +17,7 @@
 
 #include <iomanip>
 #include <map>
+#include <random>
 
 namespace SMT = CGAL::Surface_map_topology;
 using smt_test::Polyhedron;
@@ -134,7 +135,9 @@ static void check_smoothed(const SMT::Layout_embedding& M, const SMT::Smoothing_
   for(int e = 0; e < M.number_of_layout_edges(); ++e)
     per_edge = per_edge && r.embedding.path_length(e) <= (1 + tol) * M.path_length(e);
   SMT_CHECK(per_edge);
-  SMT_CHECK_LE(r.output_length(), (1 + tol) * M.cost());
+  // Same summation order as the per-edge bound: exact for tolerance 0, one rounding otherwise.
+  if(tol == 0) SMT_CHECK_LE(r.output_length(), r.input_length());
+  else SMT_CHECK_LE(r.output_length(), (1 + tol) * r.input_length() * (1 + 1e-12));
   SMT_CHECK_NEAR(r.input_length(), M.cost(), 1e-9 * M.cost());
   SMT_CHECK_NEAR(r.output_length(), r.embedding.cost(), 1e-9 * M.cost());
   SMT_CHECK_EQ(r.round_lengths.size(), r.rounds.size() + 1);
@@ -175,7 +178,7 @@ static void test_targets() {
       // Pulled taut within the traced strip.
       const auto taut = SMT::smooth_embedding(M, CGAL::parameters::number_of_relaxation_steps(50));
       check_smoothed(M, taut, 0, label, "pss01 + taut, tolerance 0");
-      SMT_CHECK_LE(taut.output_length(), M.cost());
+      SMT_CHECK_LE(taut.output_length(), taut.input_length());
       const auto tutte = SMT::smooth_embedding(
           M, SMT::parameters::parametrization_weights(SMT::Parametrization_weights::uniform).number_of_iterations(2));
       check_smoothed(M, tutte, 0, label, "tutte, 2 rounds, tolerance 0");
@@ -183,6 +186,22 @@ static void test_targets() {
       std::cout << label << ": length " << M.cost() << " -> pss01 " << plain.output_length() << ", 2% "
                 << loose.output_length() << ", taut " << taut.output_length() << ", tutte " << tutte.output_length() << std::endl;
       for(const auto& n : plain.notes) std::cout << "  note: " << n << std::endl;
+      // Random landmarks (fixed seeds): greedy paths are longer and more winding there.
+      for(unsigned seed = 1; seed <= 2; ++seed) {
+        std::mt19937 rng(7919u * seed + 13u);
+        std::vector<std::size_t> lm;
+        while(lm.size() < num_vertices(layout)) {
+          const std::size_t v = rng() % num_vertices(target);
+          if(std::find(lm.begin(), lm.end(), v) == lm.end()) lm.push_back(v);
+        }
+        SMT::Layout_embedding_options no_orientation;
+        no_orientation.check_orientation = false;
+        const SMT::Greedy_result g = SMT::greedy_embedding(SMT::make_layout_embedding(target, layout, lm, no_orientation),
+                                                           SMT::Greedy_method::shortest_first);
+        if(!g.success) continue;  // a reported greedy dead end: nothing to smooth
+        const auto rs = SMT::smooth_embedding(g.embedding);
+        check_smoothed(g.embedding, rs, 0, label + " seed " + std::to_string(seed), "pss01, random landmarks, tolerance 0");
+      }
     }
   }
 }

@@ -144,8 +144,25 @@ struct Edge_disk {
   std::vector<int> faces;
   std::vector<char> in_disk;        // per refined face
   std::vector<int> corners;         // landmarks on the disk boundary, counterclockwise, from the source landmark
+  std::vector<double> sides;        // length of the boundary path from each corner to the next
   int target_corner = 0;            // position of the target landmark in `corners`
 };
+
+/// The convex polygon inscribed in the unit circle whose vertex k sits at the angle
+/// proportional to the boundary length before corner k: sides are as long, relatively, as
+/// the paths they stand for, so long and short patches are not squeezed alike.
+inline std::vector<Uv> arc_length_polygon(const std::vector<double>& sides) {
+  double total = 0;
+  for(double s : sides) total += s;
+  std::vector<Uv> poly;
+  double acc = 0;
+  for(double s : sides) {
+    const double a = 2 * M_PI * acc / total;
+    poly.push_back({{std::cos(a), std::sin(a)}});
+    acc += s;
+  }
+  return poly;
+}
 
 inline bool edge_disk(const Layout_embedding& M, int e, Edge_disk& D, std::string& why) {
   const Halfedge_mesh& L = M.layout().mesh;
@@ -160,9 +177,16 @@ inline bool edge_disk(const Layout_embedding& M, int e, Edge_disk& D, std::strin
   for(int f : D.faces) D.in_disk[f] = 1;
   // Boundary corners: around fr from the source landmark, then around fl from the target one.
   D.corners.clear();
-  for(int h = L.next[2 * e + 1]; h != 2 * e + 1; h = L.next[h]) D.corners.push_back(M.landmark(L.from(h)));
+  D.sides.clear();
+  for(int h = L.next[2 * e + 1]; h != 2 * e + 1; h = L.next[h]) {
+    D.corners.push_back(M.landmark(L.from(h)));
+    D.sides.push_back(M.path_length(h >> 1));
+  }
   D.target_corner = static_cast<int>(D.corners.size());
-  for(int h = L.next[2 * e]; h != 2 * e; h = L.next[h]) D.corners.push_back(M.landmark(L.from(h)));
+  for(int h = L.next[2 * e]; h != 2 * e; h = L.next[h]) {
+    D.corners.push_back(M.landmark(L.from(h)));
+    D.sides.push_back(M.path_length(h >> 1));
+  }
   std::vector<int> sorted = D.corners;
   std::sort(sorted.begin(), sorted.end());
   if(std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
@@ -172,9 +196,10 @@ inline bool edge_disk(const Layout_embedding& M, int e, Edge_disk& D, std::strin
   return true;
 }
 
-/// Parametrizes the disk: onto the regular polygon with one vertex per landmark corner, and if
-/// that is not injective (exact test), onto the circle with every boundary vertex a corner
-/// placed by arc length. Returns false if neither is injective.
+/// Parametrizes the disk: onto the convex polygon with one vertex per landmark corner inscribed
+/// in the unit circle by boundary arc length, else the regular one, and if neither is injective
+/// (exact test), onto the circle with every boundary vertex a corner placed by arc length.
+/// Returns false if none is injective.
 inline bool parametrize_edge_disk(const Layout_embedding& M, const Edge_disk& D, Parametrization_weights w,
                                   Patch_parametrization& P, std::string& why) {
   const Halfedge_mesh& R = M.mesh();
@@ -186,8 +211,16 @@ inline bool parametrize_edge_disk(const Layout_embedding& M, const Edge_disk& D,
   Parametrization_options opt;
   opt.weights = w;
   try {
-    P = parametrize_disk(R.point, tris, D.faces, D.corners, regular_polygon(static_cast<int>(D.corners.size())), opt);
-    if(P.is_injective()) return true;
+    // First the polygon with sides proportional to the boundary paths, then the regular one
+    // (arc length was slightly better in the measurements of the manual page).
+    for(const std::vector<Uv>& polygon : {arc_length_polygon(D.sides), regular_polygon(static_cast<int>(D.corners.size()))}) {
+      try {
+        P = parametrize_disk(R.point, tris, D.faces, D.corners, polygon, opt);
+        if(P.is_injective()) return true;
+      } catch(const Invalid_input&) {
+        // e.g. a polygon that is not strictly convex in floating point: try the next one
+      }
+    }
     // Every boundary vertex a corner on the unit circle, by arc length from the source landmark.
     std::vector<int> corners;
     std::vector<Uv> circle;
@@ -372,7 +405,7 @@ inline std::vector<std::vector<Surface_point>> embedding_polylines(const Layout_
 /// history (the split parameter is recovered from the positions).
 /// \param M an embedding
 /// \return one surface point per vertex of `M.mesh()`
-/// Complexity: O(#refined vertices x vertex degree).
+/// Complexity: O(number of refined vertices x vertex degree).
 inline std::vector<Surface_point> refined_vertex_locations(const Layout_embedding& M) {
   std::vector<Surface_point> loc;
   internal::smoothing::locate_refined_vertices(M, loc);
@@ -401,8 +434,10 @@ inline Embedding_validation validate_smoothed_embedding(const Smoothing_result& 
 ///
 /// For each round and each layout edge `e` in index order: the patches of the two layout faces
 /// of `e` form a disk with the landmarks of `e` on its boundary (chords of the patches are first
-/// split, `split_patch_chords()`); the disk is parametrized onto the regular polygon with one
-/// vertex per boundary landmark (fallback: the circle with every boundary vertex a corner),
+/// split, `split_patch_chords()`); the disk is parametrized onto a convex polygon with one
+/// vertex per boundary landmark, inscribed in the unit circle at angles proportional to the
+/// boundary length (fallbacks: the regular polygon, then the circle with every boundary vertex
+/// a corner),
 /// with injectivity checked exactly; the straight segment between the two landmarks is traced
 /// through the parameter triangles with exact orientation predicates and mapped back to the
 /// surface as a polyline through faces, crossing edges at arbitrary positions. Optionally the
