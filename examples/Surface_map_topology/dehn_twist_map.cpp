@@ -68,8 +68,8 @@ int run(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
 
   Mesh a, b;
-  SMT::IO::read_surface_mesh(args.value("--source"), a, true);
-  SMT::IO::read_surface_mesh(args.value("--target"), b, true);
+  SMT::IO::read_closed_surface_mesh(args.value("--source"), a, "the Dehn twist", true);
+  SMT::IO::read_closed_surface_mesh(args.value("--target"), b, "the Dehn twist", true);
   const SMT::Vertex_to_point_map F = SMT::IO::read_vertex_to_point_map(args.value("--vtpm"), a, b);
   const auto basis = SMT::compute_homology_basis(b, SMT::parameters::base_vertex(static_cast<int>(args.integer("--base-vertex", 0))));
   const int genus_a = SMT::genus(a);

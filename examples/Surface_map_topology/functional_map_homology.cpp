@@ -68,8 +68,8 @@ int run(int argc, char** argv) {
   const int k = static_cast<int>(args.integer("--k", 40));
   if(k < 2) throw smt_tool::Usage_error("--k must be at least 2");
   Mesh a, b;
-  SMT::IO::read_surface_mesh(source, a, true);
-  SMT::IO::read_surface_mesh(target, b, true);
+  SMT::IO::read_closed_surface_mesh(source, a, "homology inference", true);
+  SMT::IO::read_closed_surface_mesh(target, b, "homology inference", true);
   const SMT::Vertex_to_point_map pointwise = SMT::IO::read_vertex_to_point_map(vtpm, a, b);
 
   const auto t0 = std::chrono::steady_clock::now();

@@ -72,7 +72,7 @@ int run(int argc, char** argv) {
   if(args.positional().size() != 1) throw smt_tool::Usage_error("expected exactly one mesh file");
   const std::string path = args.positional().front();
   Mesh mesh;
-  SMT::IO::read_surface_mesh(path, mesh);
+  SMT::IO::read_closed_surface_mesh(path, mesh, "homology basis");
   const int base = static_cast<int>(args.integer("--base-vertex", 0));
   const auto basis = SMT::compute_homology_basis(mesh, SMT::parameters::base_vertex(base));
   const SMT::Integer_matrix omega = SMT::intersection_form(basis);

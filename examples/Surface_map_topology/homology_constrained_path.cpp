@@ -81,7 +81,7 @@ int run(int argc, char** argv) {
   if(!args.has("--from") || !args.has("--class")) throw smt_tool::Usage_error("--from and --class are required");
   const auto t0 = std::chrono::steady_clock::now();
   Mesh mesh;
-  SMT::IO::read_surface_mesh(args.positional()[0], mesh);
+  SMT::IO::read_closed_surface_mesh(args.positional()[0], mesh, "homology basis");
   const auto basis = SMT::compute_homology_basis(mesh, SMT::parameters::base_vertex(static_cast<int>(args.integer("--base-vertex", 0))));
   const SMT::Integer_vector h = parse_class(args.value("--class"), static_cast<int>(basis.size()));
   SMT::Homology_constrained_path_options options;
@@ -129,6 +129,7 @@ int run(int argc, char** argv) {
         .add("from", from)
         .add("to", to)
         .raw("class", vector_json(h))
+        .add("status", r.found ? "found" : "no_path_within_limits")
         .add("found", r.found)
         .add("certified", r.certified)
         .add("class_verified", verified)
@@ -141,19 +142,20 @@ int run(int argc, char** argv) {
         .add("time_s", seconds);
     if(r.found) json.raw("achieved_class", vector_json(r.homology_class));
     std::cout << json.str() << std::endl;
-  } else if(!args.flag("--quiet")) {
-    if(!r.found)
-      std::cout << "no path found within " << options.max_states << " states" << std::endl;
-    else {
-      std::cout << (loop ? "loop" : "path") << " from " << from << (loop ? "" : " to " + std::to_string(to)) << " in class "
-                << vector_json(h) << ": " << r.halfedges.size() << " edges, length " << r.length
-                << (r.certified ? " (shortest)" : " (shortest within the offset box)") << "\nvertices:";
-      for(int v : r.vertices) std::cout << " " << v;
-      std::cout << "\n"
-                << r.states << " states, " << r.expanded << " expanded; class check by intersection numbers: "
-                << (loop ? (verified ? "ok" : "FAILED") : "n/a for paths") << "; " << seconds << " s" << std::endl;
-    }
+  } else if(!args.flag("--quiet") && r.found) {
+    std::cout << (loop ? "loop" : "path") << " from " << from << (loop ? "" : " to " + std::to_string(to)) << " in class "
+              << vector_json(h) << ": " << r.halfedges.size() << " edges, length " << r.length
+              << (r.certified ? " (shortest)" : " (shortest within the offset box)") << "\nvertices:";
+    for(int v : r.vertices) std::cout << " " << v;
+    std::cout << "\n"
+              << r.states << " states, " << r.expanded << " expanded; class check by intersection numbers: "
+              << (loop ? (verified ? "ok" : "FAILED") : "n/a for paths") << "; " << seconds << " s" << std::endl;
   }
+  // Not finding a path is a failure of the run (exit 2): said on stderr, also with --quiet/--json.
+  if(!r.found)
+    std::cerr << "homology_constrained_path: no path found within " << options.max_states << " states"
+              << (options.max_offset >= 0 ? " and offset box " + std::to_string(options.max_offset) : std::string())
+              << " (raise --max-states or --max-offset)" << std::endl;
   return r.found ? smt_tool::success : smt_tool::no_solution;
 }
 

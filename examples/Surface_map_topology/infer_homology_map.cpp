@@ -109,8 +109,8 @@ int run(int argc, char** argv) {
   if(time_limit <= 0) throw smt_tool::Usage_error("--time-limit must be positive");
 
   Mesh a, b;
-  SMT::IO::read_surface_mesh(args.value("--source"), a, true); // the harmonic basis needs triangles
-  SMT::IO::read_surface_mesh(args.value("--target"), b, true);
+  SMT::IO::read_closed_surface_mesh(args.value("--source"), a, "homology inference", true); // the harmonic basis needs triangles
+  SMT::IO::read_closed_surface_mesh(args.value("--target"), b, "homology inference", true);
   const auto map_np = SMT::parameters::smoothness_weight(args.number("--smoothness", SMT::Interpolation_options().smoothness_weight));
   const auto np = SMT::parameters::base_vertex(bases)
                       .objective(objective)

@@ -1,5 +1,5 @@
 // Input files of the layout embedding tools (embed_layout, smooth_embedding): polygon meshes
-// read as oriented 2-manifold Surface_mesh, and landmark files (one target vertex index per
+// read as oriented 2-manifold Surface_mesh (the package's checked reader), and landmark files (one target vertex index per
 // line, '#' comments), with errors naming the file and line.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #ifndef SMT_LAYOUT_INPUT_H
@@ -7,10 +7,8 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
+#include <CGAL/Surface_map_topology/IO/read_surface_mesh.h>
 #include <CGAL/Surface_map_topology/exceptions.h>
 
 #include <fstream>
@@ -23,17 +21,19 @@ namespace smt_tool {
 using Layout_kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Layout_mesh = CGAL::Surface_mesh<Layout_kernel::Point_3>;
 
-/// Reads a polygon mesh (any format CGAL reads as a polygon soup); `what` names it in errors.
+/// Reads a polygon mesh (OFF, OBJ, PLY, STL) with the package's reader, whose errors name the
+/// file and line, or the offending vertex, edge or face (non-manifold edge, inconsistent
+/// orientation, ...); `what` ("target", "layout") is put in front of the message.
 inline Layout_mesh read_layout_mesh(const std::string& path, const std::string& what) {
-  std::vector<Layout_kernel::Point_3> points;
-  std::vector<std::vector<std::size_t>> polygons;
-  if(!std::ifstream(path)) throw CGAL::Surface_map_topology::File_error("cannot open " + what + " file " + path);
-  if(!CGAL::IO::read_polygon_soup(path, points, polygons) || points.empty() || polygons.empty())
-    throw CGAL::Surface_map_topology::File_error("cannot read " + what + " file " + path + " (unsupported or malformed)");
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-    throw CGAL::Surface_map_topology::Invalid_mesh(what + " file " + path + " is not an oriented 2-manifold polygon mesh");
+  namespace SMT = CGAL::Surface_map_topology;
   Layout_mesh m;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, m);
+  try {
+    SMT::IO::read_surface_mesh(path, m);
+  } catch(const SMT::File_error& e) {
+    throw SMT::File_error(what + " " + e.what());
+  } catch(const SMT::Invalid_mesh& e) {
+    throw SMT::Invalid_mesh(what + " " + e.what());
+  }
   return m;
 }
 

@@ -440,6 +440,16 @@ inline void check_embedding_input(const Layout_data& L, const Halfedge_mesh& T, 
   }
   if(count_components(T) != 1)
     throw Invalid_mesh("target not connected: it has " + std::to_string(count_components(T)) + " components");
+  // Disk-topology targets need the target boundary to lie in the layout's outer face; the path
+  // search and the sectors do not enforce that yet, so they are refused rather than embedded
+  // into something the validator rejects (doc: Surface_map_topology.txt, layout embedding).
+  if(const int bt = count_boundary_loops(T))
+    throw Invalid_mesh("target has " + std::to_string(bt) + " boundary loop" + (bt > 1 ? "s" : "") +
+                       ": targets with boundary (disk topology) are not supported yet; close the target (fill its holes)");
+  // The Euler test below caps boundary loops: without this check an open layout would pass.
+  if(const int bl = count_boundary_loops(L.mesh))
+    throw Invalid_input("boundary mismatch: the layout has " + std::to_string(bl) + " boundary loop" + (bl > 1 ? "s" : "") +
+                        ", the target none; the layout must be a closed surface of the target's genus");
   const int chi_l = L.number_of_vertices() - L.number_of_edges() + L.number_of_faces() + count_boundary_loops(L.mesh);
   const int chi_t = T.number_of_vertices() - T.number_of_edges() + T.number_of_faces() + count_boundary_loops(T);
   if(chi_l != chi_t)

@@ -13,8 +13,11 @@
 #include <CGAL/Surface_map_topology/internal/Indexed_mesh.h>
 #include <CGAL/Surface_map_topology/parameters.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace CGAL {
 namespace Surface_map_topology {
@@ -63,6 +66,24 @@ inline Topology_summary summarize(const Indexed_mesh& m) {
   return s;
 }
 
+/// Pairs of boundary vertices at the same position, sorted: duplicated vertices of a closed
+/// surface (an unmerged seam) show up as a boundary, and the user needs their indices rather
+/// than the boundary's. O(b log b) for b boundary vertices.
+inline std::vector<std::pair<int, int>> coincident_boundary_vertices(const Indexed_mesh& m) {
+  std::vector<int> boundary;
+  for(int h = 0; h < m.num_halfedges(); ++h)
+    if(m.face_of[h] == Indexed_mesh::null) boundary.push_back(m.target_of[h]);
+  std::sort(boundary.begin(), boundary.end());
+  boundary.erase(std::unique(boundary.begin(), boundary.end()), boundary.end());
+  std::stable_sort(boundary.begin(), boundary.end(), [&](int a, int b) { return m.points[a] < m.points[b]; });
+  std::vector<std::pair<int, int>> pairs;
+  for(std::size_t i = 1; i < boundary.size(); ++i)
+    if(m.points[boundary[i - 1]] == m.points[boundary[i]])
+      pairs.emplace_back(std::min(boundary[i - 1], boundary[i]), std::max(boundary[i - 1], boundary[i]));
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
 /// Throws Invalid_mesh unless the indexed mesh is a closed, connected, manifold surface (with
 /// `need_triangles`, a triangle surface). `what` names the algorithm that needs it; `where`
 /// prefixes the message.
@@ -81,6 +102,15 @@ inline void require_closed_surface(const Indexed_mesh& m, const std::string& wha
     throw Invalid_mesh(s.str());
   }
   if(d.boundary_cycles > 0) {
+    const auto duplicates = coincident_boundary_vertices(m);
+    if(!duplicates.empty()) {
+      const Point& p = m.points[duplicates.front().first];
+      s << "mesh has duplicate vertices: vertices " << duplicates.front().first << " and " << duplicates.front().second
+        << " both lie at (" << p[0] << " " << p[1] << " " << p[2] << ") (" << duplicates.size() << " such pair"
+        << (duplicates.size() > 1 ? "s" : "") << "), which leaves " << d.boundary_cycles << " boundary cycle"
+        << (d.boundary_cycles > 1 ? "s" : "") << "; merge them: " << what << " needs a closed surface";
+      throw Invalid_mesh(s.str());
+    }
     s << "mesh has " << d.boundary_cycles << " boundary cycle" << (d.boundary_cycles > 1 ? "s" : "")
       << " (first at vertex " << d.first_boundary_vertex << "); " << what << " needs a closed surface";
     throw Invalid_mesh(s.str());

@@ -52,12 +52,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   return smt_fuzz::run([&] {
     const SMT::Layout_embedding M = SMT::IO::read_lem(lem);
-    // A target with boundary loops is accepted (loops are capped for the Euler characteristic
-    // test), but then a layout face may contain a hole and the validator rejects the
-    // embedding (crashes/lem_open_target_invalid_embedding): only checked on closed targets
-    // unless SMT_FUZZ_STRICT_VALIDATION is set.
-    static const bool strict = std::getenv("SMT_FUZZ_STRICT_VALIDATION") != nullptr;
-    if(strict || SMT::internal::layout::count_boundary_loops(M.original_target()) == 0)
+    // read_lem() validates what it returns (crashes/lem_open_target_invalid_embedding was a
+    // target with a hole whose embedding the validator rejected): check that it did.
       smt_fuzz::check_valid(SMT::validate_embedding(M));
   });
 }

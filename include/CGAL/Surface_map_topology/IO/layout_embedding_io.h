@@ -4,12 +4,14 @@
 // Reading and writing layout embeddings: the package's own JSON format (replayable: the
 // refinement history and the paths), the reference implementation's text formats (.inp: layout
 // file, target file, matching vertices; .lem: refined target file and embedded vertex paths),
-// and an OBJ export of the refined target with the paths as polylines.
+// and OBJ / PLY exports of the refined target with the paths as polylines.
 #ifndef CGAL_SURFACE_MAP_TOPOLOGY_IO_LAYOUT_EMBEDDING_IO_H
 #define CGAL_SURFACE_MAP_TOPOLOGY_IO_LAYOUT_EMBEDDING_IO_H
 
+#include <CGAL/Surface_map_topology/IO/read_surface_mesh.h>
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/exceptions.h>
+#include <CGAL/Surface_map_topology/validate_embedding.h>
 
 #include <cctype>
 #include <cstdio>
@@ -169,10 +171,11 @@ inline const Json& json_field(const Json& o, const std::string& k, const std::st
   return *v;
 }
 
-/// Minimal OBJ polygon reader (v and f lines; "f 1/2/3" index forms; negative indices).
-inline void read_obj(const std::string& path, std::vector<Surface_map_topology::internal::layout::Vec3>& pts, std::vector<std::vector<int>>& polys) {
-  std::ifstream in(path);
-  if(!in) throw File_error("cannot open " + path);
+/// Calls `f(tag, rest, where)` for each line of `in` that has content: `tag` is its first
+/// word, `rest` the stream of the remaining words, `where` the "file:line: " prefix of errors.
+/// Blank lines and `#` comments are skipped (the .inp and .lem formats).
+template <class Function>
+void for_each_tagged_line(std::istream& in, const std::string& path, const Function& f) {
   std::string line;
   int ln = 0;
   while(std::getline(in, line)) {
@@ -180,22 +183,7 @@ inline void read_obj(const std::string& path, std::vector<Surface_map_topology::
     std::istringstream ss(line);
     std::string tag;
     if(!(ss >> tag) || tag[0] == '#') continue;
-    if(tag == "v") {
-      Surface_map_topology::internal::layout::Vec3 p;
-      if(!(ss >> p[0] >> p[1] >> p[2])) throw File_error(path + ":" + std::to_string(ln) + ": malformed vertex");
-      pts.push_back(p);
-    } else if(tag == "f") {
-      std::vector<int> f;
-      std::string tok;
-      while(ss >> tok) {
-        const long k = std::strtol(tok.c_str(), nullptr, 10);
-        const long idx = k < 0 ? static_cast<long>(pts.size()) + k : k - 1;
-        if(k == 0 || idx < 0 || idx >= static_cast<long>(pts.size()))
-          throw File_error(path + ":" + std::to_string(ln) + ": face index out of range");
-        f.push_back(static_cast<int>(idx));
-      }
-      polys.push_back(f);
-    }
+    f(tag, ss, path + ":" + std::to_string(ln) + ": ");
   }
 }
 
@@ -321,14 +309,7 @@ inline Inp_file read_inp(const std::string& path) {
   if(!in) throw File_error("cannot open " + path);
   Inp_file r;
   std::map<long, long> mv;
-  std::string line;
-  int ln = 0;
-  while(std::getline(in, line)) {
-    ++ln;
-    std::istringstream ss(line);
-    std::string tag;
-    if(!(ss >> tag) || tag[0] == '#') continue;
-    const std::string where = path + ":" + std::to_string(ln) + ": ";
+  internal_io::for_each_tagged_line(in, path, [&](const std::string& tag, std::istringstream& ss, const std::string& where) {
     if(tag == "lf") { if(!(ss >> r.layout_file)) throw File_error(where + "missing layout file name"); }
     else if(tag == "tif") { if(!(ss >> r.target_file)) throw File_error(where + "missing target file name"); }
     else if(tag == "mv") {
@@ -340,7 +321,7 @@ inline Inp_file read_inp(const std::string& path) {
     } else {
       throw File_error(where + "unknown line type '" + tag + "'");
     }
-  }
+  });
   long expect = 0;
   for(const auto& kv : mv) {
     if(kv.first != expect) throw File_error(path + ": layout vertex " + std::to_string(expect) + " has no mv line");
@@ -396,15 +377,9 @@ inline Layout_embedding read_lem(const std::string& lem_path) {
   std::ifstream in(lem_path);
   if(!in) throw File_error("cannot open " + lem_path);
   const std::string dir = directory_of(lem_path);
-  std::string inp, tf, line;
-  std::vector<std::tuple<int, int, std::vector<int>, int>> ee;
-  int ln = 0;
-  while(std::getline(in, line)) {
-    ++ln;
-    std::istringstream ss(line);
-    std::string tag;
-    if(!(ss >> tag) || tag[0] == '#') continue;
-    const std::string where = lem_path + ":" + std::to_string(ln) + ": ";
+  std::string inp, tf;
+  std::vector<std::tuple<int, int, std::vector<int>, std::string>> ee;
+  for_each_tagged_line(in, lem_path, [&](const std::string& tag, std::istringstream& ss, const std::string& where) {
     if(tag == "inp") ss >> inp;
     else if(tag == "tf") ss >> tf;
     else if(tag == "ee") {
@@ -416,22 +391,20 @@ inline Layout_embedding read_lem(const std::string& lem_path) {
       while(ss >> tok) {
         char* e = nullptr;
         const long v = std::strtol(tok.c_str(), &e, 10);
-        if(*e != '\0' || v < 0) throw File_error(where + "malformed vertex index '" + tok + "'");
+        if(*e != '\0' || v < 0 || v > std::numeric_limits<int>::max()) throw File_error(where + "malformed vertex index '" + tok + "'");
         p.push_back(static_cast<int>(v));
       }
-      ee.emplace_back(a, b, p, ln);
+      ee.emplace_back(a, b, p, where);
     } else {
       throw File_error(where + "unknown line type '" + tag + "'");
     }
-  }
+  });
   if(inp.empty() || tf.empty()) throw File_error(lem_path + ": missing inp or tf line");
   const Inp_file input = read_inp(dir + inp);
   auto load = [&](const std::string& file, const std::string& what) {
-    std::vector<Vec3> pts;
-    std::vector<std::vector<int>> polys;
-    read_obj(file, pts, polys);
-    Halfedge_mesh m = build_halfedge_mesh(static_cast<int>(pts.size()), polys, what + " " + file);
-    m.point = pts;
+    const Polygon_soup soup = read_polygon_soup(file); // file:line errors of the mesh readers
+    Halfedge_mesh m = build_halfedge_mesh(static_cast<int>(soup.points.size()), soup.polygons, what + " " + file);
+    m.point = soup.points;
     return m;
   };
   auto L = std::make_shared<Layout_data>();
@@ -443,28 +416,76 @@ inline Layout_embedding read_lem(const std::string& lem_path) {
   std::vector<int> lm(input.landmarks.begin(), input.landmarks.end());
   Layout_embedding_options opt;
   opt.check_orientation = false;
-  check_embedding_input(*L, *T, lm, opt);
+  try {
+    check_embedding_input(*L, *T, lm, opt);
+  } catch(const File_error&) {
+    throw;
+  } catch(const Error& err) { // name the file set that holds the inconsistency
+    throw File_error(lem_path + ": " + err.what());
+  }
   Layout_embedding M(L, T, lm);
   for(const auto& t : ee) {
     const int a = std::get<0>(t), b = std::get<1>(t);
     std::vector<int> p = std::get<2>(t);
     const int h = L->mesh.find_halfedge(a, b);
-    if(h < 0) throw File_error(lem_path + ":" + std::to_string(std::get<3>(t)) + ": no layout edge between " + std::to_string(a) + " and " + std::to_string(b));
+    if(h < 0) throw File_error(std::get<3>(t) + "no layout edge between " + std::to_string(a) + " and " + std::to_string(b));
     if(p.empty() || M.is_embedded(h >> 1)) continue;  // each edge appears once per direction
     if(h & 1) std::reverse(p.begin(), p.end());
     try {
       M.insert_path(h >> 1, p);
     } catch(const Error& err) {
-      throw File_error(lem_path + ":" + std::to_string(std::get<3>(t)) + ": " + err.what());
+      throw File_error(std::get<3>(t) + err.what());
     }
   }
+  // The file set is not trusted: an embedding the independent validator rejects (for example
+  // on a target whose topology the layout does not have) is an input error, not a result.
+  const Embedding_validation v = validate_embedding(M);
+  if(!v.valid)
+    throw File_error(lem_path + ": the embedding is not valid: " + (v.errors.empty() ? std::string("?") : v.errors.front()) +
+                     (v.errors.size() > 1 ? " (and " + std::to_string(v.errors.size() - 1) + " more)" : ""));
   return M;
 }
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// OBJ export of the refined target with one polyline (`l` line) per embedded path.
+/// \param path the output file (written completely or not at all)
+/// \param M the embedding
 inline void write_embedding_obj(const std::string& path, const Layout_embedding& M) {
   internal_io::write_text(path, internal_io::obj_text(M.mesh(), &M.paths()));
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// PLY export (ASCII) of the refined target with the embedded paths: the `vertex` and `face`
+/// elements are the refined mesh, the `edge` element lists every path segment with the
+/// `layout_edge` it belongs to (PLY's usual element for line segments).
+/// \param path the output file (written completely or not at all)
+/// \param M the embedding
+/// Complexity: O(size of the refined mesh).
+inline void write_embedding_ply(const std::string& path, const Layout_embedding& M) {
+  const auto& m = M.mesh();
+  std::size_t segments = 0;
+  for(const auto& p : M.paths()) segments += p.size() > 1 ? p.size() - 1 : 0;
+  std::ostringstream o;
+  o << std::setprecision(17) << "ply\nformat ascii 1.0\n"
+    << "comment Surface_map_topology layout embedding: refined target, paths as edges\n"
+    << "element vertex " << m.number_of_vertices() << "\nproperty double x\nproperty double y\nproperty double z\n"
+    << "element face " << m.number_of_faces() << "\nproperty list uchar int vertex_indices\n"
+    << "element edge " << segments << "\nproperty int vertex1\nproperty int vertex2\nproperty int layout_edge\n"
+    << "end_header\n";
+  for(const auto& p : m.point) o << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  for(int f = 0; f < m.number_of_faces(); ++f) {
+    std::vector<int> face;
+    int h = m.face_he[f];
+    do { face.push_back(m.from(h)); h = m.next[h]; } while(h != m.face_he[f]);
+    o << face.size();
+    for(int v : face) o << ' ' << v;
+    o << '\n';
+  }
+  for(std::size_t e = 0; e < M.paths().size(); ++e) {
+    const auto& p = M.paths()[e];
+    for(std::size_t k = 1; k < p.size(); ++k) o << p[k - 1] << ' ' << p[k] << ' ' << e << '\n';
+  }
+  internal_io::write_text(path, o.str());
 }
 
 } // namespace IO

@@ -11,6 +11,7 @@
 
 #include <CGAL/Surface_map_topology/exceptions.h>
 #include <CGAL/Surface_map_topology/internal/Indexed_mesh.h>
+#include <CGAL/Surface_map_topology/topology.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -259,17 +260,11 @@ inline Surface_map_topology::internal::Indexed_mesh check_polygon_soup(const Pol
   return m;
 }
 
-/// \ingroup PkgSurfaceMapTopologyIO
-/// Reads a surface mesh from `path` into `g` (any model of `MutableFaceGraph` with a vertex
-/// point map), keeping the file's vertex order, so that vertex indices of the file are the
-/// indices of the mesh (maps and landmark files refer to them). Isolated vertices are kept.
-/// With `triangulate`, polygons are split into triangle fans from their first vertex (as
-/// OpenMesh does), which changes face indices but never vertex indices.
-/// Throws `File_error` or `Invalid_mesh` with a precise message; `g` is left empty then.
+namespace internal {
+
+// Builds `g` from a checked soup, keeping the soup's vertex order and its exact coordinates.
 template <class FaceGraph>
-void read_surface_mesh(const std::string& path, FaceGraph& g, bool triangulate = false) {
-  Polygon_soup soup = read_polygon_soup(path);
-  check_polygon_soup(soup, path);
+void soup_to_face_graph(Polygon_soup& soup, FaceGraph& g, bool triangulate) {
   if(triangulate) soup.polygons = Surface_map_topology::internal::fan_triangulate(soup.polygons);
   using Point = typename boost::property_traits<
       typename boost::property_map<FaceGraph, CGAL::vertex_point_t>::type>::value_type;
@@ -279,7 +274,51 @@ void read_surface_mesh(const std::string& path, FaceGraph& g, bool triangulate =
   CGAL::clear(g);
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.polygons, g);
   std::size_t i = 0;
-  for(auto v : vertices(g)) internal::rewrite_point_exactly(g, v, soup.points[i++], 0);
+  for(auto v : vertices(g)) rewrite_point_exactly(g, v, soup.points[i++], 0);
+}
+
+} // namespace internal
+
+/// \ingroup PkgSurfaceMapTopologyIO
+/// Reads a surface mesh from `path` into `g` (any model of `MutableFaceGraph` with a vertex
+/// point map), keeping the file's vertex order, so that vertex indices of the file are the
+/// indices of the mesh (maps and landmark files refer to them). Isolated vertices are kept.
+/// With `triangulate`, polygons are split into triangle fans from their first vertex (as
+/// OpenMesh does), which changes face indices but never vertex indices.
+/// Throws `File_error` or `Invalid_mesh` with a precise message; `g` is left empty then.
+/// \tparam FaceGraph a model of `MutableFaceGraph` whose vertex point map has a point type
+///         constructible from three doubles
+/// \param path the file (OFF, OBJ, PLY or STL, by its extension)
+/// \param g the mesh to fill (cleared first)
+/// \param triangulate split polygons into triangle fans
+/// Complexity: O(n log n) for a file of n vertices and faces.
+template <class FaceGraph>
+void read_surface_mesh(const std::string& path, FaceGraph& g, bool triangulate = false) {
+  Polygon_soup soup = read_polygon_soup(path);
+  check_polygon_soup(soup, path);
+  internal::soup_to_face_graph(soup, g, triangulate);
+}
+
+/// \ingroup PkgSurfaceMapTopologyIO
+/// Like `read_surface_mesh()`, and also requires a closed, connected, manifold surface (the
+/// input of the homology algorithms, thesis 2.2): otherwise throws `Invalid_mesh` whose
+/// message starts with the file name, for example `a.off: mesh has 2 connected components;
+/// homology basis needs a connected surface`. Duplicated vertices that open the surface are
+/// named as such (their indices), not as a boundary.
+/// \tparam FaceGraph as for `read_surface_mesh()`
+/// \param path the file (OFF, OBJ, PLY or STL)
+/// \param g the mesh to fill (cleared first; left empty on error)
+/// \param needed_by what needs the closed surface, for the message (for example "homology basis")
+/// \param triangulate split polygons into triangle fans (otherwise polygon faces are accepted)
+/// Complexity: O(n log n) for a file of n vertices and faces.
+template <class FaceGraph>
+void read_closed_surface_mesh(const std::string& path, FaceGraph& g, const std::string& needed_by,
+                              bool triangulate = false) {
+  Polygon_soup soup = read_polygon_soup(path);
+  const auto indexed = check_polygon_soup(soup, path);
+  CGAL::clear(g);
+  Surface_map_topology::internal::require_closed_surface(indexed, needed_by, path + ": ", false);
+  internal::soup_to_face_graph(soup, g, triangulate);
 }
 
 } // namespace IO
