@@ -174,6 +174,7 @@ SMT::Branch_and_bound_settings exact_settings(SMT::Path_model model = SMT::Path_
   s.relative_gap = 0;  // prove optimality
   s.path_model = model;
   s.bound_slack = model == SMT::Path_model::original_midpoints ? 0.0 : refined_slack;
+  s.complete_dead_ends = false;  // incumbents from the model itself only: cost == its optimum
   s.time_limit = 30;
   s.greedy_initialization = false;
   s.progress = false;
@@ -194,6 +195,7 @@ const Config configs[] = {
     {"no candidate cache", [](SMT::Branch_and_bound_settings& s) { s.cache_candidate_paths = false; }},
     {"2 threads", [](SMT::Branch_and_bound_settings& s) { s.threads = 2; }},
     {"4-bit hash (collisions)", [](SMT::Branch_and_bound_settings& s) { s.hash_bits = 4; }},
+    {"straight-line A* heuristic", [](SMT::Branch_and_bound_settings& s) { s.use_landmark_heuristic = false; }},
 };
 
 bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
@@ -236,6 +238,7 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     SMT::Branch_and_bound_settings s = exact_settings(SMT::Path_model::refined_midpoints);
     const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
     SMT_CHECK(r.found && close(r.cost, br.best));
+    SMT_CHECK(r.gap_reached && !r.proven);  // never "proven" from the thesis model's bound
     if(!(r.found && close(r.cost, br.best)))
       std::cerr << label << " [refined, slack]: bnb cost " << r.cost << " vs brute force " << br.best << std::endl;
   }
@@ -277,6 +280,19 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
       SMT_CHECK(r.states_explored == reference.states_explored);
       SMT_CHECK(r.embedding.same_embedding(reference.embedding));
     }
+  }
+  // Dead ends completed in the thesis model: incumbents can only get better, the bound and
+  // the proof are those of the sound model.
+  {
+    SMT::Branch_and_bound_settings s = exact_settings();
+    s.complete_dead_ends = true;
+    const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+    SMT_CHECK(r.found && r.proven);
+    SMT_CHECK_LE(r.cost, bf.best * (1 + 1e-12));
+    SMT_CHECK(r.lower_bound <= bf.best * (1 + 1e-12));
+    SMT_CHECK(validate_embedding(r.embedding).valid && validate_embedding(r.embedding).complete);
+    if(r.dead_ends > 0) std::cout << label << ": " << r.dead_end_completions << " of " << r.dead_ends << " dead ends completed, cost "
+                                  << r.cost << " vs sound optimum " << bf.best << std::endl;
   }
   // Repeated run: identical result.
   {

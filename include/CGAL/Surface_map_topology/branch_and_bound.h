@@ -24,6 +24,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <queue>
 #include <set>
@@ -76,8 +77,20 @@ struct Branch_and_bound_settings {
   /// the shortcut gain makes the bound hold on the measured instances. 0 is the thesis bound.
   double bound_slack = 0.0;
   /// Children reuse the parent's candidate paths of edges not in conflict with the inserted
-  /// edge (4.4.7); otherwise every child recomputes all its candidate paths.
+  /// edge (4.4.7); otherwise every child recomputes all its candidate paths. With
+  /// `Path_model::original_midpoints` a reused candidate is still a shortest path (the paths
+  /// inserted since share no element with it and the graph only shrinks), so it is also
+  /// inserted as is; the thesis model retraces candidates cached by an ancestor.
   bool cache_candidate_paths = true;
+  /// With `Path_model::original_midpoints`: A* guided by the distances to the landmarks in the
+  /// empty embedding (`Landmark_distances`, computed once per call), exact like the straight-line
+  /// heuristic but settling far fewer nodes. Off: straight-line distances (for benchmarks).
+  bool use_landmark_heuristic = true;
+  /// With `Path_model::original_midpoints`: a child that is a dead end (an edge blocked in that
+  /// model) is completed once in the thesis model (the blocked edge first, then the others by
+  /// increasing index) and offered as incumbent. A primal heuristic only: bounds and pruning
+  /// are unchanged, it finds shorter incumbents where the sound model is crowded.
+  bool complete_dead_ends = true;
   /// Worker threads (a pool created once per call) for evaluating children and greedy
   /// methods; results are merged in child order, so the outcome does not depend on the thread
   /// count.
@@ -132,7 +145,12 @@ struct Branch_and_bound_result {
   double lower_bound = 0;
   /// Reached relative gap (UB - LB) / UB (not the tolerance); infinite without incumbent.
   double gap = std::numeric_limits<double>::infinity();
-  bool proven = false;                      ///< gap <= relative_gap
+  /// The gap reached is within `relative_gap` and the bound is a proven one: only with
+  /// `Path_model::original_midpoints` (the thesis model's bound is not sound, issue 7). The
+  /// statement proven: no insertion order of this path model gives an embedding shorter
+  /// than (1 - relative_gap) `cost`.
+  bool proven = false;
+  bool gap_reached = false;                 ///< gap <= relative_gap (for either path model)
   std::string best_source;                  ///< method that produced the incumbent
   double time_to_best_s = 0;                ///< when the incumbent was found
   double time_s = 0;                        ///< total wall-clock time
@@ -147,8 +165,10 @@ struct Branch_and_bound_result {
   std::size_t hash_collisions = 0;   ///< equal hashes of different embeddings (resolved)
   std::size_t dead_ends = 0;         ///< states with a blocked candidate (infinite bound)
   std::size_t closed_branches = 0;   ///< conflict-free states completed at once (4.4.5)
+  std::size_t dead_end_completions = 0;  ///< dead ends completed in the thesis model (`complete_dead_ends`)
   std::size_t solutions = 0;         ///< complete embeddings reached by the search
   std::size_t path_searches = 0;     ///< constrained shortest path searches
+  std::size_t settled_nodes = 0;     ///< nodes settled by those searches (machine-independent work)
   /// Candidates reused from the parent (exactly: the inserted path leaves them valid and shortest).
   std::size_t reused_candidates = 0;
   /// States dropped without a proof that they have no completion (no realizable path although
@@ -316,6 +336,17 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   R.embedding = start;
   std::vector<Embedding_path_search> searches(T, Embedding_path_search(settings.path_model));
   Bnb_worker_pool pool(T);
+  const bool sound_model = settings.path_model == Path_model::original_midpoints;
+  const bool rescue = sound_model && settings.complete_dead_ends;
+  std::vector<Embedding_path_search> rescue_searches(rescue ? T : 0, Embedding_path_search(Path_model::refined_midpoints));
+  std::shared_ptr<const Landmark_distances> heuristic_table;
+  if(sound_model && settings.use_landmark_heuristic && ne > 0) {
+    // Rows only for the goals of the searches (edge targets).
+    std::vector<char> goals(start.number_of_layout_vertices(), 0);
+    for(int e = 0; e < ne; ++e) goals[start.layout().edge_target(e)] = 1;
+    heuristic_table = std::make_shared<const Landmark_distances>(start, goals);
+    for(auto& s : searches) s.set_landmark_distances(heuristic_table);
+  }
   std::atomic<bool> out_of_time{false};
   auto time_up = [&] {
     if(out_of_time.load(std::memory_order_relaxed)) return true;
@@ -380,7 +411,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   double dropped_min = inf;
 
   auto memory_bytes = [&] {
-    return static_cast<double>(tree.bytes() + queue.size() * (sizeof(Entry) + 48) + known.size() * 64 + known_entries * sizeof(int));
+    return static_cast<double>(tree.bytes() + queue.size() * (sizeof(Entry) + 48) + known.size() * 64 + known_entries * sizeof(int) +
+                               (heuristic_table ? heuristic_table->bytes() : 0));
   };
   auto global_lb = [&] {
     double lb = std::min(std::min(UB, pruned_tolerance_min), dropped_min);
@@ -433,12 +465,32 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     Layout_embedding M;
     std::vector<Bnb_candidate> fresh;  // recomputed candidates (stored in the tree)
     std::vector<const Bnb_candidate*> all;  // candidate of every unembedded edge
-    bool dead = false, unrealizable = false, aborted = false, solution = false;
+    bool dead = false, unrealizable = false, aborted = false, solution = false, rescued = false;
+    int blocked = -1;  // edge found blocked
     double raw_lb = 0;
     int nconf = 0;
     std::size_t searches = 0, reused = 0;
     double t_candidates = 0, t_conflicts = 0, t_closure = 0;  // profile
     Layout_embedding completed;
+  };
+  // Primal heuristic for dead ends of the sound model (`complete_dead_ends`): `ev.completed`
+  // gets a complete embedding cheaper than the incumbent, if the thesis model finds one.
+  auto complete_dead_end = [&](Eval& ev, Embedding_path_search& search) {
+    Bnb_timer timer(ev.t_closure);
+    Layout_embedding C = ev.M;
+    std::vector<int> order{ev.blocked};
+    for(int f = 0; f < ne; ++f)
+      if(!C.is_embedded(f) && f != ev.blocked) order.push_back(f);
+    for(int f : order) {
+      if(time_up()) return;
+      Traced_path p = search.find(C, f);
+      ++ev.searches;
+      if(!p.found) return;
+      C.insert_path(f, p.nodes);
+      if(!(C.cost() < UB)) return;
+    }
+    ev.rescued = true;
+    ev.completed = std::move(C);
   };
   auto evaluate = [&](Eval& ev, const std::vector<const Bnb_candidate*>* parent_cand, const std::vector<int>* stale,
                       Embedding_path_search& search) {
@@ -461,7 +513,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         if(time_up()) { ev.aborted = true; return; }
         Traced_path p = search.find(M, todo[k]);
         ++ev.searches;
-        if(!p.found) { ev.dead = true; ev.unrealizable = p.unrealizable; return; }
+        if(!p.found) { ev.dead = true; ev.unrealizable = p.unrealizable; ev.blocked = todo[k]; return; }
         ev.fresh[k].edge = todo[k];
         ev.fresh[k].cost = p.cost;
         ev.fresh[k].bound = p.graph_cost;
@@ -507,11 +559,17 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     R.lower_bound = R.found ? global_lb() : (queue_bounds.empty() ? inf : queue_bounds.begin()->first);
     if(status == "optimal") R.lower_bound = std::min(std::min(UB, pruned_tolerance_min), dropped_min);
     R.gap = R.found && UB > 0 ? std::max(0.0, (UB - R.lower_bound) / UB) : (R.found ? 0.0 : inf);
-    R.proven = R.found && R.gap <= alpha + 1e-12;
+    R.gap_reached = R.found && R.gap <= alpha + 1e-12;
+    R.proven = R.gap_reached && settings.path_model == Path_model::original_midpoints;
     R.time_s = bnb_now_s(t0);
     R.peak_memory_mb = std::max(R.peak_memory_mb, memory_bytes() / (1024.0 * 1024.0));
     R.path_searches = 0;
-    for(const auto& s : searches) R.path_searches += s.statistics().searches;
+    R.settled_nodes = 0;
+    for(const auto* group : {&searches, &rescue_searches})
+      for(const auto& s : *group) {
+        R.path_searches += s.statistics().searches;
+        R.settled_nodes += s.statistics().settled;
+      }
     if(settings.progress) {
       log << "[bnb] " << status << ": " << message << std::endl;
     }
@@ -525,6 +583,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     Eval root;
     root.M = start;
     evaluate(root, nullptr, nullptr, searches[0]);
+    if(rescue && root.dead && !root.unrealizable && root.blocked >= 0 && !root.aborted) complete_dead_end(root, rescue_searches[0]);
+    if(root.rescued) { ++R.dead_end_completions; offer(root.completed, "bnb-completion"); }
     const int id = tree.add_root(std::move(root.fresh));
     if(root.aborted) return finish("time_limit", "time limit reached while evaluating the root state");
     ++R.states_generated;
@@ -602,9 +662,9 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       if(settings.use_delayed_insertions && conf[e].empty()) continue;  // delayed (4.4.5)
       children.push_back(e);
     }
-    // Children, phase 1 (parallel): insert p(M(s), e). A candidate cached from an ancestor is
-    // valid here but may miss a shortcut opened by refinement since, so it is retraced: the
-    // inserted paths are exactly those of the insertion sequence (4.3.2).
+    // Children, phase 1 (parallel): insert p(M(s), e). In the thesis model a candidate cached
+    // from an ancestor is valid here but may miss a shortcut opened by refinement since, so it
+    // is retraced; in the sound model it is still shortest and inserted as is.
     evals.clear();
     evals.resize(children.size());
     std::vector<std::vector<int>> child_path(children.size());
@@ -613,7 +673,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       Bnb_timer timer(R.time_insert_s);
       pool.run(static_cast<int>(children.size()), [&](int k, int t) {
         const int e = children[k];
-        if(cand[e] && own[e]) {
+        if(cand[e] && (own[e] || (sound_model && settings.cache_candidate_paths))) {
           child_path[k] = cand[e]->nodes;
         } else {
           Traced_path p = searches[t].find(Ms, e);
@@ -647,6 +707,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     pool.run(static_cast<int>(live.size()), [&](int i, int t) {
       const int k = live[i];
       evaluate(evals[k], &cand, want_conflicts ? &conf[children[k]] : nullptr, searches[t]);
+      Eval& ev = evals[k];
+      if(rescue && ev.dead && !ev.unrealizable && ev.blocked >= 0 && !ev.aborted) complete_dead_end(ev, rescue_searches[t]);
     });
     for(int k : live) {
       R.time_candidates_s += evals[k].t_candidates;
@@ -674,7 +736,12 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         tree.release(cid);
         continue;
       }
-      if(ev.dead) { ++R.dead_ends; tree.release(cid); continue; }
+      if(ev.dead) {
+        ++R.dead_ends;
+        if(ev.rescued) { ++R.dead_end_completions; offer(ev.completed, "bnb-completion"); }
+        tree.release(cid);
+        continue;
+      }
       if(ev.solution) {
         ++R.solutions;
         if(!ev.M.is_complete()) ++R.closed_branches;

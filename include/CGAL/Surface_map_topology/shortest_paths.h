@@ -147,6 +147,92 @@ private:
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
+/// Distances to the landmarks in the search graph of the empty embedding under
+/// `Path_model::original_midpoints` (all original vertices and edge midpoints, no blocking), an
+/// A* heuristic for the searches of that model. Every later state's graph is a subgraph with
+/// the same arc lengths, and path costs are at least Euclidean lengths (metric weights >= 1),
+/// so the distance to the goal there is an admissible and consistent heuristic for every
+/// state: the searches stay exact and settle far fewer nodes than with the straight-line
+/// distance (issue 7, speed).
+class Landmark_distances {
+public:
+  Landmark_distances() = default;
+
+  /// Dijkstra from each landmark over the original target of `M`; `which[l]` false skips
+  /// layout vertex `l` (its row stays empty and the searches fall back to straight lines).
+  /// Complexity: O(L (V + E) log(V + E)) for L landmarks.
+  Landmark_distances(const Layout_embedding& M, const std::vector<char>& which) : target_(M.original_target_ptr()) {
+    const auto& T = *target_;
+    const int n0 = T.number_of_vertices(), e0 = T.number_of_edges();
+    rows_.resize(M.number_of_layout_vertices());
+    for(int l = 0; l < M.number_of_layout_vertices(); ++l)
+      if(which.empty() || which[l]) rows_[l] = dijkstra(T, M.landmark(l), n0, e0);
+  }
+
+  /// Whether the table was built for this (original) target.
+  bool matches(const Layout_embedding& M) const { return target_ && target_ == M.original_target_ptr(); }
+  /// Distances of layout vertex `l` (index v < V: vertex, V + e: midpoint of edge e), or null.
+  const std::vector<double>* row(int l) const { return rows_[l].empty() ? nullptr : &rows_[l]; }
+  /// Bytes held.
+  std::size_t bytes() const {
+    std::size_t b = 0;
+    for(const auto& r : rows_) b += r.capacity() * sizeof(double);
+    return b;
+  }
+
+private:
+  using Mesh = internal::layout::Halfedge_mesh;
+
+  static std::vector<double> dijkstra(const Mesh& T, int source, int n0, int e0) {
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> d(static_cast<std::size_t>(n0 + e0), inf);
+    auto pos = [&](int n) { return n < n0 ? T.point[n] : T.midpoint(n - n0); };
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+    d[source] = 0;
+    q.emplace(0.0, source);
+    auto relax = [&](int u, double du, const internal::layout::Vec3& pu, int v) {
+      const double dv = du + internal::layout::vdist(pu, pos(v));
+      if(dv < d[v]) { d[v] = dv; q.emplace(dv, v); }
+    };
+    while(!q.empty()) {
+      const Item it = q.top();
+      q.pop();
+      const int u = it.second;
+      if(it.first > d[u]) continue;
+      const internal::layout::Vec3 pu = pos(u);
+      if(u < n0) {
+        // Along edges, and across each incident face to the opposite midpoint.
+        const int h0 = T.vertex_out[u];
+        int h = h0;
+        do {
+          relax(u, it.first, pu, T.to[h]);
+          if(T.face[h] >= 0 && !T.is_boundary_edge(Mesh::edge(T.next[h]))) relax(u, it.first, pu, n0 + Mesh::edge(T.next[h]));
+          h = T.ccw(h);
+        } while(h != h0);
+      } else {
+        // Into both faces of the edge: the apex and the two other midpoints.
+        const int e = u - n0;
+        for(int side = 0; side < 2; ++side) {
+          const int k = 2 * e + side;
+          if(T.face[k] < 0) continue;
+          const int kn = T.next[k], kp = T.next[kn];
+          relax(u, it.first, pu, T.to[kn]);
+          if(!T.is_boundary_edge(Mesh::edge(kn))) relax(u, it.first, pu, n0 + Mesh::edge(kn));
+          if(!T.is_boundary_edge(Mesh::edge(kp))) relax(u, it.first, pu, n0 + Mesh::edge(kp));
+        }
+      }
+    }
+    // A margin far above the rounding of these sums keeps the heuristic strictly consistent.
+    for(double& x : d) x *= 1.0 - 1e-9;
+    return d;
+  }
+
+  std::shared_ptr<const Mesh> target_;
+  std::vector<std::vector<double>> rows_;
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
 /// Reusable searcher (scratch arrays are reset by stamps, not cleared): one per thread.
 /// `find()` computes p(M, e) of thesis 4.3.2: the shortest valid extension of `M` by layout
 /// edge `e`, or `found == false` when the edge is blocked (a dead end).
@@ -171,6 +257,9 @@ public:
   Path_model path_model() const { return model_; }
   /// Changes the path model of later searches.
   void set_path_model(Path_model model) { model_ = model; }
+  /// A* heuristic table for `Path_model::original_midpoints` (ignored by the other model and
+  /// for embeddings of another target): same paths' costs, fewer settled nodes.
+  void set_landmark_distances(std::shared_ptr<const Landmark_distances> table) { table_ = std::move(table); }
 
   Traced_path find(const Layout_embedding& M, int e, const Path_metric& metric = Path_metric()) {
     ++stats_.searches;
@@ -298,6 +387,18 @@ private:
     if(weighted) metric.weights(M, e, weight_);
     const auto& P = mesh.point;
     const internal::layout::Vec3 goal = P[t];
+    // Heuristic: distance to the goal in the empty embedding's graph when valid, else the
+    // straight-line distance (both consistent).
+    const std::vector<double>* H = nullptr;
+    if(table_ && model_ == Path_model::original_midpoints && table_->matches(M)) H = table_->row(M.layout().edge_target(e));
+    const int e0 = M.original_target().number_of_edges();
+    auto heuristic = [&](int node, const internal::layout::Vec3& p) {
+      if(H) {
+        if(node < nv) { if(node < mesh.original_vertices) return (*H)[node]; }
+        else if(Mesh::edge(node - nv) < e0) return (*H)[mesh.original_vertices + Mesh::edge(node - nv)];
+      }
+      return internal::layout::vdist(p, goal);
+    };
 
     auto pos = [&](int node) { return node < nv ? P[node] : mesh.midpoint(Mesh::edge(node - nv)); };
     auto wt = [&](int node) {
@@ -317,7 +418,7 @@ private:
         seen_[to] = stamp_;
         dist_[to] = d;
         parent_[to] = from;
-        queue.emplace(d + internal::layout::vdist(pt, goal), to);
+        queue.emplace(d + heuristic(to, pt), to);
       }
     };
     // Path_model::original_midpoints: no vertex created by a split (all lie on paths anyway)
@@ -333,7 +434,7 @@ private:
     seen_[s] = stamp_;
     dist_[s] = 0;
     parent_[s] = -1;
-    queue.emplace(internal::layout::vdist(P[s], goal), s);
+    queue.emplace(heuristic(s, P[s]), s);
     bool reached = false;
     while(!queue.empty()) {
       const Item it = queue.top();
@@ -399,6 +500,7 @@ private:
   std::uint32_t stamp_ = 0, banned_stamp_ = 0;
   Statistics stats_;
   Path_model model_ = Path_model::refined_midpoints;
+  std::shared_ptr<const Landmark_distances> table_;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
