@@ -12,7 +12,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Simple_cartesian.h>
-#include <CGAL/intersections.h>
+#include <CGAL/Intersections_2/Segment_2_Segment_2.h>
 
 #include <algorithm>
 #include <array>
