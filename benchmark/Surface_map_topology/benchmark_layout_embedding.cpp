@@ -13,7 +13,8 @@
 // semantic corners on every mesh of a collection, family F3).
 //
 // Methods: greedy, praun, kraevoy, schreiner, bnb (all features, greedy init, default
-// threads), bnb_t1 / bnb_t2 (one / two threads), and the ablation configurations of Fig. 4.13,
+// threads), bnb_t1 / bnb_t2 (one / two threads), bnb_euclid (straight-line A* heuristic instead
+// of the landmark distances), bnb_nocomplete (no completion of dead ends), and the ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
 // abl_nomixed, abl_nobounds, abl_nocache. A suffix ":original" or ":refined" selects the path
 // model (SMT::Path_model) of any method; without it each method uses its library default.
@@ -52,12 +53,13 @@ const char* usage =
     "  --time-limit S    seconds per instance and method (default 60)\n"
     "  --gap G           relative gap tolerance of bnb (default 0.01)\n"
     "  --methods LIST    comma-separated (default bnb,greedy,praun,kraevoy,schreiner);\n"
-    "                    also bnb_t1, bnb_t2 and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
+    "                    also bnb_t1, bnb_t2, bnb_euclid, bnb_nocomplete and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
     "                    METHOD:original or METHOD:refined selects the path model\n"
     "  --shard K/N       run the instances with index i % N == K (0-based)\n"
     "  --output F.tsv    TSV output (default: stdout only)\n"
     "  --only NAME,...   run only these instances\n"
-    "  --progress        bnb progress on stderr\n";
+    "  --progress        bnb progress on stderr\n"
+    "  --max-states N    stop bnb after N expanded states (fixed work for speed comparisons)\n";
 
 struct Instance {
   std::string name, family, target, layout, landmarks;
@@ -156,6 +158,7 @@ struct Row {
   bool proven = false, valid = false;
   std::size_t states = 0, generated = 0, dead_ends = 0, bound_decreases = 0;
   std::string path_model;
+  double greedy_time = 0;  // bnb: seconds of the greedy initialization
   std::string profile;  // bnb: seconds in rebuild/insert/candidates/conflicts/closure
 };
 
@@ -174,6 +177,8 @@ double median(std::vector<double> v) {
 }
 
 bool is_bnb(const std::string& m) { return m.rfind("bnb", 0) == 0 || m.rfind("abl_", 0) == 0; }
+
+std::size_t max_states = 0;  // --max-states
 
 Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& method_arg, double time_limit, double gap, bool progress) {
   Row row;
@@ -203,10 +208,13 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     s.time_limit = time_limit;
     s.relative_gap = gap;
     s.progress = progress;
+    s.max_states = max_states;
     if(model_given) s.path_model = model;
     row.path_model = SMT::path_model_name(s.path_model);
     if(method == "bnb_t1") s.threads = 1;
     else if(method == "bnb_t2") s.threads = 2;
+    else if(method == "bnb_euclid") s.use_landmark_heuristic = false;
+    else if(method == "bnb_nocomplete") s.complete_dead_ends = false;
     else if(method.rfind("abl_", 0) == 0) {
       s.greedy_initialization = false;  // as in the thesis' ablation study
       if(method == "abl_nohash") s.use_hashing = false;
@@ -225,13 +233,14 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     row.time_to_best = r.found ? r.time_to_best_s : NAN;
     row.states = r.states_explored;
     row.generated = r.states_generated;
+    row.greedy_time = r.greedy_time_s;
     row.dead_ends = r.dead_ends;
     row.bound_decreases = r.bound_decreases;
     row.memory = r.peak_memory_mb;
     std::ostringstream prof;
     prof << std::setprecision(3) << "rebuild " << r.time_rebuild_s << " insert " << r.time_insert_s << " cand " << r.time_candidates_s
-         << " conf " << r.time_conflicts_s << " close " << r.time_closure_s << " greedy " << r.greedy_time_s << " searches " << r.path_searches
-         << " reused " << r.reused_candidates << " unrealizable " << r.unrealizable;
+         << " conf " << r.time_conflicts_s << " close " << r.time_closure_s << " greedy " << r.greedy_time_s << " searches " << r.path_searches << " settled " << r.settled_nodes
+         << " reused " << r.reused_candidates << " completions " << r.dead_end_completions << " unrealizable " << r.unrealizable;
     row.profile = prof.str();
     result = r.embedding;
   } else {
@@ -285,6 +294,7 @@ int main(int argc, char** argv) {
       else if(a == "--output") output = value();
       else if(a == "--only") only = "," + value() + ",";
       else if(a == "--progress") progress = true;
+      else if(a == "--max-states") max_states = static_cast<std::size_t>(std::stoul(value()));
       else if(a == "--shard") {
         const std::string v = value();
         const auto slash = v.find('/');
@@ -358,7 +368,7 @@ int main(int argc, char** argv) {
       if(std::find(families.begin(), families.end(), r.family) == families.end()) families.push_back(r.family);
     std::cout << "family\tmethod\tinstances\tvalid\tproven\tshare_proven\tmedian_time_to_best_s\tmedian_proof_time_s\tmedian_gap\t"
                  "mean_cost_over_best\tmax_cost_over_best\tworse_than_best_greedy\tmax_peak_memory_mb\tmax_peak_rss_mb\t"
-                 "dead_end_share\tmedian_states_per_s\n";
+                 "dead_end_share\tmedian_search_states_per_s\n";
     for(const std::string& fam : families)
       for(const std::string& m : methods) {
         int n = 0, valid = 0, proven = 0, worse = 0;
@@ -371,7 +381,8 @@ int main(int argc, char** argv) {
           rss = std::max(rss, r.rss);
           dead += static_cast<double>(r.dead_ends);
           generated += static_cast<double>(r.generated + r.dead_ends);
-          if(is_bnb(r.method) && r.time > 0) rate.push_back(static_cast<double>(r.states) / r.time);
+          // Search speed: states per second after the greedy initialization.
+          if(is_bnb(r.method) && r.time > r.greedy_time) rate.push_back(static_cast<double>(r.states) / (r.time - r.greedy_time));
           if(!r.valid) continue;
           ++valid;
           if(r.proven) { ++proven; tt.push_back(r.time); }
