@@ -55,7 +55,8 @@ struct Branch_and_bound_settings {
   /// Path model of the greedy initialization. Any complete embedding is a valid incumbent, so
   /// the default runs the greedy baselines exactly as they run alone (thesis model).
   Path_model greedy_path_model = Path_model::refined_midpoints;
-  /// Share of `time_limit` the greedy initialization may use in total (wall clock). The
+  /// Share of `time_limit` the greedy initialization may use in total (wall clock): each
+  /// method, started in list order, may run until this share has elapsed. The
   /// published code runs all greedy methods one after another without such a cap.
   double greedy_time_fraction = 0.5;
   /// Redundant states by embedding hash, compared exactly on equal hashes (4.4.4).
@@ -89,8 +90,12 @@ struct Branch_and_bound_settings {
   /// With `Path_model::original_midpoints`: a child that is a dead end (an edge blocked in that
   /// model) is completed once in the thesis model (the blocked edge first, then the others by
   /// increasing index) and offered as incumbent. A primal heuristic only: bounds and pruning
-  /// are unchanged, it finds shorter incumbents where the sound model is crowded.
+  /// are unchanged, it finds shorter incumbents where the sound model is crowded. Its path
+  /// searches are capped at `completion_share` of the other searches (counted, so runs stay
+  /// deterministic).
   bool complete_dead_ends = true;
+  /// Cap of the completions' path searches relative to all other path searches.
+  double completion_share = 0.1;
   /// Worker threads (a pool created once per call) for evaluating children and greedy
   /// methods; results are merged in child order, so the outcome does not depend on the thread
   /// count.
@@ -370,14 +375,18 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   };
 
   if(settings.greedy_initialization && !settings.greedy_methods.empty() && ne > 0) {
-    // Bounded cost: the methods run in parallel, each with a share of the greedy budget.
+    // Bounded cost: the methods run on the pool, in list order, each allowed to run until the
+    // greedy budget is spent (fixed equal shares let every method time out on 6k-26k vertex
+    // targets where one of them alone would have finished).
     const int m = static_cast<int>(settings.greedy_methods.size());
-    const int rounds = (m + T - 1) / T;
-    Greedy_settings gs;
-    gs.time_limit = std::isfinite(deadline) ? settings.greedy_time_fraction * deadline / rounds : inf;
-    gs.path_model = settings.greedy_path_model;
+    const double greedy_end = std::isfinite(deadline) ? settings.greedy_time_fraction * deadline : inf;
     std::vector<Greedy_result> gr(m);
-    pool.run(m, [&](int i, int) { gr[i] = greedy_embedding(start, settings.greedy_methods[i], gs); });
+    pool.run(m, [&](int i, int) {
+      Greedy_settings gs;
+      gs.time_limit = std::isfinite(greedy_end) ? std::max(0.0, greedy_end - bnb_now_s(t0)) : inf;
+      gs.path_model = settings.greedy_path_model;
+      gr[i] = greedy_embedding(start, settings.greedy_methods[i], gs);
+    });
     for(int i = 0; i < m; ++i) {
       R.greedy.push_back({gr[i].method, gr[i].success, gr[i].cost, gr[i].time_s, gr[i].status});
       // Ties keep the earlier method, so the result does not depend on thread timing.
@@ -704,11 +713,18 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       live.push_back(static_cast<int>(k));
     }
     // Phase 3 (parallel): candidates, bounds, conflicts, completion of conflict-free states.
+    // Completions of dead ends within their share of the searches so far (known counts of
+    // finished expansions: deterministic).
+    std::uint64_t searches_so_far = 0, completion_searches = 0;
+    for(const auto& s : searches) searches_so_far += s.statistics().searches;
+    for(const auto& s : rescue_searches) completion_searches += s.statistics().searches;
+    const bool allow_completions =
+        rescue && static_cast<double>(completion_searches) <= settings.completion_share * static_cast<double>(searches_so_far);
     pool.run(static_cast<int>(live.size()), [&](int i, int t) {
       const int k = live[i];
       evaluate(evals[k], &cand, want_conflicts ? &conf[children[k]] : nullptr, searches[t]);
       Eval& ev = evals[k];
-      if(rescue && ev.dead && !ev.unrealizable && ev.blocked >= 0 && !ev.aborted) complete_dead_end(ev, rescue_searches[t]);
+      if(allow_completions && ev.dead && !ev.unrealizable && ev.blocked >= 0 && !ev.aborted) complete_dead_end(ev, rescue_searches[t]);
     });
     for(int k : live) {
       R.time_candidates_s += evals[k].t_candidates;
