@@ -193,22 +193,35 @@ Scenario_result torus_scenario(const std::string& type, bool infer) {
     std::vector<SMT::Integer_vector> offsets_a(on_a.embedding.number_of_layout_edges());
     for(int e = 0; e < on_a.embedding.number_of_layout_edges(); ++e)
       offsets_a[e] = ca.offset_of_vertices(on_a.embedding.mesh(), on_a.embedding.path(e));
+    SMT::Integer_matrix M_untwisted;
     for(const auto* r : {&plain, &twisted}) {
       const SMT::Vertex_to_point_map& map = r == &plain ? F : G;
       const auto inferred = SMT::infer_homology_map(a, b, map);
       SMT_CHECK(inferred.symplectic);
-      int cycles = 0, agree = 0, nonzero = 0;
+      if(r == &plain) {
+        M_untwisted = inferred.homology_matrix;
+      } else { // the twist acts as the transvection T_0 (mapping_class.h)
+        const SMT::Integer_matrix T = SMT::dehn_twist_matrix_along_basis_loop(SMT::intersection_form(basis_b), 0);
+        SMT_CHECK(inferred.homology_matrix == SMT::compose_homology_maps(T, M_untwisted));
+      }
+      int cycles = 0, agree = 0, nonzero = 0, plain_agree = 0;
       for(const auto& c : fundamental_cycles(on_a.embedding)) {
         const SMT::Integer_vector ha = cycle_class(c, offsets_a), hb = cycle_class(c, r->achieved_offsets);
+        const SMT::Integer_vector expected = inferred.homology_matrix * ha;
         ++cycles;
-        agree += same(SMT::Integer_vector(inferred.homology_matrix * ha), hb);
+        agree += same(expected, hb);
+        plain_agree += same(expected, cycle_class(c, r->shortest_path_offsets));
         nonzero += ha != SMT::Integer_vector::Zero(ha.size());
       }
       std::cout << type << (r == &plain ? " untwisted" : " twisted") << ": " << agree << " of " << cycles
-                << " fundamental layout cycles (" << nonzero << " non-trivial) have class M h_A on B, M = "
-                << SMT::to_json(inferred.homology_matrix) << std::endl;
+                << " fundamental layout cycles (" << nonzero << " non-trivial) have class M h_A on B (plain shortest paths: "
+                << plain_agree << "), M = " << SMT::to_json(inferred.homology_matrix) << std::endl;
       SMT_CHECK_EQ(agree, cycles);
       SMT_CHECK(nonzero >= 2);
+      if(r == &plain)
+        SMT_CHECK_EQ(plain_agree, cycles);
+      else
+        SMT_CHECK(plain_agree < cycles); // shortest paths miss the twist in homology, not only rel endpoints
     }
   }
   return out;
