@@ -10,6 +10,7 @@
 #include <CGAL/Surface_map_topology/greedy_embedding.h>
 #include <CGAL/Surface_map_topology/surface_map_from_layouts.h>
 #include <CGAL/Surface_map_topology/infer_homology_map.h>
+#include <CGAL/Surface_map_topology/quad_mesh_from_layout.h>
 #include <CGAL/Surface_map_topology/IO/map_files.h>
 #include <CGAL/Surface_map_topology/IO/read_surface_mesh.h>
 
@@ -326,11 +327,134 @@ static void test_surface_map_from_layouts(const char* name_a, const char* name_b
   }
 }
 
+// ------------------------------------------------------------------------------------------
+// Quad meshing with a prescribed base complex (4.5.3)
+
+template <class Mesh>
+static SMT::Quad_mesh quad_mesh_on(const std::string& path, const Surface_mesh& layout, const std::vector<std::size_t>& lm,
+                                   const SMT::Quad_mesh_options& o) {
+  Mesh t;
+  SMT::IO::read_surface_mesh(path, t);
+  const SMT::Greedy_result g = SMT::greedy_embedding(SMT::make_layout_embedding(t, layout, lm), SMT::Greedy_method::shortest_first);
+  if(!g.success) throw std::runtime_error("greedy embedding failed on " + path);
+  return SMT::quad_mesh_from_layout(g.embedding, o);
+}
+
+// The quad mesh is a closed manifold of quads whose counts and valences are those of the
+// layout with edge e subdivided n_e times and face f into an n_a x n_b grid.
+static void check_quad_mesh(const SMT::Quad_mesh& q, const Surface_mesh& layout) {
+  Surface_mesh m;
+  SMT::build_quad_mesh(q, m);
+  SMT_CHECK(CGAL::is_valid_polygon_mesh(m));
+  SMT_CHECK(CGAL::is_closed(m));
+  SMT_CHECK_EQ(num_faces(m), q.quads.size());
+  bool all_quads = true;
+  for(auto f : faces(m)) all_quads = all_quads && CGAL::degree(f, m) == 4;
+  SMT_CHECK(all_quads);
+  // Expected counts from the layout alone.
+  std::size_t v = num_vertices(layout), e = 0, f = 0;
+  int edge = 0;
+  std::vector<int> n(num_edges(layout));
+  for(auto ed : edges(layout)) {
+    (void)ed;
+    n[edge] = q.edge_subdivisions[edge];
+    v += std::size_t(n[edge] - 1);
+    e += std::size_t(n[edge]);
+    ++edge;
+  }
+  // The layout's halfedge structure, numbered as in every embedding of it.
+  const auto H = SMT::internal::layout::face_graph_to_halfedge_mesh(layout, CGAL::parameters::default_values(), "layout");
+  for(int lf = 0; lf < H.number_of_faces(); ++lf) {
+    const int h = H.face_he[lf];
+    const int na = q.edge_subdivisions[h >> 1], nb = q.edge_subdivisions[H.next[h] >> 1];
+    // Opposite sides of each quad have the same count (dual loops).
+    SMT_CHECK_EQ(q.edge_subdivisions[H.next[H.next[h]] >> 1], na);
+    SMT_CHECK_EQ(q.edge_subdivisions[H.prev[h] >> 1], nb);
+    v += std::size_t((na - 1) * (nb - 1));
+    e += std::size_t((na - 1) * nb + na * (nb - 1));
+    f += std::size_t(na * nb);
+  }
+  SMT_CHECK_EQ(num_vertices(m), v);
+  SMT_CHECK_EQ(num_edges(m), e);
+  SMT_CHECK_EQ(num_faces(m), f);
+  // Valences: layout vertices keep theirs, every other vertex has 4.
+  bool valences = true;
+  for(auto x : vertices(m)) {
+    const std::size_t i = std::size_t(x);
+    const std::size_t expected = i < num_vertices(layout) ? CGAL::degree(*std::next(vertices(layout).begin(), long(i)), layout) : 4;
+    valences = valences && CGAL::degree(x, m) == expected;
+  }
+  SMT_CHECK(valences);
+  // No degenerate quad: distinct corners and non-zero area (cross product of the diagonals).
+  bool non_degenerate = true;
+  for(const auto& quad : q.quads) {
+    std::array<int, 4> c = quad;
+    std::sort(c.begin(), c.end());
+    non_degenerate = non_degenerate && std::unique(c.begin(), c.end()) == c.end();
+    using namespace SMT::internal::layout;
+    const Vec3 d1 = vsub(q.points[quad[2]], q.points[quad[0]]), d2 = vsub(q.points[quad[3]], q.points[quad[1]]);
+    non_degenerate = non_degenerate && vnorm(vcross(d1, d2)) > 1e-12 * (vdot(d1, d1) + vdot(d2, d2));
+  }
+  SMT_CHECK(non_degenerate);
+  SMT_CHECK(q.is_injective());
+}
+
+static void test_quad_mesh_from_layout() {
+  Surface_mesh layout;
+  SMT::IO::read_surface_mesh(smt_test::test_data("layouts/cube.off"), layout);
+  for(const char* name : {"sphere966.off", "cow.off"}) {
+    const std::string path = smt_test::cgal_mesh_or_skip(name);
+    if(path.empty()) continue;
+    Surface_mesh t;
+    SMT::IO::read_surface_mesh(path, t);
+    const auto lm = extremal_landmarks(t, layout);
+    SMT::Quad_mesh_options o;
+    o.subdivisions = 3;
+    const SMT::Quad_mesh q = quad_mesh_on<Surface_mesh>(path, layout, lm, o);
+    SMT_CHECK_EQ(q.number_of_loops(), 3);
+    SMT_CHECK_EQ(q.quads.size(), std::size_t(6 * 9));
+    check_quad_mesh(q, layout);
+    // Subdivisions from a target edge length: loops of different lengths get their own n.
+    SMT::Quad_mesh_options h;
+    double diag = 0;
+    {
+      auto bb = CGAL::bbox_3(t.points().begin(), t.points().end());
+      diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) + CGAL::square(bb.zmax() - bb.zmin()));
+    }
+    h.target_edge_length = diag / 40;
+    const SMT::Quad_mesh qh = quad_mesh_on<Surface_mesh>(path, layout, lm, h);
+    bool more = true;
+    for(int n : qh.loop_subdivisions) more = more && n > 1;
+    SMT_CHECK(more);
+    check_quad_mesh(qh, layout);
+    // Identical on the three mesh types.
+    const SMT::Quad_mesh qp = quad_mesh_on<Polyhedron>(path, layout, lm, o);
+    SMT_CHECK(qp.points == q.points && qp.quads == q.quads);
+#ifdef SMT_HAS_OPENMESH
+    const SMT::Quad_mesh qo = quad_mesh_on<Open_mesh>(path, layout, lm, o);
+    SMT_CHECK(qo.points == q.points && qo.quads == q.quads);
+#endif
+  }
+  // Bad input: a layout that is not made of quads.
+  const std::string sp = smt_test::cgal_mesh_or_skip("sphere966.off");
+  if(sp.empty()) return;
+  Surface_mesh t, tet;
+  SMT::IO::read_surface_mesh(sp, t);
+  SMT::IO::read_surface_mesh(smt_test::test_data("layouts/tetrahedron.off"), tet);
+  const SMT::Greedy_result g = SMT::greedy_embedding(SMT::make_layout_embedding(t, tet, extremal_landmarks(t, tet)),
+                                                     SMT::Greedy_method::shortest_first);
+  SMT_CHECK(g.success);
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::quad_mesh_from_layout(g.embedding), "needs a quad layout");
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::quad_mesh_from_layout(SMT::make_layout_embedding(t, layout, extremal_landmarks(t, layout))),
+                   "not complete");
+}
+
 int main() {
   test_grid_parametrization();
   test_parametrization_errors();
   test_layout_patches();
   test_surface_map_from_layouts("sphere966.off", "larger_sphere.off", 0.05, 0.005, true);
   test_surface_map_from_layouts("sphere966.off", "cow.off", 0.5, 0.05, false);
+  test_quad_mesh_from_layout();
   return smt_test::summary();
 }

@@ -66,6 +66,8 @@ struct Surface_map_from_layouts_result {
   int chord_splits = 0;                    ///< refinement by `split_patch_chords()` (A and B)
   double cost_a = 0;                       ///< total path length of the embedding in A
   double cost_b = 0;                       ///< total path length of the embedding in B
+  Layout_embedding embedding_a;            ///< the embedding into A (before the chord splits)
+  Layout_embedding embedding_b;            ///< the embedding into B (before the chord splits)
   /// Every patch domain is injective (exact orientation test): the map is bijective.
   bool is_injective() const { return success && inverted_faces == 0 && degenerate_faces == 0; }
 };
@@ -267,6 +269,8 @@ inline Surface_map_from_layouts_result surface_map_from_layouts(const Layout_emb
   r.inverse = map_vertices(b, a, r.outside_locations);
   r.cost_a = on_a.cost();
   r.cost_b = on_b.cost();
+  r.embedding_a = on_a;
+  r.embedding_b = on_b;
   r.success = true;
   r.status = "ok";
   return r;
