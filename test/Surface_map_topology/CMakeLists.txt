@@ -25,3 +25,13 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/tools/tool_tests.cmake OPTIONAL)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
+
+# Every C++ block of README.md, compiled against the package and run (see readme/).
+find_program(SMT_CCACHE_FOR_SNIPPETS ccache)
+add_test(NAME readme_snippets
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${Surface_map_topology_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/readme_snippets
+                 -DCGAL_MESH_DIR=${SMT_CGAL_MESH_DIR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DLAUNCHER=${SMT_CCACHE_FOR_SNIPPETS}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_readme_snippets.cmake)
+set_tests_properties(readme_snippets PROPERTIES TIMEOUT 2400 LABELS readme)
