@@ -223,12 +223,13 @@ static bool same_result(const SMT::Smoothing_result& a, const SMT::Smoothing_res
 }
 
 static void test_mesh_types() {
-  for(const char* tn : {"sphere.off", "cow.off"}) {
+  for(const char* tn : {"sphere.off", "cow.off"})
+  for(const char* ln : {"tetrahedron", "cube", "octahedron"}) {
     const std::string tp = smt_test::cgal_mesh_or_skip(tn);
     if(tp.empty()) continue;
     Surface_mesh target, layout;
     SMT::IO::read_surface_mesh(tp, target);
-    SMT::IO::read_surface_mesh(layout_path("cube"), layout);
+    SMT::IO::read_surface_mesh(layout_path(ln), layout);
     const auto lm = extremal_landmarks(target, layout);
     const auto a = smoothed_on<Surface_mesh>(tp, layout, lm);
     const auto b = smoothed_on<Polyhedron>(tp, layout, lm);
@@ -245,6 +246,35 @@ static void test_mesh_types() {
 }
 
 // ------------------------------------------------------------------------------------------
+// Layout_embedding::split_target_edge_at: position, numbering, refusals.
+static void test_split_at() {
+  const std::string tp = smt_test::cgal_mesh_or_skip("sphere.off");
+  if(tp.empty()) return;
+  Surface_mesh target, layout;
+  SMT::IO::read_surface_mesh(tp, target);
+  SMT::IO::read_surface_mesh(layout_path("tetrahedron"), layout);
+  SMT::Layout_embedding M = embed(SMT::make_layout_embedding(target, layout, extremal_landmarks(target, layout)));
+  const auto& T = M.mesh();
+  int u = -1, v = -1;
+  for(int e = 0; e < T.number_of_edges() && u < 0; ++e)
+    if(!M.is_edge_embedded(e)) { u = T.to[2 * e + 1]; v = T.to[2 * e]; }
+  const int nv = T.number_of_vertices(), ne = T.number_of_edges();
+  const auto pu = T.point[u], pv = T.point[v];
+  const int m = M.split_target_edge_at(u, v, 0.25);
+  SMT_CHECK_EQ(m, nv);
+  SMT_CHECK_EQ(M.mesh().number_of_edges(), ne + 3);
+  for(int k = 0; k < 3; ++k) SMT_CHECK_EQ(M.mesh().point[m][k], 0.75 * pu[k] + 0.25 * pv[k]);
+  SMT_CHECK(M.mesh().find_halfedge(u, m) >= 0 && M.mesh().find_halfedge(m, v) >= 0 && M.mesh().find_halfedge(u, v) < 0);
+  SMT_CHECK(SMT::validate_embedding(M).valid);
+  // The location of the new vertex on the unrefined target is the edge point at 1/4.
+  const SMT::Surface_point loc = SMT::refined_vertex_locations(M)[m];
+  SMT_CHECK(loc.type == SMT::Surface_point::ON_EDGE || loc.type == SMT::Surface_point::IN_FACE);
+  SMT_CHECK_THROWS(SMT::Invalid_input, M.split_target_edge_at(u, m, 1.0), "not in (0, 1)");
+  SMT_CHECK_THROWS(SMT::Invalid_input, M.split_target_edge_at(u, v, 0.5), "not adjacent");
+  const auto& p = M.path(0);
+  SMT_CHECK_THROWS(SMT::Invalid_input, M.split_target_edge_at(p[0], p[1], 0.5), "embedded");
+}
+
 static void test_bad_inputs() {
   const std::string tp = smt_test::cgal_mesh_or_skip("sphere.off");
   if(tp.empty()) return;
@@ -295,6 +325,7 @@ static void test_bad_inputs() {
 
 int main() {
   test_polyline_validator();
+  test_split_at();
   test_bad_inputs();
   test_mesh_types();
   test_targets();
