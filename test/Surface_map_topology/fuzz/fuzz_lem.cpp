@@ -54,6 +54,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const SMT::Layout_embedding M = SMT::IO::read_lem(lem);
     // read_lem() validates what it returns (crashes/lem_open_target_invalid_embedding was a
     // target with a hole whose embedding the validator rejected): check that it did.
-      smt_fuzz::check_valid(SMT::validate_embedding(M));
+    smt_fuzz::check_valid(SMT::validate_embedding(M));
   });
 }
