@@ -128,7 +128,7 @@ struct Patch_parametrization {
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Counts inverted and degenerate triangles of `p` with CGAL's exact `orientation_2` on the
-/// stored coordinates and stores the counts in `p`. Complexity O(#triangles).
+/// stored coordinates and stores the counts in `p`. Complexity O(number of triangles).
 /// \param p the parametrization to check
 /// \return whether `p` is injective
 inline bool check_injectivity(Patch_parametrization& p) {
@@ -384,7 +384,7 @@ inline Patch_parametrization parametrize_disk(const std::vector<internal::layout
 /// on the same path is mapped to a segment of one polygon side, that is degenerately.
 /// \param m a complete embedding (refined in place; its paths and patches are unchanged)
 /// \return the number of splits
-/// Complexity O(#edges).
+/// Complexity O(number of edges).
 inline int split_patch_chords(Layout_embedding& m) {
   const auto& T = m.mesh();
   std::vector<std::pair<int, int>> chords;
@@ -502,7 +502,7 @@ struct Patch_location {
 /// The parametrization must outlive the locator.
 class Patch_point_locator {
 public:
-  /// Builds the grid (about one triangle per cell). Complexity O(#triangles).
+  /// Builds the grid (about one triangle per cell). Complexity O(number of triangles).
   explicit Patch_point_locator(const Patch_parametrization& p) : p_(&p) {
     lo_ = {{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()}};
     hi_ = {{-lo_[0], -lo_[1]}};
@@ -524,7 +524,7 @@ public:
     }
   }
 
-  /// Locates `q`. Complexity O(triangles per cell) when `q` is inside; O(#triangles) otherwise.
+  /// Locates `q`. Complexity O(triangles per cell) when `q` is inside; O(number of triangles) otherwise.
   Patch_location locate(const Uv& q) const {
     using K = CGAL::Exact_predicates_inexact_constructions_kernel;
     const K::Point_2 x(q[0], q[1]);

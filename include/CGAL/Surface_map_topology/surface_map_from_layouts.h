@@ -277,6 +277,24 @@ inline Surface_map_from_layouts_result surface_map_from_layouts(const Layout_emb
 }
 
 /// \ingroup PkgSurfaceMapTopologyRef
+/// Completes the embedding `start` with `method` (branch-and-bound or one greedy method).
+/// \param start the embedding to complete (usually M_0, landmarks only)
+/// \param method the method and its settings
+/// \param status set to the reason when no complete embedding was found
+/// \return the complete embedding, or `start` when none was found
+inline Layout_embedding embed_with_method(const Layout_embedding& start, const Layout_embedding_method& method,
+                                          std::string& status) {
+  if(method.branch_and_bound) {
+    Branch_and_bound_result r = branch_and_bound_embedding(start, method.settings);
+    if(!r.found) status = r.message.empty() ? r.status : r.message;
+    return r.found ? r.embedding : start;
+  }
+  Greedy_result g = greedy_embedding(start, method.greedy);
+  if(!g.success) status = g.status;
+  return g.success ? g.embedding : start;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
 /// Embeds `layout` into the genus-0 meshes `a` and `b` at the landmarks `landmarks_a` and
 /// `landmarks_b` (target vertex of each layout vertex, in `vertices()` order) with
 /// `options.method`, then composes the embeddings as above. The result has
@@ -296,17 +314,6 @@ Surface_map_from_layouts_result surface_map_from_layouts(const MeshA& a, const M
                                                          const std::vector<std::size_t>& landmarks_b,
                                                          const Surface_map_from_layouts_options& options =
                                                              Surface_map_from_layouts_options()) {
-  auto embed = [&](const Layout_embedding& M0, std::string& status) {
-    if(M0.target_genus() != 0) return M0;  // reported by the composition
-    if(options.method.branch_and_bound) {
-      Branch_and_bound_result r = branch_and_bound_embedding(M0, options.method.settings);
-      if(!r.found) status = r.message.empty() ? r.status : r.message;
-      return r.found ? r.embedding : M0;
-    }
-    Greedy_result g = greedy_embedding(M0, options.method.greedy);
-    if(!g.success) status = g.status;
-    return g.success ? g.embedding : M0;
-  };
   const Layout_embedding A0 = make_layout_embedding(a, layout, landmarks_a, options.embedding);
   const Layout_embedding B0 = make_layout_embedding(b, layout, landmarks_b, options.embedding);
   for(const Layout_embedding* m : {&A0, &B0})
@@ -314,8 +321,8 @@ Surface_map_from_layouts_result surface_map_from_layouts(const MeshA& a, const M
       throw Invalid_mesh(std::string("surface map from layouts: mesh ") + (m == &A0 ? "A" : "B") + " has genus " +
                          std::to_string(m->target_genus()) + "; layout faces are disks only on genus-0 meshes (thesis 4.6.1)");
   std::string status_a, status_b;
-  const Layout_embedding Ma = embed(A0, status_a);
-  const Layout_embedding Mb = embed(B0, status_b);
+  const Layout_embedding Ma = embed_with_method(A0, options.method, status_a);
+  const Layout_embedding Mb = embed_with_method(B0, options.method, status_b);
   Surface_map_from_layouts_result r = surface_map_from_layouts(Ma, Mb, options);
   if(!r.success)
     r.status = "layout embedding failed: " + (Ma.is_complete() ? "B: " + status_b : "A: " + status_a);
