@@ -18,9 +18,11 @@
 #include <smt_test.h>
 
 #include <cstdio>
+#include <fstream>
 #include <iomanip>
 #include <map>
 #include <random>
+#include <sstream>
 
 namespace SMT = CGAL::Surface_map_topology;
 using K = smt_test::Kernel;
@@ -429,6 +431,15 @@ static void test_bad_inputs() {
   for(const Point& p : ls.points) two.points.push_back(Point(p.x() + 3, p.y(), p.z()));
   for(auto poly : ls.polygons) { for(auto& i : poly) i += 4; two.polygons.push_back(poly); }
   SMT_CHECK_THROWS(SMT::Invalid_input, SMT::make_layout_embedding(target, to_cgal_mesh<Surface_mesh>(two), std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7}), "not connected");
+  // An open layout (a tetrahedron without one face) into a closed target: the capped Euler
+  // characteristic agrees, the boundary does not.
+  Soup open = ls;
+  open.polygons.pop_back();
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::make_layout_embedding(target, to_cgal_mesh<Surface_mesh>(open), lm), "boundary mismatch: the layout has 1 boundary loop, the target none; the layout must be a closed surface");
+  // A disk-topology target (the sphere without its last face): refused, not embedded wrongly.
+  Soup disk = ts;
+  disk.polygons.pop_back();
+  SMT_CHECK_THROWS(SMT::Invalid_mesh, SMT::make_layout_embedding(to_cgal_mesh<Surface_mesh>(disk), layout, lm), "target has 1 boundary loop: targets with boundary (disk topology) are not supported yet");
   // Euler characteristic mismatch: a genus-1 target.
   const std::string torus = smt_test::cgal_mesh("knot1.off");
   if(!torus.empty()) {
@@ -497,6 +508,49 @@ static void test_io() {
     SMT_CHECK_EQ(lines, r.embedding.number_of_layout_edges());
   }
   std::remove("test_layout_embedding_tmp.obj");
+  // PLY: the refined mesh and one edge element per path segment, tagged with its layout edge.
+  SMT::IO::write_embedding_ply("test_layout_embedding_tmp.ply", r.embedding);
+  {
+    std::ifstream in("test_layout_embedding_tmp.ply");
+    std::string line;
+    std::size_t vertices = 0, faces = 0, edges = 0, segments = 0, body = 0;
+    bool header = true;
+    while(std::getline(in, line)) {
+      if(header) {
+        std::istringstream ss(line);
+        std::string a, b;
+        std::size_t n = 0;
+        ss >> a >> b >> n;
+        if(a == "element") (b == "vertex" ? vertices : b == "face" ? faces : edges) = n;
+        header = line != "end_header";
+      } else {
+        ++body;
+      }
+    }
+    for(int e = 0; e < r.embedding.number_of_layout_edges(); ++e) segments += r.embedding.path(e).size() - 1;
+    SMT_CHECK_EQ(vertices, static_cast<std::size_t>(r.embedding.mesh().number_of_vertices()));
+    SMT_CHECK_EQ(faces, static_cast<std::size_t>(r.embedding.mesh().number_of_faces()));
+    SMT_CHECK_EQ(edges, segments);
+    SMT_CHECK_EQ(body, vertices + faces + edges);
+  }
+  std::remove("test_layout_embedding_tmp.ply");
+  // A .lem set whose refined target lost a face: read_lem() refuses what the validator rejects.
+  SMT::IO::write_lem(lem, r.embedding);
+  {
+    std::ifstream in("test_layout_embedding_tmp_target.obj");
+    std::vector<std::string> lines;
+    for(std::string line; std::getline(in, line);) lines.push_back(line);
+    in.close();
+    std::size_t last_face = lines.size();
+    while(last_face > 0 && lines[last_face - 1].rfind("f ", 0) != 0) --last_face;
+    SMT_CHECK(last_face > 0);
+    if(last_face > 0) lines.erase(lines.begin() + static_cast<std::ptrdiff_t>(last_face - 1));
+    std::ofstream out("test_layout_embedding_tmp_target.obj");
+    for(const auto& line : lines) out << line << "\n";
+  }
+  SMT_CHECK_THROWS(SMT::Error, SMT::IO::read_lem(lem), "test_layout_embedding_tmp");
+  for(const char* suffix : {".lem", ".inp", "_layout.obj", "_target.obj", "_target_input.obj"})
+    std::remove((std::string("test_layout_embedding_tmp") + suffix).c_str());
   // .inp: landmarks by index.
   const std::string inp = "test_layout_embedding_tmp.inp";
   SMT::IO::write_inp(inp, "layout.obj", "target.obj", lm);
