@@ -28,15 +28,23 @@ namespace {
 
 const char* const usage =
     "usage: benchmark_homology_inference [--case NAME] [--time-limit S] [--synthetic-only] [--no-synthetic]\n"
-    "                                    [--noise L] [--outliers F]\n"
-    "Runs every reference-data case (from SMT_SHARED_DATA_DIR/homology_inference) and the synthetic\n"
-    "genus 8 and 12 cases; prints one JSON line per case.";
+    "                                    [--noise L] [--outliers F] [--compare-squared-laplacian]\n"
+    "                                    [--robust-iterations R]\n"
+    "Runs every reference-data case (from SMT_SHARED_DATA_DIR/homology_inference), the closest-point\n"
+    "map komainu_a_25k -> komainu_b_31k and the synthetic genus 8 and 12 cases; prints one JSON line\n"
+    "per case. --compare-squared-laplacian also runs every sampled map with the squared-Laplacian\n"
+    "smoothness term (used for all maps before the automatic Dirichlet energy of large dense maps)\n"
+    "right before the default run and adds its time (baseline_time_s) and whether both runs infer\n"
+    "the same matrices (same_as_baseline). --robust-iterations R transfers with R rounds of robust\n"
+    "reweighting of the fit terms (Interpolation_options::robust_iterations).";
 
 struct Options {
   std::string only;
   double time_limit = 60;
   bool reference = true, synthetic = true;
   double noise = 0.02, outliers = 0.2;
+  bool compare = false;
+  int robust_iterations = 0;
 };
 
 std::string reference_path(const std::string& name) {
@@ -49,9 +57,34 @@ bool exists(const std::string& path) { return static_cast<bool>(std::ifstream(pa
 template <class Map>
 void report(const std::string& name, const Mesh& a, const Mesh& b, const Map& map, const Options& options,
             const SMT::Integer_matrix& expected = SMT::Integer_matrix()) {
-  const auto r = SMT::infer_homology_map(a, b, map, SMT::parameters::time_limit(options.time_limit));
+  const auto np = SMT::parameters::time_limit(options.time_limit);
+  if(options.robust_iterations > 0) { // the same map with robust reweighting of its fit terms
+    Map robust = map;
+    SMT::Interpolation_options o = map.options();
+    o.robust_iterations = options.robust_iterations;
+    robust.set_options(o);
+    Options plain = options;
+    plain.robust_iterations = 0;
+    report(name, a, b, robust, plain, expected);
+    return;
+  }
+  smt_tool::Json_object baseline_json;
+  if(options.compare) {
+    Map squared = map;
+    SMT::Interpolation_options o = map.options();
+    o.smoothness_energy = SMT::Smoothness_energy::squared_laplacian;
+    squared.set_options(o);
+    const auto baseline = SMT::infer_homology_map(a, b, squared, np);
+    const auto r = SMT::infer_homology_map(a, b, map, np);
+    baseline_json.add("baseline_time_s", baseline.total_time_s)
+        .add("baseline_transfer_time_s", baseline.transfer_time_s)
+        .add("same_as_baseline", r.homology_matrix == baseline.homology_matrix &&
+                                     r.cohomology_matrix == baseline.cohomology_matrix && r.status == baseline.status);
+  }
+  const auto r = SMT::infer_homology_map(a, b, map, np);
   smt_tool::Json_object json;
   json.add("case", name).add("vertices", r.basis_a.indexed_mesh().num_used_vertices()).merge(SMT::to_json(r));
+  if(options.compare) json.merge(baseline_json.str());
   if(expected.size()) json.add("expected_map_recovered", r.homology_matrix == expected);
   std::cout << json.str() << std::endl;
 }
@@ -72,6 +105,8 @@ void run_reference(const Reference_case& c, const Options& options) {
     report(c.name, a, b, SMT::IO::read_vertex_to_point_map(reference_path(c.file_a), a, b), options);
   else if(c.kind == "landmarks")
     report(c.name, a, b, SMT::IO::read_landmark_map(reference_path(c.file_a), reference_path(c.file_b), a, b), options);
+  else if(c.kind == "closest") // closest-point projection of the meshes as they are placed
+    report(c.name, a, b, SMT::Closest_point_map(a, b), options);
   else { // closest-point projection after rigid alignment from the landmark pairs
     const auto alignment =
         SMT::rigid_alignment(a, b, SMT::IO::read_landmarks(reference_path(c.file_a), a), SMT::IO::read_landmarks(reference_path(c.file_b), b));
@@ -100,7 +135,7 @@ void run_synthetic(int genus, int resolution, const Options& options) {
 }
 
 int run(int argc, char** argv) {
-  const smt_tool::Arguments args(argc, argv, {"--help", "-h", "--synthetic-only", "--no-synthetic"}, {"--case", "--time-limit", "--noise", "--outliers"});
+  const smt_tool::Arguments args(argc, argv, {"--help", "-h", "--synthetic-only", "--no-synthetic", "--compare-squared-laplacian"}, {"--case", "--time-limit", "--noise", "--outliers", "--robust-iterations"});
   if(args.flag("--help") || args.flag("-h")) {
     std::cout << usage << std::endl;
     return 0;
@@ -112,6 +147,8 @@ int run(int argc, char** argv) {
   options.synthetic = !args.flag("--no-synthetic");
   options.noise = args.number("--noise", options.noise);
   options.outliers = args.number("--outliers", options.outliers);
+  options.compare = args.flag("--compare-squared-laplacian");
+  options.robust_iterations = static_cast<int>(args.integer("--robust-iterations", 0));
   const std::vector<Reference_case> cases = {
       {"bob_tri_on_donut", "bob_tri.obj", "donut.obj", "vtpm", "bob_tri_on_donut.vtpm", ""},
       {"bob_tri_donut_landmarks", "bob_tri.obj", "donut.obj", "landmarks", "bob_tri_donut.pinned", "donut_bob.pinned"},
@@ -129,7 +166,9 @@ int run(int argc, char** argv) {
       {"pretzel_on_three_hole", "pretzel.obj", "three_hole_smooth.obj", "vtpm", "pretzel_on_three_hole_smooth.vtpm", ""},
       {"pyramid_frame_on_eiffel_tower", "pyramid_frame.obj", "eiffel_tower.obj", "landmarks", "pyramid_frame.pinned",
        "eiffel_tower.pinned"},
-      {"shrec07_108_on_105", "shrec07_108.off", "shrec07_105.off", "projection", "shrec07_108.vts", "shrec07_105.vts"}};
+      {"shrec07_108_on_105", "shrec07_108.off", "shrec07_105.off", "projection", "shrec07_108.vts", "shrec07_105.vts"},
+      // The 31k-vertex target of the data (its functional map comes without eigenbases).
+      {"komainu_closest_point", "komainu_a_25k.obj", "komainu_b_31k.obj", "closest", "komainu_a_25k.obj", ""}};
   if(options.reference)
     for(const auto& c : cases)
       if(options.only.empty() || options.only == c.name) run_reference(c, options);

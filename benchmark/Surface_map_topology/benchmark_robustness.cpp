@@ -27,6 +27,7 @@ namespace {
 const char* const usage =
     "usage: benchmark_robustness [--map-case double_torus_id|bob_tri_on_donut] [--defect noise|outliers|sparsity]\n"
     "                            [--seeds N] [--levels L1,L2,...] [--time-limit S] [--smoothness W]\n"
+    "                            [--robust-iterations R]\n"
     "Prints one JSON line per level (level, measured, fraction_equal, mean_time_s) and a summary line\n"
     "with the first level at which the inferred map changed.";
 
@@ -45,7 +46,8 @@ std::vector<double> parse_levels(const std::string& s) {
 }
 
 int run(int argc, char** argv) {
-  const smt_tool::Arguments args(argc, argv, {"--help", "-h"}, {"--map-case", "--defect", "--seeds", "--levels", "--time-limit", "--smoothness"});
+  const smt_tool::Arguments args(argc, argv, {"--help", "-h"}, {"--map-case", "--defect", "--seeds", "--levels", "--time-limit", "--smoothness",
+                                                        "--robust-iterations"});
   if(args.flag("--help") || args.flag("-h")) {
     std::cout << usage << std::endl;
     return 0;
@@ -76,7 +78,10 @@ int run(int argc, char** argv) {
   Mesh a, b;
   SMT::IO::read_surface_mesh(reference_path(source), a, true);
   SMT::IO::read_surface_mesh(reference_path(target), b, true);
-  const SMT::Vertex_to_point_map reference = SMT::IO::read_vertex_to_point_map(reference_path(map_file), a, b, map_np);
+  SMT::Vertex_to_point_map reference = SMT::IO::read_vertex_to_point_map(reference_path(map_file), a, b, map_np);
+  SMT::Interpolation_options interpolation = reference.options();
+  interpolation.robust_iterations = static_cast<int>(args.integer("--robust-iterations", interpolation.robust_iterations));
+  reference.set_options(interpolation);
   const auto np = SMT::parameters::time_limit(time_limit);
   const SMT::Integer_matrix expected = SMT::infer_homology_map(a, b, reference, np).homology_matrix;
 
@@ -93,7 +98,8 @@ int run(int argc, char** argv) {
         smt_synthetic::add_outliers(points, level, random), measured += level;
       else
         smt_synthetic::keep_samples(points, static_cast<std::size_t>(level), random), measured += level;
-      const SMT::Vertex_to_point_map degraded(a, b, points, map_np);
+      SMT::Vertex_to_point_map degraded(a, b, points, map_np);
+      degraded.set_options(interpolation);
       const auto r = SMT::infer_homology_map(a, b, degraded, np);
       equal += r.symplectic && r.homology_matrix == expected;
       time += r.total_time_s;

@@ -78,6 +78,20 @@ struct Barycentric_point {
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
+/// The smoothness term of the harmonic least-squares interpolation (5.4.5).
+enum class Smoothness_energy {
+  /// `dirichlet` for dense samples on large targets, `squared_laplacian` otherwise; see
+  /// `Interpolation_options::dense_coverage` and `Interpolation_options::dirichlet_min_vertices`.
+  automatic,
+  /// ||Delta z~||^2, the term of the thesis: regular for point constraints (landmarks).
+  squared_laplacian,
+  /// The Dirichlet energy int |grad z~|^2: a Laplacian (1-ring) instead of a squared Laplacian
+  /// (2-ring) system, several times cheaper to factorize; for dense maps only, where every
+  /// vertex is near a sample (its Green's function log r makes isolated point constraints singular).
+  dirichlet
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
 /// Options of the harmonic least-squares interpolation of sampled maps (5.4.5).
 struct Interpolation_options {
   /// Weight lambda of the smoothness term (1e-3 in the thesis). The energy is normalized so that
@@ -88,6 +102,20 @@ struct Interpolation_options {
   /// sampled input values (1 for unit periodic fields) are counted as weak: their phase, and
   /// therefore the decoded cocycle near them, is unreliable.
   double weak_modulus = 0.1;
+  /// Which smoothness term to use.
+  Smoothness_energy smoothness_energy = Smoothness_energy::automatic;
+  /// With `Smoothness_energy::automatic`, the Dirichlet energy is used when at least this
+  /// fraction of the used target vertices are corners of sampled triangles (dense maps) ...
+  double dense_coverage = 0.5;
+  /// ... and the target has at least this many used vertices (below, the squared Laplacian costs
+  /// under 0.3 s and is kept: it is the thesis' term, and the Dirichlet energy changes the
+  /// inferred map of the 9k-vertex closest-point case `shrec07_108_on_105`).
+  int dirichlet_min_vertices = 20000;
+  /// Rounds of robust reweighting of the fit terms after the first solve (0: plain least
+  /// squares); see `internal::phase_agreement_weights()`. Each round refactorizes the system.
+  int robust_iterations = 0;
+  /// Smallest weight a sample keeps in the reweighting.
+  double robust_floor = 1e-3;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -101,6 +129,10 @@ struct Transfer_statistics {
   std::size_t uncovered_target_vertices = 0;
   /// The smoothness weight lambda used (0 for functional maps).
   double smoothness_weight = 0;
+  /// The smoothness term used (after the automatic choice).
+  Smoothness_energy smoothness_energy = Smoothness_energy::squared_laplacian;
+  /// Rounds of robust reweighting done.
+  int robust_iterations = 0;
   /// Moduli of the transferred values over all used target vertices and all columns.
   double min_modulus = 0, mean_modulus = 0, max_modulus = 0;
   /// The absolute weak threshold used (see `Interpolation_options::weak_modulus`).
@@ -186,7 +218,8 @@ inline void modulus_statistics(const Indexed_mesh& target, const Periodic_fields
   st.mean_modulus = count ? sum / count : 0;
 }
 
-/// Assembles the normal matrix P^T P + c L D L + delta I of the interpolation (D diagonal) in
+/// Assembles the normal matrix P^T P + c L D L + delta I of the interpolation (D diagonal), or
+/// P^T P + c L + delta I when `squared` is false (the Dirichlet energy; `d` is then unused), in
 /// compressed column form, one column at a time with a dense accumulator (Gustavson's
 /// algorithm; the matrix is symmetric, so a column is computed as a row). This is an order of
 /// magnitude faster than triplets and a generic sparse product on 31k-vertex meshes, and the
@@ -194,7 +227,7 @@ inline void modulus_statistics(const Indexed_mesh& target, const Periodic_fields
 /// keeps the matrix definite on components of B that no sample reaches.
 inline Eigen::SparseMatrix<double> interpolation_system(const Indexed_mesh& m, const std::vector<Fit_sample>& samples,
                                                         double c, const std::vector<double>& edge_weights,
-                                                        const std::vector<double>& d) {
+                                                        const std::vector<double>& d, bool squared) {
   const int n = m.num_vertices();
   // Off-diagonal Laplacian entries -w_e per vertex (CSR), and the diagonal sums.
   std::vector<int> start(n + 1, 0);
@@ -252,8 +285,13 @@ inline Eigen::SparseMatrix<double> interpolation_system(const Indexed_mesh& m, c
       add(w, f * diagonal[w]);
       for(int k = start[w]; k < start[w + 1]; ++k) add(neighbour[k], f * value[k]);
     };
-    add_scaled_row(u, diagonal[u]);
-    for(int k = start[u]; k < start[u + 1]; ++k) add_scaled_row(neighbour[k], value[k]);
+    if(squared) {
+      add_scaled_row(u, diagonal[u]);
+      for(int k = start[u]; k < start[u + 1]; ++k) add_scaled_row(neighbour[k], value[k]);
+    } else { // row u of c L
+      add(u, c * diagonal[u]);
+      for(int k = start[u]; k < start[u + 1]; ++k) add(neighbour[k], c * value[k]);
+    }
     for(int k = sample_start[u]; k < sample_start[u + 1]; ++k) {
       const Fit_sample& s = samples[touching[k].first];
       const double wa = s.weights[touching[k].second];
@@ -275,6 +313,62 @@ inline Eigen::SparseMatrix<double> interpolation_system(const Indexed_mesh& m, c
   for(int u = 0; u < n; ++u) values[diagonal_at[u]] += delta;
   return Eigen::Map<const Eigen::SparseMatrix<double>>(n, n, static_cast<Eigen::Index>(inner.size()), outer.data(),
                                                        inner.data(), values.data());
+}
+
+/// The smoothness energy `options` ask for, given which target vertices a sample touches.
+inline Smoothness_energy chosen_smoothness_energy(const Indexed_mesh& target, const std::vector<char>& covered,
+                                                  const Interpolation_options& options) {
+  if(options.smoothness_energy != Smoothness_energy::automatic) return options.smoothness_energy;
+  const int used = target.num_used_vertices();
+  if(used < options.dirichlet_min_vertices) return Smoothness_energy::squared_laplacian;
+  std::size_t count = 0;
+  for(int v = 0; v < target.num_vertices(); ++v) count += covered[v] && !target.is_isolated(v);
+  return static_cast<double>(count) >= options.dense_coverage * used ? Smoothness_energy::dirichlet
+                                                                      : Smoothness_energy::squared_laplacian;
+}
+
+/// The right-hand side P^T Omega b of the fit terms, real parts then imaginary parts; the
+/// weights of `samples` already carry one factor sqrt(omega_s), `root` holds the other.
+inline Eigen::MatrixXd fit_right_hand_side(int n, const std::vector<Fit_sample>& samples, const std::vector<double>& root,
+                                           const Periodic_fields& z_a) {
+  const Eigen::Index columns = z_a.cols();
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2 * columns);
+  for(std::size_t k = 0; k < samples.size(); ++k) {
+    const Fit_sample& s = samples[k];
+    for(int a = 0; a < 3; ++a) {
+      if(s.weights[a] == 0) continue;
+      const double w = s.weights[a] * root[k];
+      for(Eigen::Index j = 0; j < columns; ++j) {
+        rhs(s.vertices[a], j) += w * z_a(s.source, j).real();
+        rhs(s.vertices[a], columns + j) += w * z_a(s.source, j).imag();
+      }
+    }
+  }
+  return rhs;
+}
+
+/// Robust reweighting of the fit terms (iteratively reweighted least squares): a sample whose
+/// value disagrees in phase with the field fitted to all samples is likely an outlier (its image
+/// lies elsewhere, 5.5.2), so it gets the weight omega_s = prod_j (1 + cos phi_sj) / 2, phi_sj
+/// the phase difference between the fitted and the sampled value of field j (1 for agreement,
+/// 0 for opposite phases), at least `floor`. Writes sqrt(omega_s) into `root`.
+inline void phase_agreement_weights(const std::vector<Fit_sample>& samples, const Eigen::MatrixXd& x,
+                                    const Periodic_fields& z_a, double floor, std::vector<double>& root) {
+  const Eigen::Index columns = z_a.cols();
+  for(std::size_t k = 0; k < samples.size(); ++k) {
+    const Fit_sample& s = samples[k];
+    double omega = 1;
+    for(Eigen::Index j = 0; j < columns; ++j) {
+      std::complex<double> fitted = 0;
+      for(int a = 0; a < 3; ++a)
+        fitted += s.weights[a] * std::complex<double>(x(s.vertices[a], j), x(s.vertices[a], columns + j));
+      const std::complex<double> b = z_a(s.source, j);
+      const double scale = std::abs(fitted) * std::abs(b);
+      const double cosine = scale > 0 ? std::real(std::conj(fitted) * b) / scale : 0.0;
+      omega *= 0.5 * (1 + cosine);
+    }
+    root[k] = std::sqrt(std::max(floor, omega));
+  }
 }
 
 /// Harmonic least-squares interpolation (5.4.5) of sampled values on the triangle mesh B:
@@ -299,6 +393,14 @@ inline Eigen::SparseMatrix<double> interpolation_system(const Indexed_mesh& m, c
 /// solved for the real and imaginary parts of all columns together. A regularization of 1e-12
 /// times the mean diagonal keeps the matrix definite when a component of B has no sample
 /// (its values are then 0 and counted as weak).
+///
+/// Dense maps (thesis 5.4.5: "if f~ directly allows the transfer of scalar fields") need the
+/// smoothness term only to fill the vertices between samples. For them `Smoothness_energy::
+/// dirichlet` replaces it by the Dirichlet energy lambda (1/n) z~^H L z~ (normal matrix
+/// P^T P + lambda S/n L + delta I): the 1-ring instead of the 2-ring sparsity, 0.13 s instead
+/// of 1.1 s of factorization at 31k vertices. `Smoothness_energy::automatic` (the default)
+/// chooses it when at least `options.dense_coverage` of the used target vertices are corners
+/// of sampled triangles and the target has at least `options.dirichlet_min_vertices` vertices.
 /// `st` is reset and filled; `source_vertices` is recorded in it.
 inline Periodic_fields harmonic_interpolation(const Indexed_mesh& target, const std::vector<Fit_sample>& samples,
                                               const Periodic_fields& z_a, const Interpolation_options& options,
@@ -320,46 +422,63 @@ inline Periodic_fields harmonic_interpolation(const Indexed_mesh& target, const 
   st.samples = samples.size();
   st.smoothness_weight = lambda;
 
-  // Right-hand side P^T b, and which vertices some sample touches.
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2 * columns);
+  // Which vertices some sample touches.
   std::vector<char> covered(n, 0);
   double input_square_sum = 0;
   for(const Fit_sample& s : samples) {
-    for(int a = 0; a < 3; ++a) {
-      if(s.weights[a] == 0) continue;
-      covered[s.vertices[a]] = 1;
-      for(Eigen::Index j = 0; j < columns; ++j) {
-        rhs(s.vertices[a], j) += s.weights[a] * z_a(s.source, j).real();
-        rhs(s.vertices[a], columns + j) += s.weights[a] * z_a(s.source, j).imag();
-      }
-    }
+    for(int a = 0; a < 3; ++a)
+      if(s.weights[a] != 0) covered[s.vertices[a]] = 1;
     input_square_sum += z_a.row(s.source).squaredNorm();
   }
-  // Smoothness term abar L M^{-1} L, scaled by lambda S / n, plus the fit terms P^T P.
+  const int used = std::max(1, target.num_used_vertices());
+  st.smoothness_energy = chosen_smoothness_energy(target, covered, options);
+  // Smoothness term abar L M^{-1} L (or L), scaled by lambda S / n, plus the fit terms P^T P.
   const Cotangent_weights cot = cotangent_weights(target);
   const std::vector<double> mass = lumped_mass(target);
-  const int used = std::max(1, target.num_used_vertices());
   double mean_mass = 0;
   for(int v = 0; v < n; ++v) mean_mass += mass[v];
   mean_mass /= used;
   std::vector<double> scaled_inverse_mass(n);
   for(int v = 0; v < n; ++v) scaled_inverse_mass[v] = mass[v] > 0 ? mean_mass / mass[v] : 0.0;
-  const Eigen::SparseMatrix<double> system = interpolation_system(
-      target, samples, lambda * static_cast<double>(samples.size()) / used, cot.weights, scaled_inverse_mass);
+  const bool squared = st.smoothness_energy == Smoothness_energy::squared_laplacian;
   st.assembly_time_s = map_seconds_since(t0);
 
-  const auto t1 = std::chrono::steady_clock::now();
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> solver(system);
-  if(solver.info() != Eigen::Success) throw Numerical_error("Cholesky factorization of the interpolation system failed");
-  st.factorization_time_s = map_seconds_since(t1);
+  // Sample weights omega_s (1 in the first round), applied as sqrt(omega_s) to both sides.
+  std::vector<Fit_sample> weighted = samples;
+  std::vector<double> root(samples.size(), 1.0);
+  Eigen::MatrixXd x;
+  for(int round = 0;; ++round) {
+    const auto ta = std::chrono::steady_clock::now();
+    const Eigen::MatrixXd rhs = fit_right_hand_side(n, weighted, root, z_a);
+    double total_weight = 0;
+    for(double r : root) total_weight += r * r;
+    const double c = lambda * total_weight / used;
+    const Eigen::SparseMatrix<double> system =
+        interpolation_system(target, weighted, c, cot.weights, scaled_inverse_mass, squared);
+    st.assembly_time_s += map_seconds_since(ta);
 
-  const auto t2 = std::chrono::steady_clock::now();
-  const Eigen::MatrixXd x = solver.solve(rhs);
-  if(solver.info() != Eigen::Success || !x.allFinite()) throw Numerical_error("interpolation solve failed");
+    const auto t1 = std::chrono::steady_clock::now();
+    Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> solver(system);
+    if(solver.info() != Eigen::Success) throw Numerical_error("Cholesky factorization of the interpolation system failed");
+    st.factorization_time_s += map_seconds_since(t1);
+
+    const auto t2 = std::chrono::steady_clock::now();
+    x = solver.solve(rhs);
+    if(solver.info() != Eigen::Success || !x.allFinite()) throw Numerical_error("interpolation solve failed");
+    st.solve_time_s += map_seconds_since(t2);
+    if(round == options.robust_iterations) break;
+    const auto t3 = std::chrono::steady_clock::now();
+    phase_agreement_weights(samples, x, z_a, options.robust_floor, root);
+    for(std::size_t k = 0; k < samples.size(); ++k)
+      for(int a = 0; a < 3; ++a) weighted[k].weights[a] = root[k] * samples[k].weights[a];
+    st.assembly_time_s += map_seconds_since(t3);
+  }
+  st.robust_iterations = options.robust_iterations;
+  const auto t4 = std::chrono::steady_clock::now();
   Periodic_fields z(n, columns);
   for(int v = 0; v < n; ++v)
     for(Eigen::Index j = 0; j < columns; ++j) z(v, j) = std::complex<double>(x(v, j), x(v, columns + j));
-  st.solve_time_s = map_seconds_since(t2);
+  st.solve_time_s += map_seconds_since(t4);
 
   // Reliability: uncovered vertices, fit residuals, moduli.
   st.uncovered_target_vertices = 0;
@@ -397,6 +516,7 @@ template <class NamedParameters>
 Interpolation_options interpolation_options(const NamedParameters& np) {
   Interpolation_options o;
   o.smoothness_weight = parameter_or(np, internal_np::smoothness_weight, o.smoothness_weight);
+  o.smoothness_energy = parameter_or(np, internal_np::smoothness_energy, o.smoothness_energy);
   return o;
 }
 
@@ -475,7 +595,7 @@ public:
   /// \param a the source mesh (only its vertex count is used)
   /// \param b the target mesh
   /// \param points one per vertex of `a`
-  /// \param np `smoothness_weight` (default 1e-3), `vertex_point_map`, `vertex_index_map` of `b`.
+  /// \param np `smoothness_weight` (default 1e-3), `smoothness_energy` (default automatic), `vertex_point_map`, `vertex_index_map` of `b`.
   template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
   Vertex_to_point_map(const SourceGraph& a, const TargetGraph& b, std::vector<Barycentric_point> points,
                       const NamedParameters& np = parameters::default_values())
@@ -626,7 +746,7 @@ public:
   /// \param b the target mesh
   /// \param source_landmarks vertex ids of `a`
   /// \param target_landmarks vertex ids of `b`, the i-th the partner of the i-th source landmark
-  /// \param np `smoothness_weight` (default 1e-3), `vertex_point_map`, `vertex_index_map` of `b`.
+  /// \param np `smoothness_weight` (default 1e-3), `smoothness_energy` (default automatic), `vertex_point_map`, `vertex_index_map` of `b`.
   template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
   Landmark_map(const SourceGraph& a, const TargetGraph& b, std::vector<int> source_landmarks,
                std::vector<int> target_landmarks, const NamedParameters& np = parameters::default_values())
