@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # Quick start on a fresh Debian 12 machine.
 #   scripts/quickstart.sh demo   installs what is missing, builds, runs the main demo
-#   scripts/quickstart.sh test   installs what is missing, builds everything, runs the test suite
+#   scripts/quickstart.sh test   installs what is missing, builds everything, runs the test suite,
+#                                then the sanitizer job (below)
+#   scripts/quickstart.sh sanitize   only the sanitizer job: a subset of the tests built with
+#                                AddressSanitizer + UndefinedBehaviorSanitizer in a separate build
+#                                folder ($SMT_SANITIZE_BUILD_DIR, default build-sanitize); any report fails
 # SPDX-License-Identifier: GPL-3.0-or-later
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,6 +28,31 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+# The sanitizer job: the kernel, map, inference and layout tests (the translation units that
+# cover every parser and algorithm family; the whole suite would double the CI time).
+# -O1 keeps the instrumented programs fast enough; -fno-sanitize-recover makes every UBSan
+# report fatal, ASan aborts on its first report, LeakSanitizer reports leaks at exit.
+sanitizer_tests=(test_topology_kernel test_surface_maps test_homology_inference test_layout_embedding)
+sanitize() {
+  local dir=${SMT_SANITIZE_BUILD_DIR:-build-sanitize}
+  local flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  local start=$SECONDS
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1" -DCMAKE_CXX_FLAGS="$flags" \
+        -DSMT_BUILD_EXAMPLES=OFF -DSMT_BUILD_BENCHMARKS=OFF
+  cmake --build "$dir" -j"$jobs" --target "${sanitizer_tests[@]}"
+  local pattern
+  pattern="^($(IFS='|'; echo "${sanitizer_tests[*]}"))\$"
+  ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0:check_initialization_order=1 \
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    ctest --test-dir "$dir" --output-on-failure --no-tests=error -j"$jobs" -R "$pattern"
+  echo "sanitizer job: ${#sanitizer_tests[@]} tests built and run clean in $((SECONDS - start)) s"
+}
+
+if [[ $mode == sanitize ]]; then
+  sanitize
+  exit 0
+fi
+
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
 case "$mode" in
   demo)
@@ -34,9 +63,10 @@ case "$mode" in
   test)
     cmake --build "$build" -j"$jobs"
     ctest --test-dir "$build" --output-on-failure -j"$jobs"
+    sanitize
     ;;
   *)
-    echo "usage: scripts/quickstart.sh demo|test" >&2
+    echo "usage: scripts/quickstart.sh demo|test|sanitize" >&2
     exit 1
     ;;
 esac
