@@ -68,6 +68,8 @@ struct Turning_numbers {
 
 namespace internal {
 
+constexpr double turning_pi = 3.14159265358979323846;
+
 struct Walk_turning {
   double turns = 0;
   double margin = std::numeric_limits<double>::infinity();
@@ -89,7 +91,7 @@ inline double matched_rotation(const Indexed_mesh& m, int g, const Face_vector_f
   const int f = m.face(g), h = m.cw_rotated(g), to = m.face(h);
   const Vec3 moved = transport_across(m, g, x[to], normals[f], normals[to]);
   const double alpha = signed_angle(x[f], moved, normals[f]);
-  const double period = 2 * M_PI / symmetry;
+  const double period = 2 * turning_pi / symmetry;
   return alpha - period * std::round(alpha / period);
 }
 
@@ -108,14 +110,14 @@ inline Walk_turning turning_of_walk(const Indexed_mesh& m, const std::vector<int
       sector += corner_angle(m, g);
       if(g == outgoing) break;
       const double delta = matched_rotation(m, g, x, normals, symmetry);
-      t.margin = std::min(t.margin, M_PI / symmetry - std::abs(delta));
+      t.margin = std::min(t.margin, turning_pi / symmetry - std::abs(delta));
       ++t.crossings;
       radians += delta;
       g = m.cw_rotated(g);
     }
-    radians -= M_PI - sector; // the tangent turns by the discrete geodesic curvature
+    radians -= turning_pi - sector; // the tangent turns by the discrete geodesic curvature
   }
-  t.turns = radians / (2 * M_PI);
+  t.turns = radians / (2 * turning_pi);
   return t;
 }
 
