@@ -254,6 +254,47 @@ void test_identity_and_landmark_transfer() {
   SMT_CHECK(max_difference(z, zs) > max_difference(z, zt));
   SMT_CHECK_EQ(st.smoothness_weight, 0.5);
 
+  // Smoothness energy: automatic keeps the squared Laplacian on this small target; the
+  // Dirichlet energy (dense maps) transfers the smooth field just as well.
+  SMT_CHECK(st.smoothness_energy == SMT::Smoothness_energy::squared_laplacian);
+  const SMT::Vertex_to_point_map dirichlet = SMT::Vertex_to_point_map::from_vertex_map(
+      torus, torus, identity, SMT::parameters::smoothness_energy(SMT::Smoothness_energy::dirichlet));
+  const SMT::Periodic_fields zd = dirichlet.transfer(z, st);
+  SMT_CHECK(st.smoothness_energy == SMT::Smoothness_energy::dirichlet);
+  SMT_CHECK_LE(max_difference(z, zd), 1e-2);
+  SMT_CHECK_LE((SMT::decode_periodic(m, zd).forms - d0.forms).cwiseAbs().maxCoeff(), 1e-3);
+  SMT::Interpolation_options forced = dirichlet.options();
+  forced.dirichlet_min_vertices = 0; // automatic now sees a large enough dense target
+  forced.smoothness_energy = SMT::Smoothness_energy::automatic;
+  SMT::Vertex_to_point_map automatic = dirichlet;
+  automatic.set_options(forced);
+  SMT_CHECK(automatic.transfer(z, st) == zd);
+  SMT_CHECK(st.smoothness_energy == SMT::Smoothness_energy::dirichlet);
+  forced.dense_coverage = 1.01; // no map covers more than all vertices: squared Laplacian
+  automatic.set_options(forced);
+  automatic.transfer(z, st);
+  SMT_CHECK(st.smoothness_energy == SMT::Smoothness_energy::squared_laplacian);
+
+  // Robust reweighting (IRLS): with a fifth of the samples sent to random vertices, the
+  // reweighted transfer is closer to the field than plain least squares, and 0 rounds is the
+  // plain transfer.
+  std::vector<int> noisy = identity;
+  std::mt19937 random(5);
+  for(std::size_t v = 0; v < n; v += 5) noisy[v] = static_cast<int>(random() % n);
+  SMT::Vertex_to_point_map with_outliers = SMT::Vertex_to_point_map::from_vertex_map(torus, torus, noisy);
+  const SMT::Periodic_fields plain = with_outliers.transfer(z, st);
+  SMT_CHECK_EQ(st.robust_iterations, 0);
+  SMT::Interpolation_options robust = with_outliers.options();
+  robust.robust_iterations = 2;
+  with_outliers.set_options(robust);
+  const SMT::Periodic_fields reweighted = with_outliers.transfer(z, st);
+  SMT_CHECK_EQ(st.robust_iterations, 2);
+  const double plain_error = (plain - z).norm(), robust_error = (reweighted - z).norm();
+  std::cout << "transfer with 20% outliers: error " << plain_error << " plain, " << robust_error << " reweighted"
+            << std::endl;
+  SMT_CHECK(robust_error < plain_error); // measured: 17.4 against 18.7 (the tie between a sample and an
+  // outlier on the same vertex is broken only by the weak smoothness term)
+
   // Landmarks: 40 pairs of the identity. The interpolation reproduces the values there.
   std::vector<int> landmarks;
   for(int k = 0; k < 40; ++k) landmarks.push_back(static_cast<int>((997 * k) % n));
@@ -583,6 +624,7 @@ void test_timings() {
               << "), |z| in [" << st.min_modulus << ", " << st.max_modulus << "], " << st.weak_vertices << " weak, "
               << st.uncovered_target_vertices << " uncovered" << std::endl;
     SMT_CHECK_EQ(st.target_vertices, std::size_t(31165));
+    SMT_CHECK(st.smoothness_energy == SMT::Smoothness_energy::dirichlet); // dense map, large target
     SMT_CHECK_LE(st.total_time_s(), 5.0);
   }
 }
