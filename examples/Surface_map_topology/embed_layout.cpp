@@ -49,6 +49,11 @@ static const char* usage =
     "  --gap G           relative optimality gap for bnb (default 0.01)\n"
     "  --threads N       bnb worker threads (default 1; results do not depend on it)\n"
     "  --no-greedy-init  bnb without the greedy initial upper bound\n"
+    "  --path-model P    nodes the paths may use: original (default for bnb; original vertices and\n"
+    "                    midpoints of unsplit original edges, which makes the bnb lower bound sound\n"
+    "                    and its 'proven' meaningful) | refined (default for greedy methods; also\n"
+    "                    midpoints of edges made by refinement, as in the thesis; bnb then reports\n"
+    "                    the gap reached but never 'proven')\n"
     "  --memory-limit MB bnb memory guard for the search data (default 1024)\n"
     "  --flip-layout     reverse the layout orientation (when it disagrees with the target)\n"
     "  --output DIR      write DIR/embedding.json, DIR/embedding.lem (+ .inp, OBJ files),\n"
@@ -114,7 +119,7 @@ static void write_svg(const std::string& file, const SMT::Layout_embedding& E) {
 static int run(int argc, char** argv) {
   const smt_tool::Arguments args(argc, argv, {"--help", "-h", "--json", "--quiet", "--no-greedy-init", "--flip-layout"},
                                  {"--target", "--layout", "--landmarks", "--inp", "--method", "--time-limit", "--gap",
-                                  "--threads", "--memory-limit", "--output", "--svg"});
+                                  "--threads", "--memory-limit", "--path-model", "--output", "--svg"});
   if(args.flag("--help") || args.flag("-h")) {
     std::cout << usage << std::endl;
     return smt_tool::success;
@@ -146,6 +151,11 @@ static int run(int argc, char** argv) {
   const double gap = non_negative(args, "--gap", 0.01), memory_limit = non_negative(args, "--memory-limit", 1024);
   const long threads = args.integer("--threads", 1);
   if(threads < 1) throw smt_tool::Usage_error("--threads needs a positive integer");
+  const std::string model_name = args.value("--path-model", bnb ? "original" : "refined");
+  SMT::Path_model path_model = SMT::Path_model::original_midpoints;
+  if(model_name == "refined") path_model = SMT::Path_model::refined_midpoints;
+  else if(model_name != "original")
+    throw smt_tool::Usage_error("unknown --path-model '" + model_name + "' (expected original or refined)");
 
   const auto t0 = std::chrono::steady_clock::now();
   const Mesh target = smt_tool::read_layout_mesh(target_file, "target");
@@ -176,6 +186,7 @@ static int run(int argc, char** argv) {
     bs.greedy_initialization = !args.flag("--no-greedy-init");
     bs.memory_limit_mb = memory_limit;
     bs.progress = !quiet;
+    bs.path_model = path_model;
     b = SMT::branch_and_bound_embedding(M0, bs);
     r.success = b.found;
     r.status = b.status + (b.message.empty() ? "" : ": " + b.message);
@@ -187,6 +198,7 @@ static int run(int argc, char** argv) {
   } else {
     SMT::Greedy_settings settings;
     settings.time_limit = time_limit;
+    settings.path_model = path_model;
     r = SMT::greedy_embedding(M0, gm, settings);
   }
   const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -232,6 +244,7 @@ static int run(int argc, char** argv) {
         .add("peak_memory_mb", bnb ? b.peak_memory_mb : 0.0)
         .add("best_source", bnb ? b.best_source : method)
         .add("threads", bnb ? b.threads : 1)
+        .add("path_model", SMT::path_model_name(path_model))
         .add("layout_vertices", M0.number_of_layout_vertices())
         .add("layout_edges", M0.number_of_layout_edges())
         .add("layout_faces", M0.number_of_layout_faces())

@@ -140,7 +140,8 @@ struct Greedy_summary {
 struct Branch_and_bound_result {
   bool found = false;  ///< a complete embedding is available
   /// "optimal" (queue exhausted), "gap" (relative gap reached), "time_limit", "state_limit",
-  /// "memory_limit" or "no_solution".
+  /// "memory_limit" or "no_solution"; "queue_exhausted" instead of "optimal" with
+  /// `Path_model::refined_midpoints`, whose bound is not sound.
   std::string status;
   std::string message;                      ///< human-readable explanation of `status`
   Layout_embedding embedding;               ///< the incumbent (empty M_0 if none)
@@ -570,6 +571,12 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     R.gap = R.found && UB > 0 ? std::max(0.0, (UB - R.lower_bound) / UB) : (R.found ? 0.0 : inf);
     R.gap_reached = R.found && R.gap <= alpha + 1e-12;
     R.proven = R.gap_reached && settings.path_model == Path_model::original_midpoints;
+    // In the thesis path model an exhausted queue proves nothing (refinement shortcuts make the
+    // bound unsound, 4.4.3): do not call it optimal.
+    if(status == "optimal" && settings.path_model != Path_model::original_midpoints) {
+      R.status = "queue_exhausted";
+      R.message += " (refined path model: the bound is not sound, nothing is proven)";
+    }
     R.time_s = bnb_now_s(t0);
     R.peak_memory_mb = std::max(R.peak_memory_mb, memory_bytes() / (1024.0 * 1024.0));
     R.path_searches = 0;
