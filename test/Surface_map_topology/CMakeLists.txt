@@ -4,9 +4,15 @@ cmake_minimum_required(VERSION 3.16)
 project(Surface_map_topology_Tests LANGUAGES CXX)
 file(GLOB smt_test_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_*.cpp)
 list(SORT smt_test_sources)
+# SMT_TEST_PROGRAMS (a ;-list of test program names) builds only those, e.g. for the sanitizer
+# job of scripts/quickstart.sh, so that `cmake --build` compiles them in parallel.
+set(SMT_TEST_PROGRAMS "" CACHE STRING "Build only these test programs (empty: all)")
 foreach(source ${smt_test_sources})
-  smt_add_program(${source} TEST)
   get_filename_component(name ${source} NAME_WE)
+  if(SMT_TEST_PROGRAMS AND NOT name IN_LIST SMT_TEST_PROGRAMS)
+    continue()
+  endif()
+  smt_add_program(${source} TEST)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 endforeach()
 
