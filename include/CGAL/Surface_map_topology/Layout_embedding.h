@@ -260,6 +260,10 @@ public:
   /// and returns the new vertex. Replaying the splits recorded in `mesh().parent_a/parent_b`
   /// in order reproduces the refinement (used by the readers of stored embeddings).
   int split_target_edge(int u, int v) {
+    const int n = mesh_.number_of_vertices();
+    if(u < 0 || v < 0 || u >= n || v >= n)  // stored refinements come from files (fuzzing found this)
+      throw Invalid_input("split_target_edge: vertex pair (" + std::to_string(u) + ", " + std::to_string(v) +
+                          ") out of range: the refined target has " + std::to_string(n) + " vertices");
     const int h = mesh_.find_halfedge(u, v);
     if(h < 0) throw Invalid_input("split_target_edge: vertices " + std::to_string(u) + " and " + std::to_string(v) + " are not adjacent");
     if(edge_path_[Mesh::edge(h)] >= 0) throw Invalid_input("split_target_edge: the edge is embedded");
