@@ -65,15 +65,29 @@ namespace Surface_map_topology {
 /// on the third vertex of that face and `1 - alpha - beta` on vertex `from`.
 /// `from == to == -1` (and zero weights) means "not mapped".
 struct Barycentric_point {
+  /// Source vertex of the directed target halfedge `from -> to` (-1: not mapped).
   int from = -1;
+  /// Target vertex of that halfedge; gets the weight `alpha` (-1: not mapped).
   int to = -1;
+  /// Barycentric weight of vertex `to`.
   double alpha = 0;
+  /// Barycentric weight of the third vertex of the face left of `from -> to`.
   double beta = 0;
 
+  /// Whether the point lies on the target mesh (`from >= 0`).
+  /// \return `from >= 0`
   bool is_mapped() const { return from >= 0; }
+  /// Exact comparison of all four fields (no tolerance: used to compare what was read back).
+  /// \param p the first point
+  /// \param q the second point
+  /// \return whether `p` and `q` have the same halfedge and weights
   friend bool operator==(const Barycentric_point& p, const Barycentric_point& q) {
     return p.from == q.from && p.to == q.to && p.alpha == q.alpha && p.beta == q.beta;
   }
+  /// Negation of `operator==()`.
+  /// \param p the first point
+  /// \param q the second point
+  /// \return whether `p` and `q` differ in a field
   friend bool operator!=(const Barycentric_point& p, const Barycentric_point& q) { return !(p == q); }
 };
 
@@ -121,7 +135,9 @@ struct Interpolation_options {
 /// \ingroup PkgSurfaceMapTopologyRef
 /// What a transfer did and how reliable its result is.
 struct Transfer_statistics {
+  /// Vertices of the source mesh A (rows of the input fields).
   std::size_t source_vertices = 0;
+  /// Vertices of the target mesh B (rows of the result).
   std::size_t target_vertices = 0;
   /// Fit terms: mapped source vertices or landmark pairs (0 for functional maps).
   std::size_t samples = 0;
@@ -133,6 +149,12 @@ struct Transfer_statistics {
   Smoothness_energy smoothness_energy = Smoothness_energy::squared_laplacian;
   /// Rounds of robust reweighting done.
   int robust_iterations = 0;
+  /// \var mean_modulus
+  /// Mean modulus of the transferred values over all used target vertices and all columns.
+
+  /// \var max_modulus
+  /// Largest modulus of the transferred values over all used target vertices and all columns.
+
   /// Moduli of the transferred values over all used target vertices and all columns.
   double min_modulus = 0, mean_modulus = 0, max_modulus = 0;
   /// The absolute weak threshold used (see `Interpolation_options::weak_modulus`).
@@ -141,8 +163,16 @@ struct Transfer_statistics {
   std::size_t weak_vertices = 0;
   /// Root mean square of the fit residuals |z~(p_B) - z(p_A)| over samples and columns.
   double fit_rms = 0;
+  /// \var factorization_time_s
+  /// Seconds spent factorizing the system (0 for functional maps).
+
+  /// \var solve_time_s
+  /// Seconds spent solving (or projecting, for functional maps).
+
   /// Seconds spent assembling, factorizing and solving (or projecting, for functional maps).
   double assembly_time_s = 0, factorization_time_s = 0, solve_time_s = 0;
+  /// Sum of the assembly, factorization and solve times, in seconds.
+  /// \return `assembly_time_s + factorization_time_s + solve_time_s`
   double total_time_s() const { return assembly_time_s + factorization_time_s + solve_time_s; }
 };
 
@@ -603,6 +633,12 @@ public:
                             internal::interpolation_options(np)) {}
 
   /// Builds the map on the package's indexed mesh of the target (shared, not copied).
+  /// \param source_vertices the number of vertices of A
+  /// \param target the indexed target mesh, triangulated; must not be null
+  /// \param points one per source vertex
+  /// \param options the interpolation options used by `transfer()`
+  /// \pre `points.size() == source_vertices`, every mapped point on a face of `target`
+  /// (otherwise `Invalid_input` names the first bad source vertex). Complexity: O(|V_A|).
   Vertex_to_point_map(std::size_t source_vertices, std::shared_ptr<const internal::Indexed_mesh> target,
                       std::vector<Barycentric_point> points, const Interpolation_options& options = Interpolation_options())
       : source_vertices_(source_vertices), target_(std::move(target)), points_(std::move(points)), options_(options) {
@@ -627,6 +663,16 @@ public:
 
   /// A vertex-to-vertex map: source vertex v goes to target vertex `image[v]`, or nowhere when
   /// `image[v] == -1`. Throws `Invalid_input` for indices out of range or isolated.
+  /// \tparam SourceGraph a model of `FaceListGraph`
+  /// \tparam TargetGraph a model of `FaceListGraph`
+  /// \tparam NamedParameters a sequence of named parameters
+  /// \param a the source mesh (only its vertex count is used)
+  /// \param b the target mesh
+  /// \param image one target vertex index (or -1) per vertex of `a`
+  /// \param np optional named parameters, as for the constructor of this class
+  /// \return a map whose points are the target vertices themselves (weight 1 on `to`)
+  /// \pre `image.size() == num_vertices(a)`, or `Invalid_input` is thrown when building the map.
+  /// Complexity: O(|V_A| + |V_B|).
   template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
   static Vertex_to_point_map from_vertex_map(const SourceGraph& a, const TargetGraph& b, const std::vector<int>& image,
                                              const NamedParameters& np = parameters::default_values()) {
@@ -635,6 +681,11 @@ public:
   }
 
   /// A vertex-to-vertex map on the package's indexed mesh of the target.
+  /// \param source_vertices the number of vertices of A
+  /// \param target the indexed target mesh, triangulated; must not be null
+  /// \param image one target vertex index (or -1) per source vertex
+  /// \param options the interpolation options used by `transfer()`
+  /// \return the vertex-to-point map with the points on the target vertices
   static Vertex_to_point_map from_vertex_map(std::size_t source_vertices, std::shared_ptr<const internal::Indexed_mesh> target,
                                              const std::vector<int>& image,
                                              const Interpolation_options& options = Interpolation_options()) {
@@ -658,11 +709,20 @@ public:
     return Vertex_to_point_map(source_vertices, std::move(target), std::move(points), options);
   }
 
+  /// Number of vertices of A (see `SurfaceMap`).
+  /// \return the number of vertices of A
   std::size_t number_of_source_vertices() const { return source_vertices_; }
+  /// Number of vertices of B (see `SurfaceMap`).
+  /// \return the number of vertices of B
   std::size_t number_of_target_vertices() const { return static_cast<std::size_t>(target_->num_vertices()); }
   /// Source vertices with a point on B.
+  /// \return the number of mapped source vertices
   std::size_t number_of_mapped_vertices() const { return mapped_; }
+  /// Whether every source vertex is mapped (the inference then uses the Dirichlet energy, 5.4.5).
+  /// \return `number_of_mapped_vertices() == number_of_source_vertices()`
   bool is_dense() const { return mapped_ == source_vertices_; }
+  /// A one-line description with the vertex counts (see `SurfaceMap`).
+  /// \return the description
   std::string description() const {
     std::ostringstream s;
     s << "vertex-to-point map (" << source_vertices_ << " -> " << number_of_target_vertices() << " vertices, " << mapped_
@@ -671,20 +731,33 @@ public:
   }
 
   /// The point of every source vertex.
+  /// \return one point per source vertex
   const std::vector<Barycentric_point>& points() const { return points_; }
+  /// The point of source vertex `v`.
+  /// \param v a source vertex index
+  /// \pre `v < number_of_source_vertices()`
+  /// \return the point of `v` (not mapped if `!point(v).is_mapped()`)
   const Barycentric_point& point(std::size_t v) const { return points_[v]; }
   /// The triangle (from, to, third vertex) of the point of mapped source vertex v.
+  /// \param v a mapped source vertex
+  /// \return the target vertex indices (from, to, third)
+  /// \pre `point(v).is_mapped()`
   std::array<int, 3> triangle(std::size_t v) const {
     const Barycentric_point& p = points_[v];
     const int h = target_->find_halfedge(p.from, p.to);
     return {p.from, p.to, target_->target(target_->next(h))};
   }
   /// The weights on `triangle(v)`: (1 - alpha - beta, alpha, beta).
+  /// \param v a mapped source vertex
+  /// \return the barycentric weights on `triangle(v)`
   std::array<double, 3> weights(std::size_t v) const {
     const Barycentric_point& p = points_[v];
     return {1.0 - p.alpha - p.beta, p.alpha, p.beta};
   }
   /// The position on B of the point of mapped source vertex v.
+  /// \param v a mapped source vertex
+  /// \return the point of `v` in the coordinates of B
+  /// \pre `point(v).is_mapped()`
   std::array<double, 3> position(std::size_t v) const {
     const std::array<int, 3> t = triangle(v);
     const std::array<double, 3> w = weights(v);
@@ -695,9 +768,16 @@ public:
   }
 
   /// The package's indexed mesh of B (fan-triangulated).
+  /// \return the indexed mesh of B
   const internal::Indexed_mesh& target_mesh() const { return *target_; }
+  /// The indexed mesh of B, shared with the maps built from it.
+  /// \return a shared pointer to the indexed mesh of B
   std::shared_ptr<const internal::Indexed_mesh> shared_target_mesh() const { return target_; }
+  /// The options of the interpolation used by `transfer()`.
+  /// \return the current options
   const Interpolation_options& options() const { return options_; }
+  /// Replaces the options of the interpolation used by `transfer()`.
+  /// \param options the new options
   void set_options(const Interpolation_options& options) { options_ = options; }
 
   /// Transfers vertex fields from A to B (5.4.5): each mapped source vertex v gives the fit
@@ -717,6 +797,9 @@ public:
       if(points_[v].is_mapped()) samples.push_back({triangle(v), weights(v), static_cast<int>(v)});
     return internal::harmonic_interpolation(*target_, samples, z_on_a, options_, source_vertices_, stats);
   }
+  /// `transfer()` without statistics (see `SurfaceMap`).
+  /// \param z_on_a one row per source vertex, one column per field
+  /// \return one row per target vertex
   Periodic_fields transfer(const Periodic_fields& z_on_a) const {
     Transfer_statistics stats;
     return transfer(z_on_a, stats);
@@ -754,6 +837,11 @@ public:
                      std::move(source_landmarks), std::move(target_landmarks), internal::interpolation_options(np)) {}
 
   /// Builds the map from the package's indexed meshes (the source one is only used for checks).
+  /// \param source the indexed source mesh (checks the source ids)
+  /// \param target the indexed target mesh, triangulated; must not be null
+  /// \param source_landmarks vertex ids of the source
+  /// \param target_landmarks vertex ids of the target, the i-th the partner of the i-th source landmark
+  /// \param options the interpolation options used by `transfer()`
   Landmark_map(const internal::Indexed_mesh& source, std::shared_ptr<const internal::Indexed_mesh> target,
                std::vector<int> source_landmarks, std::vector<int> target_landmarks,
                const Interpolation_options& options = Interpolation_options())
@@ -775,23 +863,46 @@ public:
     check_ids(target_ids_, *target_, "target");
   }
 
+  /// Number of vertices of A (see `SurfaceMap`).
+  /// \return the number of vertices of A
   std::size_t number_of_source_vertices() const { return source_vertices_; }
+  /// Number of vertices of B (see `SurfaceMap`).
+  /// \return the number of vertices of B
   std::size_t number_of_target_vertices() const { return static_cast<std::size_t>(target_->num_vertices()); }
+  /// Number of landmark pairs.
+  /// \return the number of pairs
   std::size_t number_of_landmarks() const { return source_.size(); }
+  /// A one-line description with the vertex and pair counts (see `SurfaceMap`).
+  /// \return the description
   std::string description() const {
     std::ostringstream s;
     s << "landmark map (" << source_vertices_ << " -> " << number_of_target_vertices() << " vertices, " << source_.size()
       << " pairs)";
     return s.str();
   }
+  /// Vertex indices of the landmarks on A.
+  /// \return the source vertex ids
   const std::vector<int>& source_landmarks() const { return source_; }
+  /// Vertex indices of the landmarks on B, in the order of `source_landmarks()`.
+  /// \return the target vertex ids
   const std::vector<int>& target_landmarks() const { return target_ids_; }
+  /// The package's indexed mesh of B (fan-triangulated).
+  /// \return the indexed mesh of B
   const internal::Indexed_mesh& target_mesh() const { return *target_; }
+  /// The options of the interpolation used by `transfer()`.
+  /// \return the current options
   const Interpolation_options& options() const { return options_; }
+  /// Replaces the options of the interpolation used by `transfer()`.
+  /// \param options the new options
   void set_options(const Interpolation_options& options) { options_ = options; }
 
   /// Transfers vertex fields from A to B by harmonic least-squares interpolation of the
   /// landmark values (5.4.5); see `Vertex_to_point_map::transfer()`.
+  /// \param z_on_a one row per source vertex, one column per field
+  /// \param stats filled with the sample counts, the moduli of the result and the timings
+  /// \return one row per target vertex.
+  /// Complexity: one sparse Cholesky factorization of a |V_B| x |V_B| matrix and one solve for
+  /// all columns, as for `Vertex_to_point_map::transfer()`.
   Periodic_fields transfer(const Periodic_fields& z_on_a, Transfer_statistics& stats) const {
     internal::check_field_rows(z_on_a, source_vertices_, "landmark map");
     std::vector<internal::Fit_sample> samples;
@@ -799,6 +910,9 @@ public:
       samples.push_back({{target_ids_[i], target_ids_[i], target_ids_[i]}, {1.0, 0.0, 0.0}, source_[i]});
     return internal::harmonic_interpolation(*target_, samples, z_on_a, options_, source_vertices_, stats);
   }
+  /// `transfer()` without statistics (see `SurfaceMap`).
+  /// \param z_on_a one row per source vertex, one column per field
+  /// \return one row per target vertex
   Periodic_fields transfer(const Periodic_fields& z_on_a) const {
     Transfer_statistics stats;
     return transfer(z_on_a, stats);
@@ -847,6 +961,12 @@ class Functional_map {
 public:
   /// Throws `Invalid_input` when the sizes do not match, values are not finite, the mass is
   /// not positive, or Phi_A does not have full column rank.
+  /// \param c the coefficient map C, k_B x k_A
+  /// \param phi_a the basis Phi_A of A, |V_A| x k_A
+  /// \param phi_b the basis Phi_B of B, |V_B| x k_B
+  /// \param mass_a the (lumped) vertex masses of A, or empty for the Euclidean projection
+  /// \pre `c.rows() == phi_b.cols()`, `c.cols() == phi_a.cols()`, `phi_a.rows() >= phi_a.cols()`.
+  /// Complexity: one factorization of a k_A x k_A Gram matrix (O(|V_A| k_A^2)), or a QR of Phi_A.
   Functional_map(Eigen::MatrixXd c, Eigen::MatrixXd phi_a, Eigen::MatrixXd phi_b,
                  Eigen::VectorXd mass_a = Eigen::VectorXd())
       : c_(std::move(c)), phi_a_(std::move(phi_a)), phi_b_(std::move(phi_b)), mass_a_(std::move(mass_a)) {
@@ -879,25 +999,43 @@ public:
     }
   }
 
+  /// Number of vertices of A: the rows of Phi_A (see `SurfaceMap`).
+  /// \return the number of vertices of A
   std::size_t number_of_source_vertices() const { return static_cast<std::size_t>(phi_a_.rows()); }
+  /// Number of vertices of B: the rows of Phi_B (see `SurfaceMap`).
+  /// \return the number of vertices of B
   std::size_t number_of_target_vertices() const { return static_cast<std::size_t>(phi_b_.rows()); }
+  /// A one-line description with the sizes and the kind of projection (see `SurfaceMap`).
+  /// \return the description
   std::string description() const {
     std::ostringstream s;
     s << "functional map (" << phi_a_.rows() << " -> " << phi_b_.rows() << " vertices, C " << c_.rows() << " x "
       << c_.cols() << (mass_a_.size() ? ", mass-weighted projection" : ", least-squares projection") << ")";
     return s.str();
   }
+  /// The coefficient map C (k_B x k_A).
+  /// \return C
   const Eigen::MatrixXd& matrix() const { return c_; }
+  /// The basis Phi_A of A (|V_A| x k_A).
+  /// \return Phi_A
   const Eigen::MatrixXd& source_basis() const { return phi_a_; }
+  /// The basis Phi_B of B (|V_B| x k_B).
+  /// \return Phi_B
   const Eigen::MatrixXd& target_basis() const { return phi_b_; }
 
   /// Coefficients pinv(Phi_A) f of real fields on A (one column per field).
+  /// \param f_on_a real fields on A, |V_A| rows
+  /// \return the k_A x (columns of `f_on_a`) coefficients. Complexity: O(|V_A| k_A) per column.
   Eigen::MatrixXd coefficients(const Eigen::MatrixXd& f_on_a) const {
     if(mass_a_.size() != 0) return gram_.solve(phi_a_.transpose() * (mass_a_.asDiagonal() * f_on_a));
     return qr_.solve(f_on_a);
   }
 
   /// f_B = Phi_B C pinv(Phi_A) f_A, for the real and imaginary parts of every column.
+  /// \param z_on_a one row per source vertex, one column per field
+  /// \param stats filled with the moduli of the result and the time of the projection
+  /// \return one row per target vertex. Throws `Invalid_input` for a wrong row count or
+  /// non-finite values. Complexity: O((|V_A| + |V_B|) (k_A + k_B)) per column.
   Periodic_fields transfer(const Periodic_fields& z_on_a, Transfer_statistics& stats) const {
     internal::check_field_rows(z_on_a, number_of_source_vertices(), "functional map");
     if(!z_on_a.allFinite()) throw Invalid_input("functional map: the fields to transfer have non-finite values");
@@ -925,12 +1063,16 @@ public:
       if(m > 0 && !(z.row(v).cwiseAbs().minCoeff() >= threshold)) ++stats.weak_vertices;
     return z;
   }
+  /// `transfer()` without statistics (see `SurfaceMap`).
+  /// \param z_on_a one row per source vertex, one column per field
+  /// \return one row per target vertex
   Periodic_fields transfer(const Periodic_fields& z_on_a) const {
     Transfer_statistics stats;
     return transfer(z_on_a, stats);
   }
 
   /// Threshold (relative to the RMS modulus of the input) below which values count as weak.
+  /// \param w the relative threshold (default 0.1, as `Interpolation_options::weak_modulus`)
   void set_weak_modulus(double w) { weak_modulus_ = w; }
 
 private:
@@ -1061,12 +1203,18 @@ Laplacian_eigenbasis laplacian_eigenbasis(const FaceGraph& g, int k, const Named
 /// \ingroup PkgSurfaceMapTopologyRef
 /// A similarity transformation x -> scale * rotation * x + translation.
 struct Similarity_transformation {
+  /// The rotation (a proper orthogonal matrix).
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  /// The translation, applied after rotating and scaling.
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  /// The scale factor (1 for rigid motions).
   double scale = 1;
   /// Root mean square distance between the transformed points and their partners (0 if not fitted).
   double rms_error = 0;
 
+  /// Applies the transformation.
+  /// \param p a point
+  /// \return `scale * rotation * p + translation`
   std::array<double, 3> operator()(const std::array<double, 3>& p) const {
     const Eigen::Vector3d x = scale * (rotation * Eigen::Vector3d(p[0], p[1], p[2])) + translation;
     return {x[0], x[1], x[2]};
@@ -1078,6 +1226,12 @@ struct Similarity_transformation {
 /// in the least-squares sense (Umeyama 1991: SVD of the cross-covariance, with the reflection
 /// removed). Throws `Invalid_input` for fewer than 3 pairs, mismatched counts or points that
 /// are all collinear (the rotation is then not determined).
+/// \param from the points to move
+/// \param to their partners, `to[i]` the partner of `from[i]`
+/// \param allow_scaling whether a uniform scale is fitted as well
+/// \return the transformation, with its `rms_error`
+/// \pre `from.size() == to.size() >= 3`, finite coordinates, `from` not collinear
+/// (otherwise `Invalid_input` is thrown). Complexity: O(n) for n pairs.
 inline Similarity_transformation rigid_alignment(const std::vector<std::array<double, 3>>& from,
                                                  const std::vector<std::array<double, 3>>& to,
                                                  bool allow_scaling = false) {
@@ -1117,6 +1271,27 @@ inline Similarity_transformation rigid_alignment(const std::vector<std::array<do
 /// \ingroup PkgSurfaceMapTopologyRef
 /// `rigid_alignment()` of landmark vertices of two meshes: source landmark i of `a` onto target
 /// landmark i of `b`. Throws `Invalid_input` for out-of-range ids.
+/// \tparam SourceGraph a model of `FaceListGraph`
+/// \tparam TargetGraph a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param a the source mesh
+/// \param b the target mesh
+/// \param source_landmarks vertex indices of `a`
+/// \param target_landmarks vertex indices of `b`, the i-th the partner of the i-th source landmark
+/// \param allow_scaling whether a uniform scale is fitted as well
+/// \param np optional named parameters described below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of both meshes}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the vertex indices the landmark ids refer to}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_index, g)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \return the transformation, with its `rms_error`
+/// \pre as for the other overload; ids in range
 template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Similarity_transformation rigid_alignment(const SourceGraph& a, const TargetGraph& b, const std::vector<int>& source_landmarks,
                                           const std::vector<int>& target_landmarks, bool allow_scaling = false,
@@ -1193,20 +1368,35 @@ public:
                           alignment, internal::interpolation_options(np)) {}
 
   /// Projects the vertices of the indexed mesh `source` onto `target`.
+  /// \param source the indexed source mesh
+  /// \param target the indexed target mesh, triangulated; must not be null
+  /// \param alignment applied to the source vertices before projecting
+  /// \param options the interpolation options used by `transfer()`
+  /// Complexity: O(|F_B| log |F_B|) to build the AABB tree, then about O(log |F_B|) per source vertex.
   Closest_point_map(const internal::Indexed_mesh& source, std::shared_ptr<const internal::Indexed_mesh> target,
                     const Similarity_transformation& alignment = Similarity_transformation(),
                     const Interpolation_options& options = Interpolation_options())
       : Closest_point_map(project(source, target, alignment), target, alignment, options) {}
 
+  /// The transformation applied to A's vertices before projecting.
+  /// \return the alignment
   const Similarity_transformation& alignment() const { return alignment_; }
   /// Distance from every aligned source vertex to its closest point on B.
+  /// \return one distance per source vertex
   const std::vector<double>& distances() const { return distances_; }
+  /// Largest distance in `distances()` (0 if A has no vertex).
+  /// \return the largest distance
   double max_distance() const { return distances_.empty() ? 0 : *std::max_element(distances_.begin(), distances_.end()); }
+  /// Mean of `distances()` (0 if A has no vertex).
+  /// \return the mean distance
   double mean_distance() const {
     return distances_.empty() ? 0 : std::accumulate(distances_.begin(), distances_.end(), 0.0) / distances_.size();
   }
   /// Seconds spent building the tree and projecting.
+  /// \return the seconds
   double projection_time_s() const { return time_s_; }
+  /// A one-line description with the vertex counts and the mean distance (see `SurfaceMap`).
+  /// \return the description
   std::string description() const {
     std::ostringstream s;
     s << "closest-point map (" << number_of_source_vertices() << " -> " << number_of_target_vertices()
