@@ -38,9 +38,18 @@ namespace Surface_map_topology {
 /// A node of a path being traced (thesis 4.3.4, Fig. 4.7a): a target vertex or the midpoint
 /// of a target edge. Encoded in one int: `v >= 0` is vertex `v`, `-1 - e` the midpoint of edge `e`.
 struct Path_node {
+  /// \param v a target vertex index
+  /// \return the node of vertex `v` (`v` itself)
   static int vertex(int v) { return v; }
+  /// \param e a target edge index
+  /// \return the node of the midpoint of edge `e` (`-1 - e`)
   static int midpoint(int e) { return -1 - e; }
+  /// \param n a node
+  /// \return whether `n` is an edge midpoint
   static bool is_midpoint(int n) { return n < 0; }
+  /// \param n a midpoint node
+  /// \return the edge of the midpoint `n`
+  /// \pre `is_midpoint(n)`
   static int edge_of(int n) { return -1 - n; }
 };
 
@@ -134,12 +143,18 @@ struct Layout_embedding_options {
 /// mesh and indices, so a search can either copy states or replay insertion sequences (4.4.7).
 class Layout_embedding {
 public:
+  /// The halfedge mesh of the target and of its refined working copy (flat index arrays).
   using Mesh = internal::layout::Halfedge_mesh;
+  /// The layout: its halfedge mesh, whose rotation at each vertex is sigma_v (thesis 4.3.1).
   using Layout = internal::layout::Layout_data;
 
   Layout_embedding() = default;
 
   /// Builds the empty embedding M_0 from already converted data (see `make_layout_embedding()`).
+  /// \param layout the converted layout
+  /// \param target the converted target
+  /// \param landmarks the target vertex of every layout vertex
+  /// \pre the data passed the checks of `make_layout_embedding()` (they are not repeated here).
   Layout_embedding(std::shared_ptr<const Layout> layout, std::shared_ptr<const Mesh> target,
                    std::vector<int> landmarks)
       : layout_(std::move(layout)), original_(std::move(target)), landmark_(std::move(landmarks)) {
@@ -148,6 +163,7 @@ public:
 
   /// Genus of the target (boundary loops capped). Above 0 the embedding is still computed,
   /// but layout faces need not map to disks (thesis 4.6.1); results say so.
+  /// \return the genus
   int target_genus() const { return internal::layout::genus(*original_); }
 
   /// Removes all paths and restores the unrefined target.
@@ -167,43 +183,77 @@ public:
     cost_ = 0;
   }
 
+  /// \return the layout
   const Layout& layout() const { return *layout_; }
+  /// \return the shared layout
   const std::shared_ptr<const Layout>& layout_ptr() const { return layout_; }
+  /// \return the target before any refinement
   const Mesh& original_target() const { return *original_; }
+  /// \return the shared unrefined target
   const std::shared_ptr<const Mesh>& original_target_ptr() const { return original_; }
   /// The refined working copy of the target.
+  /// \return the refined mesh
   const Mesh& mesh() const { return mesh_; }
 
+  /// \return the number of layout vertices
   int number_of_layout_vertices() const { return layout_->number_of_vertices(); }
+  /// \return the number of layout edges
   int number_of_layout_edges() const { return layout_->number_of_edges(); }
+  /// \return the number of layout faces
   int number_of_layout_faces() const { return layout_->number_of_faces(); }
   /// Target vertex of layout vertex `v`.
+  /// \param v a layout vertex
+  /// \return the target vertex index of its landmark
   int landmark(int v) const { return landmark_[v]; }
+  /// \return the target vertex of every layout vertex
   const std::vector<int>& landmarks() const { return landmark_; }
   /// Layout vertex whose landmark is target vertex `t`, or -1.
+  /// \param t a vertex of the refined target
+  /// \return the layout vertex or -1
   int landmark_of_vertex(int t) const { return vertex_landmark_[t]; }
   /// Layout edge whose path passes through target vertex `t` (not counting endpoints), or -1.
+  /// \param t a vertex of the refined target
+  /// \return the layout edge or -1
   int path_through_vertex(int t) const { return vertex_path_[t]; }
   /// Layout edge embedded along target edge `e`, or -1.
+  /// \param e an edge of the refined target
+  /// \return the layout edge or -1
   int path_along_edge(int e) const { return edge_path_[e]; }
+  /// \param t a vertex of the refined target
+  /// \return whether no further path may pass through `t` (a landmark or on a path, 4.3.2)
   bool is_vertex_blocked(int t) const { return vertex_landmark_[t] >= 0 || vertex_path_[t] >= 0; }
+  /// \param e an edge of the refined target
+  /// \return whether a path runs along `e`
   bool is_edge_embedded(int e) const { return edge_path_[e] >= 0; }
 
+  /// \param layout_edge a layout edge
+  /// \return whether `layout_edge` has a path
   bool is_embedded(int layout_edge) const { return !paths_[layout_edge].empty(); }
   /// Target vertices of the path of `layout_edge`, from the landmark of its source to that of its target.
+  /// \param layout_edge a layout edge
+  /// \return the vertex sequence (empty if not embedded)
   const std::vector<int>& path(int layout_edge) const { return paths_[layout_edge]; }
+  /// \return the path of every layout edge (empty if not embedded)
   const std::vector<std::vector<int>>& paths() const { return paths_; }
   /// Euclidean length of an embedded path.
+  /// \param layout_edge a layout edge
+  /// \return the length (0 if not embedded)
   double path_length(int layout_edge) const { return length_[layout_edge]; }
   /// c(M): the total length of the embedded paths.
+  /// \return the cost c(M)
   double cost() const { return cost_; }
+  /// \return the number of embedded layout edges
   int number_of_embedded_edges() const { return static_cast<int>(sequence_.size()); }
+  /// \return whether every layout edge is embedded
   bool is_complete() const { return number_of_embedded_edges() == number_of_layout_edges(); }
   /// The insertion sequence s of M(s), in insertion order.
+  /// \return the embedded layout edges in insertion order
   const std::vector<int>& insertion_sequence() const { return sequence_; }
 
   /// Target halfedge along which the path of layout halfedge `lh` leaves the landmark of its
   /// source (layout halfedge 2e runs along edge e, 2e+1 against it), or -1 if not embedded.
+  /// \param lh a layout halfedge
+  /// \return the target halfedge, or -1
   int outgoing_target_halfedge(int lh) const { return (lh & 1) ? out_target_[lh >> 1] : out_source_[lh >> 1]; }
 
   /// The sector in which layout halfedge `lh` must leave its source landmark (thesis 4.3.4):
@@ -211,6 +261,8 @@ public:
   /// precede and follow `lh` in the rotation of its layout vertex. Returns {-1, -1} when no
   /// other incident edge is embedded (every direction is allowed), else the target halfedges
   /// {previous, next} (equal when exactly one incident edge is embedded).
+  /// \param lh a layout halfedge
+  /// \return the pair of target halfedges bounding the sector, or {-1, -1}
   std::pair<int, int> sector(int lh) const {
     const Mesh& L = layout_->mesh;
     int nxt = -1, prv = -1;
@@ -226,6 +278,11 @@ public:
   /// source to that of its target), splitting every crossed target edge at its midpoint in path
   /// order (thesis 4.3.4, Fig. 4.7b). Throws Error if the path is not a valid extension of the
   /// current embedding (the search never produces such paths; replay of foreign data might).
+  /// \param layout_edge a layout edge without a path
+  /// \param nodes the path, as `Path_node` values
+  /// \pre `!is_embedded(layout_edge)`; the path starts and ends at the landmarks of the edge,
+  /// stays inside the sectors and crosses no embedded path.
+  /// Complexity: O(length of the path) plus one edge split per crossed edge.
   void insert_path(int layout_edge, const std::vector<int>& nodes) {
     check_insertable(layout_edge, nodes);
     std::vector<int> verts;
@@ -259,6 +316,10 @@ public:
   /// Splits the unembedded interior target edge between vertices `u` and `v` at its midpoint
   /// and returns the new vertex. Replaying the splits recorded in `mesh().parent_a/parent_b`
   /// in order reproduces the refinement (used by the readers of stored embeddings).
+  /// \param u a vertex of the refined target
+  /// \param v a vertex adjacent to `u`
+  /// \return the index of the new vertex. Throws `Invalid_input` when the vertices are out of
+  /// range or not adjacent, or the edge is embedded or on the boundary.
   int split_target_edge(int u, int v) {
     const int n = mesh_.number_of_vertices();
     if(u < 0 || v < 0 || u >= n || v >= n)  // stored refinements come from files (fuzzing found this)
@@ -275,6 +336,11 @@ public:
   /// point `(1 - t) p(u) + t p(v)`, `0 < t < 1`, and returns the new vertex (numbered as by
   /// `split_target_edge()`). Used to insert smoothed paths that cross edges at arbitrary
   /// positions (thesis 4.3.4, Fig. 4.7c).
+  /// \param u a vertex of the refined target
+  /// \param v a vertex adjacent to `u`
+  /// \param t the position of the new vertex on the edge, in (0, 1)
+  /// \return the index of the new vertex. Throws `Invalid_input` as `split_target_edge()`, and
+  /// for `t` outside (0, 1).
   int split_target_edge_at(int u, int v, double t) {
     const int h = mesh_.find_halfedge(u, v);
     if(h < 0) throw Invalid_input("split_target_edge_at: vertices " + std::to_string(u) + " and " + std::to_string(v) + " are not adjacent");
@@ -292,6 +358,7 @@ public:
 
   /// Removes the path of `layout_edge` (the refinement stays). Used by retracing (Praun's
   /// final geodesic pass) and by tentative insertions.
+  /// \param layout_edge a layout edge (nothing happens if it is not embedded)
   void remove_path(int layout_edge) {
     auto& p = paths_[layout_edge];
     if(p.empty()) return;
@@ -307,6 +374,9 @@ public:
 
   /// Faces of the refined target inside the patch of layout face `f` (left of its boundary
   /// paths), by flood fill across non-embedded edges. Requires a complete embedding.
+  /// \param f a layout face
+  /// \return the sorted face indices (empty if the embedding is not complete).
+  /// Complexity: O(number of faces of the refined target).
   std::vector<int> face_patch(int f) const {
     std::vector<int> result;
     if(!is_complete()) return result;
@@ -336,6 +406,7 @@ public:
 
   /// Hash of the embedding (thesis 4.4.4) over the vertex sequences of all paths, with
   /// `same_embedding()` to compare on equal hashes (collisions are handled by the caller).
+  /// \return the 64-bit hash. Complexity: O(total path length).
   std::uint64_t hash() const {
     std::uint64_t x = 1469598103934665603ull;
     auto mix = [&x](std::uint64_t v) { x ^= v + 0x9e3779b97f4a7c15ull + (x << 6) + (x >> 2); x *= 1099511628211ull; };
@@ -351,6 +422,8 @@ public:
   }
 
   /// Whether two embeddings of the same problem have geometrically identical paths.
+  /// \param o an embedding of the same layout into the same target
+  /// \return whether every path of `o` visits the same positions as the path of the same layout edge here
   bool same_embedding(const Layout_embedding& o) const {
     if(paths_.size() != o.paths_.size()) return false;
     for(std::size_t e = 0; e < paths_.size(); ++e) {
@@ -362,6 +435,8 @@ public:
   }
 
   /// Positions along the path of an embedded layout edge.
+  /// \param layout_edge a layout edge
+  /// \return the positions of the path vertices (empty if not embedded)
   std::vector<internal::layout::Vec3> path_points(int layout_edge) const {
     std::vector<internal::layout::Vec3> pts;
     for(int v : paths_[layout_edge]) pts.push_back(mesh_.point[v]);
@@ -506,6 +581,26 @@ inline Halfedge_mesh flipped(const Halfedge_mesh& m) {
 /// message on landmark count mismatch, duplicate or out-of-range landmarks, a disconnected
 /// layout, an Euler characteristic mismatch, an orientation mismatch, a non-triangle,
 /// non-manifold or degenerate target.
+/// \tparam TargetMesh a model of `FaceListGraph` (triangles)
+/// \tparam LayoutMesh a model of `FaceListGraph` (polygons)
+/// \tparam NPT a sequence of named parameters for `target`
+/// \tparam NPL a sequence of named parameters for `layout`
+/// \param target the target mesh
+/// \param layout the layout mesh
+/// \param landmarks the target vertex index of every layout vertex
+/// \param options the checks and the orientation flip
+/// \param np_target optional named parameters of `target` (below)
+/// \param np_layout optional named parameters of `layout` (below)
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the vertex positions of the mesh}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \return the empty embedding M_0
+/// \pre `landmarks.size() == num_vertices(layout)`; the landmarks are distinct vertices of `target`;
+/// layout and target are connected, have equal Euler characteristic and the same orientation.
+/// Complexity: O(|V| + |E| + |F|) of both meshes.
 template <class TargetMesh, class LayoutMesh, class NPT = CGAL::parameters::Default_named_parameters,
           class NPL = CGAL::parameters::Default_named_parameters>
 Layout_embedding make_layout_embedding(const TargetMesh& target, const LayoutMesh& layout,
@@ -531,6 +626,16 @@ Layout_embedding make_layout_embedding(const TargetMesh& target, const LayoutMes
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Landmarks by nearest target vertex to each layout vertex position (ties to the smaller
 /// index). Throws Invalid_input if two layout vertices fall on the same target vertex.
+/// \tparam TargetMesh a model of `FaceListGraph`
+/// \tparam LayoutMesh a model of `FaceListGraph`
+/// \tparam NPT a sequence of named parameters for `target`
+/// \tparam NPL a sequence of named parameters for `layout`
+/// \param target the target mesh
+/// \param layout the layout mesh, with vertex positions near the surface of `target`
+/// \param np_target optional named parameters of `target`: `vertex_point_map`
+/// \param np_layout optional named parameters of `layout`: `vertex_point_map`
+/// \return the target vertex index of every layout vertex, in `vertices(layout)` order.
+/// Complexity: O(|V_layout| |V_target|).
 template <class TargetMesh, class LayoutMesh, class NPT = CGAL::parameters::Default_named_parameters,
           class NPL = CGAL::parameters::Default_named_parameters>
 std::vector<std::size_t> match_landmarks_by_position(const TargetMesh& target, const LayoutMesh& layout,
