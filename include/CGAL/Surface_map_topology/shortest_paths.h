@@ -45,6 +45,8 @@ enum class Path_model {
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Name of a path model ("refined" or "original"), as used by the tools.
+/// \param m a path model
+/// \return "refined" or "original"
 inline const char* path_model_name(Path_model m) {
   return m == Path_model::original_midpoints ? "original" : "refined";
 }
@@ -53,7 +55,9 @@ inline const char* path_model_name(Path_model m) {
 /// A path traced for a layout edge in a given embedding state, not yet inserted.
 /// `nodes` uses the `Path_node` encoding (vertices and edge midpoints of the current mesh).
 struct Traced_path {
+  /// Whether a valid path exists (false: the edge is blocked in this state, a dead end).
   bool found = false;
+  /// The nodes from the landmark of the edge's source to that of its target (empty if not found).
   std::vector<int> nodes;
   double cost = std::numeric_limits<double>::infinity();    ///< accumulated metric cost
   double length = std::numeric_limits<double>::infinity();  ///< Euclidean length
@@ -77,10 +81,17 @@ struct Traced_path {
 class Path_metric {
 public:
   Path_metric() = default;
+  /// The geodesic metric (every vertex weight 1), the same as a default-constructed one.
+  /// \return the geodesic metric
   static Path_metric geodesic() { return Path_metric(); }
 
   /// Harmonic fields on the unrefined target, one per layout vertex (uniform graph Laplacian
   /// with Dirichlet conditions at the landmarks: robust and satisfying the maximum principle).
+  /// \param M the embedding whose layout vertices and landmarks define the fields
+  /// \param strength how much a vertex near other landmarks costs: weights are in [1, 1 + strength]
+  /// \return the metric (its fields are shared by copies)
+  /// Throws `Numerical_error` if the Laplacian cannot be factorized.
+  /// Complexity: one sparse Cholesky factorization of the target's graph Laplacian and L solves.
   static Path_metric vertex_repulsive(const Layout_embedding& M, double strength = 4.0) {
     using Mesh = internal::layout::Halfedge_mesh;
     const Mesh& T = M.original_target();
@@ -123,10 +134,16 @@ public:
     return m;
   }
 
+  /// \return whether this is the geodesic metric (no repulsive fields)
   bool is_geodesic() const { return !fields_; }
+  /// \return the strength of the repulsion (0 for the geodesic metric)
   double strength() const { return strength_; }
 
   /// Per-vertex weights of the current (refined) mesh for tracing layout edge `e`.
+  /// \param M the embedding state (its refined mesh gets the weights)
+  /// \param e the layout edge to trace
+  /// \param w resized to the vertex count of `M.mesh()` and filled with weights in [1, 1 + strength()]
+  /// \pre `!is_geodesic()` (the geodesic metric has no fields)
   void weights(const Layout_embedding& M, int e, std::vector<double>& w) const {
     const auto& mesh = M.mesh();
     const int nv = mesh.number_of_vertices();
@@ -161,6 +178,8 @@ public:
   /// Dijkstra from each landmark over the original target of `M`; `which[l]` false skips
   /// layout vertex `l` (its row stays empty and the searches fall back to straight lines).
   /// Complexity: O(L (V + E) log(V + E)) for L landmarks.
+  /// \param M an embedding whose original target and landmarks are used (its paths are ignored)
+  /// \param which per layout vertex, whether to compute its row (empty: all)
   Landmark_distances(const Layout_embedding& M, const std::vector<char>& which) : target_(M.original_target_ptr()) {
     const auto& T = *target_;
     const int n0 = T.number_of_vertices(), e0 = T.number_of_edges();
@@ -170,10 +189,15 @@ public:
   }
 
   /// Whether the table was built for this (original) target.
+  /// \param M an embedding
+  /// \return whether `M` has the same (shared) original target
   bool matches(const Layout_embedding& M) const { return target_ && target_ == M.original_target_ptr(); }
   /// Distances of layout vertex `l` (index v < V: vertex, V + e: midpoint of edge e), or null.
+  /// \param l a layout vertex
+  /// \return its row, or null if it was skipped
   const std::vector<double>* row(int l) const { return rows_[l].empty() ? nullptr : &rows_[l]; }
   /// Bytes held.
+  /// \return the bytes of the stored rows
   std::size_t bytes() const {
     std::size_t b = 0;
     for(const auto& r : rows_) b += r.capacity() * sizeof(double);
@@ -246,21 +270,42 @@ private:
 /// faces banned, so every returned path can be inserted by midpoint splits.
 class Embedding_path_search {
 public:
+  /// Work counters of a searcher (machine-independent measures for the benchmarks).
   struct Statistics {
+    /// \var settled
+    /// Nodes settled by all searches.
+
+    /// \var retries
+    /// Searches repeated because a path used a face twice.
+
+    /// Calls of `find()`.
     std::uint64_t searches = 0, settled = 0, retries = 0;
   };
 
   /// A searcher for paths of the given model (the thesis model by default).
+  /// \param model the path model of the searches
   explicit Embedding_path_search(Path_model model = Path_model::refined_midpoints) : model_(model) {}
 
   /// The path model of the searches.
+  /// \return the model
   Path_model path_model() const { return model_; }
   /// Changes the path model of later searches.
+  /// \param model the new path model
   void set_path_model(Path_model model) { model_ = model; }
   /// A* heuristic table for `Path_model::original_midpoints` (ignored by the other model and
   /// for embeddings of another target): same paths' costs, fewer settled nodes.
+  /// \param table the table (null to use the straight-line heuristic)
   void set_landmark_distances(std::shared_ptr<const Landmark_distances> table) { table_ = std::move(table); }
 
+  /// p(M, e) of thesis 4.3.2: the shortest valid extension of `M` by layout edge `e` under
+  /// `metric`, by A* over the search graph described above, repeated (at most 8 times) with the
+  /// faces that a found path uses twice banned.
+  /// \param M the embedding state
+  /// \param e an unembedded layout edge
+  /// \param metric the path metric
+  /// \return the path, or `found == false` (with `unrealizable` when only face-repeating paths exist)
+  /// \pre `!M.is_embedded(e)`
+  /// Complexity: O((V + E) log(V + E)) of the refined target per attempt.
   Traced_path find(const Layout_embedding& M, int e, const Path_metric& metric = Path_metric()) {
     ++stats_.searches;
     banned_stamp_++;
@@ -282,11 +327,17 @@ public:
     return none;
   }
 
+  /// Counts of searches, settled nodes and retries since construction.
+  /// \return the counts
   const Statistics& statistics() const { return stats_; }
 
   /// Whether a node sequence can be inserted by midpoint splits: no target face holds two of
   /// its segments and no segment runs along an edge that the path also crosses. Faces used
   /// twice are returned in `repeated`.
+  /// \param M the embedding state the nodes refer to
+  /// \param nodes a node sequence (`Path_node` encoding)
+  /// \param repeated receives the faces used twice (appended)
+  /// \return whether the sequence is realizable
   static bool realizable(const Layout_embedding& M, const std::vector<int>& nodes, std::vector<int>& repeated) {
     const auto& mesh = M.mesh();
     std::vector<int> faces, crossed, along;
@@ -316,6 +367,10 @@ public:
 
   /// The target face containing the segment between two consecutive path nodes (at least one
   /// a midpoint), or -1.
+  /// \param mesh the refined target
+  /// \param a a path node
+  /// \param b the next path node
+  /// \return the face index, or -1
   static int segment_face(const internal::layout::Halfedge_mesh& mesh, int a, int b) {
     auto on_face = [&](int n, int f) {
       int h = mesh.face_he[f];
@@ -489,6 +544,9 @@ private:
 
 public:
   /// Position of a path node in the current mesh.
+  /// \param mesh the refined target
+  /// \param n a path node (vertex or edge midpoint)
+  /// \return the vertex position or the edge midpoint
   static internal::layout::Vec3 node_point(const internal::layout::Halfedge_mesh& mesh, int n) {
     return Path_node::is_midpoint(n) ? mesh.midpoint(Path_node::edge_of(n)) : mesh.point[n];
   }
@@ -505,6 +563,10 @@ private:
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// p(M, e): shortest valid extension of `M` by layout edge `e` (thesis 4.3.2).
+/// \param M the embedding state
+/// \param e an unembedded layout edge
+/// \param metric the path metric (geodesic by default)
+/// \return the traced path (see `Embedding_path_search::find()`)
 inline Traced_path find_embedding_path(const Layout_embedding& M, int e, const Path_metric& metric = Path_metric()) {
   Embedding_path_search search;
   return search.find(M, e, metric);
@@ -518,6 +580,7 @@ inline Traced_path find_embedding_path(const Layout_embedding& M, int e, const P
 /// \param e an unembedded layout edge
 /// \param np the named parameters
 /// Complexity: one A* search (a few with faces banned) over the vertices and midpoints of `M`.
+/// \return the traced path (see `Embedding_path_search::find()`)
 template <class NamedParameters>
 Traced_path find_embedding_path(const Layout_embedding& M, int e, const NamedParameters& np) {
   Embedding_path_search search(internal::parameter_or(np, internal_np::path_model, Path_model::refined_midpoints));
@@ -527,6 +590,10 @@ Traced_path find_embedding_path(const Layout_embedding& M, int e, const NamedPar
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Traces and inserts the shortest path of `e`; returns false (and leaves `M` unchanged) if
 /// the edge is blocked.
+/// \param M the embedding state, changed only on success
+/// \param e an unembedded layout edge
+/// \param metric the path metric (geodesic by default)
+/// \return whether a path was found and inserted
 inline bool insert_shortest_path(Layout_embedding& M, int e, const Path_metric& metric = Path_metric()) {
   Traced_path p = find_embedding_path(M, e, metric);
   if(!p.found) return false;
@@ -537,6 +604,9 @@ inline bool insert_shortest_path(Layout_embedding& M, int e, const Path_metric& 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// The target elements a traced path occupies, as a sorted list of codes (vertices other
 /// than its ends, edges crossed or run along, faces run through), for `paths_interfere()`.
+/// \param M the embedding state the path is traced in
+/// \param p the nodes of a traced path (`Path_node` encoding)
+/// \return the sorted, unique element codes. Complexity: O(|p| log |p|).
 inline std::vector<long long> path_elements(const Layout_embedding& M, const std::vector<int>& p) {
   const auto& mesh = M.mesh();
   std::vector<long long> items;
@@ -556,6 +626,10 @@ inline std::vector<long long> path_elements(const Layout_embedding& M, const std
   return items;
 }
 
+/// Whether two sorted lists share an element (linear merge), used by `paths_interfere()`.
+/// \param a a sorted list
+/// \param b a sorted list
+/// \return whether `a` and `b` have a common element
 inline bool sorted_lists_intersect(const std::vector<long long>& a, const std::vector<long long>& b) {
   std::size_t i = 0, j = 0;
   while(i < a.size() && j < b.size()) {
@@ -572,6 +646,10 @@ inline bool sorted_lists_intersect(const std::vector<long long>& a, const std::v
 /// corners and edge midpoints always share a node or cross, so this is exact, not the
 /// conservative same-triangle test of the reference), or one runs along an edge the other
 /// crosses or runs along. Ordering conflicts at landmarks: see `compute_candidate_paths()`.
+/// \param M the state both paths were traced in
+/// \param a the nodes of a traced path
+/// \param b the nodes of a traced path for another layout edge
+/// \return whether they interfere. Complexity: O((|a| + |b|) log(|a| + |b|)).
 inline bool paths_interfere(const Layout_embedding& M, const std::vector<int>& a, const std::vector<int>& b) {
   return sorted_lists_intersect(path_elements(M, a), path_elements(M, b));
 }
@@ -663,6 +741,12 @@ inline void ordering_conflicts(const Layout_embedding& M, const std::vector<Trac
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Traces p(M, e) for every unembedded edge, the lower bound of 4.4.3 and, if
 /// `with_conflicts`, the conflicts of 4.4.5 (element interference and ordering at landmarks).
+/// \param M the embedding state
+/// \param search the searcher (its statistics count the searches)
+/// \param metric the path metric
+/// \param with_conflicts whether to compute the conflicts (false: paths and bound only)
+/// \return the candidates, the bound and the conflicts.
+/// Complexity: one search per unembedded edge, plus O(k^2) interference tests of k candidates.
 inline Candidate_paths compute_candidate_paths(const Layout_embedding& M, Embedding_path_search& search,
                                                const Path_metric& metric = Path_metric(), bool with_conflicts = true) {
   Candidate_paths C;
