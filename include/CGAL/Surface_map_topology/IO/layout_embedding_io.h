@@ -213,6 +213,8 @@ inline std::string obj_text(const Surface_map_topology::internal::layout::Halfed
 /// Writes `M` as JSON: the problem sizes, landmarks, the refinement history (the two ends of
 /// every split edge, in split order), the insertion sequence, the vertex paths and the cost.
 /// Reading it back against the same problem replays the refinement exactly.
+/// \param M the embedding
+/// \return the JSON text. Complexity: O(size of the refined mesh).
 inline std::string embedding_json(const Layout_embedding& M) {
   std::ostringstream o;
   o << std::setprecision(17);
@@ -244,6 +246,10 @@ inline std::string embedding_json(const Layout_embedding& M) {
 }
 
 /// \ingroup PkgSurfaceMapTopologyRef
+/// Writes `embedding_json()` of `M` to `path`, completely or not at all.
+/// \param path the output file
+/// \param M the embedding
+/// Throws `File_error` if the file cannot be written.
 inline void write_embedding_json(const std::string& path, const Layout_embedding& M) {
   internal_io::write_text(path, embedding_json(M));
 }
@@ -251,6 +257,10 @@ inline void write_embedding_json(const std::string& path, const Layout_embedding
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Reads an embedding written by `write_embedding_json()` for the problem of `M0` (same layout,
 /// target and landmarks; checked). Throws File_error naming the file on any inconsistency.
+/// \param path the JSON file
+/// \param M0 the empty embedding of the problem (as built by `make_layout_embedding()`)
+/// \return the embedding, with the stored refinement replayed and the paths inserted in order.
+/// Complexity: O(size of the refined mesh).
 inline Layout_embedding read_embedding_json(const std::string& path, const Layout_embedding& M0) {
   using namespace internal_io;
   const std::string text = read_text(path);
@@ -297,13 +307,21 @@ inline Layout_embedding read_embedding_json(const std::string& path, const Layou
 /// Contents of a reference `.inp` file: layout file, target file (relative to the .inp file's
 /// folder, as written) and the matching vertices (landmarks) by layout vertex index.
 struct Inp_file {
+  /// \var target_file
+  /// The target mesh file (`tif` line).
+
+  /// The layout mesh file (`lf` line).
   std::string layout_file, target_file;
+  /// The layout vertex count is `landmarks.size()`; `landmarks[i]` is the target vertex of layout vertex i.
   std::vector<std::size_t> landmarks;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Reads a `.inp` file (`lf <file>`, `tif <file>`, `mv <layout vertex> <target vertex>`, `#`
 /// comments). Every layout vertex 0..n-1 must have exactly one `mv` line.
+/// \param path the `.inp` file
+/// \return its contents. Throws `File_error` naming the file and line for unknown or malformed
+/// lines, vertices matched twice or without an `mv` line.
 inline Inp_file read_inp(const std::string& path) {
   std::ifstream in(path);
   if(!in) throw File_error("cannot open " + path);
@@ -332,6 +350,11 @@ inline Inp_file read_inp(const std::string& path) {
 }
 
 /// \ingroup PkgSurfaceMapTopologyRef
+/// Writes a reference `.inp` file (the inverse of `read_inp()`), completely or not at all.
+/// \param path the output file
+/// \param layout_file the layout file name, relative to the folder of `path`
+/// \param target_file the target file name, relative to the folder of `path`
+/// \param landmarks the target vertex of every layout vertex
 inline void write_inp(const std::string& path, const std::string& layout_file, const std::string& target_file,
                       const std::vector<std::size_t>& landmarks) {
   std::ostringstream o;
@@ -345,6 +368,9 @@ inline void write_inp(const std::string& path, const std::string& layout_file, c
 /// file (`inp`, `tf` and one `ee <from> <to> : <target vertices>` line per layout halfedge), the
 /// refined target `<base>_target.obj`, the input `<base>.inp`, the layout `<base>_layout.obj`
 /// and the unrefined target `<base>_target_input.obj`.
+/// \param lem_path the `.lem` output file; the other files get names derived from it
+/// \param M the embedding
+/// Throws `File_error` if a file cannot be written.
 inline void write_lem(const std::string& lem_path, const Layout_embedding& M) {
   using namespace internal_io;
   std::string base = lem_path;
@@ -371,6 +397,9 @@ inline void write_lem(const std::string& lem_path, const Layout_embedding& M) {
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Reads a `.lem` file set. The result is an embedding on the refined target of the file (its
 /// original target is that refined mesh), with the layout and landmarks of the `.inp` file.
+/// \param lem_path the `.lem` file
+/// \return the embedding. Throws `File_error` naming the file (and line) when a file is missing
+/// or malformed.
 inline Layout_embedding read_lem(const std::string& lem_path) {
   using namespace internal_io;
   using namespace Surface_map_topology::internal::layout;
