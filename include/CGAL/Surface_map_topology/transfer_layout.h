@@ -88,6 +88,7 @@ public:
   }
 
   /// Number of cocycles (2g).
+  /// \return 2g, the number of values per edge
   int dimension() const { return dimension_; }
 
   /// Extends the carrier information to vertices created by splits since the last call.
@@ -111,16 +112,19 @@ public:
 
   /// The original vertex a refined vertex is sent to.
   /// \param v a vertex of the refined mesh (after `update()`)
+  /// \return an original vertex index
   int vertex_corner(int v) const { return corner_[v]; }
   /// The original vertex the midpoint of refined edge `e` is sent to.
   /// \param refined the refined mesh
   /// \param e an edge of it
+  /// \return an original vertex index
   int midpoint_corner(const internal::layout::Halfedge_mesh& refined, int e) const {
     return corner(average(support_[refined.to[2 * e]], support_[refined.to[2 * e + 1]]));
   }
   /// The original vertex a path node (`Path_node` encoding) is sent to.
   /// \param refined the refined mesh
   /// \param node a vertex or an edge midpoint of it
+  /// \return an original vertex index
   int node_corner(const internal::layout::Halfedge_mesh& refined, int node) const {
     return Path_node::is_midpoint(node) ? midpoint_corner(refined, Path_node::edge_of(node)) : corner_[node];
   }
@@ -147,6 +151,7 @@ public:
   /// relative to its endpoints; for a closed walk its homology class.
   /// \param refined the refined mesh
   /// \param nodes consecutive nodes share a face of `refined`
+  /// \return the `dimension()` integer offset. Complexity: O(|nodes| dimension()).
   Integer_vector offset_of_nodes(const internal::layout::Halfedge_mesh& refined, const std::vector<int>& nodes) const {
     std::vector<int> o(dimension_, 0);
     for(std::size_t k = 0; k + 1 < nodes.size(); ++k)
@@ -159,12 +164,14 @@ public:
   /// Lattice offset of a walk along vertices of `refined` (an embedded path).
   /// \param refined the refined mesh
   /// \param vertices consecutive vertices are adjacent in `refined`
+  /// \return the `dimension()` integer offset
   Integer_vector offset_of_vertices(const internal::layout::Halfedge_mesh& refined, const std::vector<int>& vertices) const {
     return offset_of_nodes(refined, vertices);
   }
 
   /// Lattice offset of a walk of halfedges of the original mesh.
   /// \param walk halfedge indices of the original indexed mesh
+  /// \return the `dimension()` integer offset
   Integer_vector offset_of_original_walk(const std::vector<int>& walk) const {
     std::vector<int> o(dimension_, 0);
     for(int h : walk) add_step(original_->source(h), original_->target(h), o.data());
@@ -174,6 +181,7 @@ public:
   }
 
   /// The original mesh.
+  /// \return the original indexed mesh the cocycles live on
   const internal::Indexed_mesh& original() const { return *original_; }
 
 private:
@@ -227,6 +235,19 @@ class Homology_constrained_embedding_search {
 public:
   /// Search statistics, accumulated over calls.
   struct Statistics {
+    /// \var states
+    /// Cover states created.
+
+    /// \var expanded
+    /// Cover states expanded (settled).
+
+    /// \var retries
+    /// Searches repeated because a path used a triangle or a vertex twice.
+
+    /// \var state_limit_hits
+    /// Searches stopped by the state limit.
+
+    /// Calls of `find()`.
     std::uint64_t searches = 0, states = 0, expanded = 0, retries = 0, state_limit_hits = 0;
   };
 
@@ -242,6 +263,9 @@ public:
   /// \param e an unembedded layout edge
   /// \param cochain cocycles of M's target, updated to M's working mesh by this call
   /// \param goal the prescribed offset (cochain.dimension() integers)
+  /// \return the path, or `found == false`. Throws `Invalid_input` if `goal` has the wrong size.
+  /// Complexity: exponential in the genus in the worst case (the cover has one copy of the mesh
+  /// per reachable offset), bounded by the state limit.
   Traced_path find(const Layout_embedding& M, int e, Refined_cochain& cochain, const Integer_vector& goal) {
     ++stats_.searches;
     cochain.update(M.mesh());
@@ -274,8 +298,10 @@ public:
   }
 
   /// Statistics of all searches so far.
+  /// \return the statistics
   const Statistics& statistics() const { return stats_; }
   /// Whether the last search stopped at the state limit.
+  /// \return whether the limit was hit
   bool hit_state_limit() const { return last_hit_limit_; }
 
 private:
@@ -512,6 +538,7 @@ struct Layout_face_topology {
 /// characteristic 1 is a disk. Returns an empty vector for incomplete embeddings.
 /// \param M a complete embedding
 /// Complexity: linear in the size of the refined mesh.
+/// \return one entry per layout face (empty if `M` is not complete)
 inline std::vector<Layout_face_topology> layout_face_topology(const Layout_embedding& M) {
   std::vector<Layout_face_topology> result;
   if(!M.is_complete()) return result;
@@ -577,6 +604,7 @@ inline std::vector<Layout_face_topology> layout_face_topology(const Layout_embed
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Whether every layout face of a complete embedding is a disk (see `layout_face_topology()`).
 /// \param M a complete embedding
+/// \return whether `M` is complete and all its faces are disks
 inline bool is_cellular_embedding(const Layout_embedding& M) {
   if(!M.is_complete()) return false;
   for(const auto& t : layout_face_topology(M))
@@ -601,6 +629,7 @@ struct Layout_transfer_options {
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Result of `transfer_layout()`.
 struct Layout_transfer_result {
+  /// Whether every layout edge was embedded with its prescribed offset (and, if required, every face is a disk).
   bool success = false;
   /// "ok", or why the transfer failed ("dead end: ...", "face 3 is not a disk", ...).
   std::string status;
@@ -608,22 +637,31 @@ struct Layout_transfer_result {
   Layout_embedding embedding;
   /// Landmark of every layout vertex on B: the vertex of B nearest to the image of its landmark on A.
   std::vector<int> target_landmarks;
+  /// \var achieved_offsets
+  /// Per layout edge, the lattice offset of its transferred path (empty if not embedded).
+
   /// Per layout edge: the lattice offset prescribed by the map (cocycles of B summed along the
   /// image of its path on A), and the offset of its transferred path (equal when embedded).
   std::vector<Integer_vector> prescribed_offsets, achieved_offsets;
   /// Per layout edge: the offset of its path in the plain shortest-path embedding of B (empty
   /// if not computed or not embedded there), and whether that embedding succeeded.
   std::vector<Integer_vector> shortest_path_offsets;
+  /// Whether the plain shortest-path embedding of B is complete.
   bool shortest_path_embedding_complete = false;
   /// Layout edges whose plain shortest path lies in another class than the prescribed one.
   int edges_in_other_class = 0;
+  /// \var shortest_path_length
+  /// Total Euclidean length of the plain shortest-path embedding.
+
   /// Lengths of the transferred and of the plain embedding (total Euclidean length).
   double length = 0, shortest_path_length = 0;
   /// Face topology of the transferred embedding and the validator's verdict.
   std::vector<Layout_face_topology> faces;
+  /// The validator's verdict on the transferred embedding.
   Embedding_validation validation;
   /// Cover search statistics.
   Homology_constrained_embedding_search::Statistics search;
+  /// Seconds spent in total.
   double time_s = 0;
 };
 
@@ -683,6 +721,7 @@ inline std::vector<int> local_shortest_walk(const Indexed_mesh& m, int u, int w,
 /// unmapped or two landmarks land on the same vertex of B.
 /// \param source a layout embedding on A (only its landmarks are used)
 /// \param map a map from A to B whose source vertices are A's vertices
+/// \return the target vertex of B of every layout vertex
 inline std::vector<int> transferred_landmarks(const Layout_embedding& source, const Vertex_to_point_map& map) {
   std::vector<int> result;
   std::vector<int> owner(map.number_of_target_vertices(), -1);
@@ -723,6 +762,7 @@ inline std::vector<int> transferred_landmarks(const Layout_embedding& source, co
 ///   cocycles may be empty)
 /// \param map the map from A to B
 /// \param cochain_b integer cocycles of B's original mesh (the map's target)
+/// \return the prescribed offset of every layout edge (empty vectors for edges without path)
 inline std::vector<Integer_vector> prescribed_layout_offsets(const Layout_embedding& source, Refined_cochain& cochain_a,
                                                              const Vertex_to_point_map& map, const Refined_cochain& cochain_b) {
   cochain_a.update(source.mesh());
@@ -771,6 +811,8 @@ inline std::vector<Integer_vector> prescribed_layout_offsets(const Layout_embedd
 /// \param prescribed per layout edge the offset its path on B must have
 /// \param options state limit, attempts, disk requirement (`compare_with_shortest_paths` is
 ///   not used here)
+/// \return the result, with `success` and the reason in `status`. Complexity: one
+/// `Homology_constrained_embedding_search::find()` per layout edge.
 inline Layout_transfer_result embed_with_prescribed_offsets(const Layout_embedding& source, const Layout_embedding& start,
                                                             Refined_cochain& cochain_b,
                                                             const std::vector<Integer_vector>& prescribed,
@@ -842,6 +884,7 @@ inline Layout_transfer_result embed_with_prescribed_offsets(const Layout_embeddi
 /// \param start_b the empty embedding of the layout on B with `transferred_landmarks()`
 /// \param options see `Layout_transfer_options`
 /// \throws Invalid_input on a genus mismatch, a map that does not fit, or a non-cellular source.
+/// \return the result, with `success` and the reason in `status`
 template <class SourceGraph, class TargetGraph>
 Layout_transfer_result transfer_layout(const Layout_embedding& source, const Homology_basis<SourceGraph>& basis_a,
                                        const Vertex_to_point_map& map, const Homology_basis<TargetGraph>& basis_b,
