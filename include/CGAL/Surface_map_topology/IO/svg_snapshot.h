@@ -79,10 +79,14 @@ struct Svg_style {
   std::array<double, 3> light_direction{{-0.35, 0.5, 1.0}};
   double ambient = 0.3;  ///< ambient share of the shading, in [0, 1]
   bool cull_back_faces = true; ///< skip faces whose normal points away from the camera
+  /// Which mesh edges to draw.
   Svg_edge_mode edges = Svg_edge_mode::automatic;
+  /// SVG color of the mesh edges.
   std::string edge_color = "#4a4d57";
   double edge_width = 0.35;   ///< in pixels
+  /// How lines hidden by the mesh are drawn.
   Svg_hidden_mode hidden = Svg_hidden_mode::dashed;
+  /// Opacity of hidden lines, in [0, 1].
   double hidden_opacity = 0.45;
   /// Depth tolerance of the visibility test as a fraction of the bounding-box diagonal: lines
   /// lie on the surface, so without it they would flicker against their own faces.
@@ -99,7 +103,9 @@ struct Svg_style {
 /// A maximal piece of a polyline that is entirely visible or entirely hidden, in image
 /// coordinates (pixels, y down).
 struct Svg_polyline_run {
+  /// Whether the run is visible.
   bool visible = true;
+  /// The points of the run, in image coordinates.
   std::vector<std::array<double, 2>> points;
 };
 
@@ -107,6 +113,8 @@ struct Svg_polyline_run {
 /// Returns the `i`-th color of a palette of distinct, print-friendly colors (`#rrggbb`). The
 /// first ten are hand-picked; later ones walk the hue circle by the golden angle, so any
 /// number of polylines get colors that differ from their neighbors in the sequence.
+/// \param i any index
+/// \return the color
 inline std::string palette_color(std::size_t i);
 
 namespace internal {
@@ -347,11 +355,17 @@ void read_face_graph(const FaceGraph& g, const NamedParameters& np, std::vector<
 /// used from several threads at once.
 class Svg_snapshot {
 public:
+  /// A point in 3D (also an image position and depth, see `project()`).
   using Point = std::array<double, 3>;
 
+  /// A snapshot with the given style and nothing to draw yet.
+  /// \param style the style (checked when writing)
   explicit Svg_snapshot(const Svg_style& style = Svg_style()) : style_(style) {}
 
+  /// \return the style
   const Svg_style& style() const { return style_; }
+  /// Replaces the style (the camera and depth buffer are recomputed on next use).
+  /// \param style the new style
   void set_style(const Svg_style& style) {
     style_ = style;
     invalidate();
@@ -359,6 +373,8 @@ public:
 
   /// Sets the mesh. Throws `Invalid_input` naming the vertex with a non-finite coordinate or the
   /// triangle with an index out of range. Removes face colors set before.
+  /// \param points the vertex positions
+  /// \param triangles vertex index triples
   void set_mesh(const std::vector<Point>& points, const std::vector<std::array<int, 3>>& triangles) {
     std::vector<std::size_t> face_of(triangles.size());
     for(std::size_t t = 0; t < face_of.size(); ++t) face_of[t] = t;
@@ -369,6 +385,16 @@ public:
   /// (default: the internal vertex point map; any point type with `p[0..2]` convertible by
   /// `CGAL::to_double`). Polygonal faces are fan-triangulated for display; face colors are then
   /// given per face of `g`, in the order of `faces(g)`.
+  /// \tparam FaceGraph a model of `FaceListGraph`
+  /// \tparam NamedParameters a sequence of named parameters
+  /// \param g the mesh
+  /// \param np optional named parameters described below
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{the positions of the vertices of `g`}
+  ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
   template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
   void set_face_graph(const FaceGraph& g, const NamedParameters& np = CGAL::parameters::default_values()) {
     std::vector<Point> points;
@@ -381,11 +407,13 @@ public:
 
   /// Number of input faces (triangles for `set_mesh()`, faces of the graph for
   /// `set_face_graph()`).
+  /// \return the number of input faces
   std::size_t number_of_faces() const { return number_of_faces_; }
 
   /// Gives each input face its own base color (`#rrggbb` or `#rgb`), shaded like the default
   /// one. Throws `Invalid_input` if the size differs from `number_of_faces()` or a color
   /// cannot be parsed (naming the face).
+  /// \param colors one color per input face
   void set_face_colors(const std::vector<std::string>& colors) {
     if(colors.size() != number_of_faces_)
       throw Invalid_input("Svg_snapshot::set_face_colors: " + std::to_string(colors.size()) +
@@ -401,6 +429,10 @@ public:
   /// Adds a polyline of at least two points, drawn with an SVG `color` and a `width` in pixels;
   /// `closed` joins the last point to the first. Throws `Invalid_input` for non-finite points
   /// (naming the polyline and point index), fewer than two points or a non-positive width.
+  /// \param points the points (3D)
+  /// \param color an SVG color
+  /// \param width the line width in pixels
+  /// \param closed whether to join the last point to the first
   void add_polyline(const std::vector<Point>& points, const std::string& color = "#d62728",
                     double width = 2.0, bool closed = false) {
     const std::string what = "Svg_snapshot::add_polyline: polyline " + std::to_string(polylines_.size());
@@ -416,6 +448,10 @@ public:
 
   /// Adds a marker (a disk of `radius` pixels) at a point, with an optional label. Throws
   /// `Invalid_input` for a non-finite point or a non-positive radius.
+  /// \param p the point (3D)
+  /// \param color an SVG color
+  /// \param radius the radius in pixels
+  /// \param label text drawn next to the marker (none if empty)
   void add_marker(const Point& p, const std::string& color = "#1f77b4", double radius = 4.0,
                   const std::string& label = std::string()) {
     const std::string what = "Svg_snapshot::add_marker: marker " + std::to_string(markers_.size());
@@ -432,19 +468,27 @@ public:
   }
 
   /// Image position (pixels, y down) and depth (pixels from the nearest mesh point) of `p`.
+  /// \param p a point
+  /// \return (x, y, depth) in pixels
   Point project(const Point& p) const { return frame().camera.project(p); }
 
   /// Whether `p` (typically on the surface) is not hidden by the mesh.
+  /// \param p a point
+  /// \return whether its projection is in front of the depth buffer (within the tolerance)
   bool is_visible(const Point& p) const { return visible_projected(project(p)); }
 
   /// Splits a polyline into visible and hidden runs in image coordinates. The polyline is
   /// sampled every half depth-buffer pixel; a run boundary is put halfway between two samples
   /// of different visibility, and consecutive runs share that point. For a closed polyline the
   /// run through the first point is not split there.
+  /// \param points the polyline
+  /// \param closed whether the polyline is closed
+  /// \return the runs, in order along the polyline. Complexity: linear in the projected length in pixels.
   std::vector<Svg_polyline_run> classify_polyline(const std::vector<Point>& points, bool closed = false) const;
 
   /// Writes the SVG document. Throws `Invalid_input` for an invalid style and `File_error` if
   /// the stream fails.
+  /// \param out the output stream
   void write(std::ostream& out) const {
     const std::string doc = render();
     out.write(doc.data(), static_cast<std::streamsize>(doc.size()));
@@ -453,11 +497,13 @@ public:
   }
 
   /// The SVG document as a string.
+  /// \return the SVG document
   std::string to_string() const { return render(); }
 
   /// Writes the SVG document to `path` atomically: to a temporary file in the same folder,
   /// renamed over `path` at the end. Throws `File_error` naming the path if it cannot be
   /// written; no partial file is left behind.
+  /// \param path the output file
   void write_file(const std::string& path) const;
 
 private:
