@@ -46,6 +46,7 @@ namespace Surface_map_topology {
 /// \param M homology map, f_*[B_A h] = [B_B M h]
 /// \param omega_a intersection form of the source basis
 /// \param omega_b intersection form of the target basis
+/// \return whether M^T Omega_B M == Omega_A. Complexity: O(g^3) exact integer operations.
 inline bool is_symplectic_homology_map(const Integer_matrix& M, const Integer_matrix& omega_a,
                                        const Integer_matrix& omega_b) {
   return is_symplectic(M, omega_a, omega_b);
@@ -55,6 +56,7 @@ inline bool is_symplectic_homology_map(const Integer_matrix& M, const Integer_ma
 /// Whether `M` is in Sp(2g, Z) with respect to `omega`: M^T Omega M = Omega (Eq. 3.4).
 /// \param M a square integer matrix
 /// \param omega an intersection form
+/// \return whether M^T Omega M == Omega
 inline bool is_symplectic_automorphism(const Integer_matrix& M, const Integer_matrix& omega) {
   return is_symplectic(M, omega, omega);
 }
@@ -85,6 +87,7 @@ inline void require_symplectic_homology_map(const Integer_matrix& M, const Integ
 /// `Invalid_input` for mismatched sizes and `Numerical_error` on 64-bit overflow.
 /// \param M_g homology map of the second map
 /// \param M_f homology map of the first map
+/// \return M_g M_f, the homology map of g o f
 inline Integer_matrix compose_homology_maps(const Integer_matrix& M_g, const Integer_matrix& M_f) {
   if(M_g.cols() != M_f.rows()) {
     std::ostringstream s;
@@ -103,6 +106,7 @@ inline Integer_matrix compose_homology_maps(const Integer_matrix& M_g, const Int
 /// \param M homology map of f
 /// \param omega_a intersection form of the source basis
 /// \param omega_b intersection form of the target basis
+/// \return M^{-1} = Omega_A^{-1} M^T Omega_B, exact (checked: M M^{-1} = I)
 inline Integer_matrix inverse_homology_map(const Integer_matrix& M, const Integer_matrix& omega_a,
                                            const Integer_matrix& omega_b) {
   require_symplectic_homology_map(M, omega_a, omega_b);
@@ -115,6 +119,7 @@ inline Integer_matrix inverse_homology_map(const Integer_matrix& M, const Intege
 /// \ingroup PkgSurfaceMapTopologyRef
 /// The inverse of any unimodular homology map (no symplectic check), exact.
 /// \param M a square integer matrix with determinant +1 or -1
+/// \return M^{-1}, exact. Throws `Invalid_input` if `M` is not unimodular.
 inline Integer_matrix inverse_homology_map(const Integer_matrix& M) { return exact_inverse_unimodular(M); }
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -128,6 +133,7 @@ inline Integer_matrix inverse_homology_map(const Integer_matrix& M) { return exa
 /// \param omega the intersection form of the basis
 /// \param c the class of the twist curve, 2g coefficients
 /// \param direction +1 (the twist of `dehn_twist_of_map()`) or -1 (its inverse)
+/// \return the 2g x 2g matrix of T_c (or of its inverse)
 inline Integer_matrix dehn_twist_matrix(const Integer_matrix& omega, const Integer_vector& c, int direction = 1) {
   if(omega.rows() != omega.cols() || c.size() != omega.rows()) {
     std::ostringstream s;
@@ -146,6 +152,7 @@ inline Integer_matrix dehn_twist_matrix(const Integer_matrix& omega, const Integ
 /// \param omega the intersection form of the basis
 /// \param k index of the basis loop
 /// \param direction +1 or -1, see `dehn_twist_matrix()`
+/// \return the 2g x 2g matrix of the twist along loop `k` (or of its inverse)
 inline Integer_matrix dehn_twist_matrix_along_basis_loop(const Integer_matrix& omega, int k, int direction = 1) {
   if(k < 0 || k >= omega.rows()) {
     std::ostringstream s;
@@ -200,6 +207,7 @@ inline bool is_simple_cycle(const Indexed_mesh& m, const std::vector<int>& cycle
 /// the reduced loop is not simple (which tree-cotree loops always are).
 /// \param basis a homology basis
 /// \param k index of the loop
+/// \return the halfedges of the cycle, in order
 template <class FaceGraph>
 std::vector<int> simple_basis_cycle(const Homology_basis<FaceGraph>& basis, int k) {
   if(k < 0 || k >= static_cast<int>(basis.size())) {
@@ -295,6 +303,7 @@ inline long region_euler_characteristic(const Indexed_mesh& m, const std::vector
 /// has a connected complement, a single boundary cycle that is a simple cycle, and genus
 /// between 1 and g-1. Throws `Invalid_input` if the genus is below 2 or no level qualifies.
 /// \param m a closed triangle surface
+/// \return the cycle, the faces and the genus of the subsurface on its left, and the sweep that found it
 inline Separating_cycle separating_cycle(const internal::Indexed_mesh& m) {
   const long chi = m.euler_characteristic();
   const long genus = (2 - chi) / 2;
@@ -439,29 +448,38 @@ public:
   }
 
   /// Width of the ribbon in rings of triangles, on the left and on the right of the cycle.
+  /// \return the total number of rings
   int rings() const { return left_rings_ + right_rings_; }
   /// Rings of triangles on the left of the cycle (0: the ribbon is on its right only).
+  /// \return the number of rings on the left
   int left_rings() const { return left_rings_; }
   /// Rings of triangles on the right of the cycle.
+  /// \return the number of rings on the right
   int right_rings() const { return right_rings_; }
 
   /// The twist curve.
+  /// \return the halfedges of the cycle, in order
   const std::vector<int>& cycle() const { return gamma_; }
   /// The faces of the ribbon.
+  /// \return the face indices of the ribbon
   const std::vector<int>& faces() const { return faces_; }
   /// Whether the ribbon lies on the left of the cycle (at least partly).
+  /// \return whether the left side has rings
   bool on_left() const { return left_rings_ > 0; }
   /// Length of the cycle.
+  /// \return the Euclidean length of the cycle
   double cycle_length() const { return length_; }
 
   /// Whether face f belongs to the ribbon.
   /// \param f a face index of the mesh
+  /// \return whether `f` is in the ribbon
   bool in_ribbon(int f) const { return slot_[f] >= 0; }
 
   /// The image of a point under the twist (`direction` -1: the inverse twist). Points outside
   /// the ribbon, and unmapped points, are returned unchanged.
   /// \param p a point on the mesh
   /// \param direction +1 or -1
+  /// \return the twisted point
   Barycentric_point apply(const Barycentric_point& p, int direction = 1) const {
     if(!p.is_mapped()) return p;
     const internal::Indexed_mesh& m = *m_;
@@ -488,6 +506,7 @@ public:
   /// T_gamma o F (direction +1) or T_gamma^{-1} o F.
   /// \param F a map whose target is the mesh of the twist (same vertex and halfedge indices)
   /// \param direction +1 or -1
+  /// \return the composed map, on the same target mesh. Complexity: O(|V_A|).
   Vertex_to_point_map compose(const Vertex_to_point_map& F, int direction = 1) const {
     const internal::Indexed_mesh& t = F.target_mesh();
     if(t.num_vertices() != m_->num_vertices() || t.num_halfedges() != m_->num_halfedges() ||
@@ -504,6 +523,7 @@ public:
 
   /// Number of points that `apply()` could not locate exactly and snapped to the nearest
   /// ribbon triangle (0 in exact arithmetic; rounding at triangle edges only).
+  /// \return the number of snapped points
   std::size_t snapped() const { return snapped_; }
 
 private:
@@ -899,6 +919,7 @@ private:
 /// \param k index of the basis loop of B
 /// \param direction +1 (the twist) or -1 (its inverse)
 /// \param rings the largest ribbon width in rings of triangles
+/// \return the twisted map T_gamma o F, on the target mesh of `F`
 template <class TargetGraph>
 Vertex_to_point_map dehn_twist_of_map(const Vertex_to_point_map& F, const Homology_basis<TargetGraph>& basis_b, int k,
                                       int direction = 1, int rings = 6) {
