@@ -42,6 +42,7 @@ namespace IO {
 struct Vertex_to_point_file {
   std::size_t source_vertices = 0; ///< line 1
   std::size_t target_vertices = 0; ///< line 2
+  /// One point per source vertex, in file order.
   std::vector<Barycentric_point> points;
   std::vector<std::size_t> lines; ///< line number of each point
 };
@@ -50,9 +51,12 @@ struct Vertex_to_point_file {
 /// The contents of a landmark file: vertex ids in file order, their lines and, for `.vts`,
 /// the coordinates the file gives for them.
 struct Landmark_file {
+  /// The vertex ids, in file order.
   std::vector<int> ids;
+  /// The line of each id (1-based), for error messages.
   std::vector<std::size_t> lines;
   std::vector<std::array<double, 3>> points; ///< only for .vts
+  /// Whether the file gave coordinates (`.vts`).
   bool has_points = false;
 };
 
@@ -151,6 +155,8 @@ void write_atomically(const std::string& path, Writer&& write) {
 /// (alpha, beta >= 0, alpha + beta <= 1, with a tolerance of 1e-5 for the six digits the
 /// reference files print). Blank lines and '#' comments are skipped. The mesh-dependent checks
 /// are in `check_vtpm()`. Throws `File_error`.
+/// \param path the `.vtpm` file
+/// \return its contents. Complexity: linear in the file size.
 inline Vertex_to_point_file read_vtpm(const std::string& path) {
   const std::vector<internal::Content_line> lines = internal::content_lines(path);
   Vertex_to_point_file file;
@@ -219,6 +225,11 @@ inline Vertex_to_point_file read_vtpm(const std::string& path) {
 /// every point's halfedge `i -> j` against the (triangulated) target mesh, which must have it
 /// with a face on its left. Throws `File_error` ("map.vtpm:1: header says 5344 source
 /// vertices, the source mesh has 5000").
+/// \param file the contents read by `read_vtpm()`
+/// \param path the file name used in the messages
+/// \param source_vertices the vertex count of the source mesh
+/// \param target the indexed (triangulated) target mesh
+/// Complexity: O(|V_A| + |H_B|).
 inline void check_vtpm(const Vertex_to_point_file& file, const std::string& path, std::size_t source_vertices,
                        const Surface_map_topology::internal::Indexed_mesh& target) {
   if(file.source_vertices != source_vertices) {
@@ -246,6 +257,7 @@ inline void check_vtpm(const Vertex_to_point_file& file, const std::string& path
 /// \param a the source mesh
 /// \param b the target mesh
 /// \param np `smoothness_weight`, `vertex_point_map`, `vertex_index_map` (of `b`).
+/// \return the map. Complexity: linear in the file size plus the checks of `check_vtpm()`.
 template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Vertex_to_point_map read_vertex_to_point_map(const std::string& path, const SourceGraph& a, const TargetGraph& b,
                                              const NamedParameters& np = parameters::default_values()) {
@@ -260,6 +272,11 @@ Vertex_to_point_map read_vertex_to_point_map(const std::string& path, const Sour
 /// \ingroup PkgSurfaceMapTopologyIO
 /// Writes a `.vtpm` file (atomically; 17 significant digits, so reading it back gives the same
 /// points). Throws `File_error` when the file cannot be written.
+/// \param path the output file
+/// \param source_vertices the header's source vertex count
+/// \param target_vertices the header's target vertex count
+/// \param points one point per source vertex
+/// \pre `points.size() == source_vertices` (otherwise `Invalid_input`)
 inline void write_vtpm(const std::string& path, std::size_t source_vertices, std::size_t target_vertices,
                        const std::vector<Barycentric_point>& points) {
   if(points.size() != source_vertices) {
@@ -280,6 +297,8 @@ inline void write_vtpm(const std::string& path, std::size_t source_vertices, std
 
 /// \ingroup PkgSurfaceMapTopologyIO
 /// Writes the points of a vertex-to-point map as a `.vtpm` file (atomically).
+/// \param path the output file
+/// \param map the map
 inline void write_vertex_to_point_map(const std::string& path, const Vertex_to_point_map& map) {
   write_vtpm(path, map.number_of_source_vertices(), map.number_of_target_vertices(), map.points());
 }
@@ -293,6 +312,8 @@ inline void write_vertex_to_point_map(const std::string& path, const Vertex_to_p
 /// separated by whitespace or newlines, with '#' comments and blank lines skipped. Checks the
 /// syntax only (ids are non-negative integers, coordinates finite); see `read_landmarks()`
 /// for the checks against a mesh. Throws `File_error`.
+/// \param path the landmark file
+/// \return the ids, their lines and the coordinates of a `.vts` file
 inline Landmark_file read_landmark_file(const std::string& path) {
   const std::vector<internal::Content_line> lines = internal::content_lines(path);
   Landmark_file file;
@@ -328,6 +349,9 @@ inline Landmark_file read_landmark_file(const std::string& path) {
 /// no id twice and, for `.vts`, coordinates that match the mesh vertex (within 1e-3 of the
 /// bounding-box diagonal: a mismatch means the file belongs to another mesh or numbers its
 /// vertices differently). Throws `File_error`.
+/// \param file the contents read by `read_landmark_file()`
+/// \param path the file name used in the messages
+/// \param m the indexed mesh the ids refer to
 inline void check_landmarks(const Landmark_file& file, const std::string& path,
                             const Surface_map_topology::internal::Indexed_mesh& m) {
   std::vector<std::size_t> first_line(m.num_vertices(), 0);
@@ -363,10 +387,18 @@ inline void check_landmarks(const Landmark_file& file, const std::string& path,
 
 /// \ingroup PkgSurfaceMapTopologyIO
 /// Reads landmark vertex ids (syntax checks only; see `read_landmark_file()`).
+/// \param path the landmark file
+/// \return the ids, in file order
 inline std::vector<int> read_landmarks(const std::string& path) { return read_landmark_file(path).ids; }
 
 /// \ingroup PkgSurfaceMapTopologyIO
 /// Reads landmark vertex ids of the mesh `g` and checks them (see `check_landmarks()`).
+/// \tparam FaceGraph a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param path the landmark file
+/// \param g the mesh the ids refer to
+/// \param np optional named parameters: `vertex_point_map` and `vertex_index_map` of `g`
+/// \return the checked ids, in file order
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<int> read_landmarks(const std::string& path, const FaceGraph& g,
                                 const NamedParameters& np = parameters::default_values()) {
@@ -379,6 +411,15 @@ std::vector<int> read_landmarks(const std::string& path, const FaceGraph& g,
 /// Reads two landmark files, the i-th entry of one corresponding to the i-th of the other,
 /// as a `Landmark_map` from `a` to `b`. Throws `File_error` for bad files, lists of different
 /// lengths, or fewer than `Landmark_map::minimum_landmarks` pairs.
+/// \tparam SourceGraph a model of `FaceListGraph`
+/// \tparam TargetGraph a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param source_path the landmark file of `a`
+/// \param target_path the landmark file of `b`
+/// \param a the source mesh
+/// \param b the target mesh
+/// \param np optional named parameters, as for the constructor of `Landmark_map`
+/// \return the landmark map
 template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Landmark_map read_landmark_map(const std::string& source_path, const std::string& target_path, const SourceGraph& a,
                                const TargetGraph& b, const NamedParameters& np = parameters::default_values()) {
@@ -403,6 +444,8 @@ Landmark_map read_landmark_map(const std::string& source_path, const std::string
 
 /// \ingroup PkgSurfaceMapTopologyIO
 /// Writes vertex ids one per line (the `.pinned` format and the plain id list), atomically.
+/// \param path the output file
+/// \param ids the vertex ids
 inline void write_landmarks(const std::string& path, const std::vector<int>& ids) {
   internal::write_atomically(path, [&](std::ostream& out) {
     for(int v : ids) out << v << "\n";
@@ -411,6 +454,10 @@ inline void write_landmarks(const std::string& path, const std::vector<int>& ids
 
 /// \ingroup PkgSurfaceMapTopologyIO
 /// Writes a `.vts` file: one record `id x y z` per landmark, atomically.
+/// \param path the output file
+/// \param ids the vertex ids
+/// \param points the coordinates of each id
+/// \pre `ids.size() == points.size()`
 inline void write_vts(const std::string& path, const std::vector<int>& ids, const std::vector<std::array<double, 3>>& points) {
   if(ids.size() != points.size()) {
     std::ostringstream s;
@@ -425,6 +472,12 @@ inline void write_vts(const std::string& path, const std::vector<int>& ids, cons
 
 /// \ingroup PkgSurfaceMapTopologyIO
 /// Writes a `.vts` file with the coordinates of the landmark vertices of `g`.
+/// \tparam FaceGraph a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param path the output file
+/// \param ids vertex ids of `g`
+/// \param g the mesh
+/// \param np optional named parameters: `vertex_point_map` and `vertex_index_map` of `g`
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 void write_vts(const std::string& path, const std::vector<int>& ids, const FaceGraph& g,
                const NamedParameters& np = parameters::default_values()) {
@@ -448,6 +501,10 @@ void write_vts(const std::string& path, const std::vector<int>& ids, const FaceG
 /// Reads a dense matrix: `rows cols`, then rows * cols numbers in row-major order, separated
 /// by whitespace or newlines. With `expected_rows` / `expected_cols` >= 0 the size is checked
 /// too. Throws `File_error` for truncated files, extra values, non-numeric or non-finite values.
+/// \param path the `.mat` file
+/// \param expected_rows the required row count, or -1 for any
+/// \param expected_cols the required column count, or -1 for any
+/// \return the matrix
 inline Eigen::MatrixXd read_matrix(const std::string& path, long expected_rows = -1, long expected_cols = -1) {
   std::ifstream in(path, std::ios::binary);
   if(!in) throw File_error(path + ": cannot open file");
@@ -519,6 +576,8 @@ inline Eigen::MatrixXd read_matrix(const std::string& path, long expected_rows =
 
 /// \ingroup PkgSurfaceMapTopologyIO
 /// Writes a dense matrix in the `.mat` format (atomically; one row per line, 17 digits).
+/// \param path the output file
+/// \param m the matrix (finite values)
 inline void write_matrix(const std::string& path, const Eigen::MatrixXd& m) {
   if(!m.allFinite()) throw Invalid_input(path + ": the matrix has non-finite entries");
   internal::write_atomically(path, [&](std::ostream& out) {
@@ -534,6 +593,12 @@ inline void write_matrix(const std::string& path, const Eigen::MatrixXd& m) {
 /// Reads a functional map from three `.mat` files: C (k_B x k_A), Phi_A (|V_A| x k_A) and
 /// Phi_B (|V_B| x k_B), checking the sizes against each other and against the meshes
 /// (`source_vertices`, `target_vertices`). Throws `File_error`.
+/// \param c_path the `.mat` file of C
+/// \param phi_a_path the `.mat` file of Phi_A
+/// \param phi_b_path the `.mat` file of Phi_B
+/// \param source_vertices |V_A|, the rows Phi_A must have
+/// \param target_vertices |V_B|, the rows Phi_B must have
+/// \return the functional map (with the Euclidean projection)
 inline Functional_map read_functional_map(const std::string& c_path, const std::string& phi_a_path,
                                           const std::string& phi_b_path, std::size_t source_vertices,
                                           std::size_t target_vertices) {
