@@ -142,10 +142,15 @@ inline std::vector<int> bridge_edges(const Indexed_mesh& m, const Shortest_path_
 template <class FaceGraph>
 class Homology_basis {
 public:
+  /// Halfedge descriptor of the input mesh.
   using halfedge_descriptor = typename boost::graph_traits<FaceGraph>::halfedge_descriptor;
+  /// Vertex descriptor of the input mesh.
   using vertex_descriptor = typename boost::graph_traits<FaceGraph>::vertex_descriptor;
 
   /// Computes the basis; see `compute_homology_basis()`.
+  /// \tparam NamedParameters a sequence of named parameters
+  /// \param g the closed surface
+  /// \param np optional named parameters, see `compute_homology_basis()`
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Homology_basis(const FaceGraph& g, const NamedParameters& np = parameters::default_values())
       : indexed_(g, false, np) {
@@ -163,32 +168,48 @@ public:
   }
 
   /// Genus g of the surface.
+  /// \return g
   int genus() const { return genus_; }
   /// Number of loops, 2g.
+  /// \return 2g
   std::size_t size() const { return loops_.size(); }
   /// Index of the base vertex (in the vertex index map of the input).
+  /// \return the base vertex index
   int base_vertex_index() const { return base_; }
   /// The base vertex as a descriptor of the input mesh.
+  /// \return the base vertex descriptor
   vertex_descriptor base_vertex() const { return indexed_.vertex(base_); }
 
   /// Loop i as halfedges of the input mesh, starting at the base vertex.
+  /// \param i a loop index, `i < size()`
+  /// \return the halfedge descriptors of the closed walk
   std::vector<halfedge_descriptor> loop(std::size_t i) const {
     std::vector<halfedge_descriptor> result;
     for(int h : loops_[i]) result.push_back(indexed_.halfedge_of(h));
     return result;
   }
   /// Loop i as halfedge indices of `indexed_mesh()`, starting at the base vertex.
+  /// \param i a loop index, `i < size()`
+  /// \return the halfedge indices of the closed walk
   const std::vector<int>& loop_halfedge_indices(std::size_t i) const { return loops_[i]; }
   /// Loop i as an integer 1-chain over the edges of `indexed_mesh()`.
+  /// \param i a loop index, `i < size()`
+  /// \return the chain (one coefficient per edge)
   Integer_chain loop_chain(std::size_t i) const { return internal::chain_of_walk(loops_[i]); }
   /// Euclidean length of loop i (of its walk, stem included).
+  /// \param i a loop index, `i < size()`
+  /// \return the length
   double loop_length(std::size_t i) const { return lengths_[i]; }
   /// Index of the bridge edge that closes loop i (2.3.4).
+  /// \param i a loop index, `i < size()`
+  /// \return an edge index of `indexed_mesh()`
   int bridge_edge(std::size_t i) const { return bridges_[i]; }
 
   /// The package's indexed copy of the mesh the loops refer to.
+  /// \return the indexed mesh
   const internal::Indexed_mesh& indexed_mesh() const { return indexed_.mesh(); }
   /// The indexed copy with the correspondence to the input's descriptors.
+  /// \return the indexed face graph
   const internal::Indexed_face_graph<FaceGraph>& indexed_face_graph() const { return indexed_; }
 
 private:
@@ -236,6 +257,7 @@ private:
 ///   non-isolated vertex), `vertex_point_map`, `vertex_index_map`.
 /// \pre `g` is closed, connected and manifold (else `Invalid_mesh` is thrown).
 /// Complexity: O(|E| log |E|) for the trees, plus the total length of the loops.
+/// \return the basis
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Homology_basis<FaceGraph> compute_homology_basis(const FaceGraph& g,
                                                  const NamedParameters& np = parameters::default_values()) {

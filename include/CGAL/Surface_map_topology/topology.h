@@ -28,21 +28,33 @@ namespace Surface_map_topology {
 struct Topology_summary {
   std::size_t vertices = 0;          ///< vertices with at least one incident edge
   std::size_t isolated_vertices = 0; ///< vertices without incident edges (ignored)
+  /// Edges.
   std::size_t edges = 0;
+  /// Faces.
   std::size_t faces = 0;
+  /// Edges with a face on one side only.
   std::size_t boundary_edges = 0;
+  /// Boundary cycles b.
   std::size_t boundary_cycles = 0;
+  /// Connected components (isolated vertices not counted).
   std::size_t components = 0;
+  /// Vertices at which the mesh is not a manifold (surface with boundary).
   std::size_t non_manifold_vertices = 0;
+  /// Faces with more than three vertices.
   std::size_t non_triangle_faces = 0;
+  /// chi = V - E + F (isolated vertices not counted).
   long euler_characteristic = 0;
   /// Genus of an orientable connected surface, from chi = 2 - 2g - b; -1 when undefined
   /// (several components or non-manifold vertices).
   int genus = -1;
 
+  /// \return whether the mesh has no boundary edge
   bool is_closed() const { return boundary_edges == 0; }
+  /// \return whether every vertex is manifold
   bool is_manifold() const { return non_manifold_vertices == 0; }
+  /// \return whether the mesh has exactly one component
   bool is_connected() const { return components == 1; }
+  /// \return whether every face is a triangle
   bool is_triangle_mesh() const { return non_triangle_faces == 0; }
 };
 
@@ -134,6 +146,7 @@ inline void require_closed_surface(const Indexed_mesh& m, const std::string& wha
 /// \param g the mesh
 /// \param np optional named parameters: `vertex_point_map`, `vertex_index_map`.
 /// Complexity: O(|V| + |E| + |F|) expected.
+/// \return the summary
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Topology_summary analyze_topology(const FaceGraph& g, const NamedParameters& np = parameters::default_values()) {
   return internal::summarize(internal::Indexed_face_graph<FaceGraph>(g, false, np).mesh());
@@ -153,6 +166,11 @@ void require_closed_surface(const FaceGraph& g, const NamedParameters& np = para
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Genus of a closed connected orientable surface, g = (2 - chi) / 2, isolated vertices
 /// ignored. Throws `Invalid_mesh` if `g` is not closed, connected and manifold.
+/// \tparam FaceGraph a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param g the surface
+/// \param np optional named parameters: `vertex_point_map`, `vertex_index_map`
+/// \return the genus. Complexity: O(|V| + |E| + |F|) expected.
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 int genus(const FaceGraph& g, const NamedParameters& np = parameters::default_values()) {
   const internal::Indexed_face_graph<FaceGraph> indexed(g, true, np);
