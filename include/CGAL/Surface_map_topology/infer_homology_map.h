@@ -41,6 +41,9 @@ enum class Homology_objective {
   integral_matching
 };
 
+/// Name of an objective, as used by the tools and in JSON output.
+/// \param o an objective
+/// \return "field_alignment" or "integral_matching"
 inline std::string to_string(Homology_objective o) {
   return o == Homology_objective::field_alignment ? "field_alignment" : "integral_matching";
 }
@@ -49,13 +52,24 @@ inline std::string to_string(Homology_objective o) {
 /// Result of `infer_homology_map()`.
 template <class SourceMesh, class TargetMesh>
 struct Homology_inference_result {
+  /// Holds the two bases; every other member starts zero or empty.
+  /// \param a the homology basis of the source
+  /// \param b the homology basis of the target
   Homology_inference_result(Homology_basis<SourceMesh> a, Homology_basis<TargetMesh> b)
       : basis_a(std::move(a)), basis_b(std::move(b)) {}
 
+  /// Genus g of both surfaces.
   int genus = 0;
   Homology_basis<SourceMesh> basis_a; ///< homology basis of the source (loops a_i)
   Homology_basis<TargetMesh> basis_b; ///< homology basis of the target (loops b_i)
+  /// \var omega_a
+  /// Intersection form of `basis_a`.
+
   Integer_matrix omega_a, omega_b;    ///< intersection forms of the two bases
+  /// \var harmonic_b
+  /// Harmonic cohomology basis of B, dual to `basis_b` (5.4.3).
+
+  /// Harmonic cohomology basis of A, dual to `basis_a` (5.4.3).
   Harmonic_basis harmonic_a, harmonic_b;
   /// Homology map: f_*([B_A h]) = [B_B M h] (Eq. 5.4); M^T Omega_B M = Omega_A.
   Integer_matrix homology_matrix;
@@ -64,19 +78,42 @@ struct Homology_inference_result {
   /// Unconstrained real solution of the matching (the target of the integer program) and the
   /// entry-wise rounding of it, which need not be symplectic.
   Eigen::MatrixXd unconstrained;
+  /// Entry-wise rounding of `unconstrained`.
   Integer_matrix rounded;
+  /// Whether `rounded` satisfies M^T Omega_B M = Omega_A exactly.
   bool rounded_is_symplectic = false;
+  /// The objective used.
   Homology_objective objective_kind = Homology_objective::field_alignment;
+  /// \var lower_bound
+  /// Proven lower bound of the objective (the constant part left out).
+
+  /// \var gap
+  /// Relative gap between `objective` and `lower_bound`.
+
   /// Objective value of the returned matrix (without the constant part), its proven lower bound
   /// and the relative gap.
   double objective = 0, lower_bound = 0, gap = 0;
   /// "optimal", "time_limit", ... (see `Symplectic_matching_status`), "trivial" for genus 0.
   std::string status;
+  /// Nodes of the branch-and-bound of the symplectic matching.
   std::uint64_t solver_nodes = 0;
   /// Exact check of M^T Omega_B M = Omega_A on the returned matrix.
   bool symplectic = false;
   /// Edges of B where a transferred field had a modulus near 0 (5.4.5); their values are 0.
   std::size_t unreliable_edges = 0;
+  /// \var harmonic_time_s
+  /// Seconds spent on the harmonic bases.
+
+  /// \var transfer_time_s
+  /// Seconds spent transferring the fields through the map.
+
+  /// \var solve_time_s
+  /// Seconds spent in the symplectic matching.
+
+  /// \var total_time_s
+  /// Seconds in total.
+
+  /// Seconds spent computing the homology bases.
   double basis_time_s = 0, harmonic_time_s = 0, transfer_time_s = 0, solve_time_s = 0, total_time_s = 0;
 };
 
@@ -139,6 +176,7 @@ Eigen::MatrixXd loop_integrals(const Homology_basis<Mesh>& basis, const Eigen::M
 /// \throws Invalid_mesh if a mesh is not a closed triangle surface, Invalid_input if the genera
 ///   differ or the map does not fit the meshes.
 /// Complexity: two sparse factorizations, the transfer, and the integer program.
+/// \return the inferred maps, the bases, the certificate of the solver and the timings
 template <class SourceMesh, class TargetMesh, class SurfaceMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Homology_inference_result<SourceMesh, TargetMesh> infer_homology_map(const SourceMesh& mesh_a,
@@ -242,6 +280,8 @@ inline std::string json_real_matrix(const Eigen::MatrixXd& m) {
 /// cohomology_matrix, omega_a, omega_b, objective_kind, objective, lower_bound, gap, status,
 /// symplectic (the exact check), solver_nodes, unconstrained, rounded_is_symplectic,
 /// unreliable_edges, source_vertices, target_vertices and the timings (time_s is the total).
+/// \param r a result
+/// \return the JSON text (one object, no trailing newline)
 template <class SourceMesh, class TargetMesh>
 std::string to_json(const Homology_inference_result<SourceMesh, TargetMesh>& r) {
   using internal::json_number;

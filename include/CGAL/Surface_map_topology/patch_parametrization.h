@@ -78,6 +78,8 @@ struct Parametrization_options {
 /// \ingroup PkgSurfaceMapTopologyRef
 /// The regular `k`-gon inscribed in the unit circle, counterclockwise, first vertex at angle
 /// pi/2 + pi/k so that the first side is the bottom one. Precondition: `k >= 3`.
+/// \param k the number of sides
+/// \return the `k` vertices. Throws `Invalid_input` for `k < 3`.
 inline std::vector<Uv> regular_polygon(int k) {
   if(k < 3) throw Invalid_input("regular_polygon: needs at least 3 sides, got " + std::to_string(k));
   const double pi = 3.14159265358979323846;
@@ -91,6 +93,7 @@ inline std::vector<Uv> regular_polygon(int k) {
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// The unit square (0,0), (1,0), (1,1), (0,1), counterclockwise.
+/// \return the four vertices
 inline std::vector<Uv> unit_square() { return {{{0., 0.}}, {{1., 0.}}, {{1., 1.}}, {{0., 1.}}}; }
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -110,15 +113,21 @@ struct Patch_parametrization {
 
   /// Every triangle is positively oriented (exact test): with the boundary mapped onto a
   /// convex polygon this makes the piecewise-linear map a bijection onto the polygon.
+  /// \return whether every triangle has positive exact orientation
   bool is_injective() const { return inverted_faces == 0 && degenerate_faces == 0; }
   /// Number of local vertices.
+  /// \return `vertices.size()`
   int number_of_vertices() const { return static_cast<int>(vertices.size()); }
   /// Local index of the caller's vertex `v`, or -1 if `v` is not in the patch. Complexity O(1).
+  /// \param v a vertex index of the caller
+  /// \return the local index, or -1
   int local_index(int v) const {
     auto it = local_.find(v);
     return it == local_.end() ? -1 : it->second;
   }
   /// Parameter point of the caller's vertex `v`. Precondition: `v` is in the patch.
+  /// \param v a vertex index of the caller, in the patch
+  /// \return its parameter point
   const Uv& uv_of(int v) const { return uv[static_cast<std::size_t>(local_index(v))]; }
 
   /// \cond SKIP_IN_MANUAL
@@ -278,6 +287,7 @@ inline void check_convex_polygon(const std::vector<Uv>& poly) {
 /// \pre the triangles form a disk; every corner is a distinct boundary vertex.
 /// Throws `Invalid_input` naming the violated precondition, `Numerical_error` if the solve fails.
 /// Complexity: one sparse LU factorization of the interior system (near-linear for patches).
+/// \return the parametrization, with its injectivity counts
 inline Patch_parametrization parametrize_disk(const std::vector<internal::layout::Vec3>& points,
                                               const std::vector<std::array<int, 3>>& triangles,
                                               const std::vector<int>& face_ids, const std::vector<int>& corners,
@@ -401,6 +411,9 @@ inline int split_patch_chords(Layout_embedding& m) {
 /// \ingroup PkgSurfaceMapTopologyRef
 /// The landmarks (refined target vertices) of the corners of layout face `f`, in the
 /// counterclockwise order of the face starting at the source of its first halfedge.
+/// \param m a complete embedding
+/// \param f a layout face
+/// \return the refined target vertex of each corner, in face order
 inline std::vector<int> layout_face_corners(const Layout_embedding& m, int f) {
   const auto& L = m.layout().mesh;
   std::vector<int> corners;
@@ -422,6 +435,7 @@ inline std::vector<int> layout_face_corners(const Layout_embedding& m, int f) {
 /// \param polygon strictly convex, counterclockwise, one vertex per corner of `f`
 /// \param options see `parametrize_disk()`
 /// \pre `m.is_complete()`. Call `split_patch_chords()` first for an injective result.
+/// \return the parametrization of the face's patch
 inline Patch_parametrization parametrize_layout_face(const Layout_embedding& m, int f, const std::vector<Uv>& polygon,
                                                      const Parametrization_options& options = Parametrization_options()) {
   if(!m.is_complete()) throw Invalid_input("parametrize_layout_face: the embedding is not complete");
@@ -448,6 +462,7 @@ inline Patch_parametrization parametrize_layout_face(const Layout_embedding& m, 
 /// \param polygon strictly convex, counterclockwise, one vertex per corner
 /// \param options see `parametrize_disk()`
 /// \param np `vertex_point_map`, `vertex_index_map`
+/// \return the parametrization of the patch
 template <class FaceGraph, class FaceRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Patch_parametrization parametrize_patch(
     const FaceGraph& g, const FaceRange& patch_faces,
@@ -491,6 +506,7 @@ struct Patch_location {
   std::array<double, 3> weights{{0, 0, 0}};  ///< barycentric coordinates (non-negative, sum 1)
   bool inside = false;  ///< contained by the exact test (else: nearest triangle, clamped)
   /// Whether a triangle was found.
+  /// \return `triangle >= 0`
   bool is_valid() const { return triangle >= 0; }
 };
 
@@ -503,6 +519,7 @@ struct Patch_location {
 class Patch_point_locator {
 public:
   /// Builds the grid (about one triangle per cell). Complexity O(number of triangles).
+  /// \param p the parametrization (kept by pointer)
   explicit Patch_point_locator(const Patch_parametrization& p) : p_(&p) {
     lo_ = {{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()}};
     hi_ = {{-lo_[0], -lo_[1]}};
@@ -525,6 +542,8 @@ public:
   }
 
   /// Locates `q`. Complexity O(triangles per cell) when `q` is inside; O(number of triangles) otherwise.
+  /// \param q a point of the parameter domain
+  /// \return the triangle, its vertices and barycentric coordinates
   Patch_location locate(const Uv& q) const {
     using K = CGAL::Exact_predicates_inexact_constructions_kernel;
     const K::Point_2 x(q[0], q[1]);
