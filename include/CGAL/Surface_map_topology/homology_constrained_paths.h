@@ -59,6 +59,10 @@ struct Homology_constrained_path {
   std::vector<int> halfedges;
   /// Its vertices: `source`, then the target of every halfedge.
   std::vector<int> vertices;
+  /// \var target
+  /// The last vertex (equal to `source` for loops).
+
+  /// The first vertex (index in the basis' indexed mesh).
   int source = -1, target = -1;
   /// Length of the path under the edge lengths used.
   double length = 0;
@@ -69,6 +73,12 @@ struct Homology_constrained_path {
   /// those whose lifts stay within the offset box: true when no pruned state had a lower bound
   /// below the found length.
   bool certified = false;
+  /// \var expanded
+  /// States expanded by the search.
+
+  /// \var pruned
+  /// States refused by the offset box.
+
   /// Search statistics: states created, states expanded, states refused by the offset box.
   std::size_t states = 0, expanded = 0, pruned = 0;
   /// The offset bound used, -1 for none (see `Homology_constrained_path_options::max_offset`).
@@ -124,15 +134,20 @@ public:
   }
 
   /// The indexed mesh the halfedge and vertex indices refer to.
+  /// \return the indexed mesh of the basis
   const internal::Indexed_mesh& mesh() const { return basis_->indexed_mesh(); }
   /// The basis the classes refer to.
+  /// \return the basis
   const Homology_basis<FaceGraph>& basis() const { return *basis_; }
   /// Length of the edge of halfedge h under the lengths in use.
+  /// \param h a halfedge index of `mesh()`
+  /// \return the length of its edge
   double edge_length(int h) const { return length_[internal::Indexed_mesh::edge(h)]; }
 
   /// The lattice offset of a walk: sum over its halfedges of the cocycle values. For a closed
   /// walk this is its homology class in the basis (2.5.3).
   /// \param walk halfedge indices of `mesh()`
+  /// \return the 2g integer offset
   Integer_vector offset_of(const std::vector<int>& walk) const {
     Integer_vector h = Integer_vector::Zero(genus2_);
     for(int g : walk) {
@@ -145,6 +160,7 @@ public:
   /// The shortest unconstrained edge path from `from` to `to` (the default reference path).
   /// \param from first vertex
   /// \param to last vertex
+  /// \return the halfedge indices of the path, from `from` to `to`
   std::vector<int> shortest_path(int from, int to) const {
     check_vertex(from, "from");
     check_vertex(to, "to");
@@ -182,6 +198,7 @@ public:
   /// Shortest loop through `v` in class `h` (h = 0 gives the empty loop).
   /// \param v the vertex the loop starts and ends at
   /// \param h the class, 2g coefficients in the basis
+  /// \return the loop, with its certificate and statistics
   Homology_constrained_path shortest_loop(int v, const Integer_vector& h) const { return search(v, v, h, {}); }
 
   /// Shortest path from `from` to `to` whose class relative to the default reference path
@@ -189,6 +206,7 @@ public:
   /// \param from first vertex
   /// \param to last vertex
   /// \param h the class of path * reference^{-1}
+  /// \return the path, with its certificate and statistics
   Homology_constrained_path shortest_path(int from, int to, const Integer_vector& h) const {
     return search(from, to, h, from == to ? std::vector<int>() : shortest_path(from, to));
   }
@@ -198,6 +216,7 @@ public:
   /// \param to last vertex
   /// \param h the class of path * reference^{-1}
   /// \param reference a walk from `from` to `to` (halfedge indices of `mesh()`)
+  /// \return the path, with its certificate and statistics
   Homology_constrained_path shortest_path(int from, int to, const Integer_vector& h,
                                           const std::vector<int>& reference) const {
     check_vertex(from, "from");
@@ -407,6 +426,8 @@ private:
 /// \param v the vertex (index in the basis' indexed mesh)
 /// \param h 2g integer coefficients
 /// \param options offset bound, state limit, edge lengths
+/// \tparam FaceGraph the mesh type of the basis
+/// \return the loop, with its certificate and statistics
 template <class FaceGraph>
 Homology_constrained_path shortest_loop_in_homology_class(const Homology_basis<FaceGraph>& basis, int v,
                                                           const Integer_vector& h,
@@ -422,6 +443,8 @@ Homology_constrained_path shortest_loop_in_homology_class(const Homology_basis<F
 /// \param to last vertex
 /// \param h 2g integer coefficients
 /// \param options offset bound, state limit, edge lengths
+/// \tparam FaceGraph the mesh type of the basis
+/// \return the path, with its certificate and statistics
 template <class FaceGraph>
 Homology_constrained_path shortest_path_in_homology_class(const Homology_basis<FaceGraph>& basis, int from, int to,
                                                           const Integer_vector& h,
