@@ -84,6 +84,8 @@ inline Integer_matrix from_exact(const Exact_matrix& e) {
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Exact determinant of a square integer matrix (fraction-free Bareiss elimination).
 /// \pre `m` is square. Complexity: O(n^3) big-integer operations.
+/// \param m a square integer matrix
+/// \return det(m), exact
 inline Exact_integer exact_determinant(const Integer_matrix& m) {
   if(m.rows() != m.cols()) throw Invalid_input("determinant of a non-square matrix");
   const std::size_t n = static_cast<std::size_t>(m.rows());
@@ -108,12 +110,17 @@ inline Exact_integer exact_determinant(const Integer_matrix& m) {
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Whether `m` is square and `m^T == -m` (exactly).
+/// \param m an integer matrix
+/// \return whether `m` is antisymmetric
 inline bool is_antisymmetric(const Integer_matrix& m) {
   return m.rows() == m.cols() && (m + m.transpose()).isZero();
 }
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Exact product `a * b`; throws `Numerical_error` if an entry of the result exceeds 64 bits.
+/// \param a an n x k integer matrix
+/// \param b a k x m integer matrix
+/// \return `a * b`, exact. Complexity: O(n k m) with exact intermediate sums.
 inline Integer_matrix exact_product(const Integer_matrix& a, const Integer_matrix& b) {
   if(a.cols() != b.rows()) throw Invalid_input("matrix product with mismatched sizes");
   return internal::from_exact(internal::exact_product(internal::to_exact(a), internal::to_exact(b)));
@@ -123,6 +130,8 @@ inline Integer_matrix exact_product(const Integer_matrix& a, const Integer_matri
 /// Exact inverse of a unimodular integer matrix (determinant +1 or -1).
 /// Throws `Invalid_input` if `m` is not square or not unimodular.
 /// Complexity: O(n^3) big-integer operations (fraction-free Gauss-Jordan elimination).
+/// \param m a square integer matrix
+/// \return m^{-1}, an integer matrix
 inline Integer_matrix exact_inverse_unimodular(const Integer_matrix& m) {
   if(m.rows() != m.cols()) throw Invalid_input("inverse of a non-square matrix");
   const Exact_integer det = exact_determinant(m);
@@ -170,6 +179,10 @@ inline Integer_matrix exact_inverse_unimodular(const Integer_matrix& m) {
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Exact check of the symplectic constraint `M^T * omega_b * M == omega_a` (thesis Eq. 3.3/5.5)
 /// for a homology map `M` from a surface with intersection form `omega_a` to one with `omega_b`.
+/// \param M the 2g x 2g homology map
+/// \param omega_a the intersection form of the source basis
+/// \param omega_b the intersection form of the target basis
+/// \return whether the constraint holds (false for mismatched sizes). Complexity: O(g^3).
 inline bool is_symplectic(const Integer_matrix& M, const Integer_matrix& omega_a, const Integer_matrix& omega_b) {
   if(M.rows() != M.cols() || M.rows() != omega_a.rows() || M.rows() != omega_b.rows()) return false;
   const internal::Exact_matrix e = internal::to_exact(M);
@@ -181,6 +194,10 @@ inline bool is_symplectic(const Integer_matrix& M, const Integer_matrix& omega_a
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Exact check of the dual symplectic constraint `Mbar * omega_a * Mbar^T == omega_b` (thesis Eq. 5.8)
 /// for a cohomology map `Mbar`.
+/// \param Mbar the cohomology map
+/// \param omega_a the intersection form of the source basis
+/// \param omega_b the intersection form of the target basis
+/// \return whether the constraint holds (false for mismatched sizes). Complexity: O(g^3).
 inline bool is_dual_symplectic(const Integer_matrix& Mbar, const Integer_matrix& omega_a, const Integer_matrix& omega_b) {
   if(Mbar.rows() != Mbar.cols() || Mbar.rows() != omega_a.rows() || Mbar.rows() != omega_b.rows()) return false;
   const internal::Exact_matrix e = internal::to_exact(Mbar);
@@ -191,6 +208,8 @@ inline bool is_dual_symplectic(const Integer_matrix& Mbar, const Integer_matrix&
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// The standard symplectic form J = [[0, I], [-I, 0]] of genus g (2g x 2g).
+/// \param g the genus
+/// \return J, 2g x 2g
 inline Integer_matrix standard_symplectic_form(int g) {
   Integer_matrix J = Integer_matrix::Zero(2 * g, 2 * g);
   for(int i = 0; i < g; ++i) {
@@ -206,6 +225,11 @@ inline Integer_matrix standard_symplectic_form(int g) {
 /// entries at most `max_entry` in absolute value (a step that would exceed it is skipped).
 /// For tests and benchmarks; deterministic for a given generator state.
 /// \tparam Random a uniform random bit generator such as std::mt19937_64
+/// \param omega an antisymmetric unimodular intersection form
+/// \param steps the number of transvections
+/// \param max_entry the largest absolute value of an entry
+/// \param rng the generator
+/// \return an integer matrix M with M^T omega M == omega
 template <class Random>
 Integer_matrix random_symplectic_matrix(const Integer_matrix& omega, int steps, std::int64_t max_entry, Random& rng) {
   const int n = static_cast<int>(omega.rows());
@@ -231,6 +255,8 @@ Integer_matrix random_symplectic_matrix(const Integer_matrix& omega, int steps, 
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Writes the matrix as a JSON array of rows.
+/// \param m an integer matrix
+/// \return the JSON text, for example `[[0,1],[-1,0]]`
 inline std::string to_json(const Integer_matrix& m) {
   std::ostringstream s;
   s << "[";

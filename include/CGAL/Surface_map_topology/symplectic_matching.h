@@ -50,6 +50,8 @@ enum class Symplectic_matching_status {
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Name of a status, for messages and JSON output.
+/// \param s a status
+/// \return its name, for example "optimal"
 inline std::string to_string(Symplectic_matching_status s) {
   switch(s) {
   case Symplectic_matching_status::optimal: return "optimal";
@@ -88,6 +90,7 @@ struct Symplectic_matching_parameters {
 /// Result of `solve_symplectic_matching()`. Every returned matrix has been checked exactly
 /// with `is_dual_symplectic()`; a matrix that fails the check is never returned.
 struct Symplectic_matching_result {
+  /// How the search ended (see `Symplectic_matching_status`).
   Symplectic_matching_status status = Symplectic_matching_status::no_solution_found;
   /// Best cohomology matrix found (0 x 0 if none); satisfies `Mbar * omega_a * Mbar^T == omega_b`.
   Integer_matrix Mbar;
@@ -103,16 +106,20 @@ struct Symplectic_matching_result {
   double time_s = 0.0;
   /// Entry-wise rounding of the target, and whether it already satisfies the constraint.
   Integer_matrix rounded;
+  /// Whether `rounded` satisfies the constraint exactly.
   bool rounded_is_symplectic = false;
   /// Unconstrained integer optimum (closest lattice vector per column; equals `rounded` when G = I),
   /// its objective (the root lower bound) and whether it already satisfies the constraint.
   Integer_matrix unconstrained;
+  /// Objective of `unconstrained`: the root lower bound.
   double unconstrained_objective = std::numeric_limits<double>::infinity();
+  /// Whether `unconstrained` satisfies the constraint exactly.
   bool unconstrained_is_symplectic = false;
   /// True iff `Mbar` is non-empty and passed the exact check `is_dual_symplectic`.
   bool symplectic_verified = false;
   /// Number of search rounds (see the user manual) and candidate vectors generated.
   int rounds = 0;
+  /// Candidate column vectors generated.
   std::size_t candidates = 0;
 };
 
@@ -1107,6 +1114,10 @@ inline Integer_matrix round_matrix(const Eigen::MatrixXd& T) {
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Objective `sum_j (m_j - t_j)^T gram (m_j - t_j)` of an integer matrix (columns m_j) against
 /// a target (columns t_j).
+/// \param gram the Gram matrix G, n x n
+/// \param target the target T, n x n
+/// \param Mbar an n x n integer matrix
+/// \return the objective (without any constant part). Complexity: O(n^3).
 inline double symplectic_matching_objective(const Eigen::MatrixXd& gram, const Eigen::MatrixXd& target,
                                             const Integer_matrix& Mbar) {
   if(gram.rows() != gram.cols() || target.rows() != gram.rows() || Mbar.rows() != target.rows() ||
@@ -1122,6 +1133,7 @@ inline double symplectic_matching_objective(const Eigen::MatrixXd& gram, const E
 /// \param cohomology_basis `B^B`, |E| x 2g, the harmonic cohomology basis of surface B (5.4.3)
 /// \param mapped_cocycles `F`, |E| x 2g, the transferred cocycles of surface A (5.4.5)
 /// \param weights per-edge weights W (diagonal), empty for W = I
+/// \return the reduced problem (G, T and the constant part)
 inline Symplectic_matching_problem field_alignment_problem(const Eigen::MatrixXd& cohomology_basis,
                                                            const Eigen::MatrixXd& mapped_cocycles,
                                                            const Eigen::VectorXd& weights = Eigen::VectorXd()) {
@@ -1154,6 +1166,8 @@ inline Symplectic_matching_problem field_alignment_problem(const Eigen::MatrixXd
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Reduced form of the integral-matching problem (thesis Eq. 5.15): `G = I`, `T = B_B f(B^A)`,
 /// the real matrix of cycle integrals of the mapped cocycles (Eq. 5.14).
+/// \param integrals the n x n matrix of cycle integrals
+/// \return the reduced problem (G = I, T = integrals, constant 0)
 inline Symplectic_matching_problem integral_matching_problem(const Eigen::MatrixXd& integrals) {
   Symplectic_matching_problem p;
   p.gram = Eigen::MatrixXd::Identity(integrals.rows(), integrals.rows());
@@ -1175,6 +1189,7 @@ inline Symplectic_matching_problem integral_matching_problem(const Eigen::Matrix
 /// \param params time, node and candidate limits, gap tolerances, verbosity
 /// \throws Invalid_input for size mismatches, non-finite entries, a non-symmetric or non positive
 ///   definite Gram matrix, non-antisymmetric or non-unimodular forms.
+/// \return the best matrix found, with its certificate (bound, gap, status, node count)
 inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixXd& gram,
                                                             const Eigen::MatrixXd& target,
                                                             const Integer_matrix& omega_a,
@@ -1336,6 +1351,11 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Same as above for a problem in reduced form (see `field_alignment_problem()`,
 /// `integral_matching_problem()`). The reported objective and bound exclude `problem.constant`.
+/// \param problem the reduced problem
+/// \param omega_a the intersection form of the source basis
+/// \param omega_b the intersection form of the target basis
+/// \param params the limits and tolerances
+/// \return the result, as for the other overload
 inline Symplectic_matching_result solve_symplectic_matching(const Symplectic_matching_problem& problem,
                                                             const Integer_matrix& omega_a,
                                                             const Integer_matrix& omega_b,
@@ -1346,6 +1366,8 @@ inline Symplectic_matching_result solve_symplectic_matching(const Symplectic_mat
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// One-line JSON summary of a result (status, objective, bound, gap, nodes, time, matrix).
+/// \param r a result
+/// \return the JSON text (one object)
 inline std::string to_json(const Symplectic_matching_result& r) {
   std::ostringstream s;
   s << std::setprecision(17);

@@ -27,10 +27,14 @@ namespace Surface_map_topology {
 /// Verdict of `validate_embedding()`: `valid` and the list of violations found (each naming
 /// the layout element and the target element concerned).
 struct Embedding_validation {
+  /// Whether no violation was found.
   bool valid = true;
   bool complete = false;        ///< every layout edge has a path
   int patches_checked = 0;      ///< layout faces verified to map to disk patches
+  /// The violations, each naming the elements concerned (at most 50 are kept).
   std::vector<std::string> errors;
+  /// Records a violation: clears `valid` and keeps the message (the first 50 only).
+  /// \param s the message
   void fail(const std::string& s) {
     valid = false;
     if(errors.size() < 50) errors.push_back(s);
@@ -48,6 +52,11 @@ struct Embedding_validation {
 /// disk (Euler characteristic V - E + F = 1 of the open cell) lying to the left of all boundary
 /// paths of its face. The refined triangles are checked to be non-degenerate with exact
 /// predicates (Epick), so the combinatorial verdict corresponds to a geometric one.
+/// \param mesh the refined target
+/// \param layout the layout
+/// \param landmarks the target vertex of every layout vertex
+/// \param paths per layout edge, the target vertices of its path (empty if not embedded)
+/// \return the verdict. Complexity: O(size of the refined mesh + total path length).
 inline Embedding_validation validate_embedding(const internal::layout::Halfedge_mesh& mesh,
                                                const internal::layout::Layout_data& layout,
                                                const std::vector<int>& landmarks,
@@ -213,6 +222,8 @@ inline Embedding_validation validate_embedding(const internal::layout::Halfedge_
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Validates `M` from its refined mesh, landmarks and vertex paths only.
+/// \param M the embedding
+/// \return the verdict (see the other overload)
 inline Embedding_validation validate_embedding(const Layout_embedding& M) {
   return validate_embedding(M.mesh(), M.layout(), M.landmarks(), M.paths());
 }
@@ -236,17 +247,31 @@ struct Surface_point {
   double r = 0;          ///< barycentric coordinate of face corner 2 (IN_FACE only)
 
   /// The vertex `v`.
+  /// \param v a vertex index
+  /// \return the point
   static Surface_point vertex(int v) { return Surface_point{ON_VERTEX, v, -1, 0, 0}; }
   /// The point (1 - t) p(u) + t p(v) of the edge between `u` and `v` (stored with a < b).
+  /// \param u an edge vertex
+  /// \param v the other edge vertex
+  /// \param t the parameter, 0 < t < 1
+  /// \return the point
   static Surface_point edge(int u, int v, double t) {
     return u < v ? Surface_point{ON_EDGE, u, v, t, 0} : Surface_point{ON_EDGE, v, u, 1 - t, 0};
   }
   /// The point of face `f` with barycentric coordinates (1 - b1 - b2, b1, b2); corner 0 of a
   /// face is the source of its first halfedge, corners 1 and 2 follow counterclockwise.
+  /// \param f a face index
+  /// \param b1 the barycentric coordinate of corner 1
+  /// \param b2 the barycentric coordinate of corner 2
+  /// \return the point
   static Surface_point face(int f, double b1, double b2) { return Surface_point{IN_FACE, f, -1, b1, b2}; }
   /// Same type, elements and coordinates.
+  /// \param o another point
+  /// \return whether all fields are equal (exact comparison)
   bool operator==(const Surface_point& o) const { return type == o.type && a == o.a && b == o.b && s == o.s && r == o.r; }
   /// Negation of `operator==`.
+  /// \param o another point
+  /// \return whether some field differs
   bool operator!=(const Surface_point& o) const { return !(*this == o); }
 };
 
