@@ -23,6 +23,8 @@ namespace CGAL {
 namespace Surface_map_topology {
 
 /// \ingroup PkgSurfaceMapTopologyRef
+/// The greedy layout embedding methods compared with the branch-and-bound in thesis 4.5.1:
+/// each inserts one candidate path p(M, e) per round, chosen by its own rule.
 enum class Greedy_method {
   shortest_first,  ///< always the shortest candidate; edges closing a cycle wait for a spanning tree
   praun,           ///< [PSS01]: spanning tree first, swirl detection, vertex-repulsive tracing, final geodesic retrace
@@ -30,6 +32,10 @@ enum class Greedy_method {
   schreiner        ///< [SAPH04]: extremal vertices first, swirl detection, spanning tree first
 };
 
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Name of a method, as used by the tools.
+/// \param m a method
+/// \return "greedy", "praun", "kraevoy" or "schreiner"
 inline const char* greedy_method_name(Greedy_method m) {
   switch(m) {
     case Greedy_method::shortest_first: return "greedy";
@@ -41,6 +47,7 @@ inline const char* greedy_method_name(Greedy_method m) {
 }
 
 /// \ingroup PkgSurfaceMapTopologyRef
+/// Limits and tracing options of `greedy_embedding()`.
 struct Greedy_settings {
   double time_limit = std::numeric_limits<double>::infinity();  ///< seconds
   double repulsion_strength = 4.0;  ///< Praun's metric: weight 1 + strength * r (see Path_metric)
@@ -51,9 +58,13 @@ struct Greedy_settings {
 /// Outcome of a greedy method. `success == false` is a reported failure (dead end or time
 /// limit), described in `status`; `embedding` then holds the partial embedding reached.
 struct Greedy_result {
+  /// The method that ran.
   Greedy_method method = Greedy_method::shortest_first;
+  /// Whether every layout edge was embedded.
   bool success = false;
+  /// "ok", or why the method stopped (dead end, time limit).
   std::string status;
+  /// The embedding reached (complete when `success`).
   Layout_embedding embedding;
   double cost = std::numeric_limits<double>::infinity();  ///< total Euclidean length if success
   int postponed_swirls = 0;  ///< candidate insertions delayed by swirl detection
@@ -61,6 +72,7 @@ struct Greedy_result {
   int refused_blocking = 0;  ///< Kraevoy: insertions refused because they would block a path
   /// Non-empty when the result has caveats, e.g. a target of genus > 0 (thesis 4.6.1).
   std::string warning;
+  /// Seconds spent.
   double time_s = 0;
 };
 
@@ -220,6 +232,8 @@ inline std::vector<double> landmark_eccentricity(const Layout_embedding& M) {
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Number of embedded edges whose path fails the swirl test of [PSS01] (see
 /// `internal::layout::path_swirls`): a measure of swirls in a result, comparable across methods.
+/// \param M an embedding
+/// \return the number of swirling paths. Complexity: linear in the total path length.
 inline int count_swirls(const Layout_embedding& M) {
   int n = 0;
   for(int e = 0; e < M.number_of_layout_edges(); ++e)
@@ -231,6 +245,11 @@ inline int count_swirls(const Layout_embedding& M) {
 /// Runs one greedy method from the (usually empty) embedding `start`. Each round traces a
 /// candidate path p(M, e) for every unembedded edge (4.3.2), then inserts one according to the
 /// method's rule; ties go to the smaller layout edge index, so results are deterministic.
+/// \param start the starting embedding (its paths are kept)
+/// \param method the greedy method
+/// \param settings the time limit, Praun's repulsion strength and the path model
+/// \return the result (a failure is reported, not thrown). Complexity: one candidate search
+/// per unembedded edge per round, with as many rounds as layout edges.
 inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_method method,
                                       const Greedy_settings& settings = Greedy_settings()) {
   using namespace internal::layout;
