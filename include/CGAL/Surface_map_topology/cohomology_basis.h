@@ -41,6 +41,9 @@ using Integer_cochains = Eigen::Matrix<long, Eigen::Dynamic, Eigen::Dynamic>;
 /// They are A = Xi * Omega^{-1}, where the columns of Xi are the Poincare duals of the loops
 /// (see intersection_form.h): int_{b_i} xi_k = omega(b_i, b_k), so int_{b_i} a^j = delta_ij.
 /// Complexity: O(g * (|E| + total loop length)).
+/// \tparam FaceGraph the mesh type of the basis
+/// \param basis a homology basis
+/// \return |E| x 2g integers, column j the cocycle a^j
 template <class FaceGraph>
 Integer_cochains combinatorial_cohomology_basis(const Homology_basis<FaceGraph>& basis) {
   const internal::Indexed_mesh& m = basis.indexed_mesh();
@@ -74,8 +77,15 @@ struct Harmonic_basis {
   std::size_t degenerate_triangles = 0;
   /// Length added to every edge by the intrinsic mollification (0 if none was needed).
   double mollification = 0;
+  /// \var factorization_time_s
+  /// Seconds spent in the factorization.
+
+  /// \var solve_time_s
+  /// Seconds spent in the 2g solves.
+
   /// Seconds spent on weights and assembly, on the factorization, and on the solves.
   double assembly_time_s = 0, factorization_time_s = 0, solve_time_s = 0;
+  /// \return the sum of the three times, in seconds
   double total_time_s() const { return assembly_time_s + factorization_time_s + solve_time_s; }
 };
 
@@ -183,6 +193,10 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
 /// (one vertex pinned) and 2g solves; h^j = a^j + d phi^j keeps the periods exactly.
 /// \pre the mesh of `basis` is a closed triangle surface (else `Invalid_mesh`).
 /// Complexity: one sparse factorization plus 2g solves.
+/// \tparam FaceGraph the mesh type of the basis
+/// \param basis a homology basis of a closed triangle surface
+/// \return the forms with their residuals and timings. Throws `Numerical_error` if the
+/// factorization fails.
 template <class FaceGraph>
 Harmonic_basis harmonic_cohomology_basis(const Homology_basis<FaceGraph>& basis) {
   const internal::Indexed_mesh& m = basis.indexed_mesh();

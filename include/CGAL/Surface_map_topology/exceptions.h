@@ -16,6 +16,8 @@ namespace Surface_map_topology {
 /// Base class of all errors thrown by the package.
 class Error : public std::runtime_error {
 public:
+  /// An error with the given message.
+  /// \param what the message
   explicit Error(const std::string& what) : std::runtime_error(what) {}
 };
 
@@ -24,6 +26,8 @@ public:
 /// indices out of range, non-finite coordinates...).
 class Invalid_input : public Error {
 public:
+  /// An error with the given message.
+  /// \param what the message, naming the offending element
   explicit Invalid_input(const std::string& what) : Error(what) {}
 };
 
@@ -32,6 +36,8 @@ public:
 /// connected, triangulated).
 class Invalid_mesh : public Invalid_input {
 public:
+  /// An error with the given message.
+  /// \param what the message, naming the vertex, edge or face concerned
   explicit Invalid_mesh(const std::string& what) : Invalid_input(what) {}
 };
 
@@ -40,6 +46,8 @@ public:
 /// and, where it applies, the line.
 class File_error : public Invalid_input {
 public:
+  /// An error with the given message.
+  /// \param what the message, naming the file (and line)
   explicit File_error(const std::string& what) : Invalid_input(what) {}
 };
 
@@ -47,6 +55,8 @@ public:
 /// A numerical computation failed (for example a factorization of a singular system).
 class Numerical_error : public Error {
 public:
+  /// An error with the given message.
+  /// \param what the message
   explicit Numerical_error(const std::string& what) : Error(what) {}
 };
 

@@ -101,6 +101,7 @@ inline void require_face_field(const Indexed_mesh& m, const Face_vector_field& f
 /// \param field one vector per face of `m`
 /// \throws Invalid_input if the size differs from the number of faces or a vector is not finite.
 /// Complexity: O(|F|).
+/// \return the tangential field
 inline Face_vector_field tangential_part(const internal::Indexed_mesh& m, const Face_vector_field& field) {
   internal::face_field::require_face_field(m, field, "tangential_part");
   Face_vector_field out(field.size());
@@ -121,6 +122,7 @@ inline Face_vector_field tangential_part(const internal::Indexed_mesh& m, const 
 /// \param form one value per edge, along the edge's reference halfedge 2e
 /// \pre `form.size() == m.num_edges()` (else `Invalid_input`).
 /// Complexity: O(|F|).
+/// \return one vector per face of `m`
 inline Face_vector_field face_vectors_of_one_form(const internal::Indexed_mesh& m, const Eigen::VectorXd& form) {
   using namespace internal::face_field;
   using internal::Indexed_mesh;
@@ -162,6 +164,7 @@ inline Face_vector_field face_vectors_of_one_form(const internal::Indexed_mesh& 
 /// \param field one vector per face of `m`
 /// \throws Invalid_input if the size differs from the number of faces or a vector is not finite.
 /// Complexity: O(|E|).
+/// \return one value per edge of `m`, along its reference halfedge 2e
 inline Eigen::VectorXd one_form_of_face_vectors(const internal::Indexed_mesh& m, const Face_vector_field& field) {
   using namespace internal::face_field;
   using internal::Indexed_mesh;
@@ -184,6 +187,10 @@ inline Eigen::VectorXd one_form_of_face_vectors(const internal::Indexed_mesh& m,
 /// halfedge h contributes X . (target - source) with X the vector of the face on its left,
 /// face(h). For the face vectors of a closed 1-form this is the form's integral (its period).
 /// Complexity: O(|walk|).
+/// \param m the indexed mesh the field lives on
+/// \param field one vector per face of `m`
+/// \param walk halfedge indices of `m`
+/// \return the integral
 inline double integrate_face_field(const internal::Indexed_mesh& m, const Face_vector_field& field, const std::vector<int>& walk) {
   double sum = 0;
   for(int h : walk) sum += internal::face_field::dot3(field[m.face(h)], internal::face_field::halfedge_vector(m, h));
@@ -195,6 +202,9 @@ inline double integrate_face_field(const internal::Indexed_mesh& m, const Face_v
 /// common edge, max_e |X_f . e - X_g . e|: zero exactly when the field is the face form of a
 /// closed edge 1-form (tangential continuity is discrete closedness, thesis 2.5).
 /// Complexity: O(|E|).
+/// \param m the indexed mesh the field lives on
+/// \param field one vector per face of `m`
+/// \return the largest jump over the interior edges
 inline double tangential_jump(const internal::Indexed_mesh& m, const Face_vector_field& field) {
   using namespace internal::face_field;
   using internal::Indexed_mesh;
@@ -216,6 +226,7 @@ inline double tangential_jump(const internal::Indexed_mesh& m, const Face_vector
 /// \param m the indexed mesh, \param field one vector per face, \param angles one angle per face
 /// \throws Invalid_input if a size differs from the number of faces.
 /// Complexity: O(|F|).
+/// \return the rotated field
 inline Face_vector_field rotate_face_vectors(const internal::Indexed_mesh& m, const Face_vector_field& field,
                                              const std::vector<double>& angles) {
   using namespace internal::face_field;

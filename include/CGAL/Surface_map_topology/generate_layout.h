@@ -72,6 +72,7 @@ namespace parameters {
 /// chain (`collapse_priority(p).vertex_point_map(vpm)`); it is declared here rather than in
 /// parameters.h because only layout generation reads it.
 /// \param p the priority
+/// \return the named parameter pack
 inline Named_parameters<Collapse_priority, internal_np::collapse_priority_t> collapse_priority(Collapse_priority p) {
   return Named_parameters<Collapse_priority, internal_np::collapse_priority_t>(p);
 }
@@ -82,6 +83,8 @@ inline Named_parameters<Collapse_priority, internal_np::collapse_priority_t> col
 /// collapse of a non-landmark vertex passes the link condition and the normal test.
 class Decimation_stuck : public Error {
 public:
+  /// An error with the given message.
+  /// \param what the message, naming the vertices left
   explicit Decimation_stuck(const std::string& what) : Error(what) {}
 };
 
@@ -123,8 +126,10 @@ struct Generated_layout {
   std::size_t unchecked_flips = 0;
 
   /// Number of layout vertices (= number of landmarks).
+  /// \return the number of layout vertices
   std::size_t number_of_vertices() const { return points.size(); }
   /// Number of layout faces (2k - 4 for k landmarks on a sphere).
+  /// \return the number of layout faces
   std::size_t number_of_faces() const { return triangles.size(); }
 };
 
@@ -705,6 +710,7 @@ std::vector<std::size_t> random_walk_landmarks(const TriangleMesh& mesh, const s
 /// \param np optional: `vertex_point_map` of `out`
 /// \pre `out` is empty (else `Invalid_input`).
 /// Complexity: O(k) for k layout vertices.
+/// \return the vertex descriptors of `out`, in layout order
 template <class TriangleMesh, class PolygonMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>
 copy_layout_to_face_graph(const Generated_layout<TriangleMesh>& layout, PolygonMesh& out,

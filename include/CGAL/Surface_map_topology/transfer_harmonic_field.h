@@ -100,6 +100,7 @@ inline double relative_divergence(const Indexed_mesh& m, const std::vector<doubl
 /// \param coefficients c, one per basis loop of A
 /// \throws Invalid_input if Mbar is not square of the size of c.
 /// Complexity: O(g^2).
+/// \return Mbar c, the coefficients on B
 inline Eigen::VectorXd transfer_cohomology_coefficients(const Integer_matrix& cohomology_matrix, const Eigen::VectorXd& coefficients) {
   internal::require_square_action(cohomology_matrix, coefficients.size(), "transfer_cohomology_coefficients");
   return cohomology_matrix.cast<double>() * coefficients;
@@ -112,6 +113,7 @@ inline Eigen::VectorXd transfer_cohomology_coefficients(const Integer_matrix& co
 /// \param h integer coefficients in A's cohomology basis
 /// \throws Invalid_input if the sizes differ, `Numerical_error` if an entry overflows 64 bits.
 /// Complexity: O(g^2) big-integer operations.
+/// \return Mbar h, exact
 inline Integer_vector transfer_cohomology_class(const Integer_matrix& cohomology_matrix, const Integer_vector& h) {
   internal::require_square_action(cohomology_matrix, h.size(), "transfer_cohomology_class");
   const Integer_matrix column = h;
@@ -129,6 +131,7 @@ inline Integer_vector transfer_cohomology_class(const Integer_matrix& cohomology
 /// \throws Invalid_input if the number of coefficients is not 2g or `harmonic` does not belong
 ///   to a mesh with as many edges as the basis' mesh.
 /// Complexity: O(g |E| + total loop length).
+/// \return the field, with its edge values and face vectors
 template <class FaceGraph>
 Harmonic_field harmonic_field(const Homology_basis<FaceGraph>& basis, const Harmonic_basis& harmonic,
                               const Eigen::VectorXd& coefficients) {
@@ -174,6 +177,7 @@ Harmonic_field harmonic_field(const Homology_basis<FaceGraph>& basis, const Harm
 /// \throws Invalid_input for a field of the wrong size or with non-finite vectors,
 ///   `Numerical_error` if the Gram matrix is singular.
 /// Complexity: O(g^2 |E|).
+/// \return the 2g coefficients c of the harmonic part
 template <class FaceGraph>
 Eigen::VectorXd harmonic_coefficients_of_field(const Homology_basis<FaceGraph>& basis, const Harmonic_basis& harmonic,
                                                const Face_vector_field& field) {
@@ -204,6 +208,7 @@ struct Harmonic_field_transfer {
 /// \param coefficients c, one per basis loop of A
 /// \throws Invalid_input if the result carries no valid homology map or c has the wrong size.
 /// Complexity: O(g |E_A| + g |E_B| + g^2).
+/// \return the field on A and its transfer to B
 template <class SourceMesh, class TargetMesh>
 Harmonic_field_transfer transfer_harmonic_field(const Homology_inference_result<SourceMesh, TargetMesh>& r,
                                                 const Eigen::VectorXd& coefficients) {

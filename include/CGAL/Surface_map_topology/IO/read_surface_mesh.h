@@ -34,7 +34,9 @@ namespace IO {
 /// \ingroup PkgSurfaceMapTopologyIO
 /// A polygon soup as read from a file: points and polygons given by 0-based point indices.
 struct Polygon_soup {
+  /// The point coordinates.
   std::vector<std::array<double, 3>> points;
+  /// The polygons, as 0-based point indices.
   std::vector<std::vector<int>> polygons;
 };
 
@@ -233,6 +235,8 @@ void rewrite_point_exactly(Graph&, typename boost::graph_traits<Graph>::vertex_d
 /// \ingroup PkgSurfaceMapTopologyIO
 /// Reads a polygon soup from an OFF, OBJ, PLY or STL file. Throws `File_error` naming the file
 /// (and the line, for OFF and OBJ) when it is missing, empty or malformed.
+/// \param path the mesh file; the format is chosen by the extension
+/// \return the soup, in file order
 inline Polygon_soup read_polygon_soup(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if(!in) throw File_error(path + ": cannot open file");
@@ -248,6 +252,9 @@ inline Polygon_soup read_polygon_soup(const std::string& path) {
 /// Checks a polygon soup: finite coordinates, indices in range, no degenerate face, every edge
 /// used at most twice and in opposite directions, manifold vertices. Throws `Invalid_mesh`
 /// naming the file, the face, the vertex or the edge. Returns the indexed mesh of the soup.
+/// \param soup the soup
+/// \param path the file name used in the messages
+/// \return the indexed mesh, vertices in soup order
 inline Surface_map_topology::internal::Indexed_mesh check_polygon_soup(const Polygon_soup& soup,
                                                                        const std::string& path) {
   auto m = Surface_map_topology::internal::build_indexed_mesh(soup.points, soup.polygons, false, path + ": ");
