@@ -40,13 +40,16 @@ public:
   /// @{
 
   /// Number of vertices of A: the row count of the fields `transfer()` accepts.
+  /// \return |V_A|
   std::size_t number_of_source_vertices() const;
 
   /// Number of vertices of B: the row count of the fields `transfer()` returns.
+  /// \return |V_B|
   std::size_t number_of_target_vertices() const;
 
   /// A one-line description for logs and tool output, for example
   /// "vertex-to-point map (11482 -> 11472 vertices, 8449 mapped)".
+  /// \return the description
   std::string description() const;
 
   /// @}
@@ -59,12 +62,17 @@ public:
   /// The values are not normalized. Throws `CGAL::Surface_map_topology::Invalid_input` when
   /// the row count is wrong, the fields are not finite or the map cannot transfer anything
   /// (for example, no vertex is mapped).
+  /// \param z_on_a the fields on A, one row per vertex of A, one column per field
+  /// \return the fields on B, one row per vertex of B, one column per field
   CGAL::Surface_map_topology::Periodic_fields transfer(const CGAL::Surface_map_topology::Periodic_fields& z_on_a) const;
 
   /// Same as above, and fills `stats` with what the transfer did: sample counts, target
   /// vertices no sample reaches, the moduli of the result (minimum, mean, maximum, and the
   /// number of weak vertices below the threshold of `Interpolation_options::weak_modulus`),
   /// the fit residual and timings.
+  /// \param z_on_a the fields on A, one row per vertex of A, one column per field
+  /// \param stats overwritten with the statistics of this transfer
+  /// \return the fields on B, one row per vertex of B, one column per field
   CGAL::Surface_map_topology::Periodic_fields transfer(const CGAL::Surface_map_topology::Periodic_fields& z_on_a,
                                                        CGAL::Surface_map_topology::Transfer_statistics& stats) const;
 

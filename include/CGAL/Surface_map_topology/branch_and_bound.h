@@ -189,6 +189,18 @@ struct Branch_and_bound_result {
   double peak_memory_mb = 0;         ///< largest size of the search's own data
   int threads = 1;                   ///< threads used
   Path_model path_model = Path_model::original_midpoints;  ///< path model of the search
+  /// \var time_insert_s
+  /// Seconds spent inserting child paths.
+
+  /// \var time_candidates_s
+  /// Seconds spent tracing candidate paths.
+
+  /// \var time_conflicts_s
+  /// Seconds spent computing conflicts.
+
+  /// \var time_closure_s
+  /// Seconds spent completing conflict-free states.
+
   /// Seconds spent in the parts of the search (profile): rebuilding states, inserting child
   /// paths, tracing candidate paths, conflicts, completing conflict-free states.
   double time_rebuild_s = 0, time_insert_s = 0, time_candidates_s = 0, time_conflicts_s = 0, time_closure_s = 0;
@@ -323,6 +335,7 @@ private:
 ///
 /// \param start the embedding to complete (all landmarks, usually no edges yet)
 /// \param settings time limit, gap, switches, threads, memory cap and progress output
+/// \return the best embedding found, with its certificate (bound, gap, status) and search statistics
 inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding& start,
                                                           const Branch_and_bound_settings& settings = Branch_and_bound_settings()) {
   using namespace internal::layout;

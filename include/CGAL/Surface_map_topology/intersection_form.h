@@ -121,6 +121,10 @@ inline std::vector<std::vector<int>> closed_walks_of_cycle(const Indexed_mesh& m
 /// of the indexed mesh `m` (thesis 2.4.4): +1 for each crossing of c from the left of d to its
 /// right, -1 for the other direction, halves where the walks merge or diverge.
 /// Complexity: O(sum of the vertex degrees along d + |c|).
+/// \param m the indexed mesh
+/// \param c a closed walk (halfedge indices of `m`)
+/// \param d a closed walk (halfedge indices of `m`)
+/// \return omega(c, d)
 inline long intersection_number(const internal::Indexed_mesh& m, const std::vector<int>& c, const std::vector<int>& d) {
   internal::require_closed_walk(m, c, "first cycle");
   internal::require_closed_walk(m, d, "second cycle");
@@ -130,6 +134,10 @@ inline long intersection_number(const internal::Indexed_mesh& m, const std::vect
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Algebraic intersection number of two integer 1-cycles over the edges of `m`.
 /// Throws `Invalid_input` if one of the chains is not a cycle.
+/// \param m the indexed mesh
+/// \param c a 1-cycle (one coefficient per edge of `m`)
+/// \param d a 1-cycle (one coefficient per edge of `m`)
+/// \return omega(c, d)
 inline long intersection_number(const internal::Indexed_mesh& m, const Integer_chain& c, const Integer_chain& d) {
   internal::closed_walks_of_cycle(m, c); // validates c
   long sum = 0;
@@ -142,6 +150,9 @@ inline long intersection_number(const internal::Indexed_mesh& m, const Integer_c
 /// The intersection form Omega of a homology basis: (Omega)_ij = omega(b_i, b_j) (2.4.4).
 /// It is verified exactly: antisymmetric with determinant 1 (else `Numerical_error`, which
 /// would indicate a bug, since a basis of loops always has a unimodular form).
+/// \tparam FaceGraph the mesh type of the basis
+/// \param basis a homology basis
+/// \return the 2g x 2g integer matrix Omega. Complexity: O(g^2) intersection numbers of the loops.
 template <class FaceGraph>
 Integer_matrix intersection_form(const Homology_basis<FaceGraph>& basis) {
   const internal::Indexed_mesh& m = basis.indexed_mesh();

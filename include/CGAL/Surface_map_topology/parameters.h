@@ -49,6 +49,7 @@ CGAL_SMT_PARAMETER_LIST(CGAL_SMT_DECLARE_TAG)
 /// package reads, as chainable member functions.
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
+  /// The CGAL parameter pack this pack extends.
   using Cgal_parameters = CGAL::Named_function_parameters<T, Tag, Base>;
   using Cgal_parameters::Cgal_parameters;
 
@@ -79,6 +80,7 @@ using Default_named_parameters = CGAL::parameters::Default_named_parameters;
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// The empty parameter pack.
+/// \return `CGAL::parameters::default_values()`
 inline CGAL::parameters::Default_named_parameters default_values() { return CGAL::parameters::default_values(); }
 
 #define CGAL_SMT_FREE(TAG, NAME)                                                                     \

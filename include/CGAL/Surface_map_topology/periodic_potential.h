@@ -37,6 +37,10 @@ struct Decoded_cocycles {
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Integrates edge 1-forms (rows = edges, along halfedge 2e) to vertex potentials along a
 /// breadth-first spanning tree from `root`; phi(root) = 0. Isolated vertices get 0.
+/// \param m the indexed mesh
+/// \param forms one row per edge of `m`, one column per form
+/// \param root the vertex where the potentials are 0
+/// \return one row per vertex of `m`, one column per form. Complexity: O((|V| + |E|) columns).
 inline Eigen::MatrixXd integrate_potentials(const internal::Indexed_mesh& m, const Eigen::MatrixXd& forms, int root) {
   if(forms.rows() != m.num_edges()) {
     std::ostringstream s;
@@ -74,6 +78,10 @@ inline Eigen::MatrixXd integrate_potentials(const internal::Indexed_mesh& m, con
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Periodic encoding z^j = exp(2 pi i phi^j) of integral cocycles (5.4.4).
+/// \param m the indexed mesh
+/// \param cocycles one row per edge of `m`, one column per cocycle (integral periods)
+/// \param root the vertex where the potentials are 0
+/// \return z, one row per vertex, one column per cocycle; |z| = 1
 inline Periodic_fields encode_periodic(const internal::Indexed_mesh& m, const Eigen::MatrixXd& cocycles, int root) {
   const Eigen::MatrixXd phi = integrate_potentials(m, cocycles, root);
   Periodic_fields z(phi.rows(), phi.cols());
@@ -86,6 +94,10 @@ inline Periodic_fields encode_periodic(const internal::Indexed_mesh& m, const Ei
 /// Decodes periodic fields into 1-forms by the smallest angle difference on each edge (5.12).
 /// Where |z| falls below `min_modulus` at an endpoint (which interpolated fields can do), the
 /// angle carries no information: the edge value is set to 0 and counted as unreliable.
+/// \param m the indexed mesh
+/// \param z one row per vertex of `m`, one column per field
+/// \param min_modulus the modulus below which a vertex value is unreliable
+/// \return the 1-forms and the number of unreliable edges. Throws `Invalid_input` for a wrong row count.
 inline Decoded_cocycles decode_periodic(const internal::Indexed_mesh& m, const Periodic_fields& z,
                                         double min_modulus = 1e-8) {
   if(z.rows() != m.num_vertices()) {

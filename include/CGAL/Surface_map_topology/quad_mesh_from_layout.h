@@ -54,8 +54,10 @@ struct Quad_mesh {
   std::size_t outside_locations = 0;         ///< grid points located outside every triangle
   int chord_splits = 0;                      ///< refinement by `split_patch_chords()`
   /// Number of dual loops.
+  /// \return `loop_subdivisions.size()`
   int number_of_loops() const { return static_cast<int>(loop_subdivisions.size()); }
   /// All patch domains injective (exact test): every grid point has a unique preimage.
+  /// \return whether no patch domain has an inverted or degenerate triangle
   bool is_injective() const { return inverted_faces == 0 && degenerate_faces == 0; }
 };
 

@@ -60,8 +60,10 @@ struct Smoothing_result {
   /// Why edges were skipped or rejected (first occurrences).
   std::vector<std::string> notes;
   /// Total input length.
+  /// \return the length before the first round (0 if no round ran)
   double input_length() const { return round_lengths.empty() ? 0 : round_lengths.front(); }
   /// Total smoothed length.
+  /// \return the length after the last round (0 if no round ran)
   double output_length() const { return round_lengths.empty() ? 0 : round_lengths.back(); }
 };
 

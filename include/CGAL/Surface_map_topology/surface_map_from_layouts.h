@@ -69,6 +69,7 @@ struct Surface_map_from_layouts_result {
   Layout_embedding embedding_a;            ///< the embedding into A (before the chord splits)
   Layout_embedding embedding_b;            ///< the embedding into B (before the chord splits)
   /// Every patch domain is injective (exact orientation test): the map is bijective.
+  /// \return whether the map was built and is bijective
   bool is_injective() const { return success && inverted_faces == 0 && degenerate_faces == 0; }
 };
 
@@ -243,6 +244,7 @@ inline Vec3 evaluate(const internal::layout::Halfedge_mesh& m, const Barycentric
 /// \pre both embeddings complete, same layout combinatorics, genus 0 targets.
 /// Throws `Invalid_input` when the layouts differ or a target has genus > 0.
 /// Complexity: one sparse solve per patch and side, plus point location.
+/// \return the map, the two embeddings and the injectivity counts
 inline Surface_map_from_layouts_result surface_map_from_layouts(const Layout_embedding& on_a, const Layout_embedding& on_b,
                                                                 const Surface_map_from_layouts_options& options =
                                                                     Surface_map_from_layouts_options()) {
@@ -308,6 +310,7 @@ inline Layout_embedding embed_with_method(const Layout_embedding& start, const L
 /// \param landmarks_b corresponding landmarks on B
 /// \param options weights, embedding method and embedding options
 /// Throws `Invalid_input` / `Invalid_mesh` on bad input (landmark count mismatch, genus, ...).
+/// \return the map, the two embeddings and the injectivity counts
 template <class MeshA, class MeshB, class LayoutMesh>
 Surface_map_from_layouts_result surface_map_from_layouts(const MeshA& a, const MeshB& b, const LayoutMesh& layout,
                                                          const std::vector<std::size_t>& landmarks_a,

@@ -150,6 +150,7 @@ inline void require_nonzero_on_walk(const Indexed_mesh& m, const std::vector<int
 /// \throws Invalid_input for a walk that is not closed, a field of the wrong size, a zero vector
 ///   on the walk or N < 1.
 /// Complexity: O(sum of the vertex degrees along the walk).
+/// \return the turning number in turns (a multiple of 1/N up to rounding)
 inline double turning_number_of_walk(const internal::Indexed_mesh& m, const std::vector<int>& walk,
                                      const Face_vector_field& field, int symmetry = 1) {
   if(symmetry < 1) throw Invalid_input("turning_number_of_walk: the symmetry N must be at least 1, found " + std::to_string(symmetry));
@@ -174,6 +175,7 @@ inline double turning_number_of_walk(const internal::Indexed_mesh& m, const std:
 /// \throws Invalid_input for a field of the wrong size, non-finite or zero vectors on a loop,
 ///   or N < 1.
 /// Complexity: O(sum of the vertex degrees along the loops).
+/// \return the numerators k_i (turning number k_i / N) and the certificate of the rounding
 template <class FaceGraph>
 Turning_numbers turning_numbers(const Homology_basis<FaceGraph>& basis, const Face_vector_field& field, int symmetry = 1) {
   if(symmetry < 1) throw Invalid_input("turning_numbers: the symmetry N must be at least 1, found " + std::to_string(symmetry));
@@ -212,6 +214,7 @@ Turning_numbers turning_numbers(const Homology_basis<FaceGraph>& basis, const Fa
 /// \throws Invalid_input if M is not square of the size of `turning_a` or not unimodular,
 ///   `Numerical_error` on 64-bit overflow.
 /// Complexity: O(g^3) big-integer operations.
+/// \return t_B, exact
 inline Integer_vector prescribed_turning_numbers(const Integer_matrix& homology_matrix, const Integer_vector& turning_a) {
   if(homology_matrix.rows() != turning_a.size() || homology_matrix.cols() != turning_a.size()) {
     std::ostringstream s;

@@ -34,6 +34,7 @@ namespace IO {
 ///   exactly three numbers, a non-finite coordinate, fewer or more vectors than declared, a
 ///   count that differs from `expected_faces`.
 /// Complexity: linear in the file size.
+/// \return one vector per face, in file order
 inline Face_vector_field read_face_vector_field(const std::string& path, std::size_t expected_faces = std::size_t(-1)) {
   using namespace IO::internal;
   const std::vector<Content_line> lines = content_lines(path);
