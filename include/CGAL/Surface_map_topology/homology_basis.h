@@ -139,6 +139,7 @@ inline std::vector<int> bridge_edges(const Indexed_mesh& m, const Shortest_path_
 /// vertex indices are those of the vertex index map of the input and whose edges are numbered
 /// canonically; `loop_halfedge_indices()` and `loop_chain()` refer to that numbering, and
 /// `loop()` gives the same walk as the input mesh's own halfedge descriptors.
+/// \tparam FaceGraph a model of `FaceListGraph` (faces may be polygons)
 template <class FaceGraph>
 class Homology_basis {
 public:
@@ -258,6 +259,7 @@ private:
 /// \pre `g` is closed, connected and manifold (else `Invalid_mesh` is thrown).
 /// Complexity: O(|E| log |E|) for the trees, plus the total length of the loops.
 /// \return the basis
+/// \tparam NamedParameters a sequence of named parameters
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Homology_basis<FaceGraph> compute_homology_basis(const FaceGraph& g,
                                                  const NamedParameters& np = parameters::default_values()) {

@@ -93,6 +93,7 @@ struct Homology_constrained_path {
 /// A path from u to w (u != w) has no homology class by itself; its class is that of the loop
 /// "path followed by the reverse of a reference path from u to w". The reference path is the
 /// shortest unconstrained edge path from u to w (deterministic ties), or one given by the user.
+/// \tparam FaceGraph the mesh type of the `Homology_basis`
 template <class FaceGraph>
 class Homology_constrained_path_finder {
 public:

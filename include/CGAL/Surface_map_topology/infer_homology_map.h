@@ -50,6 +50,8 @@ inline std::string to_string(Homology_objective o) {
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Result of `infer_homology_map()`.
+/// \tparam SourceMesh the mesh type of A
+/// \tparam TargetMesh the mesh type of B
 template <class SourceMesh, class TargetMesh>
 struct Homology_inference_result {
   /// Holds the two bases; every other member starts zero or empty.
@@ -177,6 +179,7 @@ Eigen::MatrixXd loop_integrals(const Homology_basis<Mesh>& basis, const Eigen::M
 ///   differ or the map does not fit the meshes.
 /// Complexity: two sparse factorizations, the transfer, and the integer program.
 /// \return the inferred maps, the bases, the certificate of the solver and the timings
+/// \tparam NamedParameters a sequence of named parameters
 template <class SourceMesh, class TargetMesh, class SurfaceMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Homology_inference_result<SourceMesh, TargetMesh> infer_homology_map(const SourceMesh& mesh_a,
@@ -282,6 +285,8 @@ inline std::string json_real_matrix(const Eigen::MatrixXd& m) {
 /// unreliable_edges, source_vertices, target_vertices and the timings (time_s is the total).
 /// \param r a result
 /// \return the JSON text (one object, no trailing newline)
+/// \tparam SourceMesh the mesh type of A
+/// \tparam TargetMesh the mesh type of B
 template <class SourceMesh, class TargetMesh>
 std::string to_json(const Homology_inference_result<SourceMesh, TargetMesh>& r) {
   using internal::json_number;

@@ -208,6 +208,7 @@ inline bool is_simple_cycle(const Indexed_mesh& m, const std::vector<int>& cycle
 /// \param basis a homology basis
 /// \param k index of the loop
 /// \return the halfedges of the cycle, in order
+/// \tparam FaceGraph the mesh type of the basis
 template <class FaceGraph>
 std::vector<int> simple_basis_cycle(const Homology_basis<FaceGraph>& basis, int k) {
   if(k < 0 || k >= static_cast<int>(basis.size())) {
@@ -920,6 +921,7 @@ private:
 /// \param direction +1 (the twist) or -1 (its inverse)
 /// \param rings the largest ribbon width in rings of triangles
 /// \return the twisted map T_gamma o F, on the target mesh of `F`
+/// \tparam TargetGraph the mesh type of the basis of B
 template <class TargetGraph>
 Vertex_to_point_map dehn_twist_of_map(const Vertex_to_point_map& F, const Homology_basis<TargetGraph>& basis_b, int k,
                                       int direction = 1, int rings = 6) {

@@ -47,6 +47,9 @@ CGAL_SMT_PARAMETER_LIST(CGAL_SMT_DECLARE_TAG)
 /// \ingroup PkgSurfaceMapTopologyRef
 /// A named parameter pack that offers the package's parameters and the CGAL parameters the
 /// package reads, as chainable member functions.
+/// \tparam T the value type of the last parameter
+/// \tparam Tag the tag of the last parameter
+/// \tparam Base the pack of the earlier parameters
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
   /// The CGAL parameter pack this pack extends.

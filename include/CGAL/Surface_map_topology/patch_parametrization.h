@@ -463,6 +463,7 @@ inline Patch_parametrization parametrize_layout_face(const Layout_embedding& m, 
 /// \param options see `parametrize_disk()`
 /// \param np `vertex_point_map`, `vertex_index_map`
 /// \return the parametrization of the patch
+/// \tparam NamedParameters a sequence of named parameters
 template <class FaceGraph, class FaceRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Patch_parametrization parametrize_patch(
     const FaceGraph& g, const FaceRange& patch_faces,

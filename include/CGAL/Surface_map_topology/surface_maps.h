@@ -626,6 +626,9 @@ public:
   /// \param b the target mesh
   /// \param points one per vertex of `a`
   /// \param np `smoothness_weight` (default 1e-3), `smoothness_energy` (default automatic), `vertex_point_map`, `vertex_index_map` of `b`.
+  /// \tparam SourceGraph a model of `FaceListGraph`
+  /// \tparam TargetGraph a model of `FaceListGraph`
+  /// \tparam NamedParameters a sequence of named parameters
   template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
   Vertex_to_point_map(const SourceGraph& a, const TargetGraph& b, std::vector<Barycentric_point> points,
                       const NamedParameters& np = parameters::default_values())
@@ -830,6 +833,9 @@ public:
   /// \param source_landmarks vertex ids of `a`
   /// \param target_landmarks vertex ids of `b`, the i-th the partner of the i-th source landmark
   /// \param np `smoothness_weight` (default 1e-3), `smoothness_energy` (default automatic), `vertex_point_map`, `vertex_index_map` of `b`.
+  /// \tparam SourceGraph a model of `FaceListGraph`
+  /// \tparam TargetGraph a model of `FaceListGraph`
+  /// \tparam NamedParameters a sequence of named parameters
   template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
   Landmark_map(const SourceGraph& a, const TargetGraph& b, std::vector<int> source_landmarks,
                std::vector<int> target_landmarks, const NamedParameters& np = parameters::default_values())
@@ -1360,6 +1366,9 @@ public:
   /// \param b the target mesh
   /// \param alignment applied to A's vertices before projecting.
   /// \param np `smoothness_weight`, `vertex_point_map` and `vertex_index_map` (used for both meshes).
+  /// \tparam SourceGraph a model of `FaceListGraph`
+  /// \tparam TargetGraph a model of `FaceListGraph`
+  /// \tparam NamedParameters a sequence of named parameters
   template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
   Closest_point_map(const SourceGraph& a, const TargetGraph& b,
                     const Similarity_transformation& alignment = Similarity_transformation(),

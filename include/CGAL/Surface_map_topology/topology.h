@@ -147,6 +147,7 @@ inline void require_closed_surface(const Indexed_mesh& m, const std::string& wha
 /// \param np optional named parameters: `vertex_point_map`, `vertex_index_map`.
 /// Complexity: O(|V| + |E| + |F|) expected.
 /// \return the summary
+/// \tparam NamedParameters a sequence of named parameters
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Topology_summary analyze_topology(const FaceGraph& g, const NamedParameters& np = parameters::default_values()) {
   return internal::summarize(internal::Indexed_face_graph<FaceGraph>(g, false, np).mesh());
@@ -157,6 +158,8 @@ Topology_summary analyze_topology(const FaceGraph& g, const NamedParameters& np 
 /// triangle surface (polygon faces are accepted with `triangulate(true)`).
 /// \param g the mesh
 /// \param np optional named parameters: `vertex_point_map`, `vertex_index_map`, `triangulate`.
+/// \tparam FaceGraph a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of named parameters
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 void require_closed_surface(const FaceGraph& g, const NamedParameters& np = parameters::default_values()) {
   const bool tri = internal::parameter_or(np, internal_np::triangulate, false);

@@ -178,6 +178,7 @@ Harmonic_field harmonic_field(const Homology_basis<FaceGraph>& basis, const Harm
 ///   `Numerical_error` if the Gram matrix is singular.
 /// Complexity: O(g^2 |E|).
 /// \return the 2g coefficients c of the harmonic part
+/// \tparam FaceGraph the mesh type of the basis
 template <class FaceGraph>
 Eigen::VectorXd harmonic_coefficients_of_field(const Homology_basis<FaceGraph>& basis, const Harmonic_basis& harmonic,
                                                const Face_vector_field& field) {

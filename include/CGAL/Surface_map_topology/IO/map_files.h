@@ -258,6 +258,9 @@ inline void check_vtpm(const Vertex_to_point_file& file, const std::string& path
 /// \param b the target mesh
 /// \param np `smoothness_weight`, `vertex_point_map`, `vertex_index_map` (of `b`).
 /// \return the map. Complexity: linear in the file size plus the checks of `check_vtpm()`.
+/// \tparam SourceGraph a model of `FaceListGraph`
+/// \tparam TargetGraph a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of named parameters
 template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Vertex_to_point_map read_vertex_to_point_map(const std::string& path, const SourceGraph& a, const TargetGraph& b,
                                              const NamedParameters& np = parameters::default_values()) {
