@@ -594,6 +594,7 @@ inline Halfedge_mesh flipped(const Halfedge_mesh& m) {
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{the vertex positions of the mesh}
+///     \cgalParamType{a model of `ReadablePropertyMap` with the vertex descriptor of the mesh as key type and a point type with `x()`, `y()`, `z()` as value type}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, mesh)`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd

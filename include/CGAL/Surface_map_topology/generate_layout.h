@@ -510,7 +510,24 @@ inline void check_layout(const std::vector<Vec>& points, const std::vector<std::
 /// \tparam NamedParameters a sequence of named parameters
 /// \param mesh a closed, connected, manifold triangle mesh of genus 0
 /// \param k the number of landmarks, at least 4 and at most the number of vertices
-/// \param np optional: `vertex_point_map`, `vertex_index_map`, `seed` (default 0)
+/// \param np optional named parameters among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of `mesh`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index in [0, `num_vertices(mesh)`) of each vertex of `mesh`, which vertex ids in inputs and results refer to}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::vertex_descriptor` as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(mesh)`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{seed}
+///     \cgalParamDescription{the seed of the `std::mt19937` generator}
+///     \cgalParamType{`unsigned`}
+///     \cgalParamDefault{0}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \return the landmark vertex indices (in the vertex index map), in sampling order
 /// \pre `mesh` is closed, connected, manifold, triangulated, genus 0 (else `Invalid_mesh`);
 /// 4 <= k <= number of vertices (else `Invalid_input`).
@@ -577,9 +594,29 @@ std::vector<std::size_t> farthest_point_landmarks(const TriangleMesh& mesh, std:
 /// \param mesh a closed, connected, manifold triangle mesh of genus 0 (only read)
 /// \param landmarks target vertex indices (in the vertex index map, by default the order of
 ///        `vertices(mesh)`); layout vertex i is `landmarks[i]`
-/// \param np optional: `vertex_point_map`, `vertex_index_map`, `collapse_priority`
-///        (a `Collapse_priority`, default `geodesic_regions`), `progress` (default false:
-///        progress lines on stderr)
+/// \param np optional named parameters among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of `mesh`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index in [0, `num_vertices(mesh)`) of each vertex of `mesh`, which vertex ids in inputs and results refer to}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::vertex_descriptor` as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(mesh)`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{collapse_priority}
+///     \cgalParamDescription{the order of the constrained halfedge collapses}
+///     \cgalParamType{`Collapse_priority`}
+///     \cgalParamDefault{`Collapse_priority::geodesic_regions`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{progress}
+///     \cgalParamDescription{whether progress lines are printed on stderr}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \return the layout (positions, triangles, landmarks, statistics)
 /// \pre `mesh` is closed, connected, manifold, triangulated, genus 0 (else `Invalid_mesh`);
 /// at least 4 landmarks, all in range, not isolated, pairwise distinct (else `Invalid_input`).
@@ -646,7 +683,24 @@ Generated_layout<TriangleMesh> generate_layout(const TriangleMesh& mesh, const s
 /// \param mesh a closed, connected, manifold triangle mesh
 /// \param landmarks distinct, non-isolated vertex indices (in the vertex index map)
 /// \param length walked length per landmark (sum of the edge lengths of its steps), >= 0
-/// \param np optional: `vertex_point_map`, `vertex_index_map`, `seed` (default 0)
+/// \param np optional named parameters among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of `mesh` (edge lengths measure the walk)}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index in [0, `num_vertices(mesh)`) of each vertex of `mesh`, which vertex ids in inputs and results refer to}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::vertex_descriptor` as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(mesh)`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{seed}
+///     \cgalParamDescription{the seed of the `std::mt19937` generator}
+///     \cgalParamType{`unsigned`}
+///     \cgalParamDefault{0}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \return the moved landmarks, in the same order
 /// \pre landmarks in range, not isolated, distinct; `length` finite and >= 0 (else `Invalid_input`).
 /// Complexity: O(s d) for s steps in total and vertex degree d.
@@ -707,7 +761,14 @@ std::vector<std::size_t> random_walk_landmarks(const TriangleMesh& mesh, const s
 /// \tparam NamedParameters a sequence of named parameters
 /// \param layout the result of `generate_layout()`
 /// \param out an empty mesh
-/// \param np optional: `vertex_point_map` of `out`
+/// \param np optional named parameters among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of `out`, written}
+///     \cgalParamType{a model of `WritablePropertyMap` with `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, out)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \pre `out` is empty (else `Invalid_input`).
 /// Complexity: O(k) for k layout vertices.
 /// \return the vertex descriptors of `out`, in layout order

@@ -254,8 +254,24 @@ private:
 /// Computes a homology basis of the closed surface `g` by tree-cotree decomposition (2.3.4).
 /// \tparam FaceGraph a model of `FaceListGraph` (faces may be polygons).
 /// \param g the closed surface
-/// \param np optional named parameters: `base_vertex` (vertex index; default: the first
-///   non-isolated vertex), `vertex_point_map`, `vertex_index_map`.
+/// \param np optional named parameters among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{base_vertex}
+///     \cgalParamDescription{the vertex (index in the vertex index map) at which all loops start and end}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{the first non-isolated vertex}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of `g` (edge lengths choose the shortest loops, 2.3.4)}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index in [0, `num_vertices(g)`) of each vertex of `g`, which vertex ids in inputs and results refer to}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(g)`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \pre `g` is closed, connected and manifold (else `Invalid_mesh` is thrown).
 /// Complexity: O(|E| log |E|) for the trees, plus the total length of the loops.
 /// \return the basis

@@ -169,12 +169,29 @@ Eigen::MatrixXd loop_integrals(const Homology_basis<Mesh>& basis, const Eigen::M
 /// \param mesh_a the source surface A
 /// \param mesh_b the target surface B
 /// \param map the imperfect map from A to B
-/// \param np named parameters (package parameters of `parameters.h`):
-///   - `base_vertex` (a `std::pair<int,int>`: base vertices on A and B; default (0, 0)),
-///   - `objective` (`Homology_objective`, default `field_alignment`),
-///   - `time_limit` (seconds for the integer program, default 60),
-///   - `progress` (bool, progress lines of the solver on stderr, default false),
-///   - `vertex_point_map` is not taken (each mesh uses its internal point map).
+/// \param np optional named parameters among those below (each mesh uses its internal vertex point map; `vertex_point_map` is not read)
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{base_vertex}
+///     \cgalParamDescription{the base vertices of the homology bases of A and of B}
+///     \cgalParamType{`std::pair<int, int>`}
+///     \cgalParamDefault{(0, 0)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{objective}
+///     \cgalParamDescription{the objective of the symplectic matching (Eq. 5.16 or 5.15)}
+///     \cgalParamType{`Homology_objective`}
+///     \cgalParamDefault{`Homology_objective::field_alignment`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{time_limit}
+///     \cgalParamDescription{seconds for the integer program}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{60}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{progress}
+///     \cgalParamDescription{whether the solver prints progress lines on stderr}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \throws Invalid_mesh if a mesh is not a closed triangle surface, Invalid_input if the genera
 ///   differ or the map does not fit the meshes.
 /// Complexity: two sparse factorizations, the transfer, and the integer program.

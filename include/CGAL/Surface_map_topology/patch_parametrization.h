@@ -461,7 +461,19 @@ inline Patch_parametrization parametrize_layout_face(const Layout_embedding& m, 
 /// \param corners corner vertices, counterclockwise along the patch boundary
 /// \param polygon strictly convex, counterclockwise, one vertex per corner
 /// \param options see `parametrize_disk()`
-/// \param np `vertex_point_map`, `vertex_index_map`
+/// \param np optional named parameters among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of `g`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index in [0, `num_vertices(g)`) of each vertex of `g`, which vertex ids in inputs and results refer to}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(g)`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \return the parametrization of the patch
 /// \tparam NamedParameters a sequence of named parameters
 template <class FaceGraph, class FaceRange, class NamedParameters = CGAL::parameters::Default_named_parameters>

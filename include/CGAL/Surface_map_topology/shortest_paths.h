@@ -578,7 +578,19 @@ inline Traced_path find_embedding_path(const Layout_embedding& M, int e, const P
 /// \tparam NamedParameters a sequence of named parameters
 /// \param M the embedding state
 /// \param e an unembedded layout edge
-/// \param np the named parameters
+/// \param np optional named parameters among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{path_model}
+///     \cgalParamDescription{the nodes paths may use}
+///     \cgalParamType{`Path_model`}
+///     \cgalParamDefault{`Path_model::refined_midpoints`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{metric}
+///     \cgalParamDescription{the path metric}
+///     \cgalParamType{`Path_metric`}
+///     \cgalParamDefault{the geodesic metric}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// Complexity: one A* search (a few with faces banned) over the vertices and midpoints of `M`.
 /// \return the traced path (see `Embedding_path_search::find()`)
 template <class NamedParameters>

@@ -457,14 +457,34 @@ inline Embedding_validation validate_smoothed_embedding(const Smoothing_result& 
 ///
 /// \tparam NamedParameters a sequence of named parameters (CGAL's or the package's)
 /// \param M a complete embedding (not modified)
-/// \param np optional named parameters:
-///   - `CGAL::parameters::number_of_iterations(n)`: rounds, default 3; a round that replaces
-///     no path ends the smoothing early
-///   - `CGAL::parameters::number_of_relaxation_steps(n)`: taut sweeps per retraced path,
-///     default 0 (the plain straight line of [PSS01])
-///   - `parameters::length_tolerance(x)`: relative length tolerance per path, default 0
-///   - `parameters::parametrization_weights(w)`: a `Parametrization_weights`, default mean value
-///   - `parameters::progress(b)`: per-round lengths on stderr, default false
+/// \param np optional named parameters among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{number_of_iterations}
+///     \cgalParamDescription{the number of rounds (`CGAL::parameters::number_of_iterations()`); a round that replaces no path ends the smoothing early}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_relaxation_steps}
+///     \cgalParamDescription{taut sweeps per retraced path (`CGAL::parameters::number_of_relaxation_steps()`)}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{0 (the plain straight line of [PSS01])}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{length_tolerance}
+///     \cgalParamDescription{the relative length a path may gain}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{parametrization_weights}
+///     \cgalParamDescription{the weights of the patch parametrizations}
+///     \cgalParamType{`Parametrization_weights`}
+///     \cgalParamDefault{`Parametrization_weights::mean_value`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{progress}
+///     \cgalParamDescription{whether per-round lengths are printed on stderr}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \return the smoothed embedding, its polylines on the unrefined target, per-round lengths
 /// \pre `M.is_complete()`; throws `Invalid_input` otherwise.
 /// Complexity: per round and edge, one sparse LU solve on the two patches and one validation

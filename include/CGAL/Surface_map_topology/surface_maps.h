@@ -625,7 +625,29 @@ public:
   /// \param a the source mesh (only its vertex count is used)
   /// \param b the target mesh
   /// \param points one per vertex of `a`
-  /// \param np `smoothness_weight` (default 1e-3), `smoothness_energy` (default automatic), `vertex_point_map`, `vertex_index_map` of `b`.
+  /// \param np optional named parameters among those below
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{smoothness_weight}
+  ///     \cgalParamDescription{the weight lambda of the smoothness term of the interpolation (5.4.5)}
+  ///     \cgalParamType{`double`}
+  ///     \cgalParamDefault{1e-3}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{smoothness_energy}
+  ///     \cgalParamDescription{the smoothness term of the interpolation}
+  ///     \cgalParamType{`Smoothness_energy`}
+  ///     \cgalParamDefault{`Smoothness_energy::automatic`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{the positions of the vertices of `b`}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TargetGraph>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+  ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, b)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_index_map}
+  ///     \cgalParamDescription{the index in [0, `num_vertices(b)`) of each vertex of `b`, which vertex ids in inputs and results refer to}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TargetGraph>::vertex_descriptor` as key type and `std::size_t` as value type}
+  ///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(b)`)}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
   /// \tparam SourceGraph a model of `FaceListGraph`
   /// \tparam TargetGraph a model of `FaceListGraph`
   /// \tparam NamedParameters a sequence of named parameters
@@ -832,7 +854,29 @@ public:
   /// \param b the target mesh
   /// \param source_landmarks vertex ids of `a`
   /// \param target_landmarks vertex ids of `b`, the i-th the partner of the i-th source landmark
-  /// \param np `smoothness_weight` (default 1e-3), `smoothness_energy` (default automatic), `vertex_point_map`, `vertex_index_map` of `b`.
+  /// \param np optional named parameters among those below
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{smoothness_weight}
+  ///     \cgalParamDescription{the weight lambda of the smoothness term of the interpolation (5.4.5)}
+  ///     \cgalParamType{`double`}
+  ///     \cgalParamDefault{1e-3}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{smoothness_energy}
+  ///     \cgalParamDescription{the smoothness term of the interpolation}
+  ///     \cgalParamType{`Smoothness_energy`}
+  ///     \cgalParamDefault{`Smoothness_energy::automatic`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{the positions of the vertices of `b` (the same map is applied to `a`)}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TargetGraph>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+  ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, b)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_index_map}
+  ///     \cgalParamDescription{the index in [0, `num_vertices(b)`) of each vertex of `b`, which vertex ids in inputs and results refer to; the same map is applied to `a`}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TargetGraph>::vertex_descriptor` as key type and `std::size_t` as value type}
+  ///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(b)`)}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
   /// \tparam SourceGraph a model of `FaceListGraph`
   /// \tparam TargetGraph a model of `FaceListGraph`
   /// \tparam NamedParameters a sequence of named parameters
@@ -1289,10 +1333,12 @@ inline Similarity_transformation rigid_alignment(const std::vector<std::array<do
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{the positions of the vertices of both meshes}
+///     \cgalParamType{a model of `ReadablePropertyMap` with the vertex descriptor of the mesh as key type and a point type with `x()`, `y()`, `z()` as value type}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_index_map}
 ///     \cgalParamDescription{the vertex indices the landmark ids refer to}
+///     \cgalParamType{a model of `ReadablePropertyMap` with the vertex descriptor of the mesh as key type and `std::size_t` as value type}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_index, g)`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
@@ -1365,7 +1411,29 @@ public:
   /// \param a the source mesh, whose vertices are projected
   /// \param b the target mesh
   /// \param alignment applied to A's vertices before projecting.
-  /// \param np `smoothness_weight`, `vertex_point_map` and `vertex_index_map` (used for both meshes).
+  /// \param np optional named parameters among those below
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{smoothness_weight}
+  ///     \cgalParamDescription{the weight lambda of the smoothness term of the interpolation (5.4.5)}
+  ///     \cgalParamType{`double`}
+  ///     \cgalParamDefault{1e-3}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{smoothness_energy}
+  ///     \cgalParamDescription{the smoothness term of the interpolation}
+  ///     \cgalParamType{`Smoothness_energy`}
+  ///     \cgalParamDefault{`Smoothness_energy::automatic`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{the positions of the vertices of `b` (the same map is applied to `a`)}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TargetGraph>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+  ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, b)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_index_map}
+  ///     \cgalParamDescription{the index in [0, `num_vertices(b)`) of each vertex of `b`, which vertex ids in inputs and results refer to; the same map is applied to `a`}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TargetGraph>::vertex_descriptor` as key type and `std::size_t` as value type}
+  ///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(b)`)}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
   /// \tparam SourceGraph a model of `FaceListGraph`
   /// \tparam TargetGraph a model of `FaceListGraph`
   /// \tparam NamedParameters a sequence of named parameters

@@ -144,7 +144,19 @@ inline void require_closed_surface(const Indexed_mesh& m, const std::string& wha
 /// Analyzes the topology of `g`.
 /// \tparam FaceGraph a model of `FaceListGraph`.
 /// \param g the mesh
-/// \param np optional named parameters: `vertex_point_map`, `vertex_index_map`.
+/// \param np optional named parameters among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of `g`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index in [0, `num_vertices(g)`) of each vertex of `g`, which vertex ids in inputs and results refer to}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(g)`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// Complexity: O(|V| + |E| + |F|) expected.
 /// \return the summary
 /// \tparam NamedParameters a sequence of named parameters
@@ -157,7 +169,24 @@ Topology_summary analyze_topology(const FaceGraph& g, const NamedParameters& np 
 /// Throws `Invalid_mesh` with a precise message unless `g` is a closed, connected, manifold
 /// triangle surface (polygon faces are accepted with `triangulate(true)`).
 /// \param g the mesh
-/// \param np optional named parameters: `vertex_point_map`, `vertex_index_map`, `triangulate`.
+/// \param np optional named parameters among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of `g`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index in [0, `num_vertices(g)`) of each vertex of `g`, which vertex ids in inputs and results refer to}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(g)`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{triangulate}
+///     \cgalParamDescription{whether polygon faces are accepted (fan-triangulated) instead of rejected}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \tparam FaceGraph a model of `FaceListGraph`
 /// \tparam NamedParameters a sequence of named parameters
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -172,7 +201,19 @@ void require_closed_surface(const FaceGraph& g, const NamedParameters& np = para
 /// \tparam FaceGraph a model of `FaceListGraph`
 /// \tparam NamedParameters a sequence of named parameters
 /// \param g the surface
-/// \param np optional named parameters: `vertex_point_map`, `vertex_index_map`
+/// \param np optional named parameters among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of `g`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index in [0, `num_vertices(g)`) of each vertex of `g`, which vertex ids in inputs and results refer to}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(g)`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \return the genus. Complexity: O(|V| + |E| + |F|) expected.
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 int genus(const FaceGraph& g, const NamedParameters& np = parameters::default_values()) {

@@ -256,7 +256,29 @@ inline void check_vtpm(const Vertex_to_point_file& file, const std::string& path
 /// \param path the `.vtpm` file
 /// \param a the source mesh
 /// \param b the target mesh
-/// \param np `smoothness_weight`, `vertex_point_map`, `vertex_index_map` (of `b`).
+/// \param np optional named parameters among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{smoothness_weight}
+///     \cgalParamDescription{the weight lambda of the smoothness term of the interpolation (5.4.5)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{1e-3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{smoothness_energy}
+///     \cgalParamDescription{the smoothness term of the interpolation}
+///     \cgalParamType{`Smoothness_energy`}
+///     \cgalParamDefault{`Smoothness_energy::automatic`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of `b`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TargetGraph>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, b)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index in [0, `num_vertices(b)`) of each vertex of `b`, which vertex ids in inputs and results refer to}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TargetGraph>::vertex_descriptor` as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(b)`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \return the map. Complexity: linear in the file size plus the checks of `check_vtpm()`.
 /// \tparam SourceGraph a model of `FaceListGraph`
 /// \tparam TargetGraph a model of `FaceListGraph`
@@ -400,7 +422,19 @@ inline std::vector<int> read_landmarks(const std::string& path) { return read_la
 /// \tparam NamedParameters a sequence of named parameters
 /// \param path the landmark file
 /// \param g the mesh the ids refer to
-/// \param np optional named parameters: `vertex_point_map` and `vertex_index_map` of `g`
+/// \param np optional named parameters among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of `g` (used for the coordinate check of `.vts` files)}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index in [0, `num_vertices(g)`) of each vertex of `g`, which vertex ids in inputs and results refer to}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(g)`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \return the checked ids, in file order
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<int> read_landmarks(const std::string& path, const FaceGraph& g,
@@ -480,7 +514,19 @@ inline void write_vts(const std::string& path, const std::vector<int>& ids, cons
 /// \param path the output file
 /// \param ids vertex ids of `g`
 /// \param g the mesh
-/// \param np optional named parameters: `vertex_point_map` and `vertex_index_map` of `g`
+/// \param np optional named parameters among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of `g` (the coordinates written)}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index in [0, `num_vertices(g)`) of each vertex of `g`, which vertex ids in inputs and results refer to}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(g)`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 void write_vts(const std::string& path, const std::vector<int>& ids, const FaceGraph& g,
                const NamedParameters& np = parameters::default_values()) {
