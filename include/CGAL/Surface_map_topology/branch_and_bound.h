@@ -336,6 +336,8 @@ private:
 /// \param start the embedding to complete (all landmarks, usually no edges yet)
 /// \param settings time limit, gap, switches, threads, memory cap and progress output
 /// \return the best embedding found, with its certificate (bound, gap, status) and search statistics
+/// Complexity: exponential in the number of layout edges in the worst case (a search over
+/// insertion sequences), bounded by the time, node and memory limits of `settings`.
 inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding& start,
                                                           const Branch_and_bound_settings& settings = Branch_and_bound_settings()) {
   using namespace internal::layout;

@@ -112,6 +112,7 @@ inline Exact_integer exact_determinant(const Integer_matrix& m) {
 /// Whether `m` is square and `m^T == -m` (exactly).
 /// \param m an integer matrix
 /// \return whether `m` is antisymmetric
+/// Complexity: O(n^2).
 inline bool is_antisymmetric(const Integer_matrix& m) {
   return m.rows() == m.cols() && (m + m.transpose()).isZero();
 }
@@ -210,6 +211,7 @@ inline bool is_dual_symplectic(const Integer_matrix& Mbar, const Integer_matrix&
 /// The standard symplectic form J = [[0, I], [-I, 0]] of genus g (2g x 2g).
 /// \param g the genus
 /// \return J, 2g x 2g
+/// Complexity: O(g^2).
 inline Integer_matrix standard_symplectic_form(int g) {
   Integer_matrix J = Integer_matrix::Zero(2 * g, 2 * g);
   for(int i = 0; i < g; ++i) {

@@ -57,6 +57,7 @@ inline bool is_symplectic_homology_map(const Integer_matrix& M, const Integer_ma
 /// \param M a square integer matrix
 /// \param omega an intersection form
 /// \return whether M^T Omega M == Omega
+/// Complexity: O(g^3) exact integer operations.
 inline bool is_symplectic_automorphism(const Integer_matrix& M, const Integer_matrix& omega) {
   return is_symplectic(M, omega, omega);
 }
@@ -67,6 +68,7 @@ inline bool is_symplectic_automorphism(const Integer_matrix& M, const Integer_ma
 /// \param omega_a intersection form of the source basis
 /// \param omega_b intersection form of the target basis
 /// \param what a name for `M` used in the message
+/// Complexity: O(g^3) exact integer operations.
 inline void require_symplectic_homology_map(const Integer_matrix& M, const Integer_matrix& omega_a,
                                             const Integer_matrix& omega_b, const std::string& what = "homology map") {
   std::ostringstream s;
@@ -88,6 +90,7 @@ inline void require_symplectic_homology_map(const Integer_matrix& M, const Integ
 /// \param M_g homology map of the second map
 /// \param M_f homology map of the first map
 /// \return M_g M_f, the homology map of g o f
+/// Complexity: O(g^3) exact integer operations.
 inline Integer_matrix compose_homology_maps(const Integer_matrix& M_g, const Integer_matrix& M_f) {
   if(M_g.cols() != M_f.rows()) {
     std::ostringstream s;
@@ -107,6 +110,7 @@ inline Integer_matrix compose_homology_maps(const Integer_matrix& M_g, const Int
 /// \param omega_a intersection form of the source basis
 /// \param omega_b intersection form of the target basis
 /// \return M^{-1} = Omega_A^{-1} M^T Omega_B, exact (checked: M M^{-1} = I)
+/// Complexity: O(g^3) exact integer operations.
 inline Integer_matrix inverse_homology_map(const Integer_matrix& M, const Integer_matrix& omega_a,
                                            const Integer_matrix& omega_b) {
   require_symplectic_homology_map(M, omega_a, omega_b);
@@ -120,6 +124,7 @@ inline Integer_matrix inverse_homology_map(const Integer_matrix& M, const Intege
 /// The inverse of any unimodular homology map (no symplectic check), exact.
 /// \param M a square integer matrix with determinant +1 or -1
 /// \return M^{-1}, exact. Throws `Invalid_input` if `M` is not unimodular.
+/// Complexity: O(g^3) big-integer operations.
 inline Integer_matrix inverse_homology_map(const Integer_matrix& M) { return exact_inverse_unimodular(M); }
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -134,6 +139,7 @@ inline Integer_matrix inverse_homology_map(const Integer_matrix& M) { return exa
 /// \param c the class of the twist curve, 2g coefficients
 /// \param direction +1 (the twist of `dehn_twist_of_map()`) or -1 (its inverse)
 /// \return the 2g x 2g matrix of T_c (or of its inverse)
+/// Complexity: O(g^2).
 inline Integer_matrix dehn_twist_matrix(const Integer_matrix& omega, const Integer_vector& c, int direction = 1) {
   if(omega.rows() != omega.cols() || c.size() != omega.rows()) {
     std::ostringstream s;
@@ -153,6 +159,7 @@ inline Integer_matrix dehn_twist_matrix(const Integer_matrix& omega, const Integ
 /// \param k index of the basis loop
 /// \param direction +1 or -1, see `dehn_twist_matrix()`
 /// \return the 2g x 2g matrix of the twist along loop `k` (or of its inverse)
+/// Complexity: O(g^2).
 inline Integer_matrix dehn_twist_matrix_along_basis_loop(const Integer_matrix& omega, int k, int direction = 1) {
   if(k < 0 || k >= omega.rows()) {
     std::ostringstream s;
@@ -209,6 +216,7 @@ inline bool is_simple_cycle(const Indexed_mesh& m, const std::vector<int>& cycle
 /// \param k index of the loop
 /// \return the halfedges of the cycle, in order
 /// \tparam FaceGraph the mesh type of the basis
+/// Complexity: linear in the length of the loop.
 template <class FaceGraph>
 std::vector<int> simple_basis_cycle(const Homology_basis<FaceGraph>& basis, int k) {
   if(k < 0 || k >= static_cast<int>(basis.size())) {

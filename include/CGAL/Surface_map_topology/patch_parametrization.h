@@ -414,6 +414,7 @@ inline int split_patch_chords(Layout_embedding& m) {
 /// \param m a complete embedding
 /// \param f a layout face
 /// \return the refined target vertex of each corner, in face order
+/// Complexity: O(number of corners of `f`).
 inline std::vector<int> layout_face_corners(const Layout_embedding& m, int f) {
   const auto& L = m.layout().mesh;
   std::vector<int> corners;
@@ -436,6 +437,7 @@ inline std::vector<int> layout_face_corners(const Layout_embedding& m, int f) {
 /// \param options see `parametrize_disk()`
 /// \pre `m.is_complete()`. Call `split_patch_chords()` first for an injective result.
 /// \return the parametrization of the face's patch
+/// Complexity: as `parametrize_disk()` on the patch of `f`.
 inline Patch_parametrization parametrize_layout_face(const Layout_embedding& m, int f, const std::vector<Uv>& polygon,
                                                      const Parametrization_options& options = Parametrization_options()) {
   if(!m.is_complete()) throw Invalid_input("parametrize_layout_face: the embedding is not complete");
@@ -476,6 +478,7 @@ inline Patch_parametrization parametrize_layout_face(const Layout_embedding& m, 
 /// \cgalNamedParamsEnd
 /// \return the parametrization of the patch
 /// \tparam NamedParameters a sequence of named parameters
+/// Complexity: as `parametrize_disk()`, plus O(size of the patch) to collect it.
 template <class FaceGraph, class FaceRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Patch_parametrization parametrize_patch(
     const FaceGraph& g, const FaceRange& patch_faces,

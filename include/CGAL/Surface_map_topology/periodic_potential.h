@@ -82,6 +82,7 @@ inline Eigen::MatrixXd integrate_potentials(const internal::Indexed_mesh& m, con
 /// \param cocycles one row per edge of `m`, one column per cocycle (integral periods)
 /// \param root the vertex where the potentials are 0
 /// \return z, one row per vertex, one column per cocycle; |z| = 1
+/// Complexity: O((|V| + |E|) k) for k cocycles.
 inline Periodic_fields encode_periodic(const internal::Indexed_mesh& m, const Eigen::MatrixXd& cocycles, int root) {
   const Eigen::MatrixXd phi = integrate_potentials(m, cocycles, root);
   Periodic_fields z(phi.rows(), phi.cols());
@@ -98,6 +99,7 @@ inline Periodic_fields encode_periodic(const internal::Indexed_mesh& m, const Ei
 /// \param z one row per vertex of `m`, one column per field
 /// \param min_modulus the modulus below which a vertex value is unreliable
 /// \return the 1-forms and the number of unreliable edges. Throws `Invalid_input` for a wrong row count.
+/// Complexity: O(|E| k) for k fields.
 inline Decoded_cocycles decode_periodic(const internal::Indexed_mesh& m, const Periodic_fields& z,
                                         double min_modulus = 1e-8) {
   if(z.rows() != m.num_vertices()) {

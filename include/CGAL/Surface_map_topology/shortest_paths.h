@@ -567,6 +567,7 @@ private:
 /// \param e an unembedded layout edge
 /// \param metric the path metric (geodesic by default)
 /// \return the traced path (see `Embedding_path_search::find()`)
+/// Complexity: as `Embedding_path_search::find()`.
 inline Traced_path find_embedding_path(const Layout_embedding& M, int e, const Path_metric& metric = Path_metric()) {
   Embedding_path_search search;
   return search.find(M, e, metric);
@@ -606,6 +607,7 @@ Traced_path find_embedding_path(const Layout_embedding& M, int e, const NamedPar
 /// \param e an unembedded layout edge
 /// \param metric the path metric (geodesic by default)
 /// \return whether a path was found and inserted
+/// Complexity: as `Embedding_path_search::find()`, plus the insertion (O(path length) splits).
 inline bool insert_shortest_path(Layout_embedding& M, int e, const Path_metric& metric = Path_metric()) {
   Traced_path p = find_embedding_path(M, e, metric);
   if(!p.found) return false;
@@ -642,6 +644,7 @@ inline std::vector<long long> path_elements(const Layout_embedding& M, const std
 /// \param a a sorted list
 /// \param b a sorted list
 /// \return whether `a` and `b` have a common element
+/// Complexity: O(|a| + |b|).
 inline bool sorted_lists_intersect(const std::vector<long long>& a, const std::vector<long long>& b) {
   std::size_t i = 0, j = 0;
   while(i < a.size() && j < b.size()) {

@@ -1344,6 +1344,7 @@ inline Similarity_transformation rigid_alignment(const std::vector<std::array<do
 /// \cgalNamedParamsEnd
 /// \return the transformation, with its `rms_error`
 /// \pre as for the other overload; ids in range
+/// Complexity: O(|V_A| + |V_B|) for the indexed copies, plus O(n) for n pairs.
 template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Similarity_transformation rigid_alignment(const SourceGraph& a, const TargetGraph& b, const std::vector<int>& source_landmarks,
                                           const std::vector<int>& target_landmarks, bool allow_scaling = false,

@@ -1134,6 +1134,7 @@ inline double symplectic_matching_objective(const Eigen::MatrixXd& gram, const E
 /// \param mapped_cocycles `F`, |E| x 2g, the transferred cocycles of surface A (5.4.5)
 /// \param weights per-edge weights W (diagonal), empty for W = I
 /// \return the reduced problem (G, T and the constant part)
+/// Complexity: O(|E| g^2 + g^3).
 inline Symplectic_matching_problem field_alignment_problem(const Eigen::MatrixXd& cohomology_basis,
                                                            const Eigen::MatrixXd& mapped_cocycles,
                                                            const Eigen::VectorXd& weights = Eigen::VectorXd()) {
@@ -1168,6 +1169,7 @@ inline Symplectic_matching_problem field_alignment_problem(const Eigen::MatrixXd
 /// the real matrix of cycle integrals of the mapped cocycles (Eq. 5.14).
 /// \param integrals the n x n matrix of cycle integrals
 /// \return the reduced problem (G = I, T = integrals, constant 0)
+/// Complexity: O(g^2).
 inline Symplectic_matching_problem integral_matching_problem(const Eigen::MatrixXd& integrals) {
   Symplectic_matching_problem p;
   p.gram = Eigen::MatrixXd::Identity(integrals.rows(), integrals.rows());
@@ -1190,6 +1192,8 @@ inline Symplectic_matching_problem integral_matching_problem(const Eigen::Matrix
 /// \throws Invalid_input for size mismatches, non-finite entries, a non-symmetric or non positive
 ///   definite Gram matrix, non-antisymmetric or non-unimodular forms.
 /// \return the best matrix found, with its certificate (bound, gap, status, node count)
+/// Complexity: exponential in the genus in the worst case (an integer program), bounded by the
+/// time, node and candidate limits of `params`.
 inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixXd& gram,
                                                             const Eigen::MatrixXd& target,
                                                             const Integer_matrix& omega_a,
@@ -1356,6 +1360,7 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
 /// \param omega_b the intersection form of the target basis
 /// \param params the limits and tolerances
 /// \return the result, as for the other overload
+/// Complexity: as the other overload.
 inline Symplectic_matching_result solve_symplectic_matching(const Symplectic_matching_problem& problem,
                                                             const Integer_matrix& omega_a,
                                                             const Integer_matrix& omega_b,

@@ -189,6 +189,7 @@ Topology_summary analyze_topology(const FaceGraph& g, const NamedParameters& np 
 /// \cgalNamedParamsEnd
 /// \tparam FaceGraph a model of `FaceListGraph`
 /// \tparam NamedParameters a sequence of named parameters
+/// Complexity: O(|V| + |E| + |F|) expected.
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 void require_closed_surface(const FaceGraph& g, const NamedParameters& np = parameters::default_values()) {
   const bool tri = internal::parameter_or(np, internal_np::triangulate, false);

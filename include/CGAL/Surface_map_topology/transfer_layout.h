@@ -605,6 +605,7 @@ inline std::vector<Layout_face_topology> layout_face_topology(const Layout_embed
 /// Whether every layout face of a complete embedding is a disk (see `layout_face_topology()`).
 /// \param M a complete embedding
 /// \return whether `M` is complete and all its faces are disks
+/// Complexity: linear in the size of the refined mesh.
 inline bool is_cellular_embedding(const Layout_embedding& M) {
   if(!M.is_complete()) return false;
   for(const auto& t : layout_face_topology(M))
@@ -722,6 +723,7 @@ inline std::vector<int> local_shortest_walk(const Indexed_mesh& m, int u, int w,
 /// \param source a layout embedding on A (only its landmarks are used)
 /// \param map a map from A to B whose source vertices are A's vertices
 /// \return the target vertex of B of every layout vertex
+/// Complexity: O(number of layout vertices + |V_B|).
 inline std::vector<int> transferred_landmarks(const Layout_embedding& source, const Vertex_to_point_map& map) {
   std::vector<int> result;
   std::vector<int> owner(map.number_of_target_vertices(), -1);
@@ -885,6 +887,8 @@ inline Layout_transfer_result embed_with_prescribed_offsets(const Layout_embeddi
 /// \param options see `Layout_transfer_options`
 /// \throws Invalid_input on a genus mismatch, a map that does not fit, or a non-cellular source.
 /// \return the result, with `success` and the reason in `status`
+/// Complexity: one `Homology_constrained_embedding_search::find()` per layout edge (twice that
+/// with `compare_with_shortest_paths`), after `prescribed_layout_offsets()`.
 template <class SourceGraph, class TargetGraph>
 Layout_transfer_result transfer_layout(const Layout_embedding& source, const Homology_basis<SourceGraph>& basis_a,
                                        const Vertex_to_point_map& map, const Homology_basis<TargetGraph>& basis_b,

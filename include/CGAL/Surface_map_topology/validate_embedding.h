@@ -224,6 +224,7 @@ inline Embedding_validation validate_embedding(const internal::layout::Halfedge_
 /// Validates `M` from its refined mesh, landmarks and vertex paths only.
 /// \param M the embedding
 /// \return the verdict (see the other overload)
+/// Complexity: as the other overload.
 inline Embedding_validation validate_embedding(const Layout_embedding& M) {
   return validate_embedding(M.mesh(), M.layout(), M.landmarks(), M.paths());
 }

@@ -250,6 +250,7 @@ inline std::string embedding_json(const Layout_embedding& M) {
 /// \param path the output file
 /// \param M the embedding
 /// Throws `File_error` if the file cannot be written.
+/// Complexity: O(size of the refined mesh).
 inline void write_embedding_json(const std::string& path, const Layout_embedding& M) {
   internal_io::write_text(path, embedding_json(M));
 }
@@ -322,6 +323,7 @@ struct Inp_file {
 /// \param path the `.inp` file
 /// \return its contents. Throws `File_error` naming the file and line for unknown or malformed
 /// lines, vertices matched twice or without an `mv` line.
+/// Complexity: linear in the file size.
 inline Inp_file read_inp(const std::string& path) {
   std::ifstream in(path);
   if(!in) throw File_error("cannot open " + path);
@@ -355,6 +357,7 @@ inline Inp_file read_inp(const std::string& path) {
 /// \param layout_file the layout file name, relative to the folder of `path`
 /// \param target_file the target file name, relative to the folder of `path`
 /// \param landmarks the target vertex of every layout vertex
+/// Complexity: O(number of landmarks).
 inline void write_inp(const std::string& path, const std::string& layout_file, const std::string& target_file,
                       const std::vector<std::size_t>& landmarks) {
   std::ostringstream o;
@@ -371,6 +374,7 @@ inline void write_inp(const std::string& path, const std::string& layout_file, c
 /// \param lem_path the `.lem` output file; the other files get names derived from it
 /// \param M the embedding
 /// Throws `File_error` if a file cannot be written.
+/// Complexity: O(size of the refined mesh).
 inline void write_lem(const std::string& lem_path, const Layout_embedding& M) {
   using namespace internal_io;
   std::string base = lem_path;
@@ -400,6 +404,7 @@ inline void write_lem(const std::string& lem_path, const Layout_embedding& M) {
 /// \param lem_path the `.lem` file
 /// \return the embedding. Throws `File_error` naming the file (and line) when a file is missing
 /// or malformed.
+/// Complexity: linear in the sizes of the files.
 inline Layout_embedding read_lem(const std::string& lem_path) {
   using namespace internal_io;
   using namespace Surface_map_topology::internal::layout;
@@ -479,6 +484,7 @@ inline Layout_embedding read_lem(const std::string& lem_path) {
 /// OBJ export of the refined target with one polyline (`l` line) per embedded path.
 /// \param path the output file (written completely or not at all)
 /// \param M the embedding
+/// Complexity: O(size of the refined mesh).
 inline void write_embedding_obj(const std::string& path, const Layout_embedding& M) {
   internal_io::write_text(path, internal_io::obj_text(M.mesh(), &M.paths()));
 }

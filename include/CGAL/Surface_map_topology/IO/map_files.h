@@ -302,6 +302,7 @@ Vertex_to_point_map read_vertex_to_point_map(const std::string& path, const Sour
 /// \param target_vertices the header's target vertex count
 /// \param points one point per source vertex
 /// \pre `points.size() == source_vertices` (otherwise `Invalid_input`)
+/// Complexity: O(number of points).
 inline void write_vtpm(const std::string& path, std::size_t source_vertices, std::size_t target_vertices,
                        const std::vector<Barycentric_point>& points) {
   if(points.size() != source_vertices) {
@@ -324,6 +325,7 @@ inline void write_vtpm(const std::string& path, std::size_t source_vertices, std
 /// Writes the points of a vertex-to-point map as a `.vtpm` file (atomically).
 /// \param path the output file
 /// \param map the map
+/// Complexity: O(number of source vertices).
 inline void write_vertex_to_point_map(const std::string& path, const Vertex_to_point_map& map) {
   write_vtpm(path, map.number_of_source_vertices(), map.number_of_target_vertices(), map.points());
 }
@@ -339,6 +341,7 @@ inline void write_vertex_to_point_map(const std::string& path, const Vertex_to_p
 /// for the checks against a mesh. Throws `File_error`.
 /// \param path the landmark file
 /// \return the ids, their lines and the coordinates of a `.vts` file
+/// Complexity: linear in the file size.
 inline Landmark_file read_landmark_file(const std::string& path) {
   const std::vector<internal::Content_line> lines = internal::content_lines(path);
   Landmark_file file;
@@ -377,6 +380,7 @@ inline Landmark_file read_landmark_file(const std::string& path) {
 /// \param file the contents read by `read_landmark_file()`
 /// \param path the file name used in the messages
 /// \param m the indexed mesh the ids refer to
+/// Complexity: O(number of ids + number of vertices of the mesh).
 inline void check_landmarks(const Landmark_file& file, const std::string& path,
                             const Surface_map_topology::internal::Indexed_mesh& m) {
   std::vector<std::size_t> first_line(m.num_vertices(), 0);
@@ -414,6 +418,7 @@ inline void check_landmarks(const Landmark_file& file, const std::string& path,
 /// Reads landmark vertex ids (syntax checks only; see `read_landmark_file()`).
 /// \param path the landmark file
 /// \return the ids, in file order
+/// Complexity: linear in the file size.
 inline std::vector<int> read_landmarks(const std::string& path) { return read_landmark_file(path).ids; }
 
 /// \ingroup PkgSurfaceMapTopologyIO
@@ -436,6 +441,7 @@ inline std::vector<int> read_landmarks(const std::string& path) { return read_la
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \return the checked ids, in file order
+/// Complexity: linear in the file size, plus the indexed copy of `g` (O(|V| + |E| + |F|)).
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<int> read_landmarks(const std::string& path, const FaceGraph& g,
                                 const NamedParameters& np = parameters::default_values()) {
@@ -457,6 +463,7 @@ std::vector<int> read_landmarks(const std::string& path, const FaceGraph& g,
 /// \param b the target mesh
 /// \param np optional named parameters, as for the constructor of `Landmark_map`
 /// \return the landmark map
+/// Complexity: linear in the file sizes, plus the indexed copies of the meshes.
 template <class SourceGraph, class TargetGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Landmark_map read_landmark_map(const std::string& source_path, const std::string& target_path, const SourceGraph& a,
                                const TargetGraph& b, const NamedParameters& np = parameters::default_values()) {
@@ -483,6 +490,7 @@ Landmark_map read_landmark_map(const std::string& source_path, const std::string
 /// Writes vertex ids one per line (the `.pinned` format and the plain id list), atomically.
 /// \param path the output file
 /// \param ids the vertex ids
+/// Complexity: O(number of ids).
 inline void write_landmarks(const std::string& path, const std::vector<int>& ids) {
   internal::write_atomically(path, [&](std::ostream& out) {
     for(int v : ids) out << v << "\n";
@@ -495,6 +503,7 @@ inline void write_landmarks(const std::string& path, const std::vector<int>& ids
 /// \param ids the vertex ids
 /// \param points the coordinates of each id
 /// \pre `ids.size() == points.size()`
+/// Complexity: O(number of ids).
 inline void write_vts(const std::string& path, const std::vector<int>& ids, const std::vector<std::array<double, 3>>& points) {
   if(ids.size() != points.size()) {
     std::ostringstream s;
@@ -527,6 +536,7 @@ inline void write_vts(const std::string& path, const std::vector<int>& ids, cons
 ///     \cgalParamDefault{an initialized vertex index map (the order of `vertices(g)`)}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
+/// Complexity: O(number of ids), plus the indexed copy of `g`.
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 void write_vts(const std::string& path, const std::vector<int>& ids, const FaceGraph& g,
                const NamedParameters& np = parameters::default_values()) {
@@ -554,6 +564,7 @@ void write_vts(const std::string& path, const std::vector<int>& ids, const FaceG
 /// \param expected_rows the required row count, or -1 for any
 /// \param expected_cols the required column count, or -1 for any
 /// \return the matrix
+/// Complexity: linear in the file size.
 inline Eigen::MatrixXd read_matrix(const std::string& path, long expected_rows = -1, long expected_cols = -1) {
   std::ifstream in(path, std::ios::binary);
   if(!in) throw File_error(path + ": cannot open file");
@@ -627,6 +638,7 @@ inline Eigen::MatrixXd read_matrix(const std::string& path, long expected_rows =
 /// Writes a dense matrix in the `.mat` format (atomically; one row per line, 17 digits).
 /// \param path the output file
 /// \param m the matrix (finite values)
+/// Complexity: O(number of entries).
 inline void write_matrix(const std::string& path, const Eigen::MatrixXd& m) {
   if(!m.allFinite()) throw Invalid_input(path + ": the matrix has non-finite entries");
   internal::write_atomically(path, [&](std::ostream& out) {
@@ -648,6 +660,7 @@ inline void write_matrix(const std::string& path, const Eigen::MatrixXd& m) {
 /// \param source_vertices |V_A|, the rows Phi_A must have
 /// \param target_vertices |V_B|, the rows Phi_B must have
 /// \return the functional map (with the Euclidean projection)
+/// Complexity: linear in the file sizes, plus the factorization of the `Functional_map` constructor.
 inline Functional_map read_functional_map(const std::string& c_path, const std::string& phi_a_path,
                                           const std::string& phi_b_path, std::size_t source_vertices,
                                           std::size_t target_vertices) {

@@ -237,6 +237,7 @@ void rewrite_point_exactly(Graph&, typename boost::graph_traits<Graph>::vertex_d
 /// (and the line, for OFF and OBJ) when it is missing, empty or malformed.
 /// \param path the mesh file; the format is chosen by the extension
 /// \return the soup, in file order
+/// Complexity: linear in the file size.
 inline Polygon_soup read_polygon_soup(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if(!in) throw File_error(path + ": cannot open file");
