@@ -205,6 +205,7 @@ inline double integrate_face_field(const internal::Indexed_mesh& m, const Face_v
 /// \param m the indexed mesh the field lives on
 /// \param field one vector per face of `m`
 /// \return the largest jump over the interior edges
+/// \throws Invalid_input if the size differs from the number of faces or a vector is not finite.
 inline double tangential_jump(const internal::Indexed_mesh& m, const Face_vector_field& field) {
   using namespace internal::face_field;
   using internal::Indexed_mesh;

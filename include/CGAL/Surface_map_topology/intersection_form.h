@@ -125,6 +125,7 @@ inline std::vector<std::vector<int>> closed_walks_of_cycle(const Indexed_mesh& m
 /// \param c a closed walk (halfedge indices of `m`)
 /// \param d a closed walk (halfedge indices of `m`)
 /// \return omega(c, d)
+/// Throws `Invalid_input` if `c` or `d` is not a closed walk of `m`.
 inline long intersection_number(const internal::Indexed_mesh& m, const std::vector<int>& c, const std::vector<int>& d) {
   internal::require_closed_walk(m, c, "first cycle");
   internal::require_closed_walk(m, d, "second cycle");

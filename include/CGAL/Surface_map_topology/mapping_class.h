@@ -140,6 +140,7 @@ inline Integer_matrix inverse_homology_map(const Integer_matrix& M) { return exa
 /// \param direction +1 (the twist of `dehn_twist_of_map()`) or -1 (its inverse)
 /// \return the 2g x 2g matrix of T_c (or of its inverse)
 /// Complexity: O(g^2).
+/// Throws `Invalid_input` if `omega` is not square of the size of `c` or `direction` is not +1 or -1.
 inline Integer_matrix dehn_twist_matrix(const Integer_matrix& omega, const Integer_vector& c, int direction = 1) {
   if(omega.rows() != omega.cols() || c.size() != omega.rows()) {
     std::ostringstream s;
@@ -160,6 +161,7 @@ inline Integer_matrix dehn_twist_matrix(const Integer_matrix& omega, const Integ
 /// \param direction +1 or -1, see `dehn_twist_matrix()`
 /// \return the 2g x 2g matrix of the twist along loop `k` (or of its inverse)
 /// Complexity: O(g^2).
+/// Throws `Invalid_input` if `k` is not a loop index of `omega` or `direction` is not +1 or -1.
 inline Integer_matrix dehn_twist_matrix_along_basis_loop(const Integer_matrix& omega, int k, int direction = 1) {
   if(k < 0 || k >= omega.rows()) {
     std::ostringstream s;

@@ -479,6 +479,7 @@ inline Patch_parametrization parametrize_layout_face(const Layout_embedding& m, 
 /// \return the parametrization of the patch
 /// \tparam NamedParameters a sequence of named parameters
 /// Complexity: as `parametrize_disk()`, plus O(size of the patch) to collect it.
+/// Throws `Invalid_input` if a face of `patch_faces` is not a triangle, and as `parametrize_disk()`.
 template <class FaceGraph, class FaceRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Patch_parametrization parametrize_patch(
     const FaceGraph& g, const FaceRange& patch_faces,

@@ -41,6 +41,7 @@ struct Decoded_cocycles {
 /// \param forms one row per edge of `m`, one column per form
 /// \param root the vertex where the potentials are 0
 /// \return one row per vertex of `m`, one column per form. Complexity: O((|V| + |E|) columns).
+/// Throws `Invalid_input` if `forms` does not have one row per edge or `root` is not a used vertex.
 inline Eigen::MatrixXd integrate_potentials(const internal::Indexed_mesh& m, const Eigen::MatrixXd& forms, int root) {
   if(forms.rows() != m.num_edges()) {
     std::ostringstream s;

@@ -1118,6 +1118,7 @@ inline Integer_matrix round_matrix(const Eigen::MatrixXd& T) {
 /// \param target the target T, n x n
 /// \param Mbar an n x n integer matrix
 /// \return the objective (without any constant part). Complexity: O(n^3).
+/// Throws `Invalid_input` if the sizes do not match.
 inline double symplectic_matching_objective(const Eigen::MatrixXd& gram, const Eigen::MatrixXd& target,
                                             const Integer_matrix& Mbar) {
   if(gram.rows() != gram.cols() || target.rows() != gram.rows() || Mbar.rows() != target.rows() ||
@@ -1135,6 +1136,7 @@ inline double symplectic_matching_objective(const Eigen::MatrixXd& gram, const E
 /// \param weights per-edge weights W (diagonal), empty for W = I
 /// \return the reduced problem (G, T and the constant part)
 /// Complexity: O(|E| g^2 + g^3).
+/// Throws `Invalid_input` for mismatched sizes, a wrong number of weights or non-finite entries.
 inline Symplectic_matching_problem field_alignment_problem(const Eigen::MatrixXd& cohomology_basis,
                                                            const Eigen::MatrixXd& mapped_cocycles,
                                                            const Eigen::VectorXd& weights = Eigen::VectorXd()) {

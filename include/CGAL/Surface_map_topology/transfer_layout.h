@@ -815,6 +815,7 @@ inline std::vector<Integer_vector> prescribed_layout_offsets(const Layout_embedd
 ///   not used here)
 /// \return the result, with `success` and the reason in `status`. Complexity: one
 /// `Homology_constrained_embedding_search::find()` per layout edge.
+/// Throws `Invalid_input` if `prescribed` or `source` does not have one entry per layout edge.
 inline Layout_transfer_result embed_with_prescribed_offsets(const Layout_embedding& source, const Layout_embedding& start,
                                                             Refined_cochain& cochain_b,
                                                             const std::vector<Integer_vector>& prescribed,

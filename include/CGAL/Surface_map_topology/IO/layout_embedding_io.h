@@ -358,6 +358,7 @@ inline Inp_file read_inp(const std::string& path) {
 /// \param target_file the target file name, relative to the folder of `path`
 /// \param landmarks the target vertex of every layout vertex
 /// Complexity: O(number of landmarks).
+/// Throws `File_error` if the file cannot be written (no partial file is left).
 inline void write_inp(const std::string& path, const std::string& layout_file, const std::string& target_file,
                       const std::vector<std::size_t>& landmarks) {
   std::ostringstream o;
@@ -485,6 +486,7 @@ inline Layout_embedding read_lem(const std::string& lem_path) {
 /// \param path the output file (written completely or not at all)
 /// \param M the embedding
 /// Complexity: O(size of the refined mesh).
+/// Throws `File_error` if the file cannot be written (no partial file is left).
 inline void write_embedding_obj(const std::string& path, const Layout_embedding& M) {
   internal_io::write_text(path, internal_io::obj_text(M.mesh(), &M.paths()));
 }
@@ -496,6 +498,7 @@ inline void write_embedding_obj(const std::string& path, const Layout_embedding&
 /// \param path the output file (written completely or not at all)
 /// \param M the embedding
 /// Complexity: O(size of the refined mesh).
+/// Throws `File_error` if the file cannot be written (no partial file is left).
 inline void write_embedding_ply(const std::string& path, const Layout_embedding& M) {
   const auto& m = M.mesh();
   std::size_t segments = 0;

@@ -326,6 +326,7 @@ inline void write_vtpm(const std::string& path, std::size_t source_vertices, std
 /// \param path the output file
 /// \param map the map
 /// Complexity: O(number of source vertices).
+/// Throws `File_error` if the file cannot be written (no partial file is left).
 inline void write_vertex_to_point_map(const std::string& path, const Vertex_to_point_map& map) {
   write_vtpm(path, map.number_of_source_vertices(), map.number_of_target_vertices(), map.points());
 }
@@ -442,6 +443,7 @@ inline std::vector<int> read_landmarks(const std::string& path) { return read_la
 /// \cgalNamedParamsEnd
 /// \return the checked ids, in file order
 /// Complexity: linear in the file size, plus the indexed copy of `g` (O(|V| + |E| + |F|)).
+/// Throws `File_error` for a malformed file or ids that do not fit `g` (see `check_landmarks()`).
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<int> read_landmarks(const std::string& path, const FaceGraph& g,
                                 const NamedParameters& np = parameters::default_values()) {
@@ -491,6 +493,7 @@ Landmark_map read_landmark_map(const std::string& source_path, const std::string
 /// \param path the output file
 /// \param ids the vertex ids
 /// Complexity: O(number of ids).
+/// Throws `File_error` if the file cannot be written (no partial file is left).
 inline void write_landmarks(const std::string& path, const std::vector<int>& ids) {
   internal::write_atomically(path, [&](std::ostream& out) {
     for(int v : ids) out << v << "\n";
@@ -537,6 +540,7 @@ inline void write_vts(const std::string& path, const std::vector<int>& ids, cons
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// Complexity: O(number of ids), plus the indexed copy of `g`.
+/// Throws `Invalid_input` for an id out of range, `File_error` if the file cannot be written.
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 void write_vts(const std::string& path, const std::vector<int>& ids, const FaceGraph& g,
                const NamedParameters& np = parameters::default_values()) {
@@ -639,6 +643,7 @@ inline Eigen::MatrixXd read_matrix(const std::string& path, long expected_rows =
 /// \param path the output file
 /// \param m the matrix (finite values)
 /// Complexity: O(number of entries).
+/// Throws `Invalid_input` for non-finite entries, `File_error` if the file cannot be written.
 inline void write_matrix(const std::string& path, const Eigen::MatrixXd& m) {
   if(!m.allFinite()) throw Invalid_input(path + ": the matrix has non-finite entries");
   internal::write_atomically(path, [&](std::ostream& out) {
