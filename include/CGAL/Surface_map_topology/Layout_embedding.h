@@ -594,7 +594,7 @@ inline Halfedge_mesh flipped(const Halfedge_mesh& m) {
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{the vertex positions of the mesh}
-///     \cgalParamType{a model of `ReadablePropertyMap` with the vertex descriptor of the mesh as key type and a point type with `x()`, `y()`, `z()` as value type}
+///     \cgalParamType{a model of `ReadablePropertyMap` with the vertex descriptor of the mesh as key type and a point type whose `p[0]`, `p[1]`, `p[2]` convert with `CGAL::to_double()` as value type}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, mesh)`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
@@ -633,8 +633,22 @@ Layout_embedding make_layout_embedding(const TargetMesh& target, const LayoutMes
 /// \tparam NPL a sequence of named parameters for `layout`
 /// \param target the target mesh
 /// \param layout the layout mesh, with vertex positions near the surface of `target`
-/// \param np_target optional named parameters of `target`: `vertex_point_map`
-/// \param np_layout optional named parameters of `layout`: `vertex_point_map`
+/// \param np_target optional named parameters of `target` among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of `target`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TargetMesh>::vertex_descriptor` as key type and a point type whose `p[0]`, `p[1]`, `p[2]` convert with `CGAL::to_double()` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, target)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \param np_layout optional named parameters of `layout` among those below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices of `layout`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<LayoutMesh>::vertex_descriptor` as key type and a point type whose `p[0]`, `p[1]`, `p[2]` convert with `CGAL::to_double()` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, layout)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \return the target vertex index of every layout vertex, in `vertices(layout)` order.
 /// Complexity: O(|V_layout| |V_target|).
 template <class TargetMesh, class LayoutMesh, class NPT = CGAL::parameters::Default_named_parameters,

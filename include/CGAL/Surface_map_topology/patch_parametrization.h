@@ -467,7 +467,7 @@ inline Patch_parametrization parametrize_layout_face(const Layout_embedding& m, 
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{the positions of the vertices of `g`}
-///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and a point type with `x()`, `y()`, `z()` as value type}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<FaceGraph>::vertex_descriptor` as key type and a point type whose `p[0]`, `p[1]`, `p[2]` convert with `CGAL::to_double()` as value type}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_index_map}

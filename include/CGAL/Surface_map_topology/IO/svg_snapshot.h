@@ -392,7 +392,7 @@ public:
   /// \cgalNamedParamsBegin
   ///   \cgalParamNBegin{vertex_point_map}
   ///     \cgalParamDescription{the positions of the vertices of `g`}
-  ///     \cgalParamType{a model of `ReadablePropertyMap` with the vertex descriptor of the mesh as key type and a point type with `x()`, `y()`, `z()` as value type}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with the vertex descriptor of the mesh as key type and a point type whose `p[0]`, `p[1]`, `p[2]` convert with `CGAL::to_double()` as value type}
   ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, g)`}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
