@@ -288,6 +288,10 @@ private:
   std::exception_ptr error_;
 };
 
+/// Children of an expansion evaluated together (bounds the number of state copies alive; a
+/// constant, so that results do not depend on the thread count).
+constexpr std::size_t bnb_child_chunk = 8;
+
 /// Accumulates wall-clock seconds of a scope into `target` (profile of the search).
 class Bnb_timer {
 public:
@@ -482,6 +486,10 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     std::size_t searches = 0, reused = 0;
     double t_candidates = 0, t_conflicts = 0, t_closure = 0;  // profile
     Layout_embedding completed;
+    // Kept after `M` is dropped (chunked children): M was complete, its embedded edges, and
+    // whether `completed` is kept for the incumbent.
+    bool complete_state = false, has_completed = false;
+    int embedded = 0;
   };
   // Primal heuristic for dead ends of the sound model (`complete_dead_ends`): `ev.completed`
   // gets a complete embedding cheaper than the incumbent, if the thesis model finds one.
@@ -678,48 +686,16 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       if(settings.use_delayed_insertions && conf[e].empty()) continue;  // delayed (4.4.5)
       children.push_back(e);
     }
-    // Children, phase 1 (parallel): insert p(M(s), e). In the thesis model a candidate cached
-    // from an ancestor is valid here but may miss a shortcut opened by refinement since, so it
-    // is retraced; in the sound model it is still shortest and inserted as is.
+    // Children in chunks of a fixed size (not the thread count, so results do not depend on
+    // it): only a chunk's children hold a copy of the refined target at a time (about 4 MB each
+    // at 26k vertices; all children of a 66-edge layout at once dominated the peak memory).
+    // Within a chunk, phase 1 (parallel) inserts p(M(s), e). In the thesis model a candidate
+    // cached from an ancestor is valid here but may miss a shortcut opened by refinement since,
+    // so it is retraced; in the sound model it is still shortest and inserted as is.
     evals.clear();
     evals.resize(children.size());
-    std::vector<std::vector<int>> child_path(children.size());
-    std::vector<char> child_dead(children.size(), 0);
-    {
-      Bnb_timer timer(R.time_insert_s);
-      pool.run(static_cast<int>(children.size()), [&](int k, int t) {
-        const int e = children[k];
-        if(cand[e] && (own[e] || (sound_model && settings.cache_candidate_paths))) {
-          child_path[k] = cand[e]->nodes;
-        } else {
-          Traced_path p = searches[t].find(Ms, e);
-          if(!p.found) { child_dead[k] = p.unrealizable ? 2 : 1; return; }
-          child_path[k] = std::move(p.nodes);
-        }
-        evals[k].M = Ms;
-        evals[k].M.insert_path(e, child_path[k]);
-      });
-    }
-    // Phase 2 (sequential, child order): deduplicate by hash (4.4.4).
     std::vector<int> live;
     std::vector<int> child_id(children.size(), -1);
-    for(std::size_t k = 0; k < children.size(); ++k) {
-      const int e = children[k];
-      Eval& ev = evals[k];
-      if(child_dead[k] == 2) { ++R.unrealizable; dropped_min = std::min(dropped_min, top.lb); continue; }
-      if(child_dead[k]) { ++R.dead_ends; continue; }
-      ++R.states_generated;
-      const int cid = tree.add_child(sid, e, std::move(child_path[k]), ev.M, settings.use_hashing);
-      child_id[k] = cid;
-      if(settings.use_hashing && is_redundant(ev.M, ev.M.hash(), cid)) {
-        ++R.redundant;
-        tree.release(cid);
-        child_id[k] = -1;
-        continue;
-      }
-      live.push_back(static_cast<int>(k));
-    }
-    // Phase 3 (parallel): candidates, bounds, conflicts, completion of conflict-free states.
     // Completions of dead ends within their share of the searches so far (known counts of
     // finished expansions: deterministic).
     std::uint64_t searches_so_far = 0, completion_searches = 0;
@@ -727,20 +703,79 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     for(const auto& s : rescue_searches) completion_searches += s.statistics().searches;
     const bool allow_completions =
         rescue && static_cast<double>(completion_searches) <= settings.completion_share * static_cast<double>(searches_so_far);
-    pool.run(static_cast<int>(live.size()), [&](int i, int t) {
-      const int k = live[i];
-      evaluate(evals[k], &cand, want_conflicts ? &conf[children[k]] : nullptr, searches[t]);
-      Eval& ev = evals[k];
-      if(allow_completions && ev.dead && !ev.unrealizable && ev.blocked >= 0 && !ev.aborted) complete_dead_end(ev, rescue_searches[t]);
-    });
+    // Complete embeddings are kept only while they beat every earlier one of this expansion
+    // (exactly those that `offer` accepts in the merge below).
+    double best_completion = UB;
+    bool aborted = false;
+    for(std::size_t c0 = 0; c0 < children.size() && !aborted; c0 += bnb_child_chunk) {
+      const std::size_t c1 = std::min(children.size(), c0 + bnb_child_chunk);
+      const int nc = static_cast<int>(c1 - c0);
+      std::vector<std::vector<int>> child_path(nc);
+      std::vector<char> child_dead(nc, 0);
+      {
+        Bnb_timer timer(R.time_insert_s);
+        pool.run(nc, [&](int i, int t) {
+          const std::size_t k = c0 + i;
+          const int e = children[k];
+          if(cand[e] && (own[e] || (sound_model && settings.cache_candidate_paths))) {
+            child_path[i] = cand[e]->nodes;
+          } else {
+            Traced_path p = searches[t].find(Ms, e);
+            if(!p.found) { child_dead[i] = p.unrealizable ? 2 : 1; return; }
+            child_path[i] = std::move(p.nodes);
+          }
+          evals[k].M = Ms;
+          evals[k].M.insert_path(e, child_path[i]);
+        });
+      }
+      // Phase 2 (sequential, child order): deduplicate by hash (4.4.4).
+      const std::size_t live_begin = live.size();
+      for(std::size_t k = c0; k < c1; ++k) {
+        const int e = children[k];
+        Eval& ev = evals[k];
+        const std::size_t i = k - c0;
+        if(child_dead[i] == 2) { ++R.unrealizable; dropped_min = std::min(dropped_min, top.lb); continue; }
+        if(child_dead[i]) { ++R.dead_ends; continue; }
+        ++R.states_generated;
+        const int cid = tree.add_child(sid, e, std::move(child_path[i]), ev.M, settings.use_hashing);
+        child_id[k] = cid;
+        if(settings.use_hashing && is_redundant(ev.M, ev.M.hash(), cid)) {
+          ++R.redundant;
+          tree.release(cid);
+          child_id[k] = -1;
+          ev.M = Layout_embedding();
+          continue;
+        }
+        live.push_back(static_cast<int>(k));
+      }
+      // Phase 3 (parallel): candidates, bounds, conflicts, completion of conflict-free states.
+      const int nl = static_cast<int>(live.size() - live_begin);
+      pool.run(nl, [&](int i, int t) {
+        const int k = live[live_begin + i];
+        evaluate(evals[k], &cand, want_conflicts ? &conf[children[k]] : nullptr, searches[t]);
+        Eval& ev = evals[k];
+        if(allow_completions && ev.dead && !ev.unrealizable && ev.blocked >= 0 && !ev.aborted) complete_dead_end(ev, rescue_searches[t]);
+      });
+      // Keep only what the merge needs: drop the state copies.
+      for(std::size_t i = live_begin; i < live.size(); ++i) {
+        Eval& ev = evals[live[i]];
+        aborted = aborted || ev.aborted;
+        ev.complete_state = ev.M.is_complete();
+        ev.embedded = ev.M.number_of_embedded_edges();
+        ev.M = Layout_embedding();
+        ev.all.clear();
+        ev.all.shrink_to_fit();
+        ev.has_completed = (ev.solution || ev.rescued) && ev.completed.is_complete() && ev.completed.cost() < best_completion;
+        if(ev.has_completed) best_completion = ev.completed.cost();
+        else ev.completed = Layout_embedding();
+      }
+    }
     for(int k : live) {
       R.time_candidates_s += evals[k].t_candidates;
       R.time_conflicts_s += evals[k].t_conflicts;
       R.time_closure_s += evals[k].t_closure;
       R.reused_candidates += evals[k].reused;
     }
-    bool aborted = false;
-    for(int k : live) aborted = aborted || evals[k].aborted;
     if(aborted) {
       // Interrupted by the time limit: the parent stays unexpanded and keeps its bound.
       for(int k : live) tree.release(child_id[k]);
@@ -761,14 +796,14 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       }
       if(ev.dead) {
         ++R.dead_ends;
-        if(ev.rescued) { ++R.dead_end_completions; offer(ev.completed, "bnb-completion"); }
+        if(ev.rescued) { ++R.dead_end_completions; if(ev.has_completed) offer(ev.completed, "bnb-completion"); }
         tree.release(cid);
         continue;
       }
       if(ev.solution) {
         ++R.solutions;
-        if(!ev.M.is_complete()) ++R.closed_branches;
-        offer(ev.completed, "bnb");
+        if(!ev.complete_state) ++R.closed_branches;
+        if(ev.has_completed) offer(ev.completed, "bnb");
         tree.release(cid);
         continue;
       }
@@ -781,7 +816,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       if(prunable(lb)) { note_pruned(lb); tree.release(cid); continue; }
       tree.set_candidates(cid, std::move(ev.fresh));
       tree.node(cid).lb = lb;
-      queue.push({priority_of(lb, ev.nconf, ne - ev.M.number_of_embedded_edges()), lb, cid});
+      queue.push({priority_of(lb, ev.nconf, ne - ev.embedded), lb, cid});
       queue_bounds.insert({lb, cid});
     }
     tree.expanded(sid);
