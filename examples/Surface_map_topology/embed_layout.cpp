@@ -47,7 +47,8 @@ static const char* usage =
     "                    spanning tree first) | praun | kraevoy | schreiner\n"
     "  --time-limit S    seconds (default: 60 for bnb, none for greedy methods)\n"
     "  --gap G           relative optimality gap for bnb (default 0.01)\n"
-    "  --threads N       bnb worker threads (default 1; results do not depend on it)\n"
+    "  --threads N       bnb worker threads (default min(2, hardware threads); results do not\n"
+    "                    depend on it)\n"
     "  --no-greedy-init  bnb without the greedy initial upper bound\n"
     "  --path-model P    nodes the paths may use: original (default for bnb; original vertices and\n"
     "                    midpoints of unsplit original edges, which makes the bnb lower bound sound\n"
@@ -149,7 +150,7 @@ static int run(int argc, char** argv) {
   const double time_limit =
       non_negative(args, "--time-limit", bnb ? 60.0 : std::numeric_limits<double>::infinity());
   const double gap = non_negative(args, "--gap", 0.01), memory_limit = non_negative(args, "--memory-limit", 1024);
-  const long threads = args.integer("--threads", 1);
+  const long threads = args.integer("--threads", SMT::default_bnb_threads());
   if(threads < 1) throw smt_tool::Usage_error("--threads needs a positive integer");
   const std::string model_name = args.value("--path-model", bnb ? "original" : "refined");
   SMT::Path_model path_model = SMT::Path_model::original_midpoints;

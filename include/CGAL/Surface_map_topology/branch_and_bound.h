@@ -39,6 +39,14 @@ namespace CGAL {
 namespace Surface_map_topology {
 
 /// \ingroup PkgSurfaceMapTopologyRef
+/// Default worker count of `Branch_and_bound_settings::threads`: min(2, hardware threads), 1
+/// when the hardware concurrency is unknown.
+inline int default_bnb_threads() {
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw >= 2 ? 2 : 1;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
 /// Settings of `branch_and_bound_embedding()`. The four `use_*` switches disable one feature
 /// each for the ablation study of thesis Fig. 4.13.
 struct Branch_and_bound_settings {
@@ -98,8 +106,9 @@ struct Branch_and_bound_settings {
   double completion_share = 0.1;
   /// Worker threads (a pool created once per call) for evaluating children and greedy
   /// methods; results are merged in child order, so the outcome does not depend on the thread
-  /// count.
-  int threads = 1;
+  /// count. Default min(2, hardware threads): 1.3-1.6x faster proofs with 2 threads on an idle
+  /// 2-core machine (manual); more threads are allowed but were not measured.
+  int threads = default_bnb_threads();
   /// Memory guard: the search stops with status "memory_limit" when its own data (decision
   /// tree, queue, hash table) exceeds this many megabytes.
   double memory_limit_mb = 1024.0;
@@ -480,6 +489,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     std::vector<Bnb_candidate> fresh;  // recomputed candidates (stored in the tree)
     std::vector<const Bnb_candidate*> all;  // candidate of every unembedded edge
     bool dead = false, unrealizable = false, aborted = false, solution = false, rescued = false;
+    bool pruned_early = false;  // bound reached the pruning threshold before all candidates were traced
     int blocked = -1;  // edge found blocked
     double raw_lb = 0;
     int nconf = 0;
@@ -527,7 +537,19 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         else todo.push_back(f);
       }
       ev.fresh.resize(todo.size());
+      // Early pruning: the bound only grows with each candidate (all costs >= 0), so once the
+      // partial bound reaches the pruning threshold (1 - alpha) UB the child is pruned without
+      // its remaining searches. UB does not change while children are evaluated, so this is
+      // deterministic; the partial bound (<= the full one) enters the global lower bound.
+      double partial = 0;
+      const bool early = settings.use_candidate_path_bounds && settings.bound_slack == 0 && std::isfinite(UB);
+      if(early) {
+        partial = M.cost();
+        for(int f = 0; f < ne; ++f)
+          if(ev.all[f]) partial += ev.all[f]->bound;
+      }
       for(std::size_t k = 0; k < todo.size(); ++k) {
+        if(early && prunable(partial)) { ev.pruned_early = true; ev.raw_lb = partial; return; }
         if(time_up()) { ev.aborted = true; return; }
         Traced_path p = search.find(M, todo[k]);
         ++ev.searches;
@@ -537,6 +559,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         ev.fresh[k].bound = p.graph_cost;
         ev.fresh[k].nodes = std::move(p.nodes);
         ev.all[todo[k]] = &ev.fresh[k];
+        partial += ev.fresh[k].bound;
       }
       double cand_sum = 0;
       for(int f = 0; f < ne; ++f)
@@ -807,6 +830,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         tree.release(cid);
         continue;
       }
+      if(ev.pruned_early) { note_pruned(std::max(top.lb, ev.raw_lb)); tree.release(cid); continue; }
       if(ev.raw_lb < top.lb * (1 - 1e-12)) {  // beyond rounding (sums in another order)
         ++R.bound_decreases;
         if(top.lb > 0) R.max_bound_decrease = std::max(R.max_bound_decrease, (top.lb - ev.raw_lb) / top.lb);
