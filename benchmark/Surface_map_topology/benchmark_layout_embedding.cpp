@@ -8,9 +8,10 @@
 // Manifest: one instance per line, tab- or space-separated, '#' starts a comment:
 //   name  family  target  layout  landmarks
 // target "cgal:NAME" is NAME.off among CGAL's sample meshes, other paths are relative to the
-// manifest; landmarks "random:SEED" (distinct random target vertices, std::mt19937), or
+// manifest; landmarks "random:SEED" (distinct random target vertices, std::mt19937),
 // "extremal" (layout positions scaled to the target's bounding box, nearest vertices: the same
-// semantic corners on every mesh of a collection, family F3).
+// semantic corners on every mesh of a collection, family F3), or "file:PATH" (PATH relative to
+// the manifest: one target vertex index per line, in layout vertex order).
 //
 // Methods: greedy, praun, kraevoy, schreiner, bnb (all features, greedy init, default
 // threads), bnb_t1 / bnb_t2 (one / two threads), bnb_euclid (straight-line A* heuristic instead
@@ -89,6 +90,7 @@ std::vector<Instance> read_manifest(const std::string& path) {
     if(I.target.rfind("cgal:", 0) == 0) I.target = std::string(SMT_CGAL_MESH_DIR) + "/" + I.target.substr(5) + ".off";
     else if(I.target[0] != '/') I.target = d + I.target;
     if(I.layout[0] != '/') I.layout = d + I.layout;
+    if(I.landmarks.rfind("file:", 0) == 0 && I.landmarks.size() > 5 && I.landmarks[5] != '/') I.landmarks = "file:" + d + I.landmarks.substr(5);
     out.push_back(I);
   }
   return out;
@@ -101,6 +103,39 @@ Mesh read_mesh(const std::string& path) {
   Mesh m;
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, m);
   return m;
+}
+
+/// Landmarks spec "file:PATH" (PATH relative to the manifest, resolved by read_manifest): one
+/// target vertex index per line and layout vertex, '#' comments; distinct and in range.
+std::vector<std::size_t> landmarks_from_file(const Instance& I, std::size_t nt, std::size_t nl) {
+  const std::string path = I.landmarks.substr(5);
+  std::ifstream in(path);
+  if(!in) throw SMT::File_error("instance " + I.name + ": cannot open landmark file " + path);
+  std::vector<std::size_t> lm;
+  std::string line;
+  int ln = 0;
+  while(std::getline(in, line)) {
+    ++ln;
+    const auto h = line.find('#');
+    if(h != std::string::npos) line.resize(h);
+    std::istringstream ss(line);
+    long long v;
+    if(!(ss >> v)) {
+      std::string rest;
+      if(std::istringstream(line) >> rest) throw SMT::File_error(path + ":" + std::to_string(ln) + ": expected a vertex index, found '" + rest + "'");
+      continue;
+    }
+    std::string extra;
+    if(ss >> extra) throw SMT::File_error(path + ":" + std::to_string(ln) + ": one vertex index per line expected, found '" + extra + "'");
+    if(v < 0 || static_cast<std::size_t>(v) >= nt)
+      throw SMT::File_error(path + ":" + std::to_string(ln) + ": vertex index " + std::to_string(v) + " out of range [0, " + std::to_string(nt) + ")");
+    if(std::find(lm.begin(), lm.end(), static_cast<std::size_t>(v)) != lm.end())
+      throw SMT::File_error(path + ":" + std::to_string(ln) + ": vertex " + std::to_string(v) + " is already the landmark of an earlier layout vertex");
+    lm.push_back(static_cast<std::size_t>(v));
+  }
+  if(lm.size() != nl)
+    throw SMT::File_error(path + ": " + std::to_string(lm.size()) + " landmarks, expected one per layout vertex (" + std::to_string(nl) + ")");
+  return lm;
 }
 
 std::vector<std::size_t> landmarks_for(const Instance& I, const Mesh& target, const Mesh& layout) {
@@ -130,7 +165,9 @@ std::vector<std::size_t> landmarks_for(const Instance& I, const Mesh& target, co
     }
     return SMT::match_landmarks_by_position(target, moved);
   }
-  throw SMT::Invalid_input("instance " + I.name + ": unknown landmark spec '" + I.landmarks + "'");
+  if(I.landmarks.rfind("file:", 0) == 0) return landmarks_from_file(I, nt, nl);
+  throw SMT::Invalid_input("instance " + I.name + ": unknown landmark spec '" + I.landmarks +
+                           "' (expected random:SEED, extremal or file:PATH)");
 }
 
 /// Peak resident set size of the process in MB since the last reset (Linux; 0 elsewhere).

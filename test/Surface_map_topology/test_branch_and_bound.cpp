@@ -302,11 +302,13 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     SMT_CHECK(again.cost == reference.cost);
   }
   // Greedy initialization on, default 1% gap: never worse than the best greedy method, and
-  // within the tolerance of the optimum over insertion orders.
-  {
+  // within the tolerance of the optimum over insertion orders. Greedy fraction 0: the search
+  // starts at once, greedy runs finishing later are offered at the end (`late_greedy`).
+  for(const double fraction : {0.5, 0.0}) {
     SMT::Branch_and_bound_settings s;
     s.progress = false;
     s.time_limit = 30;
+    s.greedy_time_fraction = fraction;
     const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
     SMT_CHECK(r.found);
     double best_greedy = std::numeric_limits<double>::infinity();

@@ -63,9 +63,12 @@ struct Branch_and_bound_settings {
   /// Path model of the greedy initialization. Any complete embedding is a valid incumbent, so
   /// the default runs the greedy baselines exactly as they run alone (thesis model).
   Path_model greedy_path_model = Path_model::refined_midpoints;
-  /// Share of `time_limit` the greedy initialization may use in total (wall clock): each
-  /// method, started in list order, may run until this share has elapsed. The
-  /// published code runs all greedy methods one after another without such a cap.
+  /// Share of `time_limit` after which the search starts even if greedy methods are still
+  /// running (wall clock). Methods are started in list order on up to `threads` threads of
+  /// their own; those not started by then are skipped, those running continue until the time
+  /// limit or the end of the search, and their result is offered as incumbent at the end (it
+  /// does not influence the search). The published code runs all greedy methods one after
+  /// another without such a cap.
   double greedy_time_fraction = 0.5;
   /// Redundant states by embedding hash, compared exactly on equal hashes (4.4.4).
   bool use_hashing = true;
@@ -181,6 +184,8 @@ struct Branch_and_bound_result {
   std::size_t dead_ends = 0;         ///< states with a blocked candidate (infinite bound)
   std::size_t closed_branches = 0;   ///< conflict-free states completed at once (4.4.5)
   std::size_t dead_end_completions = 0;  ///< dead ends completed in the thesis model (`complete_dead_ends`)
+  /// Greedy runs that finished after the search had started and improved the final incumbent.
+  std::size_t late_greedy = 0;
   std::size_t solutions = 0;         ///< complete embeddings reached by the search
   std::size_t path_searches = 0;     ///< constrained shortest path searches
   std::size_t settled_nodes = 0;     ///< nodes settled by those searches (machine-independent work)
@@ -297,6 +302,91 @@ private:
   std::exception_ptr error_;
 };
 
+/// The greedy initialization's runs (4.4.1): each method on a thread of its own, at most
+/// `slots` at a time, started in list order. `wait_until()` returns when all are done or the
+/// initialization budget is spent; methods not started by then are skipped, running ones
+/// continue until `stop` is set (their results are taken when the search ends, so they never
+/// influence the search itself, which stays deterministic). Exceptions of a method end that
+/// method only (reported in its status).
+class Bnb_greedy_runs {
+public:
+  /// Starts the runs; `stop` is the flag the jobs watch (set by the destructor, so an exception
+  /// leaving the search does not wait for the greedy runs' time limit).
+  Bnb_greedy_runs(int m, int slots, std::atomic<bool>& stop, std::function<void(int)> job)
+      : job_(std::move(job)), stop_(stop), done_(m, 0), started_(m, 0), error_(m) {
+    for(int t = 0; t < std::max(1, std::min(slots, m)); ++t) threads_.emplace_back([this, m] { work(m); });
+  }
+  ~Bnb_greedy_runs() {
+    stop_ = true;
+    join();
+  }
+  Bnb_greedy_runs(const Bnb_greedy_runs&) = delete;
+  Bnb_greedy_runs& operator=(const Bnb_greedy_runs&) = delete;
+
+  /// Waits until every method is done or `until`; no method starts afterwards.
+  void wait_until(std::chrono::steady_clock::time_point until) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_until(lock, until, [this] { return finished_ == static_cast<int>(done_.size()); });
+    closed_ = true;
+  }
+  void join() {
+    for(auto& t : threads_)
+      if(t.joinable()) t.join();
+  }
+  /// State of method i (call under no concurrent `work`, i.e. after `wait_until` or `join`).
+  bool done(int i) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return done_[i] != 0;
+  }
+  bool started(int i) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return started_[i] != 0;
+  }
+  /// Message of the exception that ended method i, empty if none.
+  std::string error(int i) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return error_[i];
+  }
+
+private:
+  void work(int m) {
+    while(true) {
+      int i;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if(closed_ || stop_ || next_ >= m) return;
+        i = next_++;
+        started_[i] = 1;
+      }
+      std::string err;
+      try {
+        job_(i);
+      } catch(const std::exception& ex) {
+        err = ex.what();
+      } catch(...) {
+        err = "unknown exception";
+      }
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        done_[i] = 1;
+        error_[i] = err;
+        ++finished_;
+      }
+      cv_.notify_all();
+    }
+  }
+
+  std::function<void(int)> job_;
+  std::atomic<bool>& stop_;
+  std::vector<char> done_, started_;
+  std::vector<std::string> error_;
+  std::vector<std::thread> threads_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  int next_ = 0, finished_ = 0;
+  bool closed_ = false;
+};
+
 /// Children of an expansion evaluated together (bounds the number of state copies alive; a
 /// constant, so that results do not depend on the thread count).
 constexpr std::size_t bnb_child_chunk = 8;
@@ -388,26 +478,55 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     return true;
   };
 
-  if(settings.greedy_initialization && !settings.greedy_methods.empty() && ne > 0) {
-    // Bounded cost: the methods run on the pool, in list order, each allowed to run until the
-    // greedy budget is spent (fixed equal shares let every method time out on 6k-26k vertex
-    // targets where one of them alone would have finished).
-    const int m = static_cast<int>(settings.greedy_methods.size());
-    const double greedy_end = std::isfinite(deadline) ? settings.greedy_time_fraction * deadline : inf;
-    std::vector<Greedy_result> gr(m);
-    pool.run(m, [&](int i, int) {
+  // Bounded cost: the methods run in list order on up to `threads` threads of their own; the
+  // search starts when all are done or `greedy_time_fraction` of the limit has elapsed (fixed
+  // equal shares let every method time out on 6k-26k vertex targets where one of them alone
+  // would have finished). A method still running then continues until the time limit or the
+  // end of the search and is offered as incumbent at the end (`late_greedy`).
+  const int m_greedy = settings.greedy_initialization && ne > 0 ? static_cast<int>(settings.greedy_methods.size()) : 0;
+  std::vector<Greedy_result> gr(m_greedy);
+  std::vector<char> greedy_taken(m_greedy, 0);  // finished within the budget, offered before the search
+  std::atomic<bool> stop_greedy{false};
+  std::unique_ptr<Bnb_greedy_runs> greedy_runs;
+  if(m_greedy > 0) {
+    greedy_runs.reset(new Bnb_greedy_runs(m_greedy, T, stop_greedy, [&](int i) {
       Greedy_settings gs;
-      gs.time_limit = std::isfinite(greedy_end) ? std::max(0.0, greedy_end - bnb_now_s(t0)) : inf;
+      gs.time_limit = std::isfinite(deadline) ? std::max(0.0, deadline - bnb_now_s(t0)) : inf;
       gs.path_model = settings.greedy_path_model;
+      gs.stop = &stop_greedy;
       gr[i] = greedy_embedding(start, settings.greedy_methods[i], gs);
-    });
-    for(int i = 0; i < m; ++i) {
-      R.greedy.push_back({gr[i].method, gr[i].success, gr[i].cost, gr[i].time_s, gr[i].status});
+    }));
+    const double greedy_end = std::isfinite(deadline) ? settings.greedy_time_fraction * deadline : inf;
+    greedy_runs->wait_until(std::isfinite(greedy_end)
+                                ? t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(greedy_end))
+                                : std::chrono::steady_clock::time_point::max());
+    for(int i = 0; i < m_greedy; ++i) {
+      greedy_taken[i] = greedy_runs->done(i);
       // Ties keep the earlier method, so the result does not depend on thread timing.
-      if(gr[i].success) offer(gr[i].embedding, greedy_method_name(gr[i].method));
+      if(greedy_taken[i] && gr[i].success) offer(gr[i].embedding, greedy_method_name(gr[i].method));
     }
     R.greedy_time_s = bnb_now_s(t0);
   }
+  // At the end of the search: stop and collect the greedy runs that outlived the budget, offer
+  // their results (they do not change the search, only the final incumbent), record all runs.
+  auto collect_greedy = [&] {
+    if(!greedy_runs) return;
+    stop_greedy = true;
+    greedy_runs->join();
+    std::vector<char> late(m_greedy, 0);
+    for(int i = 0; i < m_greedy; ++i) late[i] = greedy_runs->started(i) && !greedy_taken[i];
+    for(int i = 0; i < m_greedy; ++i) {
+      Greedy_summary g{settings.greedy_methods[i], false, inf, 0, "not started: greedy budget spent"};
+      if(greedy_runs->started(i)) {
+        const std::string err = greedy_runs->error(i);
+        g = {gr[i].method, gr[i].success && err.empty(), gr[i].cost, gr[i].time_s, err.empty() ? gr[i].status : "error: " + err};
+        if(late[i]) g.status += " (finished after the search started)";
+      }
+      R.greedy.push_back(g);
+      if(late[i] && g.success && offer(gr[i].embedding, std::string(greedy_method_name(gr[i].method)) + " (late)")) ++R.late_greedy;
+    }
+    greedy_runs.reset();
+  };
 
   // ---- decision tree, queue, hash table ---------------------------------------------------
   Tree tree(ne);
@@ -595,6 +714,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   };
 
   auto finish = [&](const std::string& status, const std::string& message) {
+    collect_greedy();
     R.status = status;
     R.message = message;
     R.lower_bound = R.found ? global_lb() : (queue_bounds.empty() ? inf : queue_bounds.begin()->first);

@@ -11,6 +11,7 @@
 #include <CGAL/Surface_map_topology/shortest_paths.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <limits>
 #include <numeric>
@@ -45,6 +46,9 @@ struct Greedy_settings {
   double time_limit = std::numeric_limits<double>::infinity();  ///< seconds
   double repulsion_strength = 4.0;  ///< Praun's metric: weight 1 + strength * r (see Path_metric)
   Path_model path_model = Path_model::refined_midpoints;  ///< nodes paths may use (see Path_model)
+  /// When not null: the run stops like at the time limit as soon as this flag is true (checked
+  /// between path searches; used by `branch_and_bound_embedding()` for runs outliving its search).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -261,14 +265,16 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
     if(M.is_embedded(e)) comps.unite(M.layout().edge_source(e), M.layout().edge_target(e));
   Embedding_path_search search(settings.path_model);
   std::vector<Traced_path> cand(ne);
+  auto stopped = [&] { return settings.stop && settings.stop->load(std::memory_order_relaxed); };
   while(!M.is_complete()) {
-    if(elapsed() > settings.time_limit) {
-      R.status = "time limit reached after " + std::to_string(M.number_of_embedded_edges()) + " of " + std::to_string(ne) + " edges";
+    if(elapsed() > settings.time_limit || stopped()) {
+      R.status = std::string(stopped() ? "stopped" : "time limit reached") + " after " + std::to_string(M.number_of_embedded_edges()) + " of " + std::to_string(ne) + " edges";
       R.time_s = elapsed();
       return R;
     }
     for(int e = 0; e < ne; ++e) {
       if(M.is_embedded(e)) continue;
+      if(stopped()) break;  // reported by the check above
       cand[e] = search.find(M, e, metric);
       if(!cand[e].found) {
         R.status = "dead end: layout edge " + std::to_string(e) + " is blocked after " +
@@ -277,6 +283,7 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
         return R;
       }
     }
+    if(stopped()) continue;  // candidates incomplete: the check at the loop head reports it
     // Candidates ordered by the method's key.
     struct Key { int tree, cls, swirl; double cost; int e; };
     std::vector<Key> keys;
