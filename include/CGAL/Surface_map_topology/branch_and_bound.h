@@ -58,8 +58,10 @@ struct Branch_and_bound_settings {
   /// Initial incumbent and upper bound from the greedy baselines (4.5).
   bool greedy_initialization = true;
   /// The greedy methods run for the initialization (in parallel when `threads > 1`).
-  std::vector<Greedy_method> greedy_methods = {Greedy_method::shortest_first, Greedy_method::praun,
-                                               Greedy_method::kraevoy, Greedy_method::schreiner};
+  /// Default order: the fast methods first, Praun's (slowest, often failing on large targets)
+  /// last, so that the initialization's budget is not spent on it first.
+  std::vector<Greedy_method> greedy_methods = {Greedy_method::shortest_first, Greedy_method::kraevoy,
+                                               Greedy_method::schreiner, Greedy_method::praun};
   /// Path model of the greedy initialization. Any complete embedding is a valid incumbent, so
   /// the default runs the greedy baselines exactly as they run alone (thesis model).
   Path_model greedy_path_model = Path_model::refined_midpoints;
@@ -238,6 +240,9 @@ public:
   Bnb_worker_pool& operator=(const Bnb_worker_pool&) = delete;
 
   int size() const { return static_cast<int>(workers_.size()) + 1; }
+  /// Workers taking part in later `run()` calls (at least the calling thread): fewer while
+  /// greedy runs share the cores; results do not depend on it.
+  void set_active(int n) { active_ = std::max(1, std::min(n, size())); }
 
   template <class F>
   void run(int n, F&& f) {
@@ -264,6 +269,7 @@ public:
 
 private:
   void drain(int t) {
+    if(t >= active_) return;
     for(int i = next_++; i < n_; i = next_++) {
       try {
         job_(i, t);
@@ -297,6 +303,7 @@ private:
   std::function<void(int, int)> job_;
   int n_ = 0, busy_ = 0;
   std::atomic<int> next_{0};
+  std::atomic<int> active_{1 << 30};
   std::uint64_t generation_ = 0;
   bool stop_ = false;
   std::exception_ptr error_;
@@ -341,6 +348,11 @@ public:
   bool started(int i) {
     std::lock_guard<std::mutex> lock(mutex_);
     return started_[i] != 0;
+  }
+  /// Methods started and not finished.
+  int running() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return next_ - finished_;
   }
   /// Message of the exception that ended method i, empty if none.
   std::string error(int i) {
@@ -800,6 +812,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       return finish("memory_limit", msg.str());
     }
 
+    // Late greedy runs keep their cores: the search uses the others (at least one thread).
+    if(greedy_runs) pool.set_active(T - greedy_runs->running());
     const Entry top = queue.top();
     queue.pop();
     queue_bounds.erase({top.lb, top.id});
