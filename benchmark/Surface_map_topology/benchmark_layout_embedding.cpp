@@ -277,7 +277,7 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     std::ostringstream prof;
     prof << std::setprecision(3) << "rebuild " << r.time_rebuild_s << " insert " << r.time_insert_s << " cand " << r.time_candidates_s
          << " conf " << r.time_conflicts_s << " close " << r.time_closure_s << " greedy " << r.greedy_time_s << " searches " << r.path_searches << " settled " << r.settled_nodes
-         << " reused " << r.reused_candidates << " completions " << r.dead_end_completions << " unrealizable " << r.unrealizable;
+         << " reused " << r.reused_candidates << " completions " << r.dead_end_completions << " unrealizable " << r.unrealizable << " late_greedy " << r.late_greedy;
     row.profile = prof.str();
     result = r.embedding;
   } else {
