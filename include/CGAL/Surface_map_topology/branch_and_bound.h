@@ -39,6 +39,14 @@ namespace CGAL {
 namespace Surface_map_topology {
 
 /// \ingroup PkgSurfaceMapTopologyRef
+/// Default worker count of `Branch_and_bound_settings::threads`: min(2, hardware threads), 1
+/// when the hardware concurrency is unknown.
+inline int default_bnb_threads() {
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw >= 2 ? 2 : 1;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
 /// Settings of `branch_and_bound_embedding()`. The four `use_*` switches disable one feature
 /// each for the ablation study of thesis Fig. 4.13.
 struct Branch_and_bound_settings {
@@ -50,14 +58,19 @@ struct Branch_and_bound_settings {
   /// Initial incumbent and upper bound from the greedy baselines (4.5).
   bool greedy_initialization = true;
   /// The greedy methods run for the initialization (in parallel when `threads > 1`).
-  std::vector<Greedy_method> greedy_methods = {Greedy_method::shortest_first, Greedy_method::praun,
-                                               Greedy_method::kraevoy, Greedy_method::schreiner};
+  /// Default order: the fast methods first, Praun's (slowest, often failing on large targets)
+  /// last, so that the initialization's budget is not spent on it first.
+  std::vector<Greedy_method> greedy_methods = {Greedy_method::shortest_first, Greedy_method::kraevoy,
+                                               Greedy_method::schreiner, Greedy_method::praun};
   /// Path model of the greedy initialization. Any complete embedding is a valid incumbent, so
   /// the default runs the greedy baselines exactly as they run alone (thesis model).
   Path_model greedy_path_model = Path_model::refined_midpoints;
-  /// Share of `time_limit` the greedy initialization may use in total (wall clock): each
-  /// method, started in list order, may run until this share has elapsed. The
-  /// published code runs all greedy methods one after another without such a cap.
+  /// Share of `time_limit` after which the search starts even if greedy methods are still
+  /// running (wall clock). Methods are started in list order on up to `threads` threads of
+  /// their own; those not started by then are skipped, those running continue until the time
+  /// limit or the end of the search, and their result is offered as incumbent at the end (it
+  /// does not influence the search). The published code runs all greedy methods one after
+  /// another without such a cap.
   double greedy_time_fraction = 0.5;
   /// Redundant states by embedding hash, compared exactly on equal hashes (4.4.4).
   bool use_hashing = true;
@@ -98,8 +111,9 @@ struct Branch_and_bound_settings {
   double completion_share = 0.1;
   /// Worker threads (a pool created once per call) for evaluating children and greedy
   /// methods; results are merged in child order, so the outcome does not depend on the thread
-  /// count.
-  int threads = 1;
+  /// count. Default min(2, hardware threads): 1.3-1.6x faster proofs with 2 threads on an idle
+  /// 2-core machine (manual); more threads are allowed but were not measured.
+  int threads = default_bnb_threads();
   /// Memory guard: the search stops with status "memory_limit" when its own data (decision
   /// tree, queue, hash table) exceeds this many megabytes.
   double memory_limit_mb = 1024.0;
@@ -172,6 +186,8 @@ struct Branch_and_bound_result {
   std::size_t dead_ends = 0;         ///< states with a blocked candidate (infinite bound)
   std::size_t closed_branches = 0;   ///< conflict-free states completed at once (4.4.5)
   std::size_t dead_end_completions = 0;  ///< dead ends completed in the thesis model (`complete_dead_ends`)
+  /// Greedy runs that finished after the search had started and improved the final incumbent.
+  std::size_t late_greedy = 0;
   std::size_t solutions = 0;         ///< complete embeddings reached by the search
   std::size_t path_searches = 0;     ///< constrained shortest path searches
   std::size_t settled_nodes = 0;     ///< nodes settled by those searches (machine-independent work)
@@ -236,6 +252,9 @@ public:
   Bnb_worker_pool& operator=(const Bnb_worker_pool&) = delete;
 
   int size() const { return static_cast<int>(workers_.size()) + 1; }
+  /// Workers taking part in later `run()` calls (at least the calling thread): fewer while
+  /// greedy runs share the cores; results do not depend on it.
+  void set_active(int n) { active_ = std::max(1, std::min(n, size())); }
 
   template <class F>
   void run(int n, F&& f) {
@@ -262,6 +281,7 @@ public:
 
 private:
   void drain(int t) {
+    if(t >= active_) return;
     for(int i = next_++; i < n_; i = next_++) {
       try {
         job_(i, t);
@@ -295,10 +315,105 @@ private:
   std::function<void(int, int)> job_;
   int n_ = 0, busy_ = 0;
   std::atomic<int> next_{0};
+  std::atomic<int> active_{1 << 30};
   std::uint64_t generation_ = 0;
   bool stop_ = false;
   std::exception_ptr error_;
 };
+
+/// The greedy initialization's runs (4.4.1): each method on a thread of its own, at most
+/// `slots` at a time, started in list order. `wait_until()` returns when all are done or the
+/// initialization budget is spent; methods not started by then are skipped, running ones
+/// continue until `stop` is set (their results are taken when the search ends, so they never
+/// influence the search itself, which stays deterministic). Exceptions of a method end that
+/// method only (reported in its status).
+class Bnb_greedy_runs {
+public:
+  /// Starts the runs; `stop` is the flag the jobs watch (set by the destructor, so an exception
+  /// leaving the search does not wait for the greedy runs' time limit).
+  Bnb_greedy_runs(int m, int slots, std::atomic<bool>& stop, std::function<void(int)> job)
+      : job_(std::move(job)), stop_(stop), done_(m, 0), started_(m, 0), error_(m) {
+    for(int t = 0; t < std::max(1, std::min(slots, m)); ++t) threads_.emplace_back([this, m] { work(m); });
+  }
+  ~Bnb_greedy_runs() {
+    stop_ = true;
+    join();
+  }
+  Bnb_greedy_runs(const Bnb_greedy_runs&) = delete;
+  Bnb_greedy_runs& operator=(const Bnb_greedy_runs&) = delete;
+
+  /// Waits until every method is done or `until`; no method starts afterwards.
+  void wait_until(std::chrono::steady_clock::time_point until) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_until(lock, until, [this] { return finished_ == static_cast<int>(done_.size()); });
+    closed_ = true;
+  }
+  void join() {
+    for(auto& t : threads_)
+      if(t.joinable()) t.join();
+  }
+  /// State of method i (call under no concurrent `work`, i.e. after `wait_until` or `join`).
+  bool done(int i) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return done_[i] != 0;
+  }
+  bool started(int i) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return started_[i] != 0;
+  }
+  /// Methods started and not finished.
+  int running() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return next_ - finished_;
+  }
+  /// Message of the exception that ended method i, empty if none.
+  std::string error(int i) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return error_[i];
+  }
+
+private:
+  void work(int m) {
+    while(true) {
+      int i;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if(closed_ || stop_ || next_ >= m) return;
+        i = next_++;
+        started_[i] = 1;
+      }
+      std::string err;
+      try {
+        job_(i);
+      } catch(const std::exception& ex) {
+        err = ex.what();
+      } catch(...) {
+        err = "unknown exception";
+      }
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        done_[i] = 1;
+        error_[i] = err;
+        ++finished_;
+      }
+      cv_.notify_all();
+    }
+  }
+
+  std::function<void(int)> job_;
+  std::atomic<bool>& stop_;
+  std::vector<char> done_, started_;
+  std::vector<std::string> error_;
+  std::vector<std::thread> threads_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  int next_ = 0, finished_ = 0;
+  bool closed_ = false;
+};
+
+/// Children of an expansion evaluated together (bounds the number of state copies alive; a
+/// constant, so that results do not depend on the thread count).
+constexpr std::size_t bnb_child_chunk = 8;
 
 /// Accumulates wall-clock seconds of a scope into `target` (profile of the search).
 class Bnb_timer {
@@ -390,26 +505,55 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     return true;
   };
 
-  if(settings.greedy_initialization && !settings.greedy_methods.empty() && ne > 0) {
-    // Bounded cost: the methods run on the pool, in list order, each allowed to run until the
-    // greedy budget is spent (fixed equal shares let every method time out on 6k-26k vertex
-    // targets where one of them alone would have finished).
-    const int m = static_cast<int>(settings.greedy_methods.size());
-    const double greedy_end = std::isfinite(deadline) ? settings.greedy_time_fraction * deadline : inf;
-    std::vector<Greedy_result> gr(m);
-    pool.run(m, [&](int i, int) {
+  // Bounded cost: the methods run in list order on up to `threads` threads of their own; the
+  // search starts when all are done or `greedy_time_fraction` of the limit has elapsed (fixed
+  // equal shares let every method time out on 6k-26k vertex targets where one of them alone
+  // would have finished). A method still running then continues until the time limit or the
+  // end of the search and is offered as incumbent at the end (`late_greedy`).
+  const int m_greedy = settings.greedy_initialization && ne > 0 ? static_cast<int>(settings.greedy_methods.size()) : 0;
+  std::vector<Greedy_result> gr(m_greedy);
+  std::vector<char> greedy_taken(m_greedy, 0);  // finished within the budget, offered before the search
+  std::atomic<bool> stop_greedy{false};
+  std::unique_ptr<Bnb_greedy_runs> greedy_runs;
+  if(m_greedy > 0) {
+    greedy_runs.reset(new Bnb_greedy_runs(m_greedy, T, stop_greedy, [&](int i) {
       Greedy_settings gs;
-      gs.time_limit = std::isfinite(greedy_end) ? std::max(0.0, greedy_end - bnb_now_s(t0)) : inf;
+      gs.time_limit = std::isfinite(deadline) ? std::max(0.0, deadline - bnb_now_s(t0)) : inf;
       gs.path_model = settings.greedy_path_model;
+      gs.stop = &stop_greedy;
       gr[i] = greedy_embedding(start, settings.greedy_methods[i], gs);
-    });
-    for(int i = 0; i < m; ++i) {
-      R.greedy.push_back({gr[i].method, gr[i].success, gr[i].cost, gr[i].time_s, gr[i].status});
+    }));
+    const double greedy_end = std::isfinite(deadline) ? settings.greedy_time_fraction * deadline : inf;
+    greedy_runs->wait_until(std::isfinite(greedy_end)
+                                ? t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(greedy_end))
+                                : std::chrono::steady_clock::time_point::max());
+    for(int i = 0; i < m_greedy; ++i) {
+      greedy_taken[i] = greedy_runs->done(i);
       // Ties keep the earlier method, so the result does not depend on thread timing.
-      if(gr[i].success) offer(gr[i].embedding, greedy_method_name(gr[i].method));
+      if(greedy_taken[i] && gr[i].success) offer(gr[i].embedding, greedy_method_name(gr[i].method));
     }
     R.greedy_time_s = bnb_now_s(t0);
   }
+  // At the end of the search: stop and collect the greedy runs that outlived the budget, offer
+  // their results (they do not change the search, only the final incumbent), record all runs.
+  auto collect_greedy = [&] {
+    if(!greedy_runs) return;
+    stop_greedy = true;
+    greedy_runs->join();
+    std::vector<char> late(m_greedy, 0);
+    for(int i = 0; i < m_greedy; ++i) late[i] = greedy_runs->started(i) && !greedy_taken[i];
+    for(int i = 0; i < m_greedy; ++i) {
+      Greedy_summary g{settings.greedy_methods[i], false, inf, 0, "not started: greedy budget spent"};
+      if(greedy_runs->started(i)) {
+        const std::string err = greedy_runs->error(i);
+        g = {gr[i].method, gr[i].success && err.empty(), gr[i].cost, gr[i].time_s, err.empty() ? gr[i].status : "error: " + err};
+        if(late[i]) g.status += " (finished after the search started)";
+      }
+      R.greedy.push_back(g);
+      if(late[i] && g.success && offer(gr[i].embedding, std::string(greedy_method_name(gr[i].method)) + " (late)")) ++R.late_greedy;
+    }
+    greedy_runs.reset();
+  };
 
   // ---- decision tree, queue, hash table ---------------------------------------------------
   Tree tree(ne);
@@ -491,12 +635,17 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     std::vector<Bnb_candidate> fresh;  // recomputed candidates (stored in the tree)
     std::vector<const Bnb_candidate*> all;  // candidate of every unembedded edge
     bool dead = false, unrealizable = false, aborted = false, solution = false, rescued = false;
+    bool pruned_early = false;  // bound reached the pruning threshold before all candidates were traced
     int blocked = -1;  // edge found blocked
     double raw_lb = 0;
     int nconf = 0;
     std::size_t searches = 0, reused = 0;
     double t_candidates = 0, t_conflicts = 0, t_closure = 0;  // profile
     Layout_embedding completed;
+    // Kept after `M` is dropped (chunked children): M was complete, its embedded edges, and
+    // whether `completed` is kept for the incumbent.
+    bool complete_state = false, has_completed = false;
+    int embedded = 0;
   };
   // Primal heuristic for dead ends of the sound model (`complete_dead_ends`): `ev.completed`
   // gets a complete embedding cheaper than the incumbent, if the thesis model finds one.
@@ -534,7 +683,19 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         else todo.push_back(f);
       }
       ev.fresh.resize(todo.size());
+      // Early pruning: the bound only grows with each candidate (all costs >= 0), so once the
+      // partial bound reaches the pruning threshold (1 - alpha) UB the child is pruned without
+      // its remaining searches. UB does not change while children are evaluated, so this is
+      // deterministic; the partial bound (<= the full one) enters the global lower bound.
+      double partial = 0;
+      const bool early = settings.use_candidate_path_bounds && settings.bound_slack == 0 && std::isfinite(UB);
+      if(early) {
+        partial = M.cost();
+        for(int f = 0; f < ne; ++f)
+          if(ev.all[f]) partial += ev.all[f]->bound;
+      }
       for(std::size_t k = 0; k < todo.size(); ++k) {
+        if(early && prunable(partial)) { ev.pruned_early = true; ev.raw_lb = partial; return; }
         if(time_up()) { ev.aborted = true; return; }
         Traced_path p = search.find(M, todo[k]);
         ++ev.searches;
@@ -544,6 +705,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         ev.fresh[k].bound = p.graph_cost;
         ev.fresh[k].nodes = std::move(p.nodes);
         ev.all[todo[k]] = &ev.fresh[k];
+        partial += ev.fresh[k].bound;
       }
       double cand_sum = 0;
       for(int f = 0; f < ne; ++f)
@@ -579,6 +741,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   };
 
   auto finish = [&](const std::string& status, const std::string& message) {
+    collect_greedy();
     R.status = status;
     R.message = message;
     R.lower_bound = R.found ? global_lb() : (queue_bounds.empty() ? inf : queue_bounds.begin()->first);
@@ -664,6 +827,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       return finish("memory_limit", msg.str());
     }
 
+    // Late greedy runs keep their cores: the search uses the others (at least one thread).
+    if(greedy_runs) pool.set_active(T - greedy_runs->running());
     const Entry top = queue.top();
     queue.pop();
     queue_bounds.erase({top.lb, top.id});
@@ -693,48 +858,16 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       if(settings.use_delayed_insertions && conf[e].empty()) continue;  // delayed (4.4.5)
       children.push_back(e);
     }
-    // Children, phase 1 (parallel): insert p(M(s), e). In the thesis model a candidate cached
-    // from an ancestor is valid here but may miss a shortcut opened by refinement since, so it
-    // is retraced; in the sound model it is still shortest and inserted as is.
+    // Children in chunks of a fixed size (not the thread count, so results do not depend on
+    // it): only a chunk's children hold a copy of the refined target at a time (about 4 MB each
+    // at 26k vertices; all children of a 66-edge layout at once dominated the peak memory).
+    // Within a chunk, phase 1 (parallel) inserts p(M(s), e). In the thesis model a candidate
+    // cached from an ancestor is valid here but may miss a shortcut opened by refinement since,
+    // so it is retraced; in the sound model it is still shortest and inserted as is.
     evals.clear();
     evals.resize(children.size());
-    std::vector<std::vector<int>> child_path(children.size());
-    std::vector<char> child_dead(children.size(), 0);
-    {
-      Bnb_timer timer(R.time_insert_s);
-      pool.run(static_cast<int>(children.size()), [&](int k, int t) {
-        const int e = children[k];
-        if(cand[e] && (own[e] || (sound_model && settings.cache_candidate_paths))) {
-          child_path[k] = cand[e]->nodes;
-        } else {
-          Traced_path p = searches[t].find(Ms, e);
-          if(!p.found) { child_dead[k] = p.unrealizable ? 2 : 1; return; }
-          child_path[k] = std::move(p.nodes);
-        }
-        evals[k].M = Ms;
-        evals[k].M.insert_path(e, child_path[k]);
-      });
-    }
-    // Phase 2 (sequential, child order): deduplicate by hash (4.4.4).
     std::vector<int> live;
     std::vector<int> child_id(children.size(), -1);
-    for(std::size_t k = 0; k < children.size(); ++k) {
-      const int e = children[k];
-      Eval& ev = evals[k];
-      if(child_dead[k] == 2) { ++R.unrealizable; dropped_min = std::min(dropped_min, top.lb); continue; }
-      if(child_dead[k]) { ++R.dead_ends; continue; }
-      ++R.states_generated;
-      const int cid = tree.add_child(sid, e, std::move(child_path[k]), ev.M, settings.use_hashing);
-      child_id[k] = cid;
-      if(settings.use_hashing && is_redundant(ev.M, ev.M.hash(), cid)) {
-        ++R.redundant;
-        tree.release(cid);
-        child_id[k] = -1;
-        continue;
-      }
-      live.push_back(static_cast<int>(k));
-    }
-    // Phase 3 (parallel): candidates, bounds, conflicts, completion of conflict-free states.
     // Completions of dead ends within their share of the searches so far (known counts of
     // finished expansions: deterministic).
     std::uint64_t searches_so_far = 0, completion_searches = 0;
@@ -742,20 +875,79 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     for(const auto& s : rescue_searches) completion_searches += s.statistics().searches;
     const bool allow_completions =
         rescue && static_cast<double>(completion_searches) <= settings.completion_share * static_cast<double>(searches_so_far);
-    pool.run(static_cast<int>(live.size()), [&](int i, int t) {
-      const int k = live[i];
-      evaluate(evals[k], &cand, want_conflicts ? &conf[children[k]] : nullptr, searches[t]);
-      Eval& ev = evals[k];
-      if(allow_completions && ev.dead && !ev.unrealizable && ev.blocked >= 0 && !ev.aborted) complete_dead_end(ev, rescue_searches[t]);
-    });
+    // Complete embeddings are kept only while they beat every earlier one of this expansion
+    // (exactly those that `offer` accepts in the merge below).
+    double best_completion = UB;
+    bool aborted = false;
+    for(std::size_t c0 = 0; c0 < children.size() && !aborted; c0 += bnb_child_chunk) {
+      const std::size_t c1 = std::min(children.size(), c0 + bnb_child_chunk);
+      const int nc = static_cast<int>(c1 - c0);
+      std::vector<std::vector<int>> child_path(nc);
+      std::vector<char> child_dead(nc, 0);
+      {
+        Bnb_timer timer(R.time_insert_s);
+        pool.run(nc, [&](int i, int t) {
+          const std::size_t k = c0 + i;
+          const int e = children[k];
+          if(cand[e] && (own[e] || (sound_model && settings.cache_candidate_paths))) {
+            child_path[i] = cand[e]->nodes;
+          } else {
+            Traced_path p = searches[t].find(Ms, e);
+            if(!p.found) { child_dead[i] = p.unrealizable ? 2 : 1; return; }
+            child_path[i] = std::move(p.nodes);
+          }
+          evals[k].M = Ms;
+          evals[k].M.insert_path(e, child_path[i]);
+        });
+      }
+      // Phase 2 (sequential, child order): deduplicate by hash (4.4.4).
+      const std::size_t live_begin = live.size();
+      for(std::size_t k = c0; k < c1; ++k) {
+        const int e = children[k];
+        Eval& ev = evals[k];
+        const std::size_t i = k - c0;
+        if(child_dead[i] == 2) { ++R.unrealizable; dropped_min = std::min(dropped_min, top.lb); continue; }
+        if(child_dead[i]) { ++R.dead_ends; continue; }
+        ++R.states_generated;
+        const int cid = tree.add_child(sid, e, std::move(child_path[i]), ev.M, settings.use_hashing);
+        child_id[k] = cid;
+        if(settings.use_hashing && is_redundant(ev.M, ev.M.hash(), cid)) {
+          ++R.redundant;
+          tree.release(cid);
+          child_id[k] = -1;
+          ev.M = Layout_embedding();
+          continue;
+        }
+        live.push_back(static_cast<int>(k));
+      }
+      // Phase 3 (parallel): candidates, bounds, conflicts, completion of conflict-free states.
+      const int nl = static_cast<int>(live.size() - live_begin);
+      pool.run(nl, [&](int i, int t) {
+        const int k = live[live_begin + i];
+        evaluate(evals[k], &cand, want_conflicts ? &conf[children[k]] : nullptr, searches[t]);
+        Eval& ev = evals[k];
+        if(allow_completions && ev.dead && !ev.unrealizable && ev.blocked >= 0 && !ev.aborted) complete_dead_end(ev, rescue_searches[t]);
+      });
+      // Keep only what the merge needs: drop the state copies.
+      for(std::size_t i = live_begin; i < live.size(); ++i) {
+        Eval& ev = evals[live[i]];
+        aborted = aborted || ev.aborted;
+        ev.complete_state = ev.M.is_complete();
+        ev.embedded = ev.M.number_of_embedded_edges();
+        ev.M = Layout_embedding();
+        ev.all.clear();
+        ev.all.shrink_to_fit();
+        ev.has_completed = (ev.solution || ev.rescued) && ev.completed.is_complete() && ev.completed.cost() < best_completion;
+        if(ev.has_completed) best_completion = ev.completed.cost();
+        else ev.completed = Layout_embedding();
+      }
+    }
     for(int k : live) {
       R.time_candidates_s += evals[k].t_candidates;
       R.time_conflicts_s += evals[k].t_conflicts;
       R.time_closure_s += evals[k].t_closure;
       R.reused_candidates += evals[k].reused;
     }
-    bool aborted = false;
-    for(int k : live) aborted = aborted || evals[k].aborted;
     if(aborted) {
       // Interrupted by the time limit: the parent stays unexpanded and keeps its bound.
       for(int k : live) tree.release(child_id[k]);
@@ -776,17 +968,18 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       }
       if(ev.dead) {
         ++R.dead_ends;
-        if(ev.rescued) { ++R.dead_end_completions; offer(ev.completed, "bnb-completion"); }
+        if(ev.rescued) { ++R.dead_end_completions; if(ev.has_completed) offer(ev.completed, "bnb-completion"); }
         tree.release(cid);
         continue;
       }
       if(ev.solution) {
         ++R.solutions;
-        if(!ev.M.is_complete()) ++R.closed_branches;
-        offer(ev.completed, "bnb");
+        if(!ev.complete_state) ++R.closed_branches;
+        if(ev.has_completed) offer(ev.completed, "bnb");
         tree.release(cid);
         continue;
       }
+      if(ev.pruned_early) { note_pruned(std::max(top.lb, ev.raw_lb)); tree.release(cid); continue; }
       if(ev.raw_lb < top.lb * (1 - 1e-12)) {  // beyond rounding (sums in another order)
         ++R.bound_decreases;
         if(top.lb > 0) R.max_bound_decrease = std::max(R.max_bound_decrease, (top.lb - ev.raw_lb) / top.lb);
@@ -796,7 +989,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       if(prunable(lb)) { note_pruned(lb); tree.release(cid); continue; }
       tree.set_candidates(cid, std::move(ev.fresh));
       tree.node(cid).lb = lb;
-      queue.push({priority_of(lb, ev.nconf, ne - ev.M.number_of_embedded_edges()), lb, cid});
+      queue.push({priority_of(lb, ev.nconf, ne - ev.embedded), lb, cid});
       queue_bounds.insert({lb, cid});
     }
     tree.expanded(sid);
