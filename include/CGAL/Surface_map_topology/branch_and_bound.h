@@ -41,6 +41,7 @@ namespace Surface_map_topology {
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Default worker count of `Branch_and_bound_settings::threads`: min(2, hardware threads), 1
 /// when the hardware concurrency is unknown.
+/// \return 1 or 2. Complexity: constant.
 inline int default_bnb_threads() {
   const unsigned hw = std::thread::hardware_concurrency();
   return hw >= 2 ? 2 : 1;
