@@ -2,15 +2,16 @@
 # Quick start on a fresh Debian 12 machine.
 #   scripts/quickstart.sh demo   installs what is missing, builds, runs the main demo
 #   scripts/quickstart.sh test   installs what is missing, builds everything, runs the test suite,
-#                                then the sanitizer job (below)
+#                                then the sanitizer job and the fuzzing job (below)
 #   scripts/quickstart.sh sanitize   only the sanitizer job: a subset of the tests built with
 #                                AddressSanitizer + UndefinedBehaviorSanitizer in a separate build
 #                                folder ($SMT_SANITIZE_BUILD_DIR, default build-sanitize); any report fails
 #   scripts/quickstart.sh fuzz   only the fuzzing job: the libFuzzer harnesses of every file parser,
 #                                built with clang ($SMT_FUZZ_BUILD_DIR, default build-fuzz), each
-#                                fuzzed for $SMT_FUZZ_SECONDS seconds (default 10) from the corpus
-#                                in the repo; any crash, leak, time-out or out-of-memory fails.
-#                                Not yet part of 'test': its first run found 3 open bugs (README)
+#                                fuzzed for $SMT_FUZZ_SECONDS seconds (default 30) from the corpus
+#                                in the repo (new inputs stay in the build folder), after replaying
+#                                the reproducers of fuzz/crashes/; any crash, leak, time-out or
+#                                out-of-memory fails
 # SPDX-License-Identifier: GPL-3.0-or-later
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -57,7 +58,7 @@ sanitize() {
 # The fuzzing job (issue 6): a bounded run of every harness; run_fuzzers.sh prints the
 # executions per harness and exits non-zero on any finding (inputs kept in the build folder).
 fuzz() {
-  local seconds=${SMT_FUZZ_SECONDS:-10}
+  local seconds=${SMT_FUZZ_SECONDS:-30}
   local start=$SECONDS
   BUILD_DIR=${SMT_FUZZ_BUILD_DIR:-$PWD/build-fuzz} JOBS=$jobs KEEP_GOING=0 CXX=clang++ \
     test/Surface_map_topology/fuzz/run_fuzzers.sh "$seconds"
@@ -84,6 +85,7 @@ case "$mode" in
     cmake --build "$build" -j"$jobs"
     ctest --test-dir "$build" --output-on-failure -j"$jobs"
     sanitize
+    fuzz
     ;;
   *)
     echo "usage: scripts/quickstart.sh demo|test|sanitize|fuzz" >&2

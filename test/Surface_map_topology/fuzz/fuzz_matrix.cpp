@@ -15,6 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const int mode = data[0] % 3;
   return smt_fuzz::run([&] {
     const Eigen::MatrixXd m = SMT::IO::read_matrix(path, rows[mode], cols[mode]);
+    // The dimensions are bounded by the file, even of an empty matrix (loops over them must stay short).
+    SMT_FUZZ_CHECK(static_cast<std::size_t>(m.rows()) <= size && static_cast<std::size_t>(m.cols()) <= size);
     SMT_FUZZ_CHECK(m.allFinite());
     if(rows[mode] >= 0) SMT_FUZZ_CHECK(m.rows() == rows[mode]);
     if(cols[mode] >= 0) SMT_FUZZ_CHECK(m.cols() == cols[mode]);

@@ -59,8 +59,15 @@ inline int fuzz_mesh_file(const char* extension, const std::uint8_t* data, std::
     // The same file through CGAL's soup-to-mesh conversion (its preconditions are asserted:
     // the harness is built without NDEBUG) and the FaceGraph entry point.
     using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+    // A soup that check_polygon_soup() accepted must build: the reader's own last-resort
+    // refusal (is_polygon_soup_a_polygon_mesh) would mean the two checks disagree.
     Mesh sm;
-    SMT::IO::read_surface_mesh(path, sm);
+    try {
+      SMT::IO::read_surface_mesh(path, sm);
+    } catch(const SMT::Error& e) {
+      std::fprintf(stderr, "accepted soup not read: %s\n", e.what());
+      SMT_FUZZ_CHECK(false);
+    }
     SMT_FUZZ_CHECK(num_vertices(sm) == soup.points.size());
     SMT_FUZZ_CHECK(num_faces(sm) == soup.polygons.size());
     const SMT::Topology_summary t = SMT::analyze_topology(sm);
@@ -69,9 +76,16 @@ inline int fuzz_mesh_file(const char* extension, const std::uint8_t* data, std::
     SMT_FUZZ_CHECK(t.boundary_edges == expected.boundary_edges && t.boundary_cycles == expected.boundary_cycles);
     SMT_FUZZ_CHECK(t.components == expected.components && t.genus == expected.genus);
     SMT_FUZZ_CHECK(t.euler_characteristic == expected.euler_characteristic);
-    // Triangulated reading keeps the vertices and the topology.
+    // Triangulated reading keeps the vertices and the topology, or refuses a fan whose diagonal
+    // is already an edge (and only that).
     Mesh tri;
-    SMT::IO::read_surface_mesh(path, tri, true);
+    try {
+      SMT::IO::read_surface_mesh(path, tri, true);
+    } catch(const SMT::Invalid_mesh& e) {
+      if(std::string(e.what()).find("cannot be split into a triangle fan") != std::string::npos) return;
+      std::fprintf(stderr, "accepted soup not triangulated: %s\n", e.what());
+      SMT_FUZZ_CHECK(false);
+    }
     const SMT::Topology_summary tt = SMT::analyze_topology(tri);
     SMT_FUZZ_CHECK(tt.is_triangle_mesh() && tt.vertices == t.vertices && tt.components == t.components);
     SMT_FUZZ_CHECK(tt.euler_characteristic == t.euler_characteristic && tt.boundary_cycles == t.boundary_cycles);

@@ -9,22 +9,28 @@
 # (keep the corpus small: at most ~200 small files per harness).
 # KEEP_GOING=1 (default) fuzzes in libFuzzer's fork mode and keeps going after a crash, OOM or
 # time-out, so that a known bug does not end the run; KEEP_GOING=0 stops at the first one.
-# Exit status: 0 if no harness found anything, 1 otherwise; crash inputs are left in
+# Before fuzzing, each harness replays its reproducers in crashes/ (a failure fails the run).
+# New inputs go to $BUILD_DIR/fuzz_runs/<harness>/new, never into the repo's corpus/ (unless
+# MERGE=1). Exit status: 0 if no harness found anything, 1 otherwise; crash inputs are left in
 # $BUILD_DIR/fuzz_runs/<harness>/ (artifact files crash-*, leak-*, timeout-*, oom-*).
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 source_dir=$(cd "$here/../../.." && pwd)
 seconds=${1:-60}
 [ $# -gt 0 ] && shift
-harnesses=${*:-"fuzz_mesh_off fuzz_mesh_obj fuzz_indexed_mesh fuzz_vtpm fuzz_landmarks fuzz_matrix fuzz_inp fuzz_lem fuzz_embedding_json"}
+all_harnesses="fuzz_mesh_off fuzz_mesh_obj fuzz_mesh_ply fuzz_indexed_mesh fuzz_vtpm fuzz_landmarks fuzz_matrix fuzz_inp fuzz_lem fuzz_embedding_json"
+harnesses=${*:-$all_harnesses}
 build_dir=${BUILD_DIR:-$source_dir/../build_fuzz}
 jobs=${JOBS:-2}
 keep_going=""
 [ "${KEEP_GOING:-1}" = 1 ] && keep_going="-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1"
 
 CXX=${CXX:-clang++} cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMT_BUILD_FUZZERS=ON >/dev/null || exit 1
+# One aggregate target when all are wanted: make builds a list of targets one after the other.
+targets=$harnesses
+[ "$harnesses" = "$all_harnesses" ] && targets=smt_fuzz_harnesses
 # shellcheck disable=SC2086
-cmake --build "$build_dir" -j "$jobs" --target $harnesses || exit 1
+cmake --build "$build_dir" -j "$jobs" --target $targets || exit 1
 
 bin="$build_dir/test/Surface_map_topology/fuzz"
 status=0
@@ -33,6 +39,17 @@ for h in $harnesses; do
   out="$build_dir/fuzz_runs/$h"
   rm -rf "$out"
   mkdir -p "$out/new"
+  # The reproducers of crashes/ that belong to this harness (crashes/<h without fuzz_>_*) must
+  # all be handled now, under ASan + UBSan (the g++ build replays them too, see CMakeLists.txt).
+  short=${h#fuzz_}
+  reproducers=$(find "$here/crashes" -maxdepth 1 -type f -name "${short}_*" | sort)
+  if [ -n "$reproducers" ]; then
+    # shellcheck disable=SC2086
+    if ! "$bin/$h" -runs=1 -timeout=10 -rss_limit_mb=2048 $reproducers >"$out/reproducers.log" 2>&1; then
+      echo "$h: a reproducer of crashes/ fails again (see $out/reproducers.log)"
+      status=1
+    fi
+  fi
   # shellcheck disable=SC2086
   "$bin/$h" $keep_going -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 \
     -artifact_prefix="$out/" "$out/new" "$here/corpus/$h" >"$out/log" 2>&1

@@ -354,3 +354,32 @@ smt_tool_case(tl_svg_unwritable      transfer_layout 1 "(does the folder exist a
 smt_tool_case(tl_output_unwritable   transfer_layout 1 "blocker/out: cannot create the output folder"                                          ${SVG} ${TLA} ${TLALL} --svg ${SVG} --output @WORK@/blocker/out --quiet)
 smt_tool_case(tl_state_limit         transfer_layout 2 "state limit: no valid path of layout edge"                                            ${TLGONE} ${TLA} ${TLALL} --max-states 1 ${TLOUT} --quiet)
 smt_tool_case(tl_ok                  transfer_layout 0 "stdout:\"valid\":true,\"disk_faces\":48"                                              "+${SVG}|+@WORK@/out/transferred.json|+@WORK@/out/source.obj" ${TLA} ${TLALL} ${TLOUT} --json)
+
+# --- reader robustness (H1, issue 6): PLY, fan triangulation, header sizes, .inp --------------
+# The package's own PLY reader (ASCII and binary; counts checked against the data that follows).
+set(PLY ${CMAKE_CURRENT_SOURCE_DIR}/data/ply)
+smt_tool_case(hb_ply_list_length_bomb  homology_basis 1 "list_length_bomb.ply: file ends in the list vertex_indices of item 0 of element face after 3 of the 4000000000 values its length announces (truncated?)" ${SVG} ${BAD}/list_length_bomb.ply --svg ${SVG})
+smt_tool_case(hb_ply_element_count     homology_basis 1 "element_count_too_large.ply:7: expected 'element <name> <count>' with a count in [0, 2^31), found 'element junk 99999999999'" ${SVG} ${BAD}/element_count_too_large.ply --svg ${SVG})
+smt_tool_case(hb_ply_truncated_binary  homology_basis 1 "truncated_binary.ply: file ends in the list vertex_indices of item 0 of element face after 2 of the 3 values its length announces (truncated?)" ${SVG} ${BAD}/truncated_binary.ply --svg ${SVG})
+smt_tool_case(hb_ply_bad_format        homology_basis 1 "bad_format.ply:2: expected 'format ascii|binary_little_endian|binary_big_endian 1.0', found 'format ascii 2.0'" ${SVG} ${BAD}/bad_format.ply --svg ${SVG})
+smt_tool_case(hb_ply_index_out_of_range homology_basis 1 "index_out_of_range.ply: face 7: vertex index 6 out of range (file has 6 vertices)" ${SVG} ${BAD}/index_out_of_range.ply --svg ${SVG})
+smt_tool_case(hb_ply_nan               homology_basis 1 "nan.ply: vertex 5 has a non-finite coordinate (0 0 nan)"                             ${SVG} ${BAD}/nan.ply --svg ${SVG})
+smt_tool_case(hb_ply_extra_data        homology_basis 1 "extra_data.ply:25: unexpected data after the last element of the PLY header"          ${SVG} ${BAD}/extra_data.ply --svg ${SVG})
+smt_tool_case(hb_ply_non_numeric       homology_basis 1 "non_numeric.ply:18: expected a PLY int value, found 'one'"                            ${SVG} ${BAD}/non_numeric.ply --svg ${SVG})
+smt_tool_case(hb_ply_binary_ok         homology_basis 0 "stdout:genus 0"                                                                       "+${SVG}" ${PLY}/octahedron_binary.ply --svg ${SVG})
+smt_tool_case(hb_ply_ascii_ok          homology_basis 0 "stdout:genus 0"                                                                       "+${SVG}" ${PLY}/octahedron_ascii.ply --svg ${SVG})
+# A quad whose triangle fan would reuse an edge (CGAL's precondition, found by fuzz_mesh_obj).
+smt_tool_case(ihm_fan_diagonal_is_edge infer_homology_map 1 "fan_diagonal_is_edge.off: face 0 cannot be split into a triangle fan from its first vertex: its diagonal (0, 2) is already an edge of face 1" "" --source ${BAD}/fan_diagonal_is_edge.off --target ${TORUS} --project)
+# A .mat header larger than its file (refused before anything is allocated).
+smt_tool_case(ihm_mat_huge_header      infer_homology_map 1 "huge_header.mat:1: header says 24 x 99999999999 values, but the file has only 19 bytes" "" ${IT} --fmap ${TD}/identity_2x2.mat ${TD}/torus_6x4_phi.mat ${MAPS}/huge_header.mat)
+# .inp files (embed_layout --inp): syntax, landmarks, files they name, layouts that do not fit.
+set(INP ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_layouts)
+set(IOUT --output @WORK@/out --svg ${SVG} --method greedy --quiet)
+smt_tool_case(el_inp_matched_twice     embed_layout 1 "inp_matched_twice.inp:8: layout vertex 1 matched twice"                                ${EGONE} --inp ${INP}/inp_matched_twice.inp ${IOUT})
+smt_tool_case(el_inp_missing_vertex    embed_layout 1 "inp_missing_vertex.inp: layout vertex 1 has no mv line"                                ${EGONE} --inp ${INP}/inp_missing_vertex.inp ${IOUT})
+smt_tool_case(el_inp_malformed_mv      embed_layout 1 "inp_malformed_mv.inp:7: malformed mv line (expected two vertex indices)"               ${EGONE} --inp ${INP}/inp_malformed_mv.inp ${IOUT})
+smt_tool_case(el_inp_landmark_too_large embed_layout 1 "inp_landmark_too_large.inp:9: vertex index 4294967300 is out of the range of int"     ${EGONE} --inp ${INP}/inp_landmark_too_large.inp ${IOUT})
+smt_tool_case(el_inp_unknown_tag       embed_layout 1 "inp_unknown_tag.inp:7: unknown line type 'match'"                                      ${EGONE} --inp ${INP}/inp_unknown_tag.inp ${IOUT})
+smt_tool_case(el_inp_landmark_out_of_range embed_layout 1 "landmark of layout vertex 3 is out of range: 99 (the target has 6 vertices)"       ${EGONE} --inp ${INP}/inp_landmark_out_of_range.inp ${IOUT})
+smt_tool_case(el_inp_missing_target    embed_layout 1 "does_not_exist.off: cannot open file"                                                  ${EGONE} --inp ${INP}/inp_missing_target.inp ${IOUT})
+smt_tool_case(el_inp_layout_too_large  embed_layout 1 "the layout has 8 vertices"                                                             ${EGONE} --inp ${INP}/inp_layout_too_large.inp ${IOUT})

@@ -316,6 +316,9 @@ inline Inp_file read_inp(const std::string& path) {
       long a, b;
       std::string rest;
       if(!(ss >> a >> b) || (ss >> rest) || a < 0 || b < 0) throw File_error(where + "malformed mv line (expected two vertex indices)");
+      // Landmarks are int vertex indices downstream: a larger one must not wrap around.
+      if(a > std::numeric_limits<int>::max() || b > std::numeric_limits<int>::max())
+        throw File_error(where + "vertex index " + std::to_string(std::max(a, b)) + " is out of the range of int");
       if(mv.count(a)) throw File_error(where + "layout vertex " + std::to_string(a) + " matched twice");
       mv[a] = b;
     } else {
@@ -427,6 +430,11 @@ inline Layout_embedding read_lem(const std::string& lem_path) {
   for(const auto& t : ee) {
     const int a = std::get<0>(t), b = std::get<1>(t);
     std::vector<int> p = std::get<2>(t);
+    // find_halfedge() indexes by vertex: the file's indices are checked first.
+    const int nl = L->mesh.number_of_vertices();
+    if(a < 0 || a >= nl || b < 0 || b >= nl)
+      throw File_error(std::get<3>(t) + "layout vertex " + std::to_string(a < 0 || a >= nl ? a : b) +
+                       " out of range (the layout has " + std::to_string(nl) + " vertices)");
     const int h = L->mesh.find_halfedge(a, b);
     if(h < 0) throw File_error(std::get<3>(t) + "no layout edge between " + std::to_string(a) + " and " + std::to_string(b));
     if(p.empty() || M.is_embedded(h >> 1)) continue;  // each edge appears once per direction

@@ -491,10 +491,21 @@ inline Eigen::MatrixXd read_matrix(const std::string& path, long expected_rows =
   // values than the file can hold is refused before anything is allocated.
   std::error_code size_error;
   const auto file_bytes = std::filesystem::file_size(path, size_error);
-  if(!size_error && dims[0] > 0 && static_cast<unsigned long long>(dims[1]) > (file_bytes / 2 + 1) / static_cast<unsigned long long>(dims[0])) {
+  // Without its size (a pipe, a device) the header could not be bounded by the data.
+  if(size_error) throw File_error(path + ": cannot determine the file size (" + size_error.message() + ")");
+  if(dims[0] > 0 && static_cast<unsigned long long>(dims[1]) > (file_bytes / 2 + 1) / static_cast<unsigned long long>(dims[0])) {
     std::ostringstream s;
     s << internal::at_line(path, size_line) << "header says " << dims[0] << " x " << dims[1] << " values, but the file has only "
       << file_bytes << " bytes";
+    throw File_error(s.str());
+  }
+  // An empty matrix (0 x n) holds no values, but every loop over its other dimension still runs
+  // n times (found by fuzz_matrix: `0 399999999999999991` kept allFinite() busy past the 5 s time-out). No
+  // dimension may exceed the file's size in bytes.
+  if(static_cast<unsigned long long>(std::max(dims[0], dims[1])) > file_bytes) {
+    std::ostringstream s;
+    s << internal::at_line(path, size_line) << "matrix is " << dims[0] << " x " << dims[1]
+      << ": a dimension larger than the file's " << file_bytes << " bytes is not backed by any data";
     throw File_error(s.str());
   }
   Eigen::MatrixXd m(dims[0], dims[1]);
