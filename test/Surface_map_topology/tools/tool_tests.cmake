@@ -372,7 +372,8 @@ smt_tool_case(hb_ply_ascii_ok          homology_basis 0 "stdout:genus 0"        
 smt_tool_case(ihm_fan_diagonal_is_edge infer_homology_map 1 "fan_diagonal_is_edge.off: face 0 cannot be split into a triangle fan from its first vertex: its diagonal (0, 2) is already an edge of face 1" "" --source ${BAD}/fan_diagonal_is_edge.off --target ${TORUS} --project)
 # A .mat header larger than its file (refused before anything is allocated).
 smt_tool_case(ihm_mat_huge_header      infer_homology_map 1 "huge_header.mat:1: header says 24 x 99999999999 values, but the file has only 19 bytes" "" ${IT} --fmap ${TD}/identity_2x2.mat ${TD}/torus_6x4_phi.mat ${MAPS}/huge_header.mat)
-# .inp files (embed_layout --inp): syntax, landmarks, files they name, layouts that do not fit.
+# .inp files (embed_layout --inp): syntax, landmarks, files they name, a layout that does not fit
+# (8 layout vertices, 6 target vertices: two landmarks must coincide).
 set(INP ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_layouts)
 set(IOUT --output @WORK@/out --svg ${SVG} --method greedy --quiet)
 smt_tool_case(el_inp_matched_twice     embed_layout 1 "inp_matched_twice.inp:8: layout vertex 1 matched twice"                                ${EGONE} --inp ${INP}/inp_matched_twice.inp ${IOUT})
@@ -382,4 +383,4 @@ smt_tool_case(el_inp_landmark_too_large embed_layout 1 "inp_landmark_too_large.i
 smt_tool_case(el_inp_unknown_tag       embed_layout 1 "inp_unknown_tag.inp:7: unknown line type 'match'"                                      ${EGONE} --inp ${INP}/inp_unknown_tag.inp ${IOUT})
 smt_tool_case(el_inp_landmark_out_of_range embed_layout 1 "landmark of layout vertex 3 is out of range: 99 (the target has 6 vertices)"       ${EGONE} --inp ${INP}/inp_landmark_out_of_range.inp ${IOUT})
 smt_tool_case(el_inp_missing_target    embed_layout 1 "does_not_exist.off: cannot open file"                                                  ${EGONE} --inp ${INP}/inp_missing_target.inp ${IOUT})
-smt_tool_case(el_inp_layout_too_large  embed_layout 1 "the layout has 8 vertices"                                                             ${EGONE} --inp ${INP}/inp_layout_too_large.inp ${IOUT})
+smt_tool_case(el_inp_layout_too_large  embed_layout 1 "duplicate landmark: layout vertices 0 and 6 both map to target vertex 0"             ${EGONE} --inp ${INP}/inp_layout_too_large.inp ${IOUT})
