@@ -63,8 +63,10 @@ static const char* usage =
     "  --json            print a JSON summary on stdout\n"
     "  --quiet           no progress on stderr (errors are still printed)\n"
     "  --help            this text\n"
-    "Target and layout are closed surfaces of the same genus (disk-topology targets are not\n"
-    "supported yet: they are refused).\n"
+    "The layout is a closed surface; the target a triangle mesh of the same genus once its\n"
+    "boundary loops (if any: a disk, a sphere with holes) are capped. Paths never cross a target\n"
+    "boundary (they may run along it); each boundary loop ends up inside the layout face the\n"
+    "method chooses, reported as outer_faces (one per loop) in the JSON summary.\n"
     "Exit codes: 0 embedded, 1 usage or input error, 2 no solution.";
 
 static std::string first_boundary_vertex(const Mesh& m) {
@@ -73,23 +75,17 @@ static std::string first_boundary_vertex(const Mesh& m) {
   return "";
 }
 
-// Closed targets only (disk-topology targets are refused until the path search treats the
-// target boundary as the layout's outer face), and the layout must be a closed surface of the
-// target's genus: the Euler test of make_layout_embedding() caps boundary loops, so an open
-// layout would pass it. Checked here too, to name the files.
-static void require_closed_inputs(const std::string& target_file, const Mesh& target, const std::string& layout_file,
+// The layout must be a closed surface: the Euler test of make_layout_embedding() caps
+// boundary loops, so an open layout would pass it. Checked here too, to name the file. Targets
+// may have boundary loops (thesis 4.1): they are capped virtually (Layout_embedding_options).
+static void require_closed_layout(const std::string& target_file, const Mesh& target, const std::string& layout_file,
                                   const Mesh& layout) {
   const SMT::Topology_summary t = SMT::analyze_topology(target), l = SMT::analyze_topology(layout);
-  std::ostringstream s;
-  if(t.boundary_cycles > 0) {
-    s << target_file << ": the target has " << t.boundary_cycles << " boundary loop" << (t.boundary_cycles == 1 ? "" : "s")
-      << first_boundary_vertex(target) << ": targets with boundary (disk topology) are not supported yet; close the target";
-    throw SMT::Invalid_mesh(s.str());
-  }
   if(l.boundary_cycles > 0) {
+    std::ostringstream s;
     s << layout_file << ": the layout has " << l.boundary_cycles << " boundary loop" << (l.boundary_cycles == 1 ? "" : "s")
-      << first_boundary_vertex(layout) << ", the target none; the layout must be a closed surface of the target's genus ("
-      << t.genus << ")";
+      << first_boundary_vertex(layout) << "; the layout must be a closed surface of the genus of the target " << target_file
+      << " (" << t.genus << (t.boundary_cycles > 0 ? ", its boundary loops capped" : "") << ")";
     throw SMT::Invalid_mesh(s.str());
   }
 }
@@ -160,13 +156,14 @@ static int run(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   const Mesh target = smt_tool::read_layout_mesh(target_file, "target");
   const Mesh layout = smt_tool::read_layout_mesh(layout_file, "layout");
-  require_closed_inputs(target_file, target, layout_file, layout);
+  require_closed_layout(target_file, target, layout_file, layout);
   std::vector<std::size_t> landmarks;
   if(!inp_file.empty()) landmarks = inp.landmarks;
   else if(!landmark_file.empty()) landmarks = smt_tool::read_landmark_file(landmark_file);
   else landmarks = SMT::match_landmarks_by_position(target, layout);
   SMT::Layout_embedding_options opt;
   opt.flip_layout_orientation = args.flag("--flip-layout");
+  opt.allow_target_boundary = true;  // the outputs describe the embedding on the target as given
   // Explicit landmarks need not resemble the layout's geometry: compare orientations only
   // when the landmarks come from the layout positions.
   opt.check_orientation = landmark_file.empty() && inp_file.empty();
@@ -209,6 +206,8 @@ static int run(int argc, char** argv) {
               << (v.valid ? "valid" : "INVALID") << (v.complete ? "" : " (incomplete)") << "; " << time_s << " s" << std::endl;
     for(const auto& e : v.errors) std::cerr << "  " << e << std::endl;
     if(!r.warning.empty()) std::cerr << "embed_layout: warning: " << r.warning << std::endl;
+    for(std::size_t k = 0; k < v.boundary_faces.size(); ++k)
+      std::cerr << "embed_layout: target boundary loop " << k << " lies in layout face " << v.boundary_faces[k] << std::endl;
   }
   // A failed output removes the outputs written before it (no partial results).
   smt_tool::Output_files outputs;
@@ -249,6 +248,8 @@ static int run(int argc, char** argv) {
         .add("layout_edges", M0.number_of_layout_edges())
         .add("layout_faces", M0.number_of_layout_faces())
         .add("target_vertices", M0.original_target().number_of_vertices())
+        .add("target_boundary_loops", SMT::internal::layout::count_boundary_loops(M0.original_target()))
+        .add_array("outer_faces", v.boundary_faces)
         .add("refined_vertices", r.embedding.mesh().number_of_vertices())
         .add("valid", v.valid && v.complete)
         .add("swirls", SMT::count_swirls(r.embedding))

@@ -111,6 +111,41 @@ inline double signed_volume(const Halfedge_mesh& m) {
   return vol;
 }
 
+/// The boundary loops of `m`, each as its cycle of boundary halfedges (face -1, following
+/// `next`), loops ordered by their smallest halfedge. A loop's halfedges run around it like
+/// the halfedges of the face that would cap it.
+inline std::vector<std::vector<int>> boundary_loop_halfedges(const Halfedge_mesh& m) {
+  std::vector<std::vector<int>> loops;
+  std::vector<char> seen(m.number_of_halfedges(), 0);
+  for(int h = 0; h < m.number_of_halfedges(); ++h) {
+    if(m.face[h] >= 0 || seen[h]) continue;
+    loops.emplace_back();
+    int g = h;
+    do { seen[g] = 1; loops.back().push_back(g); g = m.next[g]; } while(g != h);
+  }
+  return loops;
+}
+
+/// Signed volume added by capping every boundary loop of `m` with a fan from the loop's
+/// centroid (0 for closed meshes), so that targets with holes get an orientation too.
+inline double signed_cap_volume(const Halfedge_mesh& m) {
+  double vol = 0;
+  for(const std::vector<int>& loop : boundary_loop_halfedges(m)) {
+    Vec3 c{{0, 0, 0}};
+    for(int h : loop) c = vadd(c, m.point[m.from(h)]);
+    c = vscale(c, 1.0 / static_cast<double>(loop.size()));
+    for(int h : loop) vol += vdot(c, vcross(m.point[m.from(h)], m.point[m.to[h]])) / 6.0;
+  }
+  return vol;
+}
+
+/// The smallest vertex on a boundary of `m`, or -1 (for error messages).
+inline int first_boundary_vertex(const Halfedge_mesh& m) {
+  for(int h = 0; h < m.number_of_halfedges(); ++h)
+    if(m.face[h] < 0) return m.from(h) < m.to[h] ? m.from(h) : m.to[h];
+  return -1;
+}
+
 } // namespace layout
 } // namespace internal
 
@@ -124,6 +159,13 @@ struct Layout_embedding_options {
   bool check_orientation = true;
   /// Throw on exactly degenerate (collinear) target triangles, tested with exact predicates.
   bool reject_degenerate_faces = true;
+  /// Accept targets with boundary loops (a disk, or a sphere with several holes; thesis 4.1):
+  /// each boundary loop is treated as capped by a virtual disk that paths can neither enter
+  /// nor cross, so it ends up inside one layout face (see `Embedding_validation::boundary_faces`).
+  /// That face's patch on the target is then not a disk (it surrounds the hole), which the
+  /// consumers that parametrize patches cannot handle: they keep the default, `false`, under
+  /// which such targets are refused with a clear error.
+  bool allow_target_boundary = false;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -306,14 +348,13 @@ public:
   }
 
   /// Faces of the refined target inside the patch of layout face `f` (left of its boundary
-  /// paths), by flood fill across non-embedded edges. Requires a complete embedding.
+  /// paths), by flood fill across non-embedded edges. Requires a complete embedding. On a
+  /// target with boundary, the patch of the face holding a boundary loop surrounds the hole
+  /// (and is empty if paths run along the whole loop and the face holds nothing else).
   std::vector<int> face_patch(int f) const {
     std::vector<int> result;
     if(!is_complete()) return result;
-    const Mesh& L = layout_->mesh;
-    const int lh = L.face_he[f];
-    const int th = (lh & 1) ? out_target_[lh >> 1] : out_source_[lh >> 1];
-    const int seed = mesh_.face[th];
+    const int seed = patch_seed(f);
     if(seed < 0) return result;
     std::vector<char> seen(mesh_.number_of_faces(), 0);
     std::vector<int> stack{seed};
@@ -369,6 +410,23 @@ public:
   }
 
 private:
+  // A refined face left of a boundary path of layout face `f`: the first path segment of the
+  // face that does not run along the target boundary (with the boundary on its left), or -1.
+  int patch_seed(int f) const {
+    const Mesh& L = layout_->mesh;
+    int lh = L.face_he[f];
+    do {
+      const std::vector<int>& p = paths_[lh >> 1];
+      for(std::size_t k = 0; k + 1 < p.size(); ++k) {
+        const int a = (lh & 1) ? p[p.size() - 1 - k] : p[k], b = (lh & 1) ? p[p.size() - 2 - k] : p[k + 1];
+        const int g = mesh_.face[mesh_.find_halfedge(a, b)];
+        if(g >= 0) return g;
+      }
+      lh = L.next[lh];
+    } while(lh != L.face_he[f]);
+    return -1;
+  }
+
   int split(int e) {
     const int m = mesh_.split_edge(e);
     vertex_landmark_.push_back(-1);
@@ -444,22 +502,26 @@ inline void check_embedding_input(const Layout_data& L, const Halfedge_mesh& T, 
   }
   if(count_components(T) != 1)
     throw Invalid_mesh("target not connected: it has " + std::to_string(count_components(T)) + " components");
-  // Disk-topology targets need the target boundary to lie in the layout's outer face; the path
-  // search and the sectors do not enforce that yet, so they are refused rather than embedded
-  // into something the validator rejects (doc: Surface_map_topology.txt, layout embedding).
-  if(const int bt = count_boundary_loops(T))
-    throw Invalid_mesh("target has " + std::to_string(bt) + " boundary loop" + (bt > 1 ? "s" : "") +
-                       ": targets with boundary (disk topology) are not supported yet; close the target (fill its holes)");
+  // Targets with boundary (thesis 4.1): every loop counts as capped by a virtual disk that paths
+  // cannot enter, so the capped target must have the layout's genus (Euler test below). Opt-in,
+  // since the patch of the layout face around a hole is not a disk of the target.
+  const int bt = count_boundary_loops(T);
+  if(bt > 0 && !opt.allow_target_boundary)
+    throw Invalid_mesh("target has " + std::to_string(bt) + " boundary loop" + (bt > 1 ? "s" : "") + " (vertex " +
+                       std::to_string(first_boundary_vertex(T)) +
+                       " is on the boundary): targets with boundary need Layout_embedding_options::allow_target_boundary "
+                       "(embed_layout accepts them); otherwise close the target (fill its holes)");
   // The Euler test below caps boundary loops: without this check an open layout would pass.
   if(const int bl = count_boundary_loops(L.mesh))
     throw Invalid_input("boundary mismatch: the layout has " + std::to_string(bl) + " boundary loop" + (bl > 1 ? "s" : "") +
-                        ", the target none; the layout must be a closed surface of the target's genus");
+                        "; the layout must be a closed surface of the target's genus (target boundary loops are capped)");
   const int chi_l = L.number_of_vertices() - L.number_of_edges() + L.number_of_faces() + count_boundary_loops(L.mesh);
   const int chi_t = T.number_of_vertices() - T.number_of_edges() + T.number_of_faces() + count_boundary_loops(T);
   if(chi_l != chi_t)
     throw Invalid_input("Euler characteristic mismatch: layout " + std::to_string(chi_l) + " (genus " +
                         std::to_string((2 - chi_l) / 2) + "), target " + std::to_string(chi_t) + " (genus " +
-                        std::to_string((2 - chi_t) / 2) + "), both with boundary loops capped");
+                        std::to_string((2 - chi_t) / 2) + (bt > 0 ? " with its " + std::to_string(bt) + " boundary loop" +
+                        (bt > 1 ? "s" : "") + " capped" : std::string()) + ")");
   if(opt.reject_degenerate_faces) {
     using K = CGAL::Exact_predicates_inexact_constructions_kernel;
     for(int f = 0; f < T.number_of_faces(); ++f) {
@@ -470,8 +532,8 @@ inline void check_embedding_input(const Layout_data& L, const Halfedge_mesh& T, 
                            " is degenerate (collinear vertices, exact test)");
     }
   }
-  if(opt.check_orientation && L.has_positions && L.boundary_loops == 0 && count_boundary_loops(T) == 0) {
-    const double vl = signed_volume(L.mesh), vt = signed_volume(T);
+  if(opt.check_orientation && L.has_positions && L.boundary_loops == 0) {
+    const double vl = signed_volume(L.mesh), vt = signed_volume(T) + signed_cap_volume(T);
     if(vl != 0 && vt != 0 && ((vl > 0) != (vt > 0)))
       throw Invalid_input(std::string("orientation mismatch: the layout encloses a ") + (vl > 0 ? "positive" : "negative") +
                           " volume and the target a " + (vt > 0 ? "positive" : "negative") +

@@ -30,6 +30,11 @@ struct Embedding_validation {
   bool valid = true;
   bool complete = false;        ///< every layout edge has a path
   int patches_checked = 0;      ///< layout faces verified to map to disk patches
+  /// For a complete embedding into a target with boundary: per boundary loop (ordered by
+  /// smallest boundary halfedge of the refined mesh; loop 0 of a disk is its only loop), the
+  /// layout face that contains the loop's virtual cap, or -1 if that could not be decided.
+  /// Empty for closed targets and for incomplete or invalid embeddings.
+  std::vector<int> boundary_faces;
   std::vector<std::string> errors;
   void fail(const std::string& s) {
     valid = false;
@@ -48,6 +53,12 @@ struct Embedding_validation {
 /// disk (Euler characteristic V - E + F = 1 of the open cell) lying to the left of all boundary
 /// paths of its face. The refined triangles are checked to be non-degenerate with exact
 /// predicates (Epick), so the combinatorial verdict corresponds to a geometric one.
+/// A target with boundary is validated as if every boundary loop were capped by a disk (a
+/// virtual apex joined to the loop's vertices, thesis 4.1): the cap belongs to the region of
+/// the faces across its unembedded boundary edges, so the layout face around a hole is checked
+/// to be a disk of the capped target, and `boundary_faces` reports which face holds each loop.
+/// Paths are vertex sequences of the refined mesh, which has no cap: a step between two
+/// boundary vertices that are not adjacent (a jump across the hole) is rejected.
 inline Embedding_validation validate_embedding(const internal::layout::Halfedge_mesh& mesh,
                                                const internal::layout::Layout_data& layout,
                                                const std::vector<int>& landmarks,
@@ -99,7 +110,13 @@ inline Embedding_validation validate_embedding(const internal::layout::Halfedge_
     for(std::size_t k = 0; k + 1 < p.size(); ++k) {
       if(p[k] < 0 || p[k] >= nv || p[k + 1] < 0 || p[k + 1] >= nv) { ok = false; break; }
       const int h = mesh.find_halfedge(p[k], p[k + 1]);
-      if(h < 0) { r.fail(who + ": vertices " + std::to_string(p[k]) + " and " + std::to_string(p[k + 1]) + " are not adjacent"); ok = false; break; }
+      if(h < 0) {
+        const bool across = mesh.face[mesh.vertex_out[p[k]]] < 0 && mesh.face[mesh.vertex_out[p[k + 1]]] < 0;
+        r.fail(who + ": vertices " + std::to_string(p[k]) + " and " + std::to_string(p[k + 1]) + " are not adjacent" +
+               (across ? " (both on the target boundary: the step would cross the hole, outside the target)" : ""));
+        ok = false;
+        break;
+      }
       hes.push_back(h);
     }
     if(!ok) continue;
@@ -146,28 +163,44 @@ inline Embedding_validation validate_embedding(const internal::layout::Halfedge_
                      std::to_string(w) + ") differs from the layout's rotation system");
   }
   if(!r.valid || !r.complete) return r;
-  // Faces: flood fill across non-path edges, then one open disk per layout face.
+  // Regions: flood fill across non-path edges, then one open disk per layout face. Region
+  // nodes are the faces and one virtual cap per boundary loop (node nf + k), joined to the
+  // faces across the loop's unembedded boundary edges.
   const int nf = mesh.number_of_faces();
-  std::vector<int> comp(nf, -1);
+  const std::vector<std::vector<int>> loops = internal::layout::boundary_loop_halfedges(mesh);
+  std::vector<int> loop_of(mesh.number_of_halfedges(), -1);
+  for(int k = 0; k < static_cast<int>(loops.size()); ++k)
+    for(int h : loops[k]) loop_of[h] = k;
+  const int nn = nf + static_cast<int>(loops.size());
+  std::vector<int> comp(nn, -1);
   int ncomp = 0;
-  for(int f0 = 0; f0 < nf; ++f0) {
-    if(comp[f0] >= 0) continue;
-    std::vector<int> stack{f0};
-    comp[f0] = ncomp;
+  auto visit_neighbors = [&](int node, auto&& visit) {
+    if(node >= nf) {
+      for(int h : loops[node - nf])
+        if(edge_user[Mesh::edge(h)] < 0) visit(mesh.face[h ^ 1]);
+      return;
+    }
+    int h = mesh.face_he[node];
+    do {
+      if(edge_user[Mesh::edge(h)] < 0) visit(mesh.face[h ^ 1] >= 0 ? mesh.face[h ^ 1] : nf + loop_of[h ^ 1]);
+      h = mesh.next[h];
+    } while(h != mesh.face_he[node]);
+  };
+  for(int n0 = 0; n0 < nn; ++n0) {
+    if(comp[n0] >= 0) continue;
+    std::vector<int> stack{n0};
+    comp[n0] = ncomp;
     while(!stack.empty()) {
-      const int f = stack.back();
+      const int n = stack.back();
       stack.pop_back();
-      int h = mesh.face_he[f];
-      do {
-        const int o = mesh.face[h ^ 1];
-        if(o >= 0 && comp[o] < 0 && edge_user[Mesh::edge(h)] < 0) { comp[o] = ncomp; stack.push_back(o); }
-        h = mesh.next[h];
-      } while(h != mesh.face_he[f]);
+      visit_neighbors(n, [&](int o) { if(comp[o] < 0) { comp[o] = ncomp; stack.push_back(o); } });
     }
     ++ncomp;
   }
+  // Euler characteristic of each open region of the capped target; a cap adds its apex and as
+  // many faces as edges to the apex (+1), its boundary edges count as interior edges.
   std::vector<long long> chi(ncomp, 0);
-  for(int f = 0; f < nf; ++f) ++chi[comp[f]];
+  for(int n = 0; n < nn; ++n) ++chi[comp[n]];
   for(int ed = 0; ed < mesh.number_of_edges(); ++ed) {
     if(edge_user[ed] >= 0) continue;
     const int f = mesh.face[2 * ed] >= 0 ? mesh.face[2 * ed] : mesh.face[2 * ed + 1];
@@ -190,8 +223,8 @@ inline Embedding_validation validate_embedding(const internal::layout::Halfedge_
       std::vector<int> p = paths[e];
       if(lh & 1) std::reverse(p.begin(), p.end());
       for(std::size_t k = 0; k + 1 < p.size(); ++k) {
-        const int f = mesh.face[mesh.find_halfedge(p[k], p[k + 1])];
-        const int cf = f >= 0 ? comp[f] : -1;
+        const int h = mesh.find_halfedge(p[k], p[k + 1]);
+        const int cf = comp[mesh.face[h] >= 0 ? mesh.face[h] : nf + loop_of[h]];
         if(c == -2) c = cf;
         else if(c != cf) { c = -3; break; }
       }
@@ -208,6 +241,8 @@ inline Embedding_validation validate_embedding(const internal::layout::Halfedge_
   const int expected_regions = nlf + layout.boundary_loops;
   if(ncomp != expected_regions)
     r.fail("the paths cut the target into " + std::to_string(ncomp) + " regions, the layout has " + std::to_string(expected_regions));
+  if(r.valid)
+    for(int k = 0; k < static_cast<int>(loops.size()); ++k) r.boundary_faces.push_back(owner[comp[nf + k]]);
   return r;
 }
 

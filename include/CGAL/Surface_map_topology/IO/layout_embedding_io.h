@@ -416,6 +416,7 @@ inline Layout_embedding read_lem(const std::string& lem_path) {
   std::vector<int> lm(input.landmarks.begin(), input.landmarks.end());
   Layout_embedding_options opt;
   opt.check_orientation = false;
+  opt.allow_target_boundary = true;  // written by embed_layout, which accepts targets with holes
   try {
     check_embedding_input(*L, *T, lm, opt);
   } catch(const File_error&) {
