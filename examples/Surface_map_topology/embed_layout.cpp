@@ -221,7 +221,7 @@ static int run(int argc, char** argv) {
     SMT::IO::write_embedding_obj(base + ".obj", r.embedding);
     SMT::IO::write_embedding_ply(base + ".ply", r.embedding);
   }
-  if(!svg_file.empty()) {
+  if(ok && !svg_file.empty()) {  // no partial output after a failure
     outputs.add(svg_file);
     write_svg(svg_file, r.embedding);
   }

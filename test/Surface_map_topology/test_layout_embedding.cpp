@@ -435,11 +435,13 @@ static void test_bad_inputs() {
   // characteristic agrees, the boundary does not.
   Soup open = ls;
   open.polygons.pop_back();
-  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::make_layout_embedding(target, to_cgal_mesh<Surface_mesh>(open), lm), "boundary mismatch: the layout has 1 boundary loop, the target none; the layout must be a closed surface");
-  // A disk-topology target (the sphere without its last face): refused, not embedded wrongly.
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::make_layout_embedding(target, to_cgal_mesh<Surface_mesh>(open), lm), "boundary mismatch: the layout has 1 boundary loop; the layout must be a closed surface");
+  // A disk-topology target (the sphere without its last face): refused unless the caller opts
+  // in (consumers that parametrize patches need closed targets); accepted then (test_disk_targets).
   Soup disk = ts;
   disk.polygons.pop_back();
-  SMT_CHECK_THROWS(SMT::Invalid_mesh, SMT::make_layout_embedding(to_cgal_mesh<Surface_mesh>(disk), layout, lm), "target has 1 boundary loop: targets with boundary (disk topology) are not supported yet");
+  SMT_CHECK_THROWS(SMT::Invalid_mesh, SMT::make_layout_embedding(to_cgal_mesh<Surface_mesh>(disk), layout, lm), "target has 1 boundary loop (vertex ");
+  SMT_CHECK_THROWS(SMT::Invalid_mesh, SMT::make_layout_embedding(to_cgal_mesh<Surface_mesh>(disk), layout, lm), "Layout_embedding_options::allow_target_boundary");
   // Euler characteristic mismatch: a genus-1 target.
   const std::string torus = smt_test::cgal_mesh("knot1.off");
   if(!torus.empty()) {

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <iterator>
 #include <numeric>
 #include <queue>
 #include <string>
@@ -161,22 +162,28 @@ inline std::vector<int> blocked_edges(const Layout_embedding& M) {
     }
     ++nc;
   }
-  auto sector_region = [&](int lh, int v) {
+  // Regions of the faces in a sector (sorted). On a closed target they are one region; a
+  // sector spanning the boundary of a target with holes may meet a region on either side.
+  auto sector_regions = [&](int lh, int v) {
     const auto sec = M.sector(lh);
     int h = sec.first >= 0 ? sec.first : m.vertex_out[v];
     const int stop = sec.first >= 0 ? sec.second : h;
+    std::vector<int> r;
     do {
-      if(m.face[h] >= 0) return comp[m.face[h]];
+      if(m.face[h] >= 0) r.push_back(comp[m.face[h]]);
       h = m.ccw(h);
     } while(h != stop);
-    return -1;
+    std::sort(r.begin(), r.end());
+    return r;
   };
   std::vector<int> blocked;
   for(int e = 0; e < M.number_of_layout_edges(); ++e) {
     if(M.is_embedded(e)) continue;
-    const int a = sector_region(2 * e, M.landmark(M.layout().edge_source(e)));
-    const int b = sector_region(2 * e + 1, M.landmark(M.layout().edge_target(e)));
-    if(a < 0 || a != b) blocked.push_back(e);
+    const std::vector<int> a = sector_regions(2 * e, M.landmark(M.layout().edge_source(e)));
+    const std::vector<int> b = sector_regions(2 * e + 1, M.landmark(M.layout().edge_target(e)));
+    std::vector<int> common;
+    std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
+    if(common.empty()) blocked.push_back(e);
   }
   return blocked;
 }

@@ -416,7 +416,15 @@ inline Layout_embedding read_lem(const std::string& lem_path) {
   std::vector<int> lm(input.landmarks.begin(), input.landmarks.end());
   Layout_embedding_options opt;
   opt.check_orientation = false;
-  opt.allow_target_boundary = true;  // written by embed_layout, which accepts targets with holes
+  // Refinement never touches the boundary: the refined target may have holes only where the
+  // input target of the .inp file has them (a face lost from the refined target is an error).
+  if(const int holes = count_boundary_loops(*T)) {
+    const int input_holes = count_boundary_loops(load(dir + input.target_file, "target"));
+    if(holes != input_holes)
+      throw File_error(lem_path + ": the refined target " + tf + " has " + std::to_string(holes) + " boundary loop" +
+                       (holes > 1 ? "s" : "") + ", the input target " + input.target_file + " " + std::to_string(input_holes));
+    opt.allow_target_boundary = true;  // as embed_layout does
+  }
   try {
     check_embedding_input(*L, *T, lm, opt);
   } catch(const File_error&) {
