@@ -391,6 +391,23 @@ void test_validator_on_disks() {
     // characteristic 0, which the capped validation turns into a disk.
     const auto patch = r.embedding.face_patch(v.boundary_faces.empty() ? 0 : v.boundary_faces[0]);
     SMT_CHECK(!patch.empty());
+    {
+      const Halfedge_mesh& m = r.embedding.mesh();
+      std::vector<char> in(m.number_of_faces(), 0);
+      for(int g : patch) in[g] = 1;
+      long chi = static_cast<long>(patch.size());
+      for(int ed = 0; ed < m.number_of_edges(); ++ed)
+        if(!r.embedding.is_edge_embedded(ed) && ((m.face[2 * ed] >= 0 && in[m.face[2 * ed]]) || (m.face[2 * ed + 1] >= 0 && in[m.face[2 * ed + 1]])))
+          --chi;
+      for(int u = 0; u < m.number_of_vertices(); ++u) {
+        if(r.embedding.is_vertex_blocked(u)) continue;
+        bool touches = false;
+        int h = m.vertex_out[u];
+        do { touches = touches || (m.face[h] >= 0 && in[m.face[h]]); h = m.ccw(h); } while(h != m.vertex_out[u]);
+        if(touches) ++chi;
+      }
+      SMT_CHECK_EQ(chi, 0L);
+    }
     // Mirrored rotation at the landmarks: the validator rejects it (the check can fail).
     SMT::internal::layout::Layout_data mirrored = r.embedding.layout();
     mirrored.mesh = SMT::internal::layout::flipped(r.embedding.layout().mesh);
