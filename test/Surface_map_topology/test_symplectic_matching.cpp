@@ -240,6 +240,134 @@ void test_cosets() {
   }
 }
 
+// Sublattice enumeration (the domains of deep columns) returns exactly the filtered candidate
+// list: every vector of cost <= limit that pairs correctly with the fixed columns, in the same
+// order (cost, then lexicographic). Cross-checked against an independent box scan.
+void test_sublattice_enumeration() {
+  std::mt19937_64 rng(23);
+  int nonempty = 0;
+  for(int trial = 0; trial < 30; ++trial) {
+    const int g = 2 + trial % 2, n = 2 * g;
+    const Instance in = make_instance(g, trial % 3 != 0, false, 0.3, 500 + trial);
+    const Integer_matrix P = SMT::exact_inverse_unimodular(in.omega_b), Q = SMT::exact_inverse_unimodular(in.omega_a);
+    const int l = static_cast<int>(rng() % n);
+    const Eigen::VectorXd t = in.T.col(l);
+    const auto lat = SMT::internal::make_reduced_lattice(in.G);
+    SMT::Symplectic_matching_parameters p = quiet();
+    SMT::internal::Solve_budget budget(p);
+    // Fixed columns: a random subset of the true matrix's other columns.
+    std::vector<int> fixed;
+    for(int k = 0; k < n; ++k)
+      if(k != l && rng() % 2) fixed.push_back(k);
+    if(fixed.empty()) fixed.push_back((l + 1) % n);
+    SMT::internal::Coset coset = SMT::internal::full_coset(n);
+    if(trial % 2) coset.K = lat.U; // the solver starts from the reduced basis
+    for(int k : fixed) {
+      std::vector<std::int64_t> u(n, 0);
+      for(int i = 0; i < n; ++i)
+        for(int r = 0; r < n; ++r) u[i] += P(r, i) * in.Mbar(r, k);
+      SMT_CHECK(SMT::internal::coset_add_equation(coset, u, Q(k, l)));
+    }
+    const double limit = SMT::internal::column_cost(in.G, in.Mbar.col(l), t) + 2.0 * (trial % 4) * lat.shortest;
+    SMT::internal::Column_domain enumerated;
+    SMT_CHECK(SMT::internal::coset_enumerate(coset, in.G, t, limit, 1000000, enumerated, budget) ==
+              SMT::internal::Enumeration_result::ok);
+    // Filtered: the complete candidate list up to `limit`, restricted by the pairings.
+    SMT::internal::Candidate_list list;
+    SMT_CHECK(SMT::internal::grow_candidates(list, lat, t, limit, 10000000, budget) == SMT::internal::Grow_result::ok);
+    std::vector<std::size_t> kept;
+    for(std::size_t i = 0; i < list.size(); ++i) {
+      bool ok = true;
+      for(int k : fixed) {
+        std::vector<std::int32_t> mk(n);
+        for(int r = 0; r < n; ++r) mk[r] = static_cast<std::int32_t>(in.Mbar(r, k));
+        ok = ok && SMT::internal::exact_pairing(P, mk.data(), list.at(i), n) == Q(k, l);
+      }
+      if(ok) kept.push_back(i);
+    }
+    SMT_CHECK_EQ(enumerated.size(), kept.size());
+    bool same = enumerated.size() == kept.size();
+    for(std::size_t i = 0; same && i < kept.size(); ++i) {
+      same = enumerated.cost[i] == list.cost[kept[i]];
+      for(int a = 0; a < n; ++a) same = same && enumerated.at(i)[a] == list.at(kept[i])[a];
+    }
+    SMT_CHECK(same);
+    // Independent count: box scan, pairing checked with Eigen integer products.
+    std::size_t box = 0;
+    for(const auto& [c, m] : box_candidates(in.G, t, limit)) {
+      bool ok = true;
+      for(int k : fixed) ok = ok && Integer_vector(in.Mbar.col(k)).dot(P * m) == Q(k, l);
+      box += ok;
+    }
+    SMT_CHECK_EQ(enumerated.size(), box);
+    nonempty += enumerated.size() > 1; // the true column is always in it; usually more
+  }
+  SMT_CHECK(nonempty >= 10);
+}
+
+// The pair bound of two partner columns equals the exhaustive minimum over pairs (x, y) with
+// x^T P y = Q_jk (box scans), so the root bound of the search is valid and exact.
+void test_pair_bound() {
+  for(int trial = 0; trial < 12; ++trial) {
+    const int g = 1 + trial % 2, n = 2 * g;
+    const Instance in = make_instance(g, trial % 2 == 0, trial % 3 == 0, 0.45, 900 + trial);
+    const Integer_matrix P = SMT::exact_inverse_unimodular(in.omega_b), Q = SMT::exact_inverse_unimodular(in.omega_a);
+    const auto lat = SMT::internal::make_reduced_lattice(in.G);
+    SMT::Symplectic_matching_parameters p = quiet();
+    SMT::internal::Solve_budget budget(p);
+    SMT::internal::Pairing pairing;
+    pairing.n = n;
+    pairing.P = P;
+    pairing.Q = Q;
+    pairing.p_max = P.cwiseAbs().maxCoeff();
+    std::vector<double> mins(n);
+    for(int j = 0; j < n; ++j) mins[j] = SMT::internal::closest_vector(lat, in.T.col(j), budget).first;
+    const auto pb = SMT::internal::pair_bounds(lat, in.T, pairing, mins, in.Mbar, 200000, budget);
+    double total = 0;
+    for(int j = 0; j < n; ++j) {
+      const int k = pb.partner[j];
+      if(k < 0) { total += mins[j]; continue; }
+      SMT_CHECK(Q(j, k) != 0);
+      if(k < j) continue;
+      const Eigen::VectorXd tj = in.T.col(j), tk = in.T.col(k);
+      const double ub = SMT::internal::column_cost(in.G, in.Mbar.col(j), tj) +
+                        SMT::internal::column_cost(in.G, in.Mbar.col(k), tk);
+      double best = std::numeric_limits<double>::infinity();
+      const auto xs = box_candidates(in.G, tj, ub - mins[k] + 1e-9), ys = box_candidates(in.G, tk, ub - mins[j] + 1e-9);
+      for(const auto& [cx, x] : xs)
+        for(const auto& [cy, y] : ys)
+          if(cx + cy < best && Integer_vector(P.transpose() * x).dot(y) == Q(j, k)) best = cx + cy;
+      SMT_CHECK(std::abs(pb.pair_min[j] - best) <= 1e-9 * (1 + best));
+      total += pb.pair_min[j];
+    }
+    SMT_CHECK(std::abs(pb.total - total) <= 1e-9 * (1 + total));
+    const auto r = SMT::solve_symplectic_matching(in.G, in.T, in.omega_a, in.omega_b, p);
+    SMT_CHECK(r.status == SMT::Symplectic_matching_status::optimal && pb.total <= r.objective + 1e-9);
+  }
+}
+
+// The search gives the same optimum whether column domains are always enumerated in their
+// sublattices (threshold 0), chosen by size (default) or always filtered (maximum).
+void test_sublattice_search_modes() {
+  for(int trial = 0; trial < 6; ++trial) {
+    const int g = 2 + trial % 2;
+    const Instance in = make_instance(g, trial % 2 == 0, false, 0.35, 1300 + trial);
+    std::vector<SMT::Symplectic_matching_result> results;
+    for(std::size_t threshold : {std::size_t(0), SMT::Symplectic_matching_parameters().sublattice_threshold,
+                                 std::numeric_limits<std::size_t>::max()}) {
+      SMT::Symplectic_matching_parameters p = quiet(60);
+      p.sublattice_threshold = threshold;
+      results.push_back(SMT::solve_symplectic_matching(in.G, in.T, in.omega_a, in.omega_b, p));
+      SMT_CHECK(results.back().status == SMT::Symplectic_matching_status::optimal);
+      SMT_CHECK(results.back().symplectic_verified);
+    }
+    for(std::size_t i = 1; i < results.size(); ++i) {
+      SMT_CHECK(results[i].Mbar == results[0].Mbar);
+      SMT_CHECK_EQ(results[i].objective, results[0].objective);
+    }
+  }
+}
+
 // The coset dive alone produces feasible (verified) matrices; with informative data the
 // greedy pass already finds the true matrix.
 void test_coset_dive() {
@@ -534,6 +662,10 @@ int main() {
   test_cosets();
   test_coset_dive();
   lap("basis and lattice");
+  test_sublattice_enumeration();
+  test_pair_bound();
+  test_sublattice_search_modes();
+  lap("sublattice enumeration and pair bounds");
   test_recovers_truth();
   lap("recovers truth");
   test_noisy_optimal();

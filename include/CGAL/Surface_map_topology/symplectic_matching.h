@@ -82,6 +82,12 @@ struct Symplectic_matching_parameters {
   double progress_interval_s = 2.0;
   /// Improve every feasible matrix by a descent over symplectic transvections (cheap).
   bool local_search = true;
+  /// A column domain of the branch-and-bound is computed by enumerating the affine sublattice
+  /// of the vectors that satisfy the pairing constraints when the parent domain holds more than
+  /// this many vectors, and by filtering the parent domain otherwise. Both give the same set,
+  /// so this only changes speed and memory; the maximum value gives pure filtering of
+  /// candidate lists of every column.
+  std::size_t sublattice_threshold = 65536;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -287,60 +293,82 @@ inline bool cholesky_upper(const std::vector<std::vector<Real>>& A, std::vector<
   return true;
 }
 
-// Textbook LLL (delta = 0.99) on the columns b_i of B, in long double, with the exact
-// unimodular transform tracked in U. Gram-Schmidt data are recomputed from index k-1 after a
-// swap, which is plenty fast for 2g <= 64. Returns false if U would leave a safe range (the
-// caller then falls back to U = I: LLL only improves speed, never correctness).
-inline bool lll_reduce(std::vector<std::vector<Real>>& b, Integer_matrix& U, Integer_matrix& U_inverse) {
-  const int n = static_cast<int>(b.size());
+// LLL (delta = 0.99) on the Gram matrix A = B^T B of a basis, in long double, with the
+// exact unimodular transform tracked in U (Cohen, A Course in Computational Algebraic Number
+// Theory, Algorithm 2.6.3, floating-point form). Size reduction and swaps update the
+// Gram-Schmidt coefficients mu and the squared norms of the Gram-Schmidt vectors in O(n)
+// each, so lattices of the sublattice enumeration are reduced cheaply. Returns false if U
+// would leave a safe range (the caller then falls back to U = I: LLL only improves speed,
+// never correctness).
+inline bool lll_reduce(std::vector<std::vector<Real>> A, Integer_matrix& U, Integer_matrix& U_inverse) {
+  const int n = static_cast<int>(A.size());
   U = Integer_matrix::Identity(n, n);
   U_inverse = Integer_matrix::Identity(n, n); // column operation E on U is E^{-1} on the rows of U^{-1}
   if(n <= 1) return true;
-  std::vector<std::vector<Real>> mu(n, std::vector<Real>(n, 0)), bstar(n);
-  std::vector<Real> bb(n, 0);
-  auto dot = [n](const std::vector<Real>& x, const std::vector<Real>& y) {
-    Real s = 0;
-    for(int i = 0; i < n; ++i) s += x[i] * y[i];
-    return s;
-  };
-  auto gso_from = [&](int from) {
-    for(int i = from; i < n; ++i) {
-      bstar[i] = b[i];
-      for(int j = 0; j < i; ++j) {
-        mu[i][j] = dot(b[i], bstar[j]) / bb[j];
-        for(int r = 0; r < n; ++r) bstar[i][r] -= mu[i][j] * bstar[j][r];
-      }
-      bb[i] = dot(bstar[i], bstar[i]);
-    }
-  };
-  gso_from(0);
-  const Real delta = 0.99L;
+  std::vector<std::vector<Real>> mu(n, std::vector<Real>(n, 0));
+  std::vector<Real> B(n, 0);
   const std::int64_t safe = std::int64_t(1) << 30;
-  int k = 1;
+  auto reduce = [&](int k, int l) { // b_k -= q b_l
+    if(std::abs(mu[k][l]) <= 0.5L) return true;
+    const Real qr = std::round(mu[k][l]);
+    if(std::abs(qr) > Real(safe)) return false;
+    const std::int64_t q = static_cast<std::int64_t>(qr);
+    for(int r = 0; r < n; ++r) {
+      U(r, k) -= q * U(r, l);
+      U_inverse(l, r) += q * U_inverse(k, r);
+      if(std::abs(U(r, k)) > safe || std::abs(U_inverse(l, r)) > safe) return false;
+    }
+    const Real akl = A[k][l];
+    for(int i = 0; i < n; ++i) A[k][i] -= qr * A[l][i];
+    A[k][k] -= qr * (akl - qr * A[l][l]); // the row update used the old A[k][l]; fix the diagonal
+    for(int i = 0; i < n; ++i) A[i][k] = A[k][i];
+    mu[k][l] -= qr;
+    for(int i = 0; i < l; ++i) mu[k][i] -= qr * mu[l][i];
+    return true;
+  };
+  auto gram_schmidt_row = [&](int k) {
+    for(int j = 0; j < k; ++j) {
+      Real s = A[k][j];
+      for(int i = 0; i < j; ++i) s -= mu[j][i] * mu[k][i] * B[i];
+      mu[k][j] = s / B[j];
+    }
+    Real s = A[k][k];
+    for(int j = 0; j < k; ++j) s -= mu[k][j] * mu[k][j] * B[j];
+    B[k] = s;
+  };
+  B[0] = A[0][0];
+  const Real delta = 0.99L;
+  int k = 1, kmax = 0;
   for(long iterations = 0; k < n; ++iterations) {
     if(iterations > 200000L) return false;
-    for(int j = k - 1; j >= 0; --j) { // size reduction
-      if(std::abs(mu[k][j]) <= 0.5L) continue;
-      const Real qr = std::round(mu[k][j]);
-      if(std::abs(qr) > Real(safe)) return false;
-      const std::int64_t q = static_cast<std::int64_t>(qr);
-      for(int r = 0; r < n; ++r) {
-        b[k][r] -= qr * b[j][r];
-        U(r, k) -= q * U(r, j);
-        U_inverse(j, r) += q * U_inverse(k, r);
-        if(std::abs(U(r, k)) > safe || std::abs(U_inverse(j, r)) > safe) return false;
-      }
-      for(int l = 0; l < j; ++l) mu[k][l] -= qr * mu[j][l];
-      mu[k][j] -= qr;
+    if(k > kmax) {
+      kmax = k;
+      gram_schmidt_row(k);
     }
-    if(bb[k] >= (delta - mu[k][k - 1] * mu[k][k - 1]) * bb[k - 1]) {
-      ++k;
-    } else {
-      std::swap(b[k], b[k - 1]);
+    if(!reduce(k, k - 1)) return false;
+    if(B[k] < (delta - mu[k][k - 1] * mu[k][k - 1]) * B[k - 1]) {
+      // Swap b_k and b_{k-1}.
       U.col(k).swap(U.col(k - 1));
       U_inverse.row(k).swap(U_inverse.row(k - 1));
-      gso_from(k - 1);
-      k = std::max(k - 1, 1);
+      std::swap(A[k], A[k - 1]);
+      for(int i = 0; i < n; ++i) std::swap(A[i][k], A[i][k - 1]);
+      for(int j = 0; j < k - 1; ++j) std::swap(mu[k][j], mu[k - 1][j]);
+      const Real m = mu[k][k - 1];
+      const Real Bn = B[k] + m * m * B[k - 1];
+      if(!(Bn > 0)) return false;
+      mu[k][k - 1] = m * B[k - 1] / Bn;
+      B[k] = B[k - 1] * B[k] / Bn;
+      B[k - 1] = Bn;
+      for(int i = k + 1; i <= kmax; ++i) {
+        const Real t = mu[i][k];
+        mu[i][k] = mu[i][k - 1] - m * t;
+        mu[i][k - 1] = t + mu[k][k - 1] * mu[i][k];
+      }
+      k = std::max(1, k - 1);
+    } else {
+      for(int l = k - 2; l >= 0; --l)
+        if(!reduce(k, l)) return false;
+      ++k;
     }
   }
   return true;
@@ -355,11 +383,8 @@ inline Reduced_lattice make_reduced_lattice(const Eigen::MatrixXd& gram) {
   for(int i = 0; i < n; ++i)
     for(int j = 0; j < n; ++j) A[i][j] = lat.gram(i, j);
   if(!cholesky_upper(A, R0)) throw Invalid_input("Gram matrix is not positive definite");
-  // Basis vectors: columns of R0 (G = R0^T R0, so cost = ||R0 (m - t)||^2).
-  std::vector<std::vector<Real>> b(n, std::vector<Real>(n));
-  for(int i = 0; i < n; ++i)
-    for(int r = 0; r < n; ++r) b[i][r] = R0[r][i];
-  if(!lll_reduce(b, lat.U, lat.U_inverse)) lat.U = lat.U_inverse = Integer_matrix::Identity(n, n);
+  // The basis: columns of R0 with G = R0^T R0 (cost = ||R0 (m - t)||^2), given by its Gram matrix G.
+  if(!lll_reduce(A, lat.U, lat.U_inverse)) lat.U = lat.U_inverse = Integer_matrix::Identity(n, n);
   // Reduced Gram matrix from the exact U (not from the drifting floating-point basis).
   std::vector<std::vector<Real>> GU(n, std::vector<Real>(n, 0)), Gr(n, std::vector<Real>(n, 0));
   for(int i = 0; i < n; ++i)
@@ -747,165 +772,6 @@ inline void local_search(Integer_matrix& M, double& cost, const Eigen::MatrixXd&
 }
 
 // ------------------------------------------------------------------------------------------
-// Depth-first branch-and-bound over columns (thesis 5.4.6 replaced by an exact method).
-// A node fixes some columns; every free column keeps its domain: the candidates of its list
-// that pair correctly (exactly, in integers) with all fixed columns and whose cost fits the
-// remaining budget. Bound = fixed cost + sum of the cheapest domain entry of each free column
-// (forward checking). Branch on the free column with the smallest domain.
-// ------------------------------------------------------------------------------------------
-
-class Column_search {
-public:
-  enum class Stop { none, time, nodes };
-
-  Column_search(const std::vector<Candidate_list>& lists, const Pairing& pairing, Solve_budget& budget)
-      : lists_(lists), pairing_(pairing), budget_(budget), n_(pairing.n) {
-    std::int64_t x_max = 0;
-    for(const auto& l : lists) x_max = std::max(x_max, l.max_abs);
-    fast_ = pairing.fast_ok(x_max);
-    domains_.assign(n_ + 1, std::vector<std::vector<std::uint32_t>>(n_));
-    free_.assign(n_, true);
-    chosen_.assign(n_, 0);
-    u_.assign(n_, std::vector<std::int64_t>(n_));
-  }
-
-  // Searches for matrices with objective <= level (and < incumbent - tolerance).
-  // `on_solution(M, cost)` verifies and records a matrix, returning the new incumbent cost.
-  template <class On_solution>
-  Stop run(double level, double& incumbent, std::uint64_t& nodes, On_solution on_solution) {
-    level_ = level;
-    incumbent_ = &incumbent;
-    nodes_ = &nodes;
-    stop_ = Stop::none;
-    double lb_sum = 0;
-    for(const auto& l : lists_) lb_sum += l.min_cost;
-    const double thr = threshold();
-    for(int k = 0; k < n_; ++k) { // root domains: list entries that fit the budget
-      auto& d = domains_[0][k];
-      d.clear();
-      const double limit = thr - (lb_sum - lists_[k].min_cost);
-      for(std::uint32_t i = 0; i < lists_[k].size() && lists_[k].cost[i] <= limit; ++i) d.push_back(i);
-      if(d.empty()) return Stop::none;
-    }
-    std::fill(free_.begin(), free_.end(), true);
-    dfs(0, 0.0, on_solution);
-    return stop_;
-  }
-
-private:
-  double tolerance(double ub) const {
-    const auto& p = budget_.params();
-    return std::max(p.absolute_gap, p.relative_gap * std::abs(ub));
-  }
-  double threshold() const {
-    const double ub = *incumbent_;
-    return std::min(level_, std::isfinite(ub) ? ub - tolerance(ub) : ub);
-  }
-
-  bool pairs_ok(const std::vector<std::int64_t>& u, const std::int32_t* chosen, const std::int32_t* x,
-                std::int64_t q) const {
-    if(fast_) {
-      std::int64_t s = 0;
-      for(int i = 0; i < n_; ++i) s += u[i] * x[i];
-      return s == q;
-    }
-    return exact_pairing(pairing_.P, chosen, x, n_) == q;
-  }
-
-  template <class On_solution>
-  void dfs(int depth, double partial, On_solution& on_solution) {
-    if(depth == n_) {
-      Integer_matrix M(n_, n_);
-      for(int k = 0; k < n_; ++k) {
-        const std::int32_t* c = lists_[k].at(chosen_[k]);
-        for(int i = 0; i < n_; ++i) M(i, k) = c[i];
-      }
-      *incumbent_ = on_solution(M, partial);
-      return;
-    }
-    auto& dom = domains_[depth];
-    double lb_sum = 0;
-    int branch = -1;
-    for(int l = 0; l < n_; ++l) {
-      if(!free_[l]) continue;
-      lb_sum += lists_[l].cost[dom[l][0]];
-      if(branch < 0 || dom[l].size() < dom[branch].size()) branch = l;
-    }
-    if(partial + lb_sum > threshold()) return;
-    free_[branch] = false;
-    const double rest_lb = lb_sum - lists_[branch].cost[dom[branch][0]];
-    const Candidate_list& bl = lists_[branch];
-    for(std::uint32_t idx : dom[branch]) {
-      const double c_cost = bl.cost[idx];
-      if(partial + c_cost + rest_lb > threshold()) break; // domains are sorted by cost
-      if(++*nodes_ >= budget_.params().node_limit) { stop_ = Stop::nodes; break; }
-      if((*nodes_ & 0x7) == 0) {
-        if(budget_.out_of_time()) { stop_ = Stop::time; break; }
-        budget_.progress(*nodes_, *incumbent_, progress_bound_);
-      }
-      if(filter_children(depth, branch, idx, partial + c_cost, rest_lb)) {
-        chosen_[branch] = idx;
-        dfs(depth + 1, partial + c_cost, on_solution);
-        if(stop_ != Stop::none) break;
-      }
-    }
-    free_[branch] = true;
-  }
-
-  // Builds the domains of depth+1 after fixing column `k` to candidate `idx`; false if a
-  // domain empties or the bound exceeds the threshold.
-  bool filter_children(int depth, int k, std::uint32_t idx, double fixed_cost, double rest_lb) {
-    const std::int32_t* c = lists_[k].at(idx);
-    std::vector<std::int64_t>& u = u_[k];
-    if(fast_)
-      for(int i = 0; i < n_; ++i) { // u = P^T c, so u . x = c^T P x
-        std::int64_t s = 0;
-        for(int r = 0; r < n_; ++r) s += pairing_.P(r, i) * c[r];
-        u[i] = s;
-      }
-    auto& dom = domains_[depth];
-    auto& next = domains_[depth + 1];
-    // `bound_rest` = sum over the other free columns of their best known lower bound: already
-    // tightened for the columns filtered so far, inherited from the parent for the others.
-    double bound_rest = rest_lb;
-    for(int l = 0; l < n_; ++l) {
-      if(!free_[l]) continue;
-      const Candidate_list& L = lists_[l];
-      const double lb_l = L.cost[dom[l][0]];
-      const double limit = threshold() - fixed_cost - (bound_rest - lb_l);
-      const std::int64_t q = pairing_.Q(k, l);
-      auto& out = next[l];
-      out.clear();
-      for(std::uint32_t x : dom[l]) {
-        if(L.cost[x] > limit) break; // sorted: the rest is too expensive as well
-        if(pairs_ok(u, c, L.at(x), q)) out.push_back(x);
-      }
-      if(out.empty()) return false; // domain wipe-out
-      bound_rest += L.cost[out[0]] - lb_l;
-      if(fixed_cost + bound_rest > threshold()) return false;
-    }
-    return true;
-  }
-
-public:
-  double progress_bound_ = 0; // bound shown in progress lines
-private:
-  const std::vector<Candidate_list>& lists_;
-  const Pairing& pairing_;
-  Solve_budget& budget_;
-  int n_;
-  bool fast_ = true;
-  double level_ = 0;
-  double* incumbent_ = nullptr;
-  std::uint64_t* nodes_ = nullptr;
-  Stop stop_ = Stop::none;
-  std::vector<std::vector<std::vector<std::uint32_t>>> domains_; // [depth][column]
-  std::vector<bool> free_;
-  std::vector<std::uint32_t> chosen_;
-  std::vector<std::vector<std::int64_t>> u_; // P^T m_k of the fixed columns
-};
-
-// ------------------------------------------------------------------------------------------
 // Cosets {x0 + K w : w in Z^r} of the integer vectors satisfying the linear pairing equations
 // a_j . x = beta_j with already fixed columns (a_j = P^T m_j, beta_j = Q_jk). One equation is
 // added at a time by extended-gcd column operations on K (an exact integer kernel basis), so
@@ -1092,6 +958,545 @@ void coset_dive(const Eigen::MatrixXd& G, const Eigen::MatrixXd& T, const Pairin
   }
 }
 
+// ------------------------------------------------------------------------------------------
+// Explicit candidate set of one column at one search node, sorted by (cost, lexicographic).
+// ------------------------------------------------------------------------------------------
+
+struct Column_domain {
+  int n = 0;
+  std::vector<std::int32_t> coords; // entry i occupies coords[i*n .. i*n+n)
+  std::vector<double> cost;         // ascending
+  std::int64_t max_abs = 0;
+  std::size_t size() const { return cost.size(); }
+  const std::int32_t* at(std::size_t i) const { return coords.data() + i * std::size_t(n); }
+  void clear() {
+    coords.clear();
+    cost.clear();
+    max_abs = 0;
+  }
+  void push(const std::int32_t* x, double c) {
+    cost.push_back(c);
+    for(int i = 0; i < n; ++i) {
+      coords.push_back(x[i]);
+      max_abs = std::max<std::int64_t>(max_abs, std::abs(std::int64_t(x[i])));
+    }
+  }
+};
+
+enum class Enumeration_result { ok, unusable, too_many, time_limit };
+
+// Sublattice enumeration: every vector x of the coset c with column_cost(G, x, t) <= limit,
+// sorted by (cost, lexicographic). This is exactly the set that filtering a complete candidate
+// list (cost <= limit) by the coset's pairing equations gives, in the same order, but its work
+// is proportional to the size of the result, not to the size of the list: the coset lattice
+// K Z^r has Gram matrix K^T G K, and cost(x0 + K w) = c0 + (w - w*)^T K^T G K (w - w*) with w*
+// the real optimum in the coset and c0 its cost, so Schnorr-Euchner enumeration in the
+// LLL-reduced coset lattice with radius limit - c0 visits only the coset's ellipsoid.
+// Membership is decided on the direct cost, as for the lists. `unusable`: the coset basis left
+// the safe integer range or K^T G K is numerically singular; the caller then filters instead.
+// `too_many`: more than `max_count` vectors. On success, the basis K is replaced by its
+// LLL-reduced form K U (same coset), so that the cosets derived from it stay well conditioned.
+inline Enumeration_result coset_enumerate(Coset& c, const Eigen::MatrixXd& G, const Eigen::VectorXd& t, double limit,
+                                          std::size_t max_count, Column_domain& out, Solve_budget& budget) {
+  const int n = static_cast<int>(c.K.rows()), r = static_cast<int>(c.K.cols());
+  out.n = n;
+  out.clear();
+  if(c.overflow) return Enumeration_result::unusable;
+  if(c.empty) return Enumeration_result::ok;
+  const std::int64_t entry_limit = std::int64_t(1) << 30;
+  std::vector<std::int32_t> x32(n);
+  auto offer = [&](const std::vector<std::int64_t>& x) {
+    for(int i = 0; i < n; ++i) {
+      if(std::abs(x[i]) > entry_limit) return Enumeration_result::unusable;
+      x32[i] = static_cast<std::int32_t>(x[i]);
+    }
+    const double cost = column_cost(G, x, t);
+    if(cost > limit) return Enumeration_result::ok;
+    if(out.size() >= max_count) return Enumeration_result::too_many;
+    out.push(x32.data(), cost);
+    return Enumeration_result::ok;
+  };
+  if(r == 0) return offer(c.x0);
+  const Eigen::MatrixXd Kd = c.K.cast<double>();
+  Eigen::VectorXd d(n);
+  for(int i = 0; i < n; ++i) d[i] = t[i] - double(c.x0[i]);
+  const Eigen::MatrixXd Gk = Kd.transpose() * G * Kd;
+  Eigen::LLT<Eigen::MatrixXd> llt(Gk);
+  if(llt.info() != Eigen::Success) return Enumeration_result::unusable;
+  const Eigen::VectorXd w_star = llt.solve(Kd.transpose() * (G * d));
+  const Eigen::VectorXd e = Kd * w_star - d;
+  const double c0 = e.dot(G * e);
+  // The radius is inflated by the rounding error of c0 and of the reduced coordinates
+  // (relative to the magnitudes involved); extra points are removed by the direct cost.
+  const double slack = 1e-9 * (1.0 + std::abs(limit) + d.dot(G * d));
+  if(limit + slack < c0) return Enumeration_result::ok; // the coset's real optimum is too expensive
+  Reduced_lattice lat;
+  try {
+    lat = make_reduced_lattice(Gk);
+  } catch(const Error&) {
+    return Enumeration_result::unusable;
+  }
+  const std::vector<Real> s = reduced_target(lat, w_star);
+  const Real radius = Real(std::max(0.0, limit - c0)) * (1 + Real(1e-9)) + Real(slack);
+  Enumeration_result status = Enumeration_result::ok;
+  std::vector<std::int64_t> w, x(n);
+  schnorr_euchner(
+      lat, s, radius,
+      [&](const std::vector<std::int64_t>& z, Real) -> Real {
+        if(!lift(lat, z, w)) { status = Enumeration_result::unusable; return -1; }
+        for(int i = 0; i < n; ++i) {
+          long double s_ld = (long double)c.x0[i];
+          for(int j = 0; j < r; ++j) s_ld += (long double)c.K(i, j) * w[j];
+          if(std::abs(s_ld) > (long double)entry_limit) { status = Enumeration_result::unusable; return -1; }
+          std::int64_t v = c.x0[i];
+          for(int j = 0; j < r; ++j) v += c.K(i, j) * w[j];
+          x[i] = v;
+        }
+        status = offer(x);
+        return status == Enumeration_result::ok ? radius : Real(-1);
+      },
+      [&] { return !budget.out_of_time(); });
+  if(budget.timed_out()) return Enumeration_result::time_limit;
+  if(status != Enumeration_result::ok) return status;
+  // Sort by cost, ties by lexicographic vector: the order of the candidate lists.
+  std::vector<std::uint32_t> order(out.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    if(out.cost[a] != out.cost[b]) return out.cost[a] < out.cost[b];
+    return std::lexicographical_compare(out.at(a), out.at(a) + n, out.at(b), out.at(b) + n);
+  });
+  Column_domain sorted;
+  sorted.n = n;
+  sorted.cost.reserve(out.size());
+  sorted.coords.reserve(out.coords.size());
+  for(std::uint32_t o : order) sorted.push(out.at(o), out.cost[o]);
+  out = std::move(sorted);
+  // Keep the reduced basis K U (exact) for the cosets derived from this one.
+  const Integer_matrix KU = c.K * lat.U;
+  if(KU.cwiseAbs().maxCoeff() <= (std::int64_t(1) << 40) && c.K.cwiseAbs().maxCoeff() <= (std::int64_t(1) << 20) &&
+     lat.U.cwiseAbs().maxCoeff() <= (std::int64_t(1) << 20))
+    c.K = KU;
+  return Enumeration_result::ok;
+}
+
+// ------------------------------------------------------------------------------------------
+// Pair bounds. The constraint couples column j with its symplectic partner k (Q_jk != 0) by
+// m_j^T P m_k = Q_jk, so no feasible matrix has cost_j + cost_k below
+//   pm_jk = min { cost_j(x) + cost_k(y) : x, y integer, x^T P y = Q_jk }.
+// For a disjoint set of partner pairs, the sum of the pm_jk (plus the column minima of the
+// unpaired columns) is a lower bound on the objective. It is much stronger than the sum of the
+// column minima when the target is shrunk (noisy transfers pull every t_j towards 0, whose
+// closest lattice vector may be 0, which pairs with nothing). pm_jk is computed exactly:
+// Schnorr-Euchner over x in column j with a shrinking radius best - min_k; each x is first
+// bounded by cost_j(x) + max(min_k, c0(x)), c0 the real minimum of cost_k on the hyperplane
+// (P^T x) . y = Q_jk, and only then solved exactly in that coset (closest vector of the coset).
+// ------------------------------------------------------------------------------------------
+
+struct Pair_bounds {
+  std::vector<int> partner;     // partner column of each column, -1 if unpaired
+  std::vector<double> pair_min; // pm of the pair of each column (both entries of a pair), or 0
+  double total = 0;             // the lower bound
+};
+
+// Exact pm_jk, or min_j + min_k (always valid) if the enumeration needs more than
+// `visit_limit` points or a coset is numerically unusable. `best` is a known pair cost.
+inline double pair_minimum(const Reduced_lattice& lat, const Eigen::MatrixXd& T, const Pairing& pairing, int j, int k,
+                           double min_j, double min_k, double best, std::size_t visit_limit, Solve_budget& budget) {
+  const int n = lat.n;
+  const Eigen::MatrixXd& G = lat.gram;
+  const Eigen::VectorXd tj = T.col(j), tk = T.col(k);
+  const std::int64_t q = pairing.Q(j, k);
+  const Eigen::LLT<Eigen::MatrixXd> llt(G);
+  const std::vector<Real> s = reduced_target(lat, tj);
+  std::vector<std::int64_t> x, a(n);
+  std::size_t visited = 0;
+  bool exact = true;
+  auto radius = [&] { return Real(best - min_k) * (1 + Real(1e-9)) + Real(1e-12); };
+  schnorr_euchner(
+      lat, s, radius(),
+      [&](const std::vector<std::int64_t>& z, Real) -> Real {
+        if(++visited > visit_limit || !lift(lat, z, x)) { exact = false; return -1; }
+        const double cj = column_cost(G, x, tj);
+        if(cj + min_k >= best) return radius();
+        long double a_max = 0;
+        for(int i = 0; i < n; ++i) {
+          long double s_ld = 0;
+          a[i] = 0;
+          for(int r = 0; r < n; ++r) {
+            s_ld += (long double)pairing.P(r, i) * x[r];
+            a[i] += pairing.P(r, i) * x[r];
+          }
+          a_max = std::max(a_max, std::abs(s_ld));
+        }
+        if(a_max > (long double)(std::int64_t(1) << 40)) { exact = false; return -1; }
+        Eigen::VectorXd ad(n);
+        for(int i = 0; i < n; ++i) ad[i] = double(a[i]);
+        const double residual = double(q) - ad.dot(tk), norm = ad.dot(llt.solve(ad));
+        if(norm > 0 && cj + std::max(min_k, residual * residual / norm) * (1 - 1e-9) >= best) return radius();
+        Coset c = full_coset(n);
+        c.K = lat.U;
+        coset_add_equation(c, a, q);
+        if(c.overflow) { exact = false; return -1; }
+        if(c.empty) return radius();
+        const auto b = coset_best(c, G, tk, 1, budget);
+        if(b.empty()) { exact = false; return -1; }
+        best = std::min(best, cj + b[0].first);
+        return radius();
+      },
+      [&] { return !budget.out_of_time(); });
+  if(!exact || budget.timed_out() || !std::isfinite(best)) return min_j + min_k;
+  return best * (1 - 1e-12) - 1e-12; // margin for the rounding of the costs
+}
+
+// Greedy disjoint partner pairs (first free partner in index order) and their pair minima,
+// starting from the pair costs of a feasible matrix M (if any).
+inline Pair_bounds pair_bounds(const Reduced_lattice& lat, const Eigen::MatrixXd& T, const Pairing& pairing,
+                               const std::vector<double>& min_cost, const Integer_matrix& M, std::size_t visit_limit,
+                               Solve_budget& budget) {
+  const int n = pairing.n;
+  Pair_bounds pb;
+  pb.partner.assign(n, -1);
+  pb.pair_min.assign(n, 0.0);
+  for(int j = 0; j < n; ++j)
+    for(int k = j + 1; k < n && pb.partner[j] < 0; ++k)
+      if(pb.partner[k] < 0 && pairing.Q(j, k) != 0) { pb.partner[j] = k; pb.partner[k] = j; }
+  for(int j = 0; j < n; ++j) {
+    const int k = pb.partner[j];
+    if(k < 0) { pb.total += min_cost[j]; continue; }
+    if(k < j) continue;
+    double best = std::numeric_limits<double>::infinity();
+    if(M.size() != 0) {
+      const Eigen::VectorXd tj = T.col(j), tk = T.col(k);
+      best = column_cost(lat.gram, M.col(j), tj) + column_cost(lat.gram, M.col(k), tk);
+      best = best * (1 + 1e-12) + 1e-12;
+    }
+    const double pm = std::max(min_cost[j] + min_cost[k],
+                               pair_minimum(lat, T, pairing, j, k, min_cost[j], min_cost[k], best, visit_limit, budget));
+    pb.pair_min[j] = pb.pair_min[k] = pm;
+    pb.total += pm;
+  }
+  return pb;
+}
+
+// ------------------------------------------------------------------------------------------
+// Depth-first branch-and-bound over columns (thesis 5.4.6 replaced by an exact method).
+// A node fixes some columns; every free column keeps its domain: the integer vectors that pair
+// correctly (exactly, in integers) with all fixed columns and whose cost fits the remaining
+// budget. Bound = fixed cost + sum of the cheapest domain entry of each free column (forward
+// checking). Branch on the free column with the smallest domain.
+//
+// A domain is computed either by filtering the parent's domain (cheap when it is small) or,
+// when the parent's domain holds more than `sublattice_threshold` vectors, by enumerating the
+// coset x0 + K Z^r of the vectors that satisfy the pairing equations with the fixed columns
+// (`coset_enumerate`). Both give the same set in the same order, so the search tree does not
+// depend on the choice. Root domains are the candidate lists; only the list of the column
+// branched on at the root is stored, the others are counted (to choose that column) and, one
+// level deeper, enumerated in their cosets, so that no global list of every column is needed.
+// ------------------------------------------------------------------------------------------
+
+class Column_search {
+public:
+  enum class Stop { none, time, nodes, candidates };
+
+  Column_search(std::vector<Candidate_list>& lists, const Reduced_lattice& lat, const Eigen::MatrixXd& target,
+                const Pairing& pairing, const Pair_bounds& pairs, std::size_t& list_total, Solve_budget& budget)
+      : lists_(lists), lat_(lat), target_(target), pairing_(pairing), pairs_(pairs), list_total_(list_total),
+        budget_(budget), n_(pairing.n) {
+    lb_.assign(n_ + 1, std::vector<double>(n_, 0.0));
+    threshold_sublattice_ = budget.params().sublattice_threshold;
+    domains_.assign(n_ + 1, std::vector<Column_domain>(n_));
+    for(auto& level : domains_)
+      for(auto& d : level) d.n = n_;
+    cosets_.assign(n_ + 1, std::vector<Coset>(n_));
+    for(auto& c : cosets_[0]) { // Z^n in the LLL-reduced basis U: derived cosets start almost reduced
+      c = full_coset(n_);
+      c.K = lat.U;
+    }
+    free_.assign(n_, true);
+    chosen_.assign(std::size_t(n_) * n_, 0);
+    u_.assign(n_, 0);
+  }
+
+  // Searches for matrices with objective <= level (and < incumbent - tolerance).
+  // `on_solution(M, cost)` verifies and records a matrix, returning the new incumbent cost.
+  template <class On_solution>
+  Stop run(double level, double& incumbent, std::uint64_t& nodes, On_solution on_solution) {
+    level_ = level;
+    incumbent_ = &incumbent;
+    nodes_ = &nodes;
+    stop_ = Stop::none;
+    std::fill(free_.begin(), free_.end(), true);
+    dfs(0, 0.0, on_solution);
+    return stop_;
+  }
+
+  // Largest number of domain vectors held at once (besides the lists).
+  std::size_t peak_stored() const { return peak_stored_; }
+  // Number of domains computed by sublattice enumeration and by filtering.
+  std::uint64_t enumerated() const { return enumerated_; }
+  std::uint64_t filtered() const { return filtered_; }
+
+  double progress_bound_ = 0; // bound shown in progress lines
+
+private:
+  double tolerance(double ub) const {
+    const auto& p = budget_.params();
+    return std::max(p.absolute_gap, p.relative_gap * std::abs(ub));
+  }
+  double threshold() const {
+    const double ub = *incumbent_;
+    return std::min(level_, std::isfinite(ub) ? ub - tolerance(ub) : ub);
+  }
+  // Cheapest vector of the domain of free column l at `depth` (root: the closest vector).
+  double lower(int depth, int l) const { return depth == 0 ? lists_[l].min_cost : domains_[depth][l].cost[0]; }
+  // Lower bound on the cost of the free columns other than `skip_a`, `skip_b`, given lower bounds
+  // lb of the single columns: a pair of free partners costs at least max(lb_j + lb_k, pm_jk).
+  double free_bound(const std::vector<double>& lb, int skip_a, int skip_b = -1) const {
+    double sum = 0;
+    for(int l = 0; l < n_; ++l) {
+      if(!free_[l] || l == skip_a || l == skip_b) continue;
+      const int p = pairs_.partner[l];
+      if(p >= 0 && free_[p] && p != skip_a && p != skip_b) {
+        if(p > l) sum += std::max(lb[l] + lb[p], pairs_.pair_min[l]);
+      } else {
+        sum += lb[l];
+      }
+    }
+    return sum;
+  }
+  void load_bounds(int depth, std::vector<double>& lb) const {
+    for(int l = 0; l < n_; ++l)
+      if(free_[l]) lb[l] = lower(depth, l);
+  }
+
+  std::size_t room() const {
+    const std::size_t used = list_total_ + stored_;
+    const std::size_t cap = budget_.params().candidate_limit;
+    return cap > used ? cap - used : 0;
+  }
+
+  bool grow_list(int l, double limit) {
+    Candidate_list& L = lists_[l];
+    const std::size_t before = L.size();
+    const Eigen::VectorXd t = target_.col(l);
+    const Grow_result g = grow_candidates(L, lat_, t, limit, room(), budget_);
+    list_total_ += L.size() - before;
+    if(g == Grow_result::time_limit) stop_ = Stop::time;
+    if(g == Grow_result::candidate_limit) stop_ = Stop::candidates;
+    return g == Grow_result::ok;
+  }
+
+  // Number of vectors of column l with cost <= limit, counted up to `cap` (from the list if it
+  // is complete that far, else by enumeration without storing them).
+  std::size_t count_column(int l, double limit, std::size_t cap) {
+    const Candidate_list& L = lists_[l];
+    if(L.complete >= limit)
+      return std::size_t(std::upper_bound(L.cost.begin(), L.cost.end(), limit) - L.cost.begin());
+    const Eigen::VectorXd t = target_.col(l);
+    const std::vector<Real> s = reduced_target(lat_, t);
+    const Real radius = Real(limit) * (1 + Real(1e-9)) + Real(1e-12);
+    std::size_t count = 0;
+    std::vector<std::int64_t> m;
+    schnorr_euchner(
+        lat_, s, radius,
+        [&](const std::vector<std::int64_t>& z, Real) -> Real {
+          if(!lift(lat_, z, m)) { count = cap; return -1; } // not storable: never preferred
+          if(column_cost(lat_.gram, m, t) <= limit && ++count >= cap) return -1;
+          return radius;
+        },
+        [&] { return !budget_.out_of_time(); });
+    return count;
+  }
+
+  // Size of the root domain of column l (its list up to `limit`) if that list is complete so
+  // far, else the maximum (unknown, not stored).
+  std::size_t root_size(int l, double limit) const {
+    const Candidate_list& L = lists_[l];
+    if(L.complete < limit) return std::numeric_limits<std::size_t>::max();
+    return std::size_t(std::upper_bound(L.cost.begin(), L.cost.end(), limit) - L.cost.begin());
+  }
+
+  // The root branches on the column with the fewest vectors in its root domain (first index on
+  // ties), whose list is then made complete up to its root limit. Returns -1 on a stop.
+  int root_branch(double& limit) {
+    const double thr = threshold();
+    std::vector<double>& lb = lb_[0];
+    load_bounds(0, lb);
+    int branch = -1;
+    std::size_t best = std::numeric_limits<std::size_t>::max();
+    // Columns whose list is complete are compared by their list sizes; the others are
+    // counted by enumeration (without storing) only if no list is complete.
+    bool any_complete = false;
+    for(int k = 0; k < n_; ++k) any_complete |= lists_[k].complete >= thr - free_bound(lb, k);
+    for(int k = 0; k < n_; ++k) {
+      const double limit_k = thr - free_bound(lb, k);
+      if(any_complete && lists_[k].complete < limit_k) continue;
+      const std::size_t c = count_column(k, limit_k, best);
+      if(budget_.out_of_time()) { stop_ = Stop::time; return -1; }
+      if(c < best) { best = c; branch = k; limit = limit_k; }
+    }
+    if(branch < 0) { stop_ = Stop::candidates; return -1; } // no list could be stored
+    if(!grow_list(branch, limit)) return -1;
+    return branch;
+  }
+
+  template <class On_solution>
+  void dfs(int depth, double partial, On_solution& on_solution) {
+    if(depth == n_) {
+      Integer_matrix M(n_, n_);
+      for(int k = 0; k < n_; ++k)
+        for(int i = 0; i < n_; ++i) M(i, k) = chosen_[std::size_t(k) * n_ + i];
+      *incumbent_ = on_solution(M, partial);
+      return;
+    }
+    std::vector<double>& lb = lb_[depth];
+    load_bounds(depth, lb);
+    if(partial + free_bound(lb, -1) > threshold()) return;
+    int branch = -1;
+    double root_limit = 0;
+    if(depth == 0) {
+      branch = root_branch(root_limit);
+      if(branch < 0) return;
+    } else {
+      for(int l = 0; l < n_; ++l)
+        if(free_[l] && (branch < 0 || domains_[depth][l].size() < domains_[depth][branch].size())) branch = l;
+    }
+    load_bounds(depth, lb); // (root_branch used the same array)
+    const double rest_lb = free_bound(lb, branch);
+    free_[branch] = false;
+    const Candidate_list& list = lists_[branch];
+    const Column_domain& dom = domains_[depth][branch];
+    const std::size_t count =
+        depth == 0 ? std::size_t(std::upper_bound(list.cost.begin(), list.cost.end(), root_limit) - list.cost.begin())
+                   : dom.size();
+    for(std::size_t idx = 0; idx < count; ++idx) {
+      const double c_cost = depth == 0 ? list.cost[idx] : dom.cost[idx];
+      const std::int32_t* c = depth == 0 ? list.at(idx) : dom.at(idx);
+      if(partial + c_cost + rest_lb > threshold()) break; // domains are sorted by cost
+      if(++*nodes_ >= budget_.params().node_limit) { stop_ = Stop::nodes; break; }
+      if((*nodes_ & 0x7) == 0) {
+        if(budget_.out_of_time()) { stop_ = Stop::time; break; }
+        budget_.progress(*nodes_, *incumbent_, progress_bound_);
+      }
+      const bool feasible = filter_children(depth, branch, c, partial + c_cost);
+      if(stop_ != Stop::none) break;
+      if(feasible) {
+        std::copy(c, c + n_, chosen_.begin() + std::ptrdiff_t(branch) * n_);
+        dfs(depth + 1, partial + c_cost, on_solution);
+        if(stop_ != Stop::none) break;
+      }
+    }
+    free_[branch] = true;
+  }
+
+  // u = P^T c in 64 bits (u . x = c^T P x); false if that could overflow.
+  bool pairing_vector(const std::int32_t* c, std::int64_t c_max) {
+    if((long double)n_ * pairing_.p_max * c_max >= 4.0e18L) return false;
+    for(int i = 0; i < n_; ++i) {
+      std::int64_t s = 0;
+      for(int r = 0; r < n_; ++r) s += pairing_.P(r, i) * c[r];
+      u_[i] = s;
+    }
+    return true;
+  }
+
+  // Appends to `out` the entries of a sorted source (list or parent domain) with cost <= limit
+  // that pair with c to q: the filtering form of the forward check.
+  template <class Source>
+  void filter(const Source& src, std::size_t src_size, const std::int32_t* c, std::int64_t c_max, bool u_ok,
+              std::int64_t q, double limit, Column_domain& out) {
+    const bool fast = u_ok && pairing_.fast_ok(std::max(c_max, src.max_abs));
+    for(std::size_t i = 0; i < src_size && src.cost[i] <= limit; ++i) {
+      const std::int32_t* x = src.at(i);
+      bool ok;
+      if(fast) {
+        std::int64_t s = 0;
+        for(int a = 0; a < n_; ++a) s += u_[a] * x[a];
+        ok = s == q;
+      } else {
+        ok = exact_pairing(pairing_.P, c, x, n_) == q;
+      }
+      if(ok) out.push(x, src.cost[i]);
+    }
+    ++filtered_;
+  }
+
+  // Builds the domains of depth+1 after fixing column `k` to vector c; false if a domain
+  // empties or the bound exceeds the threshold (or on a stop, see stop_).
+  bool filter_children(int depth, int k, const std::int32_t* c, double fixed_cost) {
+    std::int64_t c_max = 0;
+    for(int i = 0; i < n_; ++i) c_max = std::max<std::int64_t>(c_max, std::abs(std::int64_t(c[i])));
+    const bool u_ok = pairing_vector(c, c_max);
+    // `lb` holds the best known lower bound of every free column: already tightened for the
+    // columns filtered so far, inherited from the parent for the others.
+    std::vector<double>& lb = lb_[depth + 1];
+    load_bounds(depth, lb);
+    for(int l = 0; l < n_; ++l) {
+      if(!free_[l]) continue;
+      const double limit = threshold() - fixed_cost - free_bound(lb, l);
+      const std::int64_t q = pairing_.Q(k, l);
+      Column_domain& out = domains_[depth + 1][l];
+      stored_ -= out.size();
+      out.clear();
+      const std::size_t parent_size = depth > 0 ? domains_[depth][l].size() : root_size(l, limit);
+      bool done = false;
+      if(parent_size > threshold_sublattice_) {
+        // Large parent: enumerate in the child's coset (kept only here, where it may be used).
+        Coset& child = cosets_[depth + 1][l];
+        child = cosets_[depth][l];
+        if(!u_ok || child.overflow)
+          child.overflow = true;
+        else
+          coset_add_equation(child, u_, q);
+        const Enumeration_result e =
+            coset_enumerate(child, lat_.gram, target_.col(l), limit, room(), out, budget_);
+        if(e == Enumeration_result::time_limit) { stop_ = Stop::time; return false; }
+        if(e == Enumeration_result::too_many) { stop_ = Stop::candidates; return false; }
+        done = e == Enumeration_result::ok;
+        if(done) ++enumerated_;
+        else out.clear();
+      }
+      if(!done) {
+        if(depth == 0) { // the root domain is the list: make it complete that far
+          if(!grow_list(l, limit)) return false;
+          filter(lists_[l], lists_[l].size(), c, c_max, u_ok, q, limit, out);
+        } else {
+          filter(domains_[depth][l], domains_[depth][l].size(), c, c_max, u_ok, q, limit, out);
+        }
+      }
+      stored_ += out.size();
+      peak_stored_ = std::max(peak_stored_, stored_);
+      if(list_total_ + stored_ > budget_.params().candidate_limit) { stop_ = Stop::candidates; return false; }
+      if(out.size() == 0) return false; // domain wipe-out
+      lb[l] = out.cost[0];
+      if(fixed_cost + free_bound(lb, -1) > threshold()) return false;
+    }
+    return true;
+  }
+
+  std::vector<Candidate_list>& lists_;
+  const Reduced_lattice& lat_;
+  const Eigen::MatrixXd& target_;
+  const Pairing& pairing_;
+  const Pair_bounds& pairs_;
+  std::size_t& list_total_;
+  Solve_budget& budget_;
+  int n_;
+  std::size_t threshold_sublattice_ = 0;
+  double level_ = 0;
+  double* incumbent_ = nullptr;
+  std::uint64_t* nodes_ = nullptr;
+  Stop stop_ = Stop::none;
+  std::vector<std::vector<Column_domain>> domains_; // [depth][column]; depth 0 unused (lists)
+  std::vector<std::vector<Coset>> cosets_;          // [depth][column]
+  std::vector<std::vector<double>> lb_;             // [depth][column]: working lower bounds in filter_children
+  std::vector<bool> free_;
+  std::vector<std::int32_t> chosen_; // column k of the current matrix at [k*n, k*n+n)
+  std::vector<std::int64_t> u_;      // P^T c of the column just fixed
+  std::size_t stored_ = 0, peak_stored_ = 0;
+  std::uint64_t enumerated_ = 0, filtered_ = 0;
+};
+
 inline Integer_matrix round_matrix(const Eigen::MatrixXd& T) {
   Integer_matrix R(T.rows(), T.cols());
   for(Eigen::Index j = 0; j < T.cols(); ++j)
@@ -1273,7 +1678,7 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
   auto dive_once = [&] {
     if(dived) return;
     dived = true;
-    coset_dive(G, target, pairing, mins, ub, std::size_t(4) * n, 2, 0, [&](const Integer_matrix& M) { offer(M, true); },
+    coset_dive(G, target, pairing, mins, ub, std::size_t(64) * n, 3, 2, [&](const Integer_matrix& M) { offer(M, true); },
                budget);
     budget.note("after the coset dive: incumbent " + std::to_string(ub));
   };
@@ -1282,9 +1687,22 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
   // complete up to min_j + Delta, which is exactly what a solution of cost <= bound + Delta
   // needs in column j (the other columns cost at least their minima). A round that finds no
   // solution proves lower bound + Delta; the final round (Delta >= ub - bound) proves optimality.
+  // The pair bounds replace the sum of the column minima as the root bound.
+  const Pair_bounds pairs = pair_bounds(lat, target, pairing, mins, res.Mbar, 200000, budget);
+  if(budget.out_of_time()) return finish(Symplectic_matching_status::time_limit, root_bound);
+  budget.note("pair bound " + std::to_string(pairs.total) + " (column minima " + std::to_string(root_bound) + ")");
+  root_bound = std::max(root_bound, pairs.total);
+  // A good incumbent keeps the rounds short: the dive runs before the first round whenever the
+  // pair bound is not already attained.
+  if(ub - root_bound > std::max(params.absolute_gap, params.relative_gap * std::abs(ub))) dive_once();
+  // Lower bound on the cost of all columns but j, at the root.
+  auto others = [&](int j) {
+    const int k = pairs.partner[j];
+    return k >= 0 ? root_bound - pairs.pair_min[j] + mins[k] : root_bound - mins[j];
+  };
   double proven = root_bound;
   double delta = std::max(lat.shortest / 8.0, 1e-6 * std::max(1.0, root_bound));
-  std::size_t total = 0;
+  std::size_t total = 0, list_total = 0;
   auto record = [&](const Integer_matrix& M, double) {
     offer(M, true);
     return ub;
@@ -1297,28 +1715,35 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
     const bool final_round = root_bound + delta >= ub;
     const double level = final_round ? ub : root_bound + delta;
     ++res.rounds;
-    for(int j = 0; j < n; ++j) { // grow every list to min_j + (level - root_bound)
-      const Eigen::VectorXd t = target.col(j);
+    // Lists complete up to min_j + (level - root_bound), as long as they fit into half of the
+    // candidate limit. The domains of a column whose list does not fit are enumerated in their
+    // sublattices from depth 1 on (and its list grows inside the search only if it is branched
+    // on at the root or its sublattice is numerically unusable).
+    for(int j = 0; j < n; ++j) {
+      const std::size_t half = params.candidate_limit / 2;
+      const std::size_t room = half > list_total ? half - list_total : 0;
       const std::size_t before = lists[j].size();
-      const std::size_t room = params.candidate_limit > total ? params.candidate_limit - total : 0;
-      const Grow_result g =
-          grow_candidates(lists[j], lat, t, lists[j].min_cost + (level - root_bound) * (1 + 1e-12), room, budget);
-      total += lists[j].size() - before;
-      res.candidates = total;
+      const double limit = level - others(j);
+      const Grow_result g = grow_candidates(lists[j], lat, target.col(j), limit + 1e-12 * std::abs(limit), room, budget);
+      list_total += lists[j].size() - before;
       if(g == Grow_result::time_limit) return finish(Symplectic_matching_status::time_limit, proven);
-      if(g == Grow_result::candidate_limit) {
-        // The exact search cannot grow its lists: spend the remaining time on wider dives,
-        // which need no lists, so the best matrix keeps improving until the time limit.
-        coset_dive(G, target, pairing, mins, ub, std::numeric_limits<std::size_t>::max(), 3, 8,
-                   [&](const Integer_matrix& M) { offer(M, true); }, budget);
-        return finish(Symplectic_matching_status::candidate_limit, proven);
-      }
     }
-    budget.note("round " + std::to_string(res.rounds) + ": level " + std::to_string(level) + ", " +
-                std::to_string(total) + " candidates");
-    Column_search search(lists, pairing, budget);
+    Column_search search(lists, lat, target, pairing, pairs, list_total, budget);
     search.progress_bound_ = proven;
     const Column_search::Stop stop = search.run(level, ub, res.nodes, record);
+    total = list_total + search.peak_stored();
+    res.candidates = std::max(res.candidates, total);
+    budget.note("round " + std::to_string(res.rounds) + ": level " + std::to_string(level) + ", " +
+                std::to_string(list_total) + " list vectors, peak " + std::to_string(search.peak_stored()) +
+                " domain vectors, " + std::to_string(search.enumerated()) + " sublattice enumerations, " +
+                std::to_string(search.filtered()) + " filterings");
+    if(stop == Column_search::Stop::candidates) {
+      // The exact search ran out of memory for its candidates: spend the remaining time on
+      // wider dives, which need no lists, so the best matrix keeps improving until the time limit.
+      coset_dive(G, target, pairing, mins, ub, std::numeric_limits<std::size_t>::max(), 3, 8,
+                 [&](const Integer_matrix& M) { offer(M, true); }, budget);
+      return finish(Symplectic_matching_status::candidate_limit, proven);
+    }
     if(stop == Column_search::Stop::time) return finish(Symplectic_matching_status::time_limit, proven);
     if(stop == Column_search::Stop::nodes) return finish(Symplectic_matching_status::node_limit, proven);
     if(final_round || ub <= level) {
