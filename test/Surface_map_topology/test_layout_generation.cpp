@@ -1,7 +1,9 @@
 // Layout generation by constrained decimation (thesis 4.5.1): valid layouts whose vertices are
 // exactly the landmarks in order, identical on Surface_mesh, Polyhedron_3 and OpenMesh,
 // embedded back into their mesh by the greedy method and by branch-and-bound (validated
-// independently), farthest-point sampling, random walks (4.5.2) and bad inputs.
+// independently), farthest-point sampling, random walks (4.5.2) and bad inputs; on surfaces of
+// genus 1 and 2 the layouts have the genus of the mesh and embed back with every edge in the
+// class of its decimation walk and every face a disk (4.6.1).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "smt_meshes.h" // mesh types: Surface_mesh, Polyhedron, Open_mesh
 
@@ -10,6 +12,7 @@
 #include <CGAL/Surface_map_topology/generate_layout.h>
 #include <CGAL/Surface_map_topology/greedy_embedding.h>
 #include <CGAL/Surface_map_topology/topology.h>
+#include <CGAL/Surface_map_topology/transfer_layout.h>
 #include <CGAL/Surface_map_topology/validate_embedding.h>
 
 #include <smt_test.h>
@@ -35,19 +38,27 @@ Mesh read(const std::string& path) {
 }
 
 /// The layout as a Surface_mesh through the generic builder, checked as a surface: closed,
-/// manifold, connected, genus 0, triangles only, one vertex per landmark at its position.
+/// manifold, connected, of the given genus, triangles only, one vertex per landmark at its
+/// position, one decimation walk per edge from its first to its second landmark.
 template <class Target>
 Surface_mesh check_layout(const Target& target, const SMT::Generated_layout<Target>& L,
-                          const std::vector<std::size_t>& landmarks, const std::string& what) {
+                          const std::vector<std::size_t>& landmarks, const std::string& what, int genus = 0) {
   SMT_CHECK(L.landmarks == landmarks);
+  SMT_CHECK_EQ(L.genus, genus);
   SMT_CHECK_EQ(L.number_of_vertices(), landmarks.size());
-  SMT_CHECK_EQ(L.number_of_faces(), 2 * landmarks.size() - 4);
+  SMT_CHECK_EQ(L.number_of_faces(), 2 * landmarks.size() - 4 + 4 * static_cast<std::size_t>(genus));
+  SMT_CHECK_EQ(L.edge_walks.size(), 3 * L.number_of_faces() / 2);
+  bool walks_ok = true;
+  for(const auto& [ij, walk] : L.edge_walks)
+    walks_ok = walks_ok && ij.first < ij.second && walk.size() >= 2 && walk.front() == landmarks[ij.first] &&
+               walk.back() == landmarks[ij.second];
+  SMT_CHECK(walks_ok);
   Surface_mesh out;
   const auto vs = SMT::copy_layout_to_face_graph(L, out);
   SMT_CHECK_EQ(vs.size(), landmarks.size());
   const SMT::Topology_summary s = SMT::analyze_topology(out);
   SMT_CHECK(s.is_closed() && s.is_manifold() && s.is_connected() && s.is_triangle_mesh());
-  SMT_CHECK_EQ(s.genus, 0);
+  SMT_CHECK_EQ(s.genus, genus);
   SMT_CHECK_EQ(s.vertices, landmarks.size());
   // Vertex i of the output is landmark i, at the landmark's position.
   auto vpm = get(CGAL::vertex_point, target);
@@ -90,7 +101,78 @@ void embed_back(const Surface_mesh& target, const Surface_mesh& layout, const st
 
 template <class Layout_a, class Layout_b>
 bool same_layout(const Layout_a& a, const Layout_b& b) {
-  return a.triangles == b.triangles && a.landmarks == b.landmarks && a.points == b.points && a.collapses == b.collapses;
+  return a.triangles == b.triangles && a.landmarks == b.landmarks && a.points == b.points && a.collapses == b.collapses &&
+         a.edge_walks == b.edge_walks;
+}
+
+/// Surfaces of positive genus: the layout has the mesh's genus, the same on the three mesh
+/// types; embedded back with every edge in the class of its decimation walk
+/// (`embed_generated_layout()`), it is valid, has those classes and only disk faces (4.6.1).
+template <class Mesh_b, class Mesh_c>
+void test_genus(const Surface_mesh& sm, const Mesh_b& other_b, const Mesh_c& other_c, std::size_t k, int genus,
+                const std::string& what) {
+  const std::vector<std::size_t> lm = SMT::farthest_point_landmarks(sm, k);
+  SMT_CHECK(SMT::farthest_point_landmarks(other_b, k) == lm);
+  const auto L = SMT::generate_layout(sm, lm);
+  const Surface_mesh layout = check_layout(sm, L, lm, what, genus);
+  SMT_CHECK(same_layout(L, SMT::generate_layout(other_b, lm)));
+  SMT_CHECK(same_layout(L, SMT::generate_layout(other_c, lm)));
+  const SMT::Homology_basis<Surface_mesh> basis(sm);
+  // The layout's triangles have the input's orientation by construction; the signed-volume test
+  // of make_layout_embedding() is not meaningful for a coarse layout of a torus (whose
+  // polyhedron may self-intersect).
+  SMT::Layout_embedding_options opt;
+  opt.check_orientation = false;
+  const SMT::Layout_transfer_result R = SMT::embed_generated_layout(L, basis, SMT::make_layout_embedding(sm, layout, lm, opt));
+  int disks = 0, in_class = 0;
+  for(const auto& f : R.faces) disks += f.disk;
+  for(std::size_t e = 0; e < R.prescribed_offsets.size(); ++e) in_class += R.achieved_offsets[e] == R.prescribed_offsets[e];
+  std::cout << what << ": genus " << L.genus << ", " << L.number_of_faces() << " faces, " << L.collapses << " collapses ("
+            << L.unchecked_collapses << " unchecked), " << L.flips << " flips; embedded back: " << R.status << ", " << disks
+            << " disk faces, " << in_class << " of " << R.prescribed_offsets.size() << " edges in their class, length "
+            << R.length << "; plain shortest paths: " << (R.shortest_path_embedding_complete ? "complete" : "incomplete")
+            << ", " << R.edges_in_other_class << " edges in another class" << std::endl;
+  SMT_CHECK(R.success);
+  SMT_CHECK(R.validation.valid && R.validation.complete);
+  SMT_CHECK_EQ(R.faces.size(), L.number_of_faces());
+  SMT_CHECK_EQ(disks, static_cast<int>(L.number_of_faces()));
+  SMT_CHECK_EQ(in_class, static_cast<int>(R.prescribed_offsets.size()));
+}
+
+void test_higher_genus() {
+  SMT_CHECK_EQ(SMT::minimum_triangulation_vertices(0), std::size_t(4));
+  SMT_CHECK_EQ(SMT::minimum_triangulation_vertices(1), std::size_t(7));
+  SMT_CHECK_EQ(SMT::minimum_triangulation_vertices(2), std::size_t(10));
+  SMT_CHECK_EQ(SMT::minimum_triangulation_vertices(3), std::size_t(10));
+  SMT_CHECK_EQ(SMT::minimum_triangulation_vertices(4), std::size_t(11));
+  SMT_CHECK_EQ(SMT::minimum_triangulation_vertices(6), std::size_t(12));
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::minimum_triangulation_vertices(-1), "negative genus");
+  {
+    Surface_mesh sm;
+    Polyhedron ph;
+    smt_test::build_mesh(smt_test::torus_soup(24, 12), sm);
+    smt_test::build_mesh(smt_test::torus_soup(24, 12), ph);
+    // (OpenMesh is compared on eight.off: on this regular grid, exactly equal distances are
+    // ordered by the halfedge order of the mesh type.)
+    test_genus(sm, ph, ph, 12, 1, "torus 24x12 k=12");
+  }
+  const std::string path = smt_test::cgal_mesh_or_skip("eight.off");
+  if(path.empty()) return;
+  const Surface_mesh sm = read<Surface_mesh>(path);
+  const Polyhedron ph = read<Polyhedron>(path);
+#ifdef SMT_HAS_OPENMESH
+  const Open_mesh om = read<Open_mesh>(path);
+#else
+  const Polyhedron& om = ph;
+#endif
+  for(std::size_t k : {16, 20}) test_genus(sm, ph, om, k, 2, "eight k=" + std::to_string(k));
+  // Too few landmarks for a simplicial triangulation of genus 2.
+  std::vector<std::size_t> nine = SMT::farthest_point_landmarks(sm, 16);
+  nine.resize(9);
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::generate_layout(sm, nine),
+                   "9 landmarks given, a triangular layout of this mesh needs 10 to");
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::farthest_point_landmarks(sm, 9),
+                   "a simplicial triangulation of genus 2 has at least 10 vertices, fewer would need loops or multi-edges");
 }
 
 void test_mesh(const std::string& name, bool bnb_all) {
@@ -167,14 +249,16 @@ void test_bad_inputs() {
   const Surface_mesh sm = read<Surface_mesh>(path);
   Surface_mesh torus;
   smt_test::build_mesh(smt_test::torus_soup(8, 6), torus);
-  SMT_CHECK_THROWS(SMT::Invalid_mesh, SMT::generate_layout(torus, {0, 1, 2, 3}), "needs a genus-0 surface; the mesh has genus 1");
-  SMT_CHECK_THROWS(SMT::Invalid_mesh, SMT::farthest_point_landmarks(torus, 8), "needs a genus-0 surface; the mesh has genus 1");
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::generate_layout(torus, {0, 1, 2, 3, 4, 5}),
+                   "6 landmarks given, a triangular layout of this mesh needs 7 to 48 (its vertex count; a simplicial "
+                   "triangulation of genus 1 has at least 7 vertices");
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::farthest_point_landmarks(torus, 6), "6 landmarks requested, a triangular layout of this mesh needs 7 to 48");
   SMT_CHECK_THROWS(SMT::Invalid_input, SMT::generate_layout(sm, {0, 1, 2, 162}),
                    "landmark 3 is out of range: vertex 162 (the mesh has 162 vertices)");
   SMT_CHECK_THROWS(SMT::Invalid_input, SMT::generate_layout(sm, {0, 5, 9, 5}),
                    "duplicate landmark: landmarks 1 and 3 are both vertex 5");
   SMT_CHECK_THROWS(SMT::Invalid_input, SMT::generate_layout(sm, {0, 5, 9}), "3 landmarks given, a triangular layout of this mesh needs 4 to 162");
-  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::farthest_point_landmarks(sm, 163), "163 landmarks requested, the mesh has 162 vertices");
+  SMT_CHECK_THROWS(SMT::Invalid_input, SMT::farthest_point_landmarks(sm, 163), "163 landmarks requested, a triangular layout of this mesh needs 4 to 162");
   SMT_CHECK_THROWS(SMT::Invalid_input, SMT::farthest_point_landmarks(sm, 3), "3 landmarks requested");
   SMT_CHECK_THROWS(SMT::Invalid_input, SMT::random_walk_landmarks(sm, {1, 1}, 1.0), "duplicate landmark: landmarks 0 and 1 are both vertex 1");
   SMT_CHECK_THROWS(SMT::Invalid_input, SMT::random_walk_landmarks(sm, {1, 2}, -1.0), "finite and non-negative");
@@ -192,6 +276,7 @@ void test_bad_inputs() {
 
 int main() {
   test_bad_inputs();
+  test_higher_genus();
   test_sampling_and_walks();
   test_mesh("sphere", true);
   test_mesh("cow", false);

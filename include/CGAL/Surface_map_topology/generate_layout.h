@@ -1,8 +1,8 @@
 // Copyright (c) 2026 Surface_map_topology contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Layout generation (thesis 4.5.1): a triangular layout of a closed genus-0 triangle mesh made
-// by constrained decimation. Halfedge collapses u -> v remove non-landmark vertices only, so the
+// Layout generation (thesis 4.5.1): a triangular layout of a closed triangle mesh of any genus
+// made by constrained decimation. Halfedge collapses u -> v remove non-landmark vertices only, so the
 // coarse mesh that remains has exactly the landmarks as vertices; "the resulting coarse mesh
 // connectivity defines our prototypical template layout" (4.5.1, Dataset). Landmarks are given,
 // or sampled by geodesic farthest-point sampling (Dijkstra on the edge graph).
@@ -12,6 +12,16 @@
 // degenerate when u moves onto v; the sign is computed exactly). Vertex positions never change
 // (a halfedge collapse keeps v where it is), so every priority is a function of the input and
 // the decimation is deterministic.
+//
+// Positive genus: the link condition and the normal test are local and hold on any closed
+// surface, but the layout must stay a simplicial triangulation (a valid polygon mesh: every
+// face a triangle, no two edges between the same two vertices, the layout embedding's data
+// model), and a simplicial triangulation of genus g needs at least
+// `minimum_triangulation_vertices(g)` vertices (Heawood's bound; 10 for g = 2, Jungerman and
+// Ringel), so fewer landmarks are refused up front. Every layout edge also keeps the walk of
+// the input mesh it replaces (a collapse u -> v turns edge w - u into w - u - v), so its class
+// relative to its ends is known: on a surface of positive genus that is what an embedding of
+// the layout back into the mesh must follow for its faces to be disks (thesis 4.6.1).
 #ifndef CGAL_SURFACE_MAP_TOPOLOGY_GENERATE_LAYOUT_H
 #define CGAL_SURFACE_MAP_TOPOLOGY_GENERATE_LAYOUT_H
 
@@ -34,14 +44,18 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <queue>
 #include <random>
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -113,6 +127,14 @@ struct Generated_layout {
   /// Collapses with the fallback priority (`Collapse_priority::geodesic_regions`: onto a vertex
   /// of another region or farther from the landmark).
   std::size_t fallback_collapses = 0;
+  /// Genus of the input mesh and of the layout.
+  int genus = 0;
+  /// Per layout edge {i, j} with i < j: the walk of input vertices (indices in the vertex index
+  /// map) from landmark i to landmark j that the edge replaces (the concatenation of the edges
+  /// its collapses and flips merged, immediate backtracks removed). It runs in the layout
+  /// edge's class relative to its ends: the homotopy class an embedding must follow on a
+  /// surface of positive genus (thesis 4.6.1).
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> edge_walks;
   /// Times the rejected candidates were tried again after other collapses.
   std::size_t retry_rounds = 0;
   /// Edge flips done when no collapse was valid (each lowers the degree of a remaining
@@ -122,11 +144,33 @@ struct Generated_layout {
   /// passes it; the layout's connectivity is what matters to the embedding, not its geometry.
   std::size_t unchecked_flips = 0;
 
+  /// Collapses done when neither a collapse passing the normal test nor a flip was left: they
+  /// pass the link condition (same surface, same genus) but a face around the removed vertex
+  /// flips or degenerates, so the layout's geometry is only approximate (its connectivity is what
+  /// an embedding uses). Counted in `collapses` as well.
+  std::size_t unchecked_collapses = 0;
+
   /// Number of layout vertices (= number of landmarks).
   std::size_t number_of_vertices() const { return points.size(); }
-  /// Number of layout faces (2k - 4 for k landmarks on a sphere).
+  /// Number of layout faces (2k - 4 + 4g for k landmarks on a surface of genus g).
   std::size_t number_of_faces() const { return triangles.size(); }
 };
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// The least number of vertices of a simplicial triangulation (every face a triangle, no loops,
+/// no two edges between the same vertices) of the closed orientable surface of genus `g`: the
+/// least n with (n - 3)(n - 4) >= 12 g (Heawood's bound, from Euler's formula and
+/// E <= n(n - 1)/2), attained for every g except g = 2, which needs 10 (Jungerman and Ringel
+/// 1980). 4 for the sphere (tetrahedron), 7 for the torus (Moebius-Csaszar).
+/// \param g the genus, >= 0
+/// \pre g >= 0 (else `Invalid_input`).
+/// Complexity: O(sqrt(g)).
+inline std::size_t minimum_triangulation_vertices(int g) {
+  if(g < 0) throw Invalid_input("minimum_triangulation_vertices: negative genus " + std::to_string(g));
+  long long n = 4;
+  while((n - 3) * (n - 4) < 12LL * g) ++n;
+  return static_cast<std::size_t>(g == 2 ? 10 : n);
+}
 
 namespace internal {
 namespace layout_generation {
@@ -213,6 +257,10 @@ public:
     for(int v = 0; v < n; ++v) alive_[v] = m.is_isolated(v) ? 0 : 1;
     alive_count_ = m.num_used_vertices();
     for(int l : landmarks) is_landmark_[l] = 1;
+    for(int e = 0; e < m.num_edges(); ++e) {
+      const int x = m.source(2 * e), y = m.target(2 * e);
+      walk_[key(x, y)] = x < y ? std::vector<int>{x, y} : std::vector<int>{y, x};
+    }
     if(priority_ == Collapse_priority::geodesic_regions) {
       dist_.assign(n, std::numeric_limits<double>::infinity());
       owner_.assign(n, -1);
@@ -249,10 +297,18 @@ public:
         // Stuck: flip an edge at a remaining non-landmark vertex to lower its degree (a vertex of
         // degree 3 always passes the link condition), then retry everything.
         bool unchecked = false;
-        if(flips_left == 0 || !flip_somewhere(unchecked)) throw_stuck(retry);
-        --flips_left;
-        ++stats.flips;
-        if(unchecked) ++stats.unchecked_flips;
+        if(flips_left > 0 && flip_somewhere(unchecked)) {
+          --flips_left;
+          ++stats.flips;
+          if(unchecked) ++stats.unchecked_flips;
+        } else if(collapse_unchecked(retry)) {
+          // Last resort (met on surfaces of positive genus, whose coarse triangulations are
+          // dense): a collapse that passes the link condition but not the normal test.
+          ++stats.collapses;
+          ++stats.unchecked_collapses;
+        } else {
+          throw_stuck(retry);
+        }
         for(const Candidate& c : retry) queue_.push(c);
         retry.clear();
         retry_class = std::numeric_limits<int>::max();
@@ -281,6 +337,15 @@ public:
     }
   }
 
+  /// The walk of input vertices from x to y that the current edge x - y replaces.
+  std::vector<int> walk(int x, int y) const {
+    const auto it = walk_.find(key(x, y));
+    if(it == walk_.end()) throw Error("internal error: layout generation lost the walk of an edge");
+    std::vector<int> w = it->second;
+    if(x > y) std::reverse(w.begin(), w.end());
+    return w;
+  }
+
   /// The remaining triangles, in face order.
   std::vector<std::array<int, 3>> triangles() const {
     std::vector<std::array<int, 3>> out;
@@ -291,6 +356,29 @@ public:
 
 private:
   enum class Check { ok, gone, link, geometry };
+
+  std::uint64_t key(int x, int y) const {
+    const std::uint64_t a = static_cast<std::uint64_t>(std::min(x, y)), b = static_cast<std::uint64_t>(std::max(x, y));
+    return a * static_cast<std::uint64_t>(m_.num_vertices()) + b;
+  }
+
+  /// Stores walk w (from x to y) for edge x - y.
+  void set_walk(int x, int y, std::vector<int> w) {
+    if(x > y) std::reverse(w.begin(), w.end());
+    walk_[key(x, y)] = std::move(w);
+  }
+
+  /// a followed by b (a ends where b starts), immediate backtracks x - y - x cancelled (same
+  /// homotopy class, shorter walks).
+  static std::vector<int> join(std::vector<int> a, const std::vector<int>& b) {
+    for(std::size_t k = 1; k < b.size(); ++k) {
+      if(a.size() >= 2 && a[a.size() - 2] == b[k])
+        a.pop_back();
+      else
+        a.push_back(b[k]);
+    }
+    return a;
+  }
 
   /// A halfedge collapse u -> v with its priority key (smaller first); u, v end the tie-break.
   struct Candidate {
@@ -383,6 +471,9 @@ private:
       for(int f : {f1, f2})
         if(strict && !normals_agree(P[g[0]], P[g[1]], P[g[2]], P[face_[f][0]], P[face_[f][1]], P[face_[f][2]])) return false;
     }
+    // The new edge x - y replaces x - u - y, homotopic to it in the quadrilateral x u y w.
+    set_walk(x, y, join(walk(x, u), walk(u, y)));
+    walk_.erase(key(u, w));
     face_[f1] = g1;  // was (u, w, x)
     face_[f2] = g2;  // was (w, u, y)
     remove_incidence(w, f1);
@@ -407,6 +498,41 @@ private:
             return true;
           }
       }
+    // No edge at a remaining vertex u can be flipped (dense coarse triangulations of positive
+    // genus): flip an edge v - w away from u that closes a non-facial triangle u v w, the
+    // obstruction of the link condition for the collapse u -> v.
+    for(bool strict : {true, false})
+      for(int u = 0; u < m_.num_vertices(); ++u) {
+        if(!alive_[u] || is_landmark_[u]) continue;
+        const std::vector<int> nu = neighbors(u);
+        for(int v : nu) {
+          const std::vector<int> nv = neighbors(v);
+          for(int w : nu)
+            if(w != v && std::binary_search(nv.begin(), nv.end(), w) && !face_exists(u, v, w) && try_flip(v, w, strict)) {
+              unchecked = !strict;
+              return true;
+            }
+        }
+      }
+    return false;
+  }
+
+  bool face_exists(int u, int v, int w) const {
+    for(int f : vertex_faces_[u])
+      if(has(face_[f], v) && has(face_[f], w)) return true;
+    return false;
+  }
+
+  /// Does the first (in priority order) of the rejected collapses that only fails the normal
+  /// test: the link condition still keeps the surface and its genus, the layout's geometry is
+  /// then only approximate (connectivity is what the embedding uses).
+  bool collapse_unchecked(std::vector<Candidate> rejected) {
+    std::sort(rejected.begin(), rejected.end(), [](const Candidate& x, const Candidate& y) { return y > x; });
+    for(const Candidate& c : rejected)
+      if(alive_[c.u] && alive_[c.v] && check(c.u, c.v) == Check::geometry) {
+        collapse(c.u, c.v);
+        return true;
+      }
     return false;
   }
 
@@ -418,6 +544,14 @@ private:
   void collapse(int u, int v) {
     const std::vector<int> before_u = neighbors(u), before_v = neighbors(v);
     const std::vector<int> faces = vertex_faces_[u];
+    // Edge w - u becomes w - v (walk w ... u ... v), or merges into w - v for the two apices.
+    const std::vector<int> uv = walk(u, v);
+    for(int w : before_u) {
+      if(w == v) continue;
+      if(!std::binary_search(before_v.begin(), before_v.end(), w)) set_walk(w, v, join(walk(w, u), uv));
+      walk_.erase(key(w, u));
+    }
+    walk_.erase(key(u, v));
     for(int f : faces) {
       std::array<int, 3>& t = face_[f];
       if(has(t, v)) {
@@ -461,6 +595,7 @@ private:
   std::vector<std::array<int, 3>> face_;
   std::vector<char> face_alive_, alive_, is_landmark_;
   std::vector<std::vector<int>> vertex_faces_;
+  std::unordered_map<std::uint64_t, std::vector<int>> walk_; // edge {x < y}: its walk from x to y
   int alive_count_ = 0;
   std::vector<double> dist_;
   std::vector<int> owner_;
@@ -468,27 +603,44 @@ private:
 };
 
 /// The checks shared by sampling and decimation: a closed connected manifold triangle surface
-/// of genus 0.
-inline void require_genus_zero(const Indexed_mesh& m, const std::string& what) {
+/// with room for `k` landmarks, at least `minimum_triangulation_vertices(genus)` (a layout with
+/// fewer vertices would need loops or multi-edges) and at most the vertex count. Returns the genus.
+inline int require_layout_size(const Indexed_mesh& m, std::size_t k, const std::string& what, const std::string& given) {
   require_closed_surface(m, what);
   const int g = summarize(m).genus;
-  if(g != 0) {
+  const std::size_t n = static_cast<std::size_t>(m.num_used_vertices()), low = minimum_triangulation_vertices(g);
+  if(k < low || k > n) {
     std::ostringstream s;
-    s << what << " needs a genus-0 surface; the mesh has genus " << g;
-    throw Invalid_mesh(s.str());
+    s << what << ": " << k << " landmarks " << given << ", a triangular layout of this mesh needs " << low << " to " << n
+      << " (its vertex count";
+    if(g > 0)
+      s << "; a simplicial triangulation of genus " << g << " has at least " << low
+        << " vertices, fewer would need loops or multi-edges";
+    s << ")";
+    throw Invalid_input(s.str());
   }
+  return g;
 }
 
-/// Independent check of the result: a closed manifold triangle surface of genus 0 whose vertex
-/// count is the number of landmarks (built from scratch, not from the decimation's data).
-inline void check_layout(const std::vector<Vec>& points, const std::vector<std::array<int, 3>>& triangles) {
+/// Independent check of the result: a closed manifold triangle surface of the given genus whose
+/// vertex count is the number of landmarks and which is simplicial, every directed edge (i, j)
+/// in exactly one triangle (so no two edges join the same two vertices); built from scratch,
+/// not from the decimation's data.
+inline void check_layout(const std::vector<Vec>& points, const std::vector<std::array<int, 3>>& triangles, int genus) {
   std::vector<std::vector<int>> polygons;
-  for(const auto& t : triangles) polygons.push_back({t[0], t[1], t[2]});
+  std::vector<std::pair<int, int>> directed;
+  for(const auto& t : triangles) {
+    polygons.push_back({t[0], t[1], t[2]});
+    for(int k = 0; k < 3; ++k) directed.push_back({t[k], t[(k + 1) % 3]});
+  }
+  std::sort(directed.begin(), directed.end());
+  const bool simplicial = std::adjacent_find(directed.begin(), directed.end()) == directed.end();
   const Indexed_mesh layout = build_indexed_mesh(points, polygons, false, "generated layout: ");
   const Topology_summary s = summarize(layout);
-  if(!s.is_closed() || !s.is_manifold() || !s.is_connected() || s.isolated_vertices != 0 || s.genus != 0 ||
-     s.vertices != points.size())
-    throw Error("internal error: the generated layout is not a closed genus-0 triangle surface on all landmarks");
+  if(!simplicial || !s.is_closed() || !s.is_manifold() || !s.is_connected() || s.isolated_vertices != 0 ||
+     s.genus != genus || s.vertices != points.size())
+    throw Error("internal error: the generated layout is not a simplicial closed triangle surface of genus " +
+                std::to_string(genus) + " on all landmarks");
 }
 
 } // namespace layout_generation
@@ -503,26 +655,20 @@ inline void check_layout(const std::vector<Vec>& points, const std::vector<std::
 /// deterministic.
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam NamedParameters a sequence of named parameters
-/// \param mesh a closed, connected, manifold triangle mesh of genus 0
-/// \param k the number of landmarks, at least 4 and at most the number of vertices
+/// \param mesh a closed, connected, manifold triangle mesh of any genus g
+/// \param k the number of landmarks, at least `minimum_triangulation_vertices(g)` (4 for a
+///        sphere) and at most the number of vertices
 /// \param np optional: `vertex_point_map`, `vertex_index_map`, `seed` (default 0)
 /// \return the landmark vertex indices (in the vertex index map), in sampling order
-/// \pre `mesh` is closed, connected, manifold, triangulated, genus 0 (else `Invalid_mesh`);
-/// 4 <= k <= number of vertices (else `Invalid_input`).
+/// \pre `mesh` is closed, connected, manifold, triangulated (else `Invalid_mesh`);
+/// `minimum_triangulation_vertices(g)` <= k <= number of vertices (else `Invalid_input`).
 /// Complexity: O(k |E| log |V|).
 template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<std::size_t> farthest_point_landmarks(const TriangleMesh& mesh, std::size_t k,
                                                   const NamedParameters& np = CGAL::parameters::default_values()) {
   const internal::Indexed_face_graph<TriangleMesh> indexed(mesh, false, np);
   const internal::Indexed_mesh& m = indexed.mesh();
-  internal::layout_generation::require_genus_zero(m, "farthest-point sampling");
-  const std::size_t n = static_cast<std::size_t>(m.num_used_vertices());
-  if(k < 4 || k > n) {
-    std::ostringstream s;
-    s << "farthest-point sampling: " << k << " landmarks requested, the mesh has " << n
-      << " vertices (a triangular layout needs 4 to " << n << ")";
-    throw Invalid_input(s.str());
-  }
+  internal::layout_generation::require_layout_size(m, k, "farthest-point sampling", "requested");
   std::vector<int> used;
   for(int v = 0; v < m.num_vertices(); ++v)
     if(!m.is_isolated(v)) used.push_back(v);
@@ -555,29 +701,32 @@ std::vector<std::size_t> farthest_point_landmarks(const TriangleMesh& mesh, std:
 }
 
 /// \ingroup PkgSurfaceMapTopologyRef
-/// Constrained decimation of a closed genus-0 triangle mesh into a triangular layout whose
+/// Constrained decimation of a closed triangle mesh of any genus g into a triangular layout whose
 /// vertices are exactly `landmarks`, in that order (thesis 4.5.1: "we incrementally perform
 /// halfedge collapses until only the landmark vertices remain"). A collapse u -> v is only
 /// done if u is not a landmark, the link condition holds (the surface stays a simplicial
-/// 2-manifold of genus 0) and no face around u flips or degenerates (exact sign of the dot
+/// 2-manifold of genus g) and no face around u flips or degenerates (exact sign of the dot
 /// product of its normals before and after). Candidates are ordered by `collapse_priority`
 /// with the vertex indices as the final tie-break; rejected candidates are retried after
 /// other collapses. Near the end, a remaining vertex can be blocked by separating triangles
 /// (link condition) on every edge; then one edge at it is flipped (if the flip keeps the
 /// surface simplicial and passes the same exact normal test), which lowers its degree, and
-/// the collapses are retried. The result is checked independently: a closed, connected, manifold
-/// triangle surface of genus 0 with one vertex per landmark.
+/// the collapses are retried. The result is checked independently: a closed, connected, manifold,
+/// simplicial triangle surface of genus g with one vertex per landmark. Every layout edge keeps
+/// the walk of input edges it replaces (`Generated_layout::edge_walks`), which prescribes its
+/// class when the layout is embedded back on a surface of positive genus.
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam NamedParameters a sequence of named parameters
-/// \param mesh a closed, connected, manifold triangle mesh of genus 0 (only read)
+/// \param mesh a closed, connected, manifold triangle mesh of any genus g (only read)
 /// \param landmarks target vertex indices (in the vertex index map, by default the order of
 ///        `vertices(mesh)`); layout vertex i is `landmarks[i]`
 /// \param np optional: `vertex_point_map`, `vertex_index_map`, `collapse_priority`
 ///        (a `Collapse_priority`, default `geodesic_regions`), `progress` (default false:
 ///        progress lines on stderr)
 /// \return the layout (positions, triangles, landmarks, statistics)
-/// \pre `mesh` is closed, connected, manifold, triangulated, genus 0 (else `Invalid_mesh`);
-/// at least 4 landmarks, all in range, not isolated, pairwise distinct (else `Invalid_input`).
+/// \pre `mesh` is closed, connected, manifold, triangulated (else `Invalid_mesh`); at least
+/// `minimum_triangulation_vertices(g)` landmarks (4 for a sphere, 7 for a torus, 10 for genus 2),
+/// all in range, not isolated, pairwise distinct (else `Invalid_input`).
 /// Throws `Decimation_stuck` if non-landmark vertices remain that no valid collapse removes.
 /// Complexity: O(|E| log |E|) heap operations and O(d^2) per collapse test, d the vertex
 /// degree, times the number of retry rounds (few in practice).
@@ -587,14 +736,8 @@ Generated_layout<TriangleMesh> generate_layout(const TriangleMesh& mesh, const s
   namespace lg = internal::layout_generation;
   const internal::Indexed_face_graph<TriangleMesh> indexed(mesh, false, np);
   const internal::Indexed_mesh& m = indexed.mesh();
-  lg::require_genus_zero(m, "layout generation");
+  const int genus = lg::require_layout_size(m, landmarks.size(), "layout generation", "given");
   const std::size_t n = static_cast<std::size_t>(m.num_used_vertices());
-  if(landmarks.size() < 4 || landmarks.size() > n) {
-    std::ostringstream s;
-    s << "layout generation: " << landmarks.size() << " landmarks given, a triangular layout of this mesh needs 4 to "
-      << n << " (its vertex count)";
-    throw Invalid_input(s.str());
-  }
   std::vector<int> lm, owner(m.num_vertices(), -1);
   for(std::size_t i = 0; i < landmarks.size(); ++i) {
     std::ostringstream s;
@@ -613,6 +756,7 @@ Generated_layout<TriangleMesh> generate_layout(const TriangleMesh& mesh, const s
       internal::parameter_or(np, internal_np::collapse_priority, Collapse_priority::geodesic_regions);
   Generated_layout<TriangleMesh> result;
   result.target_vertices = n;
+  result.genus = genus;
   lg::Constrained_decimation decimation(m, lm, priority);
   decimation.run(result, internal::parameter_or(np, internal_np::progress, false));
   for(std::size_t i = 0; i < landmarks.size(); ++i) {
@@ -626,7 +770,14 @@ Generated_layout<TriangleMesh> generate_layout(const TriangleMesh& mesh, const s
     result.triangles.push_back(
         {static_cast<std::size_t>(owner[t[0]]), static_cast<std::size_t>(owner[t[1]]), static_cast<std::size_t>(owner[t[2]])});
   }
-  lg::check_layout(result.points, local);
+  lg::check_layout(result.points, local, genus);
+  for(const auto& t : local)
+    for(int k = 0; k < 3; ++k) {
+      const int i = std::min(t[k], t[(k + 1) % 3]), j = std::max(t[k], t[(k + 1) % 3]);
+      std::vector<std::size_t>& w = result.edge_walks[{static_cast<std::size_t>(i), static_cast<std::size_t>(j)}];
+      if(!w.empty()) continue;
+      for(int v : decimation.walk(lm[i], lm[j])) w.push_back(static_cast<std::size_t>(v));
+    }
   return result;
 }
 

@@ -237,6 +237,39 @@ private:
 /// `find()` computes p(M, e) of thesis 4.3.2: the shortest valid extension of `M` by layout
 /// edge `e`, or `found == false` when the edge is blocked (a dead end).
 ///
+namespace internal {
+namespace layout {
+
+/// Directions a path of layout halfedge `lh` may leave its landmark `v` in (the sector of
+/// thesis 4.3.4, between the embedded neighbors of `lh` at `v`): `edge_dir[h] = stamp` for the
+/// outgoing halfedges h strictly inside the sector, `face_dir[h] = stamp` for those whose face
+/// lies in it (from the first boundary on); the whole star when `v` has no embedded path yet.
+/// Shared by `Embedding_path_search` and the homology-constrained search of transfer_layout.h.
+inline void mark_sector_directions(const Layout_embedding& M, int lh, int v, std::vector<std::uint32_t>& edge_dir,
+                                   std::vector<std::uint32_t>& face_dir, std::uint32_t stamp) {
+  const Halfedge_mesh& mesh = M.mesh();
+  const auto sec = M.sector(lh);
+  if(sec.first < 0) {
+    const int h0 = mesh.vertex_out[v];
+    int h = h0;
+    do {
+      edge_dir[h] = stamp;
+      if(mesh.face[h] >= 0) face_dir[h] = stamp;
+      h = mesh.ccw(h);
+    } while(h != h0);
+    return;
+  }
+  int h = sec.first;
+  if(mesh.face[h] >= 0) face_dir[h] = stamp;
+  for(h = mesh.ccw(h); h != sec.second; h = mesh.ccw(h)) {
+    edge_dir[h] = stamp;
+    if(mesh.face[h] >= 0) face_dir[h] = stamp;
+  }
+}
+
+} // namespace layout
+} // namespace internal
+
 /// Search graph: target vertices and edge midpoints. A midpoint is entered from one of the two
 /// faces of its edge and left into the other one (two search states per midpoint), so a path
 /// truly crosses the edge. Blocked: landmarks other than the goal, vertices on paths, midpoints
@@ -342,24 +375,7 @@ private:
   using Mesh = internal::layout::Halfedge_mesh;
 
   void mark_sector(const Layout_embedding& M, int lh, int v) {
-    const Mesh& mesh = M.mesh();
-    const auto sec = M.sector(lh);
-    if(sec.first < 0) {
-      const int h0 = mesh.vertex_out[v];
-      int h = h0;
-      do {
-        edge_dir_[h] = stamp_;
-        if(mesh.face[h] >= 0) face_dir_[h] = stamp_;
-        h = mesh.ccw(h);
-      } while(h != h0);
-      return;
-    }
-    int h = sec.first;
-    if(mesh.face[h] >= 0) face_dir_[h] = stamp_;
-    for(h = mesh.ccw(h); h != sec.second; h = mesh.ccw(h)) {
-      edge_dir_[h] = stamp_;
-      if(mesh.face[h] >= 0) face_dir_[h] = stamp_;
-    }
+    internal::layout::mark_sector_directions(M, lh, v, edge_dir_, face_dir_, stamp_);
   }
 
   Traced_path search(const Layout_embedding& M, int e, const Path_metric& metric) {

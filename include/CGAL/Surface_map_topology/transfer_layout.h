@@ -23,6 +23,7 @@
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/cohomology_basis.h>
 #include <CGAL/Surface_map_topology/exceptions.h>
+#include <CGAL/Surface_map_topology/generate_layout.h>
 #include <CGAL/Surface_map_topology/greedy_embedding.h>
 #include <CGAL/Surface_map_topology/homology_basis.h>
 #include <CGAL/Surface_map_topology/integer_matrix.h>
@@ -163,6 +164,17 @@ public:
     return offset_of_nodes(refined, vertices);
   }
 
+  /// Lattice offset of a walk along vertices of the original mesh.
+  /// \param walk vertex indices of the original indexed mesh, consecutive ones adjacent (else
+  ///   `Numerical_error`)
+  Integer_vector offset_of_original_vertices(const std::vector<std::size_t>& walk) const {
+    std::vector<int> o(dimension_, 0);
+    for(std::size_t k = 0; k + 1 < walk.size(); ++k) add_step(static_cast<int>(walk[k]), static_cast<int>(walk[k + 1]), o.data());
+    Integer_vector r(dimension_);
+    for(int i = 0; i < dimension_; ++i) r(i) = o[i];
+    return r;
+  }
+
   /// Lattice offset of a walk of halfedges of the original mesh.
   /// \param walk halfedge indices of the original indexed mesh
   Integer_vector offset_of_original_walk(const std::vector<int>& walk) const {
@@ -285,24 +297,7 @@ private:
   // Directions allowed at a landmark by the sector of layout halfedge lh (thesis 4.3.4), as in
   // Embedding_path_search: edges strictly inside the sector and faces from its first boundary.
   void mark_sector(const Layout_embedding& M, int lh, int v) {
-    const Mesh& mesh = M.mesh();
-    const auto sec = M.sector(lh);
-    if(sec.first < 0) {
-      const int h0 = mesh.vertex_out[v];
-      int h = h0;
-      do {
-        edge_dir_[h] = stamp_;
-        if(mesh.face[h] >= 0) face_dir_[h] = stamp_;
-        h = mesh.ccw(h);
-      } while(h != h0);
-      return;
-    }
-    int h = sec.first;
-    if(mesh.face[h] >= 0) face_dir_[h] = stamp_;
-    for(h = mesh.ccw(h); h != sec.second; h = mesh.ccw(h)) {
-      edge_dir_[h] = stamp_;
-      if(mesh.face[h] >= 0) face_dir_[h] = stamp_;
-    }
+    internal::layout::mark_sector_directions(M, lh, v, edge_dir_, face_dir_, stamp_);
   }
 
   // Exact distances to vertex t over the points (vertices and edge midpoints) of the mesh,
@@ -760,36 +755,38 @@ inline std::vector<Integer_vector> prescribed_layout_offsets(const Layout_embedd
 }
 
 /// \ingroup PkgSurfaceMapTopologyRef
-/// Embeds the layout of `source` (a complete embedding on A) into B so that the path of every
-/// layout edge has the lattice offset `prescribed[e]` under `cochain_b` (thesis 5.5.5): edges
-/// are inserted in the insertion order of `source`, each along its homology-constrained
-/// shortest path (`Homology_constrained_embedding_search`). The result is validated
-/// (`validate_embedding()`) and its faces checked to be disks.
-/// \param source the complete embedding on A (its insertion order is reused)
-/// \param start the empty embedding of the same layout on B, landmarks on B
+/// Embeds the layout of `start` into its target B so that the path of every layout edge has the
+/// lattice offset `prescribed[e]` under `cochain_b` (thesis 5.5.4-5.5.5): edges are inserted in
+/// `order` (edges it leaves out follow by index), each along its homology-constrained shortest
+/// path (`Homology_constrained_embedding_search`). The result is validated
+/// (`validate_embedding()`) and its faces checked to be disks (4.6.1).
+/// \param start the empty embedding of the layout on B
 /// \param cochain_b integer cocycles of B, built on `start`'s unrefined working mesh
 /// \param prescribed per layout edge the offset its path on B must have
+/// \param order insertion order (layout edge indices)
 /// \param options state limit, attempts, disk requirement (`compare_with_shortest_paths` is
 ///   not used here)
-inline Layout_transfer_result embed_with_prescribed_offsets(const Layout_embedding& source, const Layout_embedding& start,
-                                                            Refined_cochain& cochain_b,
-                                                            const std::vector<Integer_vector>& prescribed,
-                                                            const Layout_transfer_options& options = Layout_transfer_options()) {
+/// \pre one offset per layout edge, order entries are layout edges (else `Invalid_input`).
+/// Complexity: one cover search per layout edge (bounded by `options.max_states`).
+inline Layout_transfer_result embed_in_prescribed_classes(const Layout_embedding& start, Refined_cochain& cochain_b,
+                                                          const std::vector<Integer_vector>& prescribed,
+                                                          std::vector<int> order,
+                                                          const Layout_transfer_options& options = Layout_transfer_options()) {
   const auto t0 = std::chrono::steady_clock::now();
   Layout_transfer_result R;
   R.embedding = start;
   R.target_landmarks = start.landmarks();
   R.prescribed_offsets = prescribed;
   const int ne = start.number_of_layout_edges();
-  if(static_cast<int>(prescribed.size()) != ne || source.number_of_layout_edges() != ne) {
+  if(static_cast<int>(prescribed.size()) != ne) {
     std::ostringstream s;
-    s << "layout transfer: " << prescribed.size() << " prescribed offsets and " << source.number_of_layout_edges()
-      << " source edges for a layout of " << ne << " edges";
+    s << "layout transfer: " << prescribed.size() << " prescribed offsets for a layout of " << ne << " edges";
     throw Invalid_input(s.str());
   }
   R.achieved_offsets.assign(ne, Integer_vector());
   Homology_constrained_embedding_search search(options.max_states, options.attempts);
-  std::vector<int> order = source.insertion_sequence();
+  for(int e : order)
+    if(e < 0 || e >= ne) throw Invalid_input("layout transfer: insertion order names layout edge " + std::to_string(e));
   for(int e = 0; e < ne; ++e)
     if(std::find(order.begin(), order.end(), e) == order.end()) order.push_back(e);
   Layout_embedding& M = R.embedding;
@@ -827,6 +824,52 @@ inline Layout_transfer_result embed_with_prescribed_offsets(const Layout_embeddi
   R.time_s = internal::seconds_since(t0);
   return R;
 }
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Embeds the layout of `source` (a complete embedding on A) into B so that the path of every
+/// layout edge has the lattice offset `prescribed[e]` under `cochain_b` (thesis 5.5.5): edges
+/// are inserted in the insertion order of `source` (`embed_in_prescribed_classes()`).
+/// \param source the complete embedding on A (its insertion order is reused)
+/// \param start the empty embedding of the same layout on B, landmarks on B
+/// \param cochain_b integer cocycles of B, built on `start`'s unrefined working mesh
+/// \param prescribed per layout edge the offset its path on B must have
+/// \param options state limit, attempts, disk requirement
+/// \pre `source` and `start` embed the same layout, one offset per edge (else `Invalid_input`).
+inline Layout_transfer_result embed_with_prescribed_offsets(const Layout_embedding& source, const Layout_embedding& start,
+                                                            Refined_cochain& cochain_b,
+                                                            const std::vector<Integer_vector>& prescribed,
+                                                            const Layout_transfer_options& options = Layout_transfer_options()) {
+  if(source.number_of_layout_edges() != start.number_of_layout_edges()) {
+    std::ostringstream s;
+    s << "layout transfer: " << prescribed.size() << " prescribed offsets and " << source.number_of_layout_edges()
+      << " source edges for a layout of " << start.number_of_layout_edges() << " edges";
+    throw Invalid_input(s.str());
+  }
+  return embed_in_prescribed_classes(start, cochain_b, prescribed, source.insertion_sequence(), options);
+}
+
+namespace internal {
+
+/// The comparison of `Layout_transfer_options::compare_with_shortest_paths`: embeds the layout
+/// of `start` by plain shortest paths (shortest-first greedy) and records, in `R`, the offsets of
+/// its paths under the cocycles `a` of `original` and how many differ from `R.prescribed_offsets`.
+inline void compare_with_shortest_paths(const Indexed_mesh& original, const Integer_cochains& a, const Layout_embedding& start,
+                                        Layout_transfer_result& R) {
+  const Greedy_result plain = greedy_embedding(start, Greedy_method::shortest_first);
+  R.shortest_path_embedding_complete = plain.success;
+  R.shortest_path_length = plain.success ? plain.cost : 0;
+  Refined_cochain cochain_plain(original, a, start.original_target());
+  cochain_plain.update(plain.embedding.mesh());
+  R.shortest_path_offsets.assign(start.number_of_layout_edges(), Integer_vector());
+  R.edges_in_other_class = 0;
+  for(int e = 0; e < start.number_of_layout_edges(); ++e) {
+    if(!plain.embedding.is_embedded(e)) continue;
+    R.shortest_path_offsets[e] = cochain_plain.offset_of_vertices(plain.embedding.mesh(), plain.embedding.path(e));
+    if(R.shortest_path_offsets[e] != R.prescribed_offsets[e]) ++R.edges_in_other_class;
+  }
+}
+
+} // namespace internal
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Layout transfer (thesis 5.5.5, Fig. 5.17): embeds the layout of the complete embedding
@@ -874,19 +917,64 @@ Layout_transfer_result transfer_layout(const Layout_embedding& source, const Hom
   Refined_cochain cochain_b(basis_b.indexed_mesh(), a_b, start_b.original_target());
   const std::vector<Integer_vector> prescribed = prescribed_layout_offsets(source, cochain_a, map, cochain_b);
   Layout_transfer_result R = embed_with_prescribed_offsets(source, start_b, cochain_b, prescribed, options);
-  if(options.compare_with_shortest_paths) {
-    const Greedy_result plain = greedy_embedding(start_b, Greedy_method::shortest_first);
-    R.shortest_path_embedding_complete = plain.success;
-    R.shortest_path_length = plain.success ? plain.cost : 0;
-    Refined_cochain cochain_plain(basis_b.indexed_mesh(), a_b, start_b.original_target());
-    cochain_plain.update(plain.embedding.mesh());
-    R.shortest_path_offsets.assign(start_b.number_of_layout_edges(), Integer_vector());
-    for(int e = 0; e < start_b.number_of_layout_edges(); ++e) {
-      if(!plain.embedding.is_embedded(e)) continue;
-      R.shortest_path_offsets[e] = cochain_plain.offset_of_vertices(plain.embedding.mesh(), plain.embedding.path(e));
-      if(R.shortest_path_offsets[e] != prescribed[e]) ++R.edges_in_other_class;
+  if(options.compare_with_shortest_paths) internal::compare_with_shortest_paths(basis_b.indexed_mesh(), a_b, start_b, R);
+  R.time_s = internal::seconds_since(t0);
+  return R;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Embeds a layout made by `generate_layout()` back into its mesh with every edge in the class,
+/// relative to its ends, of the walk it replaced in the decimation (`Generated_layout::edge_walks`,
+/// summed under the integer cocycles of `basis`). On a surface of positive genus plain shortest
+/// paths may run around a handle the other way, which can leave a layout face that is not a
+/// disk (thesis 4.6.1); following the decimation's classes gives the cellular embedding the
+/// layout was made from. Edges are inserted shortest walk first (Euclidean length of the walk,
+/// ties by edge index), each along its shortest valid path in its class
+/// (`embed_in_prescribed_classes()`); with `compare_with_shortest_paths` the plain shortest-path
+/// embedding is made too and its classes compared.
+/// \tparam TriangleMesh the mesh type of the generated layout
+/// \tparam BasisGraph the mesh type of the homology basis
+/// \param layout the generated layout
+/// \param basis a homology basis of the mesh the layout was generated from (same vertex indices)
+/// \param start the empty embedding of the layout (built from `copy_layout_to_face_graph()`, so
+///   that layout vertex i is `layout.landmarks[i]`) into the same mesh
+/// \param options see `Layout_transfer_options`
+/// \pre `start` has the layout's landmarks in order and its edges (else `Invalid_input`).
+/// Complexity: one cover search per layout edge.
+template <class TriangleMesh, class BasisGraph>
+Layout_transfer_result embed_generated_layout(const Generated_layout<TriangleMesh>& layout, const Homology_basis<BasisGraph>& basis,
+                                              const Layout_embedding& start,
+                                              const Layout_transfer_options& options = Layout_transfer_options()) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int nv = start.number_of_layout_vertices(), ne = start.number_of_layout_edges();
+  bool same = nv == static_cast<int>(layout.landmarks.size());
+  for(int v = 0; same && v < nv; ++v) same = start.landmark(v) == static_cast<int>(layout.landmarks[v]);
+  if(!same) throw Invalid_input("embedding a generated layout: the embedding's landmarks are not the layout's, in order");
+  const Integer_cochains a = combinatorial_cohomology_basis(basis);
+  Refined_cochain cochain(basis.indexed_mesh(), a, start.original_target());
+  std::vector<Integer_vector> prescribed(ne);
+  std::vector<std::pair<double, int>> by_length;
+  for(int e = 0; e < ne; ++e) {
+    const std::size_t i = static_cast<std::size_t>(start.layout().edge_source(e)), j = static_cast<std::size_t>(start.layout().edge_target(e));
+    const auto it = layout.edge_walks.find({std::min(i, j), std::max(i, j)});
+    if(it == layout.edge_walks.end()) {
+      std::ostringstream s;
+      s << "embedding a generated layout: layout edge " << e << " (" << i << ", " << j << ") is not an edge of the generated layout";
+      throw Invalid_input(s.str());
     }
+    std::vector<std::size_t> walk = it->second;
+    if(i > j) std::reverse(walk.begin(), walk.end());
+    prescribed[e] = cochain.offset_of_original_vertices(walk);
+    double length = 0;
+    for(std::size_t k = 0; k + 1 < walk.size(); ++k)
+      length += internal::layout::vdist(basis.indexed_mesh().points[walk[k]], basis.indexed_mesh().points[walk[k + 1]]);
+    by_length.push_back({length, e});
   }
+  std::sort(by_length.begin(), by_length.end());
+  std::vector<int> order;
+  for(const auto& p : by_length) order.push_back(p.second);
+  Layout_transfer_result R = embed_in_prescribed_classes(start, cochain, prescribed, order, options);
+  if(options.compare_with_shortest_paths) internal::compare_with_shortest_paths(basis.indexed_mesh(), a, start, R);
   R.time_s = internal::seconds_since(t0);
   return R;
 }
