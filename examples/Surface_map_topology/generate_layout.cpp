@@ -1,4 +1,4 @@
-// generate_layout: a triangular layout of a closed genus-0 triangle mesh by constrained
+// generate_layout: a triangular layout of a closed triangle mesh (any genus) by constrained
 // decimation (thesis 4.5.1): halfedge collapses of non-landmark vertices until only the given or
 // farthest-point-sampled landmarks remain. Writes the layout (OFF; vertex i = landmark i) and
 // the landmark list in the format `embed_layout --landmarks` reads, so that
@@ -7,6 +7,7 @@
 // embeds the generated layout back. Optionally moves the landmarks by random walks (4.5.2).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "smt_tool.h"
+#include "smt_tool_start.h"
 
 // svg_snapshot.h first (see homology_constrained_path.cpp).
 #include <CGAL/Surface_map_topology/IO/svg_snapshot.h>
@@ -31,12 +32,13 @@ namespace {
 const char* const usage =
     "usage: generate_layout --mesh M (--landmarks F | --samples K) --output L.off [options]\n"
     "\n"
-    "Decimates the closed genus-0 triangle mesh M by halfedge collapses of non-landmark vertices\n"
-    "(link condition, no flipped or degenerate faces: exact test) until only the landmarks are\n"
-    "left (thesis 4.5.1). Layout vertex i is landmark i.\n"
+    "Decimates the closed triangle mesh M (any genus g) by halfedge collapses of non-landmark\n"
+    "vertices (link condition, no flipped or degenerate faces: exact test) until only the\n"
+    "landmarks are left (thesis 4.5.1). Layout vertex i is landmark i. The layout is a simplicial\n"
+    "triangulation, so it needs at least 4 (g = 0), 7 (g = 1), 10 (g = 2, 3), 11 (g = 4) ... landmarks.\n"
     "\n"
     "options:\n"
-    "  --mesh M                 closed genus-0 triangle mesh (OFF, OBJ, PLY, STL)\n"
+    "  --mesh M                 closed triangle mesh (OFF, OBJ, PLY, STL)\n"
     "  --landmarks F            landmark vertex indices of M, one per line ('#' comments)\n"
     "  --samples K              K landmarks by geodesic farthest-point sampling instead\n"
     "  --seed S                 seed of the sampling's start vertex (default 0; with --samples)\n"
@@ -95,13 +97,7 @@ int run(int argc, char** argv) {
   const smt_tool::Arguments args(argc, argv, {"--json", "--quiet", "--help", "-h"},
                                  {"--mesh", "--landmarks", "--samples", "--seed", "--priority", "--output",
                                   "--output-landmarks", "--walk-length", "--walk-seed", "--output-walked-landmarks", "--svg"});
-  if(args.flag("--help") || args.flag("-h")) {
-    std::cout << usage << std::endl;
-    return smt_tool::success;
-  }
-  if(!args.positional().empty()) throw smt_tool::Usage_error("unexpected argument " + args.positional().front());
-  if(!args.has("--mesh")) throw smt_tool::Usage_error("--mesh is required");
-  if(!args.has("--output")) throw smt_tool::Usage_error("--output is required");
+  if(smt_tool::help_or_check_required(args, usage, {"--mesh", "--output"})) return smt_tool::success;
   if(args.has("--landmarks") == args.has("--samples")) throw smt_tool::Usage_error("give exactly one of --landmarks and --samples");
   if(args.has("--seed") && !args.has("--samples")) throw smt_tool::Usage_error("--seed applies to --samples only");
   if((args.has("--walk-seed") || args.has("--output-walked-landmarks")) && !args.has("--walk-length"))
@@ -137,7 +133,7 @@ int run(int argc, char** argv) {
   if(args.has("--walk-length"))
     walked = SMT::random_walk_landmarks(mesh, landmarks, walk_length * bounding_box_diagonal(mesh),
                                         SMT::parameters::seed(static_cast<unsigned>(walk_seed)));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = smt_tool::seconds_since(t0);
 
   smt_tool::Output_files outputs;
   outputs.add(args.value("--output"));
@@ -156,10 +152,11 @@ int run(int argc, char** argv) {
   }
   outputs.commit();
 
-  const std::size_t edges = layout.number_of_vertices() + layout.number_of_faces() - 2;
+  const std::size_t edges = layout.number_of_vertices() + layout.number_of_faces() - 2 + 2 * static_cast<std::size_t>(layout.genus);
   if(args.flag("--json")) {
     smt_tool::Json_object json;
     json.add("mesh", mesh_file)
+        .add("genus", layout.genus)
         .add("target_vertices", layout.target_vertices)
         .add("layout_vertices", layout.number_of_vertices())
         .add("layout_edges", edges)
@@ -172,6 +169,7 @@ int run(int argc, char** argv) {
         .add("retry_rounds", layout.retry_rounds)
         .add("flips", layout.flips)
         .add("unchecked_flips", layout.unchecked_flips)
+        .add("unchecked_collapses", layout.unchecked_collapses)
         .add_array("landmarks", layout.landmarks)
         .add("time_s", seconds);
     if(!walked.empty()) json.add_array("walked_landmarks", walked);

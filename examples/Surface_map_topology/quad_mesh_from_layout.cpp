@@ -4,6 +4,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "smt_layout_options.h"
 #include "smt_tool.h"
+#include "smt_tool_start.h"
 
 // svg_snapshot.h first (see dehn_twist_map.cpp).
 #include <CGAL/Surface_map_topology/IO/svg_snapshot.h>
@@ -15,6 +16,8 @@
 #include <CGAL/Surface_map_topology/IO/map_files.h>
 #include <CGAL/Surface_map_topology/IO/read_surface_mesh.h>
 #include <CGAL/Surface_map_topology/quad_mesh_from_layout.h>
+#include <CGAL/Surface_map_topology/smooth_embedding.h>
+#include <CGAL/Surface_map_topology/validate_embedding.h>
 
 #include <chrono>
 #include <iostream>
@@ -39,6 +42,9 @@ const char* const usage =
     "  --method M         bnb (default, thesis 4.4) | greedy | praun | kraevoy | schreiner\n"
     "  --time-limit S     seconds for bnb (default 10)\n"
     "  --weights W        mean-value (default) | uniform (Tutte) | cotangent\n"
+    "  --smooth           smooth the embedded paths before resampling (straight lines in\n"
+    "                     harmonic parametrizations of their two patches, thesis 4.3.4; every\n"
+    "                     path stays valid and gets no longer)\n"
     "  --svg F            SVG snapshot of the quad mesh, quads colored by patch\n"
     "  --json             print one JSON object\n"
     "  --quiet            print nothing but errors (and the JSON object with --json)\n"
@@ -48,16 +54,10 @@ const char* const usage =
     "non-injective patch parametrization (nothing is written then).";
 
 int run(int argc, char** argv) {
-  const smt_tool::Arguments args(argc, argv, {"--json", "--quiet", "--help", "-h"},
+  const smt_tool::Arguments args(argc, argv, {"--json", "--quiet", "--help", "-h", "--smooth"},
                                  {"--target", "--layout", "--landmarks", "--output", "--subdivisions", "--edge-length",
                                   "--method", "--time-limit", "--weights", "--svg"});
-  if(args.flag("--help") || args.flag("-h")) {
-    std::cout << usage << std::endl;
-    return smt_tool::success;
-  }
-  if(!args.positional().empty()) throw smt_tool::Usage_error("unexpected argument '" + args.positional().front() + "'");
-  for(const char* required : {"--target", "--layout", "--landmarks", "--output"})
-    if(!args.has(required)) throw smt_tool::Usage_error(std::string(required) + " is required");
+  if(smt_tool::help_or_check_required(args, usage, {"--target", "--layout", "--landmarks", "--output"})) return smt_tool::success;
   if(args.has("--subdivisions") && args.has("--edge-length"))
     throw smt_tool::Usage_error("give --subdivisions or --edge-length, not both");
   SMT::Quad_mesh_options options;
@@ -85,10 +85,18 @@ int run(int argc, char** argv) {
   SMT::dual_loops(M0.layout()); // throws for a layout that is not made of quads, before embedding
   if(!args.flag("--quiet") && !args.flag("--json")) std::cerr << "embedding the layout (" << method << ")..." << std::endl;
   std::string status;
-  const SMT::Layout_embedding M = SMT::embed_with_method(M0, embedding_method, status);
+  SMT::Layout_embedding M = SMT::embed_with_method(M0, embedding_method, status);
   if(!M.is_complete()) {
     std::cerr << "quad_mesh_from_layout: no embedding: " << status << std::endl;
     return smt_tool::no_solution;
+  }
+  const double embedded_length = M.cost();
+  if(args.flag("--smooth")) {
+    // Straighter patch boundaries give less sheared quads along them (thesis 4.3.4, [PSS01]).
+    SMT::Smoothing_result smoothed = SMT::smooth_embedding(M);
+    if(!SMT::validate_embedding(smoothed.embedding).valid)
+      throw SMT::Error("internal error: the smoothed embedding is not valid");
+    M = std::move(smoothed.embedding);
   }
   const SMT::Quad_mesh q = SMT::quad_mesh_from_layout(M, options);
   if(!q.is_injective()) {
@@ -122,14 +130,16 @@ int run(int argc, char** argv) {
     svg.write_file(args.value("--svg"));
   }
   outputs.commit();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = smt_tool::seconds_since(t0);
   if(args.flag("--json")) {
     smt_tool::Json_object json;
     json.add("target", args.value("--target"))
         .add("layout", args.value("--layout"))
         .add("method", method)
         .add("weights", args.value("--weights", "mean-value"))
-        .add("embedding_cost", M.cost())
+        .add("embedding_cost", embedded_length)
+        .add("smoothed", args.flag("--smooth"))
+        .add("path_length", M.cost())
         .add("loops", q.number_of_loops())
         .add_array("loop_subdivisions", q.loop_subdivisions)
         .add("vertices", q.points.size())

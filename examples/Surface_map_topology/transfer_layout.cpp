@@ -5,6 +5,7 @@
 // are checked to be cellular (every layout face a disk, thesis 4.6.1).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "smt_tool.h"
+#include "smt_tool_start.h"
 
 // svg_snapshot.h first (see dehn_twist_map.cpp).
 #include <CGAL/Surface_map_topology/IO/svg_snapshot.h>
@@ -67,13 +68,7 @@ std::string offsets_json(const std::vector<SMT::Integer_vector>& offsets) {
 int run(int argc, char** argv) {
   const smt_tool::Arguments args(argc, argv, {"--json", "--quiet", "--help", "-h", "--no-compare"},
                                  {"--source", "--target", "--vtpm", "--layout", "--landmarks", "--output", "--svg", "--max-states"});
-  if(args.flag("--help") || args.flag("-h")) {
-    std::cout << usage << std::endl;
-    return smt_tool::success;
-  }
-  if(!args.positional().empty()) throw smt_tool::Usage_error("unexpected argument '" + args.positional().front() + "'");
-  for(const char* required : {"--source", "--target", "--vtpm", "--layout", "--landmarks"})
-    if(!args.has(required)) throw smt_tool::Usage_error(std::string(required) + " is required");
+  if(smt_tool::help_or_check_required(args, usage, {"--source", "--target", "--vtpm", "--layout", "--landmarks"})) return smt_tool::success;
   const long max_states = args.integer("--max-states", 4000000);
   if(max_states < 1) throw smt_tool::Usage_error("--max-states must be positive");
   const bool quiet = args.flag("--quiet") || args.flag("--json");
@@ -164,7 +159,7 @@ int run(int argc, char** argv) {
   }
   outputs.commit();
   committed = true;
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = smt_tool::seconds_since(t0);
   int disks = 0;
   for(const auto& f : R.faces) disks += f.disk;
   if(args.flag("--json")) {
