@@ -4,6 +4,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "smt_layout_options.h"
 #include "smt_tool.h"
+#include "smt_tool_start.h"
 
 // svg_snapshot.h first (see dehn_twist_map.cpp).
 #include <CGAL/Surface_map_topology/IO/svg_snapshot.h>
@@ -83,13 +84,7 @@ int run(int argc, char** argv) {
   const smt_tool::Arguments args(argc, argv, {"--json", "--quiet", "--help", "-h"},
                                  {"--source", "--target", "--layout", "--landmarks-source", "--landmarks-target",
                                   "--method", "--time-limit", "--weights", "--output-vtpm", "--output-inverse-vtpm", "--svg"});
-  if(args.flag("--help") || args.flag("-h")) {
-    std::cout << usage << std::endl;
-    return smt_tool::success;
-  }
-  if(!args.positional().empty()) throw smt_tool::Usage_error("unexpected argument '" + args.positional().front() + "'");
-  for(const char* required : {"--source", "--target", "--layout", "--landmarks-source", "--landmarks-target", "--output-vtpm"})
-    if(!args.has(required)) throw smt_tool::Usage_error(std::string(required) + " is required");
+  if(smt_tool::help_or_check_required(args, usage, {"--source", "--target", "--layout", "--landmarks-source", "--landmarks-target", "--output-vtpm"})) return smt_tool::success;
   SMT::Surface_map_from_layouts_options options;
   options.method = smt_tool::layout_embedding_method(args);
   options.weights = smt_tool::parametrization_weights(args);
@@ -128,7 +123,7 @@ int run(int argc, char** argv) {
     write_svg(args.value("--svg"), b, r);
   }
   outputs.commit();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = smt_tool::seconds_since(t0);
   if(args.flag("--json")) {
     smt_tool::Json_object json;
     json.add("source", args.value("--source"))
