@@ -6,6 +6,7 @@
 // and prints the turning numbers the homology map prescribes on B's loops.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "smt_tool.h"
+#include "smt_tool_start.h"
 
 // svg_snapshot.h first: it names CGAL::parameters as `parameters::` (see dehn_twist_map.cpp).
 #include <CGAL/Surface_map_topology/IO/svg_snapshot.h>
@@ -141,13 +142,7 @@ int run(int argc, char** argv) {
                                  {"--source", "--target", "--vtpm", "--coefficients", "--field", "--rosy", "--time-limit",
                                   "--output-field", "--svg", "--svg-source", "--arrows"},
                                  {{"--base-vertices", 2}});
-  if(args.flag("--help") || args.flag("-h")) {
-    std::cout << usage << std::endl;
-    return smt_tool::success;
-  }
-  if(!args.positional().empty()) throw smt_tool::Usage_error("unexpected argument '" + args.positional().front() + "'");
-  for(const char* required : {"--source", "--target", "--vtpm"})
-    if(!args.has(required)) throw smt_tool::Usage_error(std::string(required) + " is required");
+  if(smt_tool::help_or_check_required(args, usage, {"--source", "--target", "--vtpm"})) return smt_tool::success;
   if(args.has("--coefficients") == args.has("--field"))
     throw smt_tool::Usage_error("give exactly one of --coefficients C and --field FILE");
   const long rosy = args.integer("--rosy", 1);
@@ -232,7 +227,7 @@ int run(int argc, char** argv) {
   if(args.has("--svg-source"))
     snapshot(args.value("--svg-source"), a, r.basis_a, t.source.face_vectors, "A: periods " + json_vector(t.source.coefficients));
   outputs.commit();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = smt_tool::seconds_since(t0);
 
   if(args.flag("--json")) {
     smt_tool::Json_object json;
