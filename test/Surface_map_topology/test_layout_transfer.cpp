@@ -4,6 +4,10 @@
 // the prescribed classes, the twisted classes differ from those of plain shortest paths, the
 // embeddings are valid with disk faces, the classes of layout cycles agree with the inferred
 // homology map, and the results are identical on Surface_mesh, Polyhedron_3 and OpenMesh.
+// On the double torus (genus 2, reference data) a layout generated on A (generate_layout.h) and
+// embedded there in its decimation classes is transferred to B through the reference map with
+// a full twist: all paths in their prescribed classes, valid, all faces disks, cycles agreeing
+// with the inferred M, while plain shortest paths put edges into other classes.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "smt_meshes.h"
 #include "smt_test.h"
@@ -227,6 +231,114 @@ Scenario_result torus_scenario(const std::string& type, bool infer) {
   return out;
 }
 
+/// Classes of the fundamental layout cycles: how many agree with M h_A on B, for the transferred
+/// paths (`agree`) and for the plain shortest paths (`plain_agree`, over the cycles all of whose
+/// edges the plain embedding has; `plain_cycles` of them); `nonzero`: cycles non-trivial on A.
+struct Cycle_agreement {
+  int cycles = 0, agree = 0, nonzero = 0, plain_cycles = 0, plain_agree = 0;
+};
+
+Cycle_agreement cycle_agreement(const SMT::Layout_embedding& on_a, const std::vector<SMT::Integer_vector>& offsets_a,
+                                const SMT::Layout_transfer_result& r, const SMT::Integer_matrix& M) {
+  Cycle_agreement c;
+  for(const auto& cycle : fundamental_cycles(on_a)) {
+    const SMT::Integer_vector ha = cycle_class(cycle, offsets_a), expected = M * ha;
+    ++c.cycles;
+    bool achieved = true; // all edges of the cycle transferred (offsets of the right size)
+    for(const auto& [e, sign] : cycle) achieved = achieved && r.achieved_offsets[e].size() == ha.size();
+    c.agree += achieved && same(expected, cycle_class(cycle, r.achieved_offsets));
+    c.nonzero += ha != SMT::Integer_vector::Zero(ha.size());
+    bool plain_complete = true;
+    for(const auto& [e, sign] : cycle) plain_complete = plain_complete && r.shortest_path_offsets[e].size() == ha.size();
+    if(!plain_complete) continue;
+    ++c.plain_cycles;
+    c.plain_agree += same(expected, cycle_class(cycle, r.shortest_path_offsets));
+  }
+  return c;
+}
+
+/// Genus 2: A = double_torus_round_iso, B = double_torus_blocky (reference data), maps: the
+/// reference identity and full-twist maps. The layout is generated on A from 24 farthest-point
+/// landmarks and embedded on A in the classes of its decimation walks.
+void double_torus_scenario() {
+  const std::string dir = "homology_inference/";
+  const std::string pa = smt_test::shared_data(dir + "double_torus_round_iso.obj"), pb = smt_test::shared_data(dir + "double_torus_blocky.obj"),
+                    pid = smt_test::shared_data(dir + "double_torus_round_iso_on_blocky_id.vtpm"),
+                    ptw = smt_test::shared_data(dir + "double_torus_round_iso_on_blocky_full_twist.vtpm");
+  if(pa.empty() || pb.empty() || pid.empty() || ptw.empty()) {
+    smt_test::skip("double torus reference data (SMT_SHARED_DATA_DIR) not available");
+    return;
+  }
+  Surface_mesh a, b, layout;
+  SMT::IO::read_surface_mesh(pa, a, true);
+  SMT::IO::read_surface_mesh(pb, b, true);
+  const std::vector<std::size_t> lm = SMT::farthest_point_landmarks(a, 24);
+  const auto L = SMT::generate_layout(a, lm);
+  SMT_CHECK_EQ(L.genus, 2);
+  SMT_CHECK(L.landmarks == lm);
+  SMT::copy_layout_to_face_graph(L, layout);
+  const SMT::Homology_basis<Surface_mesh> basis_a(a), basis_b(b);
+  SMT_CHECK_EQ(basis_b.genus(), 2);
+  const SMT::Layout_transfer_result on_a = SMT::embed_generated_layout(L, basis_a, SMT::make_layout_embedding(a, layout, lm));
+  SMT_CHECK(on_a.success && on_a.validation.valid);
+  SMT_CHECK(SMT::is_cellular_embedding(on_a.embedding));
+  SMT_CHECK_EQ(on_a.faces.size(), std::size_t(52));
+  SMT::Refined_cochain ca(basis_a.indexed_mesh(), SMT::combinatorial_cohomology_basis(basis_a), on_a.embedding.original_target());
+  ca.update(on_a.embedding.mesh());
+  std::vector<SMT::Integer_vector> offsets_a(on_a.embedding.number_of_layout_edges());
+  for(int e = 0; e < on_a.embedding.number_of_layout_edges(); ++e)
+    offsets_a[e] = ca.offset_of_vertices(on_a.embedding.mesh(), on_a.embedding.path(e));
+  const SMT::Vertex_to_point_map F_id = SMT::IO::read_vertex_to_point_map(pid, a, b);
+  SMT::Integer_matrix M_id;
+  int dehn_other = 0, dehn_plain_disagree = 0;
+  // 0: identity map, 1: the reference map with a full twist, 2 + k: the identity composed with
+  // the Dehn twist along basis loop k = 0, 1 of B (homology map T_k M_id, mapping_class.h).
+  for(int which = 0; which < 4; ++which) {
+    const bool twisted = which == 1;
+    const std::string name = which == 0 ? "double torus identity" : twisted ? "double torus full twist"
+                                                                            : "double torus Dehn twist " + std::to_string(which - 2);
+    const SMT::Vertex_to_point_map F = which == 0 ? F_id : twisted ? SMT::IO::read_vertex_to_point_map(ptw, a, b)
+                                                                   : SMT::dehn_twist_of_map(F_id, basis_b, which - 2, 1, 3);
+    const std::vector<int> lm_b = SMT::transferred_landmarks(on_a.embedding, F);
+    const SMT::Layout_embedding start_b = SMT::make_layout_embedding(b, layout, std::vector<std::size_t>(lm_b.begin(), lm_b.end()));
+    const SMT::Layout_transfer_result R = SMT::transfer_layout(on_a.embedding, basis_a, F, basis_b, start_b);
+    int disks = 0, in_class = 0;
+    for(const auto& f : R.faces) disks += f.disk;
+    for(std::size_t e = 0; e < R.prescribed_offsets.size(); ++e) in_class += same(R.achieved_offsets[e], R.prescribed_offsets[e]);
+    const auto inferred = SMT::infer_homology_map(a, b, F);
+    const Cycle_agreement c = cycle_agreement(on_a.embedding, offsets_a, R, inferred.homology_matrix);
+    std::cout << name << ": " << R.status << ", " << disks << " of " << R.faces.size() << " faces disks, " << in_class << " of "
+              << R.prescribed_offsets.size() << " edges in their class, length " << R.length << "; plain shortest paths: "
+              << (R.shortest_path_embedding_complete ? "complete" : "incomplete") << ", length " << R.shortest_path_length << ", "
+              << R.edges_in_other_class << " edges in another class; " << c.agree << " of " << c.cycles << " cycles (" << c.nonzero
+              << " non-trivial) have class M h_A (plain: " << c.plain_agree << " of " << c.plain_cycles << "); M = "
+              << SMT::to_json(inferred.homology_matrix) << "; " << R.search.states << " cover states, " << R.time_s << " s" << std::endl;
+    SMT_CHECK(R.success);
+    SMT_CHECK(R.validation.valid && R.embedding.is_complete());
+    SMT_CHECK_EQ(R.faces.size(), std::size_t(52));
+    SMT_CHECK_EQ(disks, 52);
+    SMT_CHECK_EQ(in_class, 78);
+    SMT_CHECK(inferred.symplectic);
+    SMT_CHECK_EQ(c.agree, c.cycles);
+    SMT_CHECK(c.nonzero >= 4);
+    if(which == 0) {
+      M_id = inferred.homology_matrix;
+      SMT_CHECK_EQ(R.edges_in_other_class, 0);
+      SMT_CHECK(R.shortest_path_embedding_complete);
+    } else if(twisted) {
+      SMT_CHECK(R.edges_in_other_class > 0); // the twist plain shortest paths miss
+    } else {
+      const SMT::Integer_matrix T = SMT::dehn_twist_matrix_along_basis_loop(SMT::intersection_form(basis_b), which - 2);
+      SMT_CHECK(inferred.homology_matrix == SMT::compose_homology_maps(T, M_id));
+      dehn_other += R.edges_in_other_class > 0;
+      dehn_plain_disagree += c.plain_agree < c.plain_cycles;
+    }
+  }
+  // The Dehn twists are missed by plain shortest paths, also in homology.
+  SMT_CHECK(dehn_other > 0);
+  SMT_CHECK(dehn_plain_disagree > 0);
+}
+
 void bad_inputs() {
   const Torus_shape sa{24, 12, 2.0, 0.7, 0.0}, sl{4, 3, 2.0, 0.7, 0.0};
   Surface_mesh a, b, layout, sphere;
@@ -327,6 +439,7 @@ int main(int argc, char** argv) {
 #else
   smt_test::skip("OpenMesh not available");
 #endif
+  double_torus_scenario();
   bad_inputs();
   return smt_test::summary();
 }
