@@ -12,6 +12,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "smt_meshes.h"
 #include "smt_test.h"
+#include "smt_torus_grid.h"
 
 #include <CGAL/Surface_map_topology/IO/face_vector_field_io.h>
 #include <CGAL/Surface_map_topology/infer_homology_map.h>
@@ -33,67 +34,15 @@ using smt_test::Surface_mesh;
 
 namespace {
 
-/// A map given by, for every target vertex, a point of the source (three vertices and
-/// barycentric weights): fields transfer by barycentric interpolation.
-struct Pullback_map {
-  struct Sample {
-    std::array<int, 3> vertices;
-    std::array<double, 3> weights;
-  };
-  std::vector<Sample> preimage;
+using smt_test::Identity_map;
+using smt_test::Pullback_map;
 
-  SMT::Periodic_fields transfer(const SMT::Periodic_fields& z) const {
-    SMT::Periodic_fields out(static_cast<Eigen::Index>(preimage.size()), z.cols());
-    for(std::size_t v = 0; v < preimage.size(); ++v) {
-      const Sample& s = preimage[v];
-      out.row(static_cast<Eigen::Index>(v)) =
-          s.weights[0] * z.row(s.vertices[0]) + s.weights[1] * z.row(s.vertices[1]) + s.weights[2] * z.row(s.vertices[2]);
-    }
-    return out;
-  }
-};
-
-struct Identity_map {
-  SMT::Periodic_fields transfer(const SMT::Periodic_fields& z) const { return z; }
-};
-
-/// A torus of revolution meshed by an n x m grid, with its lattice coordinates (u, v) in
-/// [0, 1)^2 (vertex (i, j) has index i m + j and coordinates (i/n, j/m)).
+/// The torus grid of smt_torus_grid.h with its lattice coordinates (u, v) in [0, 1)^2, plus
+/// lattice vector fields pushed onto its faces.
 template <class Mesh>
-struct Param_torus {
-  int n, m;
-  Mesh mesh;
-  Param_torus(int n_, int m_, double R, double r) : n(n_), m(m_) { smt_test::build_mesh(smt_test::torus_soup(n, m, false, R, r), mesh); }
-  int id(int i, int j) const { return ((i % n + n) % n) * m + ((j % m + m) % m); }
-  Eigen::Vector2d uv(int v) const { return {double(v / m) / n, double(v % m) / m}; }
-
-  Pullback_map::Sample locate(double u, double v) const {
-    u -= std::floor(u);
-    v -= std::floor(v);
-    const double x = u * n, y = v * m;
-    const int i = std::min(static_cast<int>(x), n - 1), j = std::min(static_cast<int>(y), m - 1);
-    const double s = x - i, t = y - j;
-    const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
-    if(s >= t) return {{a, b, c}, {1 - s, s - t, t}};
-    return {{a, c, d}, {1 - t, s, t - s}};
-  }
-
-  /// Lattice class (windings in u and v) of a closed walk.
-  Eigen::Vector2i winding(const Indexed_mesh& im, const std::vector<int>& walk) const {
-    Eigen::Vector2d d(0, 0);
-    for(int h : walk) d += unwrap(uv(im.target(h)) - uv(im.source(h)));
-    return {static_cast<int>(std::lround(d[0])), static_cast<int>(std::lround(d[1]))};
-  }
-  /// Columns: the lattice classes of the basis loops.
-  template <class M>
-  SMT::Integer_matrix lattice_basis(const SMT::Homology_basis<M>& basis) const {
-    SMT::Integer_matrix p(2, 2);
-    for(int i = 0; i < 2; ++i) {
-      const Eigen::Vector2i w = winding(basis.indexed_mesh(), basis.loop_halfedge_indices(i));
-      p(0, i) = w[0], p(1, i) = w[1];
-    }
-    return p;
-  }
+struct Param_torus : smt_test::Torus_grid<Mesh> {
+  using smt_test::Torus_grid<Mesh>::Torus_grid;
+  using smt_test::Torus_grid<Mesh>::uv;
 
   static Eigen::Vector2d unwrap(Eigen::Vector2d d) {
     for(int k = 0; k < 2; ++k) d[k] -= std::round(d[k]);
