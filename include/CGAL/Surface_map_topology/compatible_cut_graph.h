@@ -12,11 +12,13 @@
 //   decomposition (2.3.4): contracting the shortest-path tree to the root leaves a one-vertex,
 //   one-face graph whose loops are the bridge edges, i.e. the basis loops. The order of the
 //   bridge ends along the boundary of the contracted tree is that rotation.
+// - The root's link is refined until it has room for 4g ends, and the ends are assigned to
+//   halfedges spread evenly around the root in the order of the rotation.
 // - The loops are found one at a time on each surface by A* on the covering graph V x Z^{2g}
-//   (as in homology_constrained_paths.h), with the vertices of the loops found before blocked
-//   and the first and last halfedge confined to the sector of the root the rotation
-//   prescribes. A walk that visits a vertex twice (a touching, not simple loop) is rejected
-//   and the search repeated with that vertex blocked.
+//   (as in homology_constrained_paths.h) between their assigned halfedges, with the vertices of
+//   the loops found before (and the first vertices of those to come) blocked. A walk that
+//   visits a vertex twice (a touching, not simple loop) is rejected and the search repeated
+//   with that vertex blocked.
 // - One vertex, 2g loops, and a rotation with one face make the complement a disk (Euler
 //   characteristic), on A and on B alike, whatever the classes; the classes make the overlay
 //   induce M on homology.
