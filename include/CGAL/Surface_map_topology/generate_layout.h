@@ -87,6 +87,7 @@ namespace parameters {
 /// parameters.h because only layout generation reads it.
 /// \param p the priority
 /// \return the named parameter pack
+/// Complexity: constant.
 inline Named_parameters<Collapse_priority, internal_np::collapse_priority_t> collapse_priority(Collapse_priority p) {
   return Named_parameters<Collapse_priority, internal_np::collapse_priority_t>(p);
 }

@@ -38,6 +38,7 @@ enum class Greedy_method {
 /// Name of a method, as used by the tools.
 /// \param m a method
 /// \return "greedy", "praun", "kraevoy" or "schreiner"
+/// Complexity: constant.
 inline const char* greedy_method_name(Greedy_method m) {
   switch(m) {
     case Greedy_method::shortest_first: return "greedy";

@@ -448,7 +448,8 @@ Homology_constrained_path shortest_loop_in_homology_class(const Homology_basis<F
 /// \param options offset bound, state limit, edge lengths
 /// \tparam FaceGraph the mesh type of the basis
 /// \return the path, with its certificate and statistics
-/// Complexity: as `shortest_loop_in_homology_class()`, plus one Dijkstra search for the reference path.
+/// Complexity: as `shortest_loop_in_homology_class()`, plus one Dijkstra search for the reference
+///   path.
 template <class FaceGraph>
 Homology_constrained_path shortest_path_in_homology_class(const Homology_basis<FaceGraph>& basis, int from, int to,
                                                           const Integer_vector& h,

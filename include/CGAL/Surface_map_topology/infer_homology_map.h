@@ -304,6 +304,7 @@ inline std::string json_real_matrix(const Eigen::MatrixXd& m) {
 /// \return the JSON text (one object, no trailing newline)
 /// \tparam SourceMesh the mesh type of A
 /// \tparam TargetMesh the mesh type of B
+/// Complexity: linear in the size of the matrices and timings written (the bases are not written).
 template <class SourceMesh, class TargetMesh>
 std::string to_json(const Homology_inference_result<SourceMesh, TargetMesh>& r) {
   using internal::json_number;

@@ -232,6 +232,8 @@ inline Integer_matrix standard_symplectic_form(int g) {
 /// \param max_entry the largest absolute value of an entry
 /// \param rng the generator
 /// \return an integer matrix M with M^T omega M == omega
+/// Complexity: O(steps n^2) exact integer operations for a 2g x 2g `omega` (n = 2g); entries grow
+///   with `steps`.
 template <class Random>
 Integer_matrix random_symplectic_matrix(const Integer_matrix& omega, int steps, std::int64_t max_entry, Random& rng) {
   const int n = static_cast<int>(omega.rows());
@@ -259,6 +261,7 @@ Integer_matrix random_symplectic_matrix(const Integer_matrix& omega, int steps, 
 /// Writes the matrix as a JSON array of rows.
 /// \param m an integer matrix
 /// \return the JSON text, for example `[[0,1],[-1,0]]`
+/// Complexity: linear in the number of entries.
 inline std::string to_json(const Integer_matrix& m) {
   std::ostringstream s;
   s << "[";

@@ -139,6 +139,7 @@ inline long intersection_number(const internal::Indexed_mesh& m, const std::vect
 /// \param c a 1-cycle (one coefficient per edge of `m`)
 /// \param d a 1-cycle (one coefficient per edge of `m`)
 /// \return omega(c, d)
+/// Complexity: O(|E|) for the Poincare dual of `d`, plus the support of `c`.
 inline long intersection_number(const internal::Indexed_mesh& m, const Integer_chain& c, const Integer_chain& d) {
   internal::closed_walks_of_cycle(m, c); // validates c
   long sum = 0;

@@ -315,6 +315,8 @@ inline long region_euler_characteristic(const Indexed_mesh& m, const std::vector
 /// between 1 and g-1. Throws `Invalid_input` if the genus is below 2 or no level qualifies.
 /// \param m a closed triangle surface
 /// \return the cycle, the faces and the genus of the subsurface on its left, and the sweep that found it
+/// Complexity: O(|V| log |V|) for the sweep functions, then at most 4 x 63 tested levels, each
+///   O(|V| + |F|).
 inline Separating_cycle separating_cycle(const internal::Indexed_mesh& m) {
   const long chi = m.euler_characteristic();
   const long genus = (2 - chi) / 2;
@@ -932,6 +934,8 @@ private:
 /// \param rings the largest ribbon width in rings of triangles
 /// \return the twisted map T_gamma o F, on the target mesh of `F`
 /// \tparam TargetGraph the mesh type of the basis of B
+/// Complexity: O(size of the ribbon) to build it, then one bucketed point location in the ribbon
+///   per mapped vertex of `F` (points outside it are copied).
 template <class TargetGraph>
 Vertex_to_point_map dehn_twist_of_map(const Vertex_to_point_map& F, const Homology_basis<TargetGraph>& basis_b, int k,
                                       int direction = 1, int rings = 6) {

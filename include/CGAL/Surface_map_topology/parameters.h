@@ -84,6 +84,7 @@ using Default_named_parameters = CGAL::parameters::Default_named_parameters;
 /// \ingroup PkgSurfaceMapTopologyRef
 /// The empty parameter pack.
 /// \return `CGAL::parameters::default_values()`
+/// Complexity: constant.
 inline CGAL::parameters::Default_named_parameters default_values() { return CGAL::parameters::default_values(); }
 
 #define CGAL_SMT_FREE(TAG, NAME)                                                                     \

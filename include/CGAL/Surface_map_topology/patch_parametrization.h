@@ -80,6 +80,7 @@ struct Parametrization_options {
 /// pi/2 + pi/k so that the first side is the bottom one. Precondition: `k >= 3`.
 /// \param k the number of sides
 /// \return the `k` vertices. Throws `Invalid_input` for `k < 3`.
+/// Complexity: O(k).
 inline std::vector<Uv> regular_polygon(int k) {
   if(k < 3) throw Invalid_input("regular_polygon: needs at least 3 sides, got " + std::to_string(k));
   const double pi = 3.14159265358979323846;
@@ -94,6 +95,7 @@ inline std::vector<Uv> regular_polygon(int k) {
 /// \ingroup PkgSurfaceMapTopologyRef
 /// The unit square (0,0), (1,0), (1,1), (0,1), counterclockwise.
 /// \return the four vertices
+/// Complexity: constant.
 inline std::vector<Uv> unit_square() { return {{{0., 0.}}, {{1., 0.}}, {{1., 1.}}, {{0., 1.}}}; }
 
 /// \ingroup PkgSurfaceMapTopologyRef

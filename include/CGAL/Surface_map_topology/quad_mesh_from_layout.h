@@ -107,6 +107,7 @@ inline internal::layout::Vec3 path_point(const Layout_embedding& M, int e, doubl
 /// \param layout the layout of an embedding
 /// \return the loop index of each layout edge (loops numbered by their smallest edge)
 /// Throws `Invalid_input` if a face is not a quad.
+/// Complexity: near-linear in the number of layout edges (union-find).
 inline std::vector<int> dual_loops(const internal::layout::Layout_data& layout) {
   const auto& L = layout.mesh;
   const int ne = L.number_of_edges();
@@ -225,6 +226,7 @@ inline Quad_mesh quad_mesh_from_layout(const Layout_embedding& embedding, const 
 /// \tparam PolygonMesh a model of `MutableFaceGraph` whose point type is constructible from 3 doubles
 /// \param q the quad mesh
 /// \param out the mesh to fill (cleared first)
+/// Complexity: linear in the size of `q` (CGAL's soup-to-mesh conversion).
 template <class PolygonMesh>
 void build_quad_mesh(const Quad_mesh& q, PolygonMesh& out) {
   using Point = typename boost::property_traits<typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type;

@@ -47,6 +47,7 @@ enum class Path_model {
 /// Name of a path model ("refined" or "original"), as used by the tools.
 /// \param m a path model
 /// \return "refined" or "original"
+/// Complexity: constant.
 inline const char* path_model_name(Path_model m) {
   return m == Path_model::original_midpoints ? "original" : "refined";
 }

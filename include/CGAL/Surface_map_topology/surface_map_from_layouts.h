@@ -284,6 +284,8 @@ inline Surface_map_from_layouts_result surface_map_from_layouts(const Layout_emb
 /// \param method the method and its settings
 /// \param status set to the reason when no complete embedding was found
 /// \return the complete embedding, or `start` when none was found
+/// Complexity: that of `branch_and_bound_embedding()` or `greedy_embedding()` with the method's
+///   settings.
 inline Layout_embedding embed_with_method(const Layout_embedding& start, const Layout_embedding_method& method,
                                           std::string& status) {
   if(method.branch_and_bound) {
@@ -311,6 +313,8 @@ inline Layout_embedding embed_with_method(const Layout_embedding& start, const L
 /// \param options weights, embedding method and embedding options
 /// Throws `Invalid_input` / `Invalid_mesh` on bad input (landmark count mismatch, genus, ...).
 /// \return the map, the two embeddings and the injectivity counts
+/// Complexity: two layout embeddings (as `embed_with_method()`), one sparse linear solve per patch
+///   and side for the parametrizations, and one exact point location per vertex of A and of B.
 template <class MeshA, class MeshB, class LayoutMesh>
 Surface_map_from_layouts_result surface_map_from_layouts(const MeshA& a, const MeshB& b, const LayoutMesh& layout,
                                                          const std::vector<std::size_t>& landmarks_a,

@@ -1183,6 +1183,8 @@ private:
 /// (shift slightly below 0, so that L - sigma M is positive definite and the eigenvalues
 /// nearest to the shift are the smallest). Only with Spectra (`CGAL_SURFACE_MAP_TOPOLOGY_HAS_SPECTRA`).
 /// \pre `m` is a triangle mesh without isolated vertices; 1 <= k < |V|.
+/// Complexity: one sparse LDLT factorization of L - sigma M, then Spectra's Lanczos iterations,
+///   each a pair of sparse triangular solves with that factor; O(|V| k) memory for the basis.
 inline Laplacian_eigenbasis laplacian_eigenbasis(const internal::Indexed_mesh& m, int k) {
   internal::require_triangles(m, "Laplacian eigenbasis");
   const int n = m.num_vertices();
@@ -1244,6 +1246,7 @@ inline Laplacian_eigenbasis laplacian_eigenbasis(const internal::Indexed_mesh& m
 /// \ingroup PkgSurfaceMapTopologyRef
 /// `laplacian_eigenbasis()` of any FaceGraph (fan-triangulated if it has polygons); vertex
 /// order as in its vertex index map.
+/// Complexity: that of the overload on the indexed mesh, plus O(|V| + |F|) to index `g`.
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Laplacian_eigenbasis laplacian_eigenbasis(const FaceGraph& g, int k, const NamedParameters& np = parameters::default_values()) {
   return laplacian_eigenbasis(internal::Indexed_face_graph<FaceGraph>(g, true, np).mesh(), k);
@@ -1450,7 +1453,8 @@ public:
   /// \param target the indexed target mesh, triangulated; must not be null
   /// \param alignment applied to the source vertices before projecting
   /// \param options the interpolation options used by `transfer()`
-  /// Complexity: O(|F_B| log |F_B|) to build the AABB tree, then about O(log |F_B|) per source vertex.
+  /// Complexity: O(|F_B| log |F_B|) to build the AABB tree, then about O(log |F_B|) per source
+  ///   vertex.
   Closest_point_map(const internal::Indexed_mesh& source, std::shared_ptr<const internal::Indexed_mesh> target,
                     const Similarity_transformation& alignment = Similarity_transformation(),
                     const Interpolation_options& options = Interpolation_options())

@@ -52,6 +52,7 @@ enum class Symplectic_matching_status {
 /// Name of a status, for messages and JSON output.
 /// \param s a status
 /// \return its name, for example "optimal"
+/// Complexity: constant.
 inline std::string to_string(Symplectic_matching_status s) {
   switch(s) {
   case Symplectic_matching_status::optimal: return "optimal";
@@ -1800,6 +1801,7 @@ inline Symplectic_matching_result solve_symplectic_matching(const Symplectic_mat
 /// One-line JSON summary of a result (status, objective, bound, gap, nodes, time, matrix).
 /// \param r a result
 /// \return the JSON text (one object)
+/// Complexity: linear in the number of matrix entries of the result.
 inline std::string to_json(const Symplectic_matching_result& r) {
   std::ostringstream s;
   s << std::setprecision(17);

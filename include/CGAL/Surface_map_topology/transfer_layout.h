@@ -761,6 +761,9 @@ inline std::vector<int> transferred_landmarks(const Layout_embedding& source, co
 /// \param map the map from A to B
 /// \param cochain_b integer cocycles of B's original mesh (the map's target)
 /// \return the prescribed offset of every layout edge (empty vectors for edges without path)
+/// Complexity: one shortest edge walk on B between each pair of consecutive images of a path's
+///   vertices (a Dijkstra search that stops at the next image; consecutive images are near, so the
+///   searches are local), plus the path lengths.
 inline std::vector<Integer_vector> prescribed_layout_offsets(const Layout_embedding& source, Refined_cochain& cochain_a,
                                                              const Vertex_to_point_map& map, const Refined_cochain& cochain_b) {
   cochain_a.update(source.mesh());
@@ -880,6 +883,7 @@ inline Layout_transfer_result embed_in_prescribed_classes(const Layout_embedding
 /// \param options state limit, attempts, disk requirement
 /// \return the result, with `success` and the reason in `status`.
 /// \pre `source` and `start` embed the same layout, one offset per edge (else `Invalid_input`).
+/// Complexity: that of `embed_in_prescribed_classes()`.
 inline Layout_transfer_result embed_with_prescribed_offsets(const Layout_embedding& source, const Layout_embedding& start,
                                                             Refined_cochain& cochain_b,
                                                             const std::vector<Integer_vector>& prescribed,

@@ -422,7 +422,8 @@ inline bool meet_only_at(const Exact_point& x, const Exact_point& y, const Exact
 /// \param landmarks mesh vertex of each layout vertex
 /// \param polylines one polyline per layout edge, from the landmark of its source to that of its target
 /// \return the verdict with a message per violation (layout edges, face, points)
-/// Complexity: O(sum over faces of k_f^2) for k_f segments in face f, plus O(total points x vertex degree).
+/// Complexity: O(sum over faces of k_f^2) for k_f segments in face f, plus O(total points x vertex
+///   degree).
 inline Embedding_validation validate_polylines(const internal::layout::Halfedge_mesh& mesh,
                                                const internal::layout::Layout_data& layout,
                                                const std::vector<int>& landmarks,

@@ -676,7 +676,8 @@ inline void write_matrix(const std::string& path, const Eigen::MatrixXd& m) {
 /// \param source_vertices |V_A|, the rows Phi_A must have
 /// \param target_vertices |V_B|, the rows Phi_B must have
 /// \return the functional map (with the Euclidean projection)
-/// Complexity: linear in the file sizes, plus the factorization of the `Functional_map` constructor.
+/// Complexity: linear in the file sizes, plus the factorization of the `Functional_map`
+///   constructor.
 inline Functional_map read_functional_map(const std::string& c_path, const std::string& phi_a_path,
                                           const std::string& phi_b_path, std::size_t source_vertices,
                                           std::size_t target_vertices) {

@@ -511,6 +511,7 @@ inline Polygon_soup read_polygon_soup(const std::string& path) {
 /// \param soup the soup
 /// \param path the file name used in the messages
 /// \return the indexed mesh, vertices in soup order
+/// Complexity: expected O(total polygon size) (edges found through a hash table).
 inline Surface_map_topology::internal::Indexed_mesh check_polygon_soup(const Polygon_soup& soup,
                                                                        const std::string& path) {
   auto m = Surface_map_topology::internal::build_indexed_mesh(soup.points, soup.polygons, false, path + ": ");

@@ -115,6 +115,7 @@ struct Svg_polyline_run {
 /// number of polylines get colors that differ from their neighbors in the sequence.
 /// \param i any index
 /// \return the color
+/// Complexity: constant.
 inline std::string palette_color(std::size_t i);
 
 namespace internal {
