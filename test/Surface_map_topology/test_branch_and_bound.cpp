@@ -7,8 +7,7 @@
 // handling, determinism across runs and thread counts, memory guard and time limit.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include "smt_soup.h"
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/branch_and_bound.h>
@@ -34,23 +33,10 @@ using Surface_mesh = CGAL::Surface_mesh<Point>;
 
 namespace {
 
-struct Soup {
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polygons;
-};
+using smt_test::Soup;
+using smt_test::read_soup;
 
-Soup read_soup(const std::string& path) {
-  Soup s;
-  if(!CGAL::IO::read_polygon_soup(path, s.points, s.polygons) || s.points.empty())
-    throw std::runtime_error("cannot read " + path);
-  return s;
-}
-
-Surface_mesh to_mesh(const Soup& s) {
-  Surface_mesh m;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(s.points, s.polygons, m);
-  return m;
-}
+Surface_mesh to_mesh(const Soup& s) { return smt_test::to_cgal_mesh<Surface_mesh>(s); }
 
 // Random layouts with 7 or 8 edges: the tetrahedron, then random edge splits and face
 // diagonals (each keeps a valid genus-0 cell complex without multi-edges).

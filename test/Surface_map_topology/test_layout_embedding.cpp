@@ -8,6 +8,7 @@
 #include <CGAL/IO/polygon_soup_io.h>
 
 #include "smt_meshes.h" // mesh types: Surface_mesh, Polyhedron, Open_mesh
+#include "smt_soup.h"
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/greedy_embedding.h>
@@ -33,37 +34,11 @@ using smt_test::Surface_mesh;
 using smt_test::Open_mesh;
 #endif
 
-struct Soup {
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polygons;
-};
-
-static Soup read_soup(const std::string& path) {
-  Soup s;
-  if(!CGAL::IO::read_polygon_soup(path, s.points, s.polygons) || s.points.empty())
-    throw std::runtime_error("cannot read " + path);
-  return s;
-}
-
-template <class Mesh>
-static Mesh to_cgal_mesh(const Soup& s) {
-  Mesh m;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(s.points, s.polygons, m);
-  return m;
-}
-
+using smt_test::Soup;
+using smt_test::read_soup;
+using smt_test::to_cgal_mesh;
 #ifdef SMT_HAS_OPENMESH
-static Open_mesh to_open_mesh(const Soup& s) {
-  Open_mesh m;
-  std::vector<Open_mesh::VertexHandle> vh;
-  for(const Point& p : s.points) vh.push_back(m.add_vertex(OpenMesh::Vec3d(p.x(), p.y(), p.z())));
-  for(const auto& poly : s.polygons) {
-    std::vector<Open_mesh::VertexHandle> f;
-    for(std::size_t i : poly) f.push_back(vh[i]);
-    m.add_face(f);
-  }
-  return m;
-}
+using smt_test::to_open_mesh;
 #endif
 
 static const std::vector<SMT::Greedy_method> all_methods = {SMT::Greedy_method::shortest_first, SMT::Greedy_method::praun,

@@ -53,7 +53,7 @@ function(smt_fuzz_replay_tests)
     "lem|lem_unknown_tag.lem:5: unknown line type 'path'|${lem}/lem_unknown_tag.lem"
     "lem|lem_path_not_connected.lem:6: internal error: inserted path of layout edge 0 is not connected after refinement|${lem}/lem_path_not_connected.lem"
     "lem|does_not_exist.obj: cannot open file|${lem}/lem_missing_target.lem"
-    "lem|lem_open_target.lem: target has 1 boundary loop: targets with boundary (disk topology) are not supported yet|${lem}/lem_open_target.lem"
+    "lem|lem_open_target.lem: the refined target a_open_target.obj has 1 boundary loop, the input target a_target_input.obj 0|${lem}/lem_open_target.lem"
     "matrix|empty_huge_columns.mat:1: matrix is 0 x 399999999999999991: a dimension larger than the file's|${CMAKE_CURRENT_SOURCE_DIR}/../data/bad_maps/empty_huge_columns.mat"
     "mesh|fan_diagonal_is_edge.off: face 0 cannot be split into a triangle fan from its first vertex: its diagonal (0, 2) is already an edge of face 1|${CMAKE_CURRENT_SOURCE_DIR}/../data/bad/fan_diagonal_is_edge.off")
   foreach(c ${cases})
