@@ -95,8 +95,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
     std::vector<Point> points;
     for(const auto& p : d.points) points.emplace_back(p[0], p[1], p[2]);
-    std::vector<std::vector<int>> polygons =
-        d.triangulate ? SMT::internal::fan_triangulate(d.polygons) : d.polygons;
+    // Triangulated exactly as build_indexed_mesh() does: fans from each polygon's smallest index.
+    std::vector<std::vector<int>> polygons = d.polygons;
+    if(d.triangulate) {
+      for(auto& p : polygons) SMT::internal::rotate_to_smallest(p);
+      polygons = SMT::internal::fan_triangulate(polygons);
+    }
     SMT_FUZZ_CHECK(CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons));
     CGAL::Surface_mesh<Point> sm;
     CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, sm);

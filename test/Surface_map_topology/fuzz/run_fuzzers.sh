@@ -7,6 +7,8 @@
 # Environment: BUILD_DIR (default: build_fuzz beside the source tree), CXX (default clang++),
 # JOBS (parallel build jobs, default 2), MERGE=1 to merge new coverage into corpus/<harness>
 # (keep the corpus small: at most ~200 small files per harness).
+# SMT_FUZZ_SEED (default 0 = random) and SMT_FUZZ_RUNS (default -1 = unbounded) make a run
+# reproducible: CI uses a fixed seed and a run count, so the same code gives the same verdict.
 # KEEP_GOING=1 (default) fuzzes in libFuzzer's fork mode and keeps going after a crash, OOM or
 # time-out, so that a known bug does not end the run; KEEP_GOING=0 stops at the first one.
 # Before fuzzing, each harness replays its reproducers in crashes/ (a failure fails the run).
@@ -51,7 +53,7 @@ for h in $harnesses; do
     fi
   fi
   # shellcheck disable=SC2086
-  "$bin/$h" $keep_going -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 \
+  "$bin/$h" $keep_going -max_total_time="$seconds" -seed="${SMT_FUZZ_SEED:-0}" -runs="${SMT_FUZZ_RUNS:--1}" -timeout=5 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 \
     -artifact_prefix="$out/" "$out/new" "$here/corpus/$h" >"$out/log" 2>&1
   rc=$?
   # Executions: the final statistics, or in fork mode the last '#<n>:' progress line.
