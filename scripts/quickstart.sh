@@ -63,7 +63,7 @@ fuzz() {
   BUILD_DIR=${SMT_FUZZ_BUILD_DIR:-$PWD/build-fuzz} JOBS=$jobs KEEP_GOING=0 CXX=clang++ \
     SMT_FUZZ_SEED=${SMT_FUZZ_SEED:-1} SMT_FUZZ_RUNS=${SMT_FUZZ_RUNS:-40000} \
     test/Surface_map_topology/fuzz/run_fuzzers.sh "$seconds"
-  echo "fuzzing job: every harness fuzzed ${seconds} s without findings, $((SECONDS - start)) s in all"
+  echo "fuzzing job: every harness fuzzed (seed ${SMT_FUZZ_SEED:-1}, at most ${SMT_FUZZ_RUNS:-40000} runs or ${seconds} s) without findings, $((SECONDS - start)) s in all"
 }
 
 if [[ $mode == sanitize ]]; then
