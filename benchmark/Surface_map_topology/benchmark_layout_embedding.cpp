@@ -29,6 +29,8 @@
 #include <CGAL/Surface_map_topology/greedy_embedding.h>
 #include <CGAL/Surface_map_topology/validate_embedding.h>
 
+#include "smt_layout_input.h" // read_landmark_file
+
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -105,33 +107,19 @@ Mesh read_mesh(const std::string& path) {
   return m;
 }
 
-/// Landmarks spec "file:PATH" (PATH relative to the manifest, resolved by read_manifest): one
-/// target vertex index per line and layout vertex, '#' comments; distinct and in range.
+/// Landmarks spec "file:PATH" (PATH relative to the manifest, resolved by read_manifest): the
+/// landmark file format of the tools (smt_tool::read_landmark_file), one landmark per layout
+/// vertex, distinct and in range.
 std::vector<std::size_t> landmarks_from_file(const Instance& I, std::size_t nt, std::size_t nl) {
   const std::string path = I.landmarks.substr(5);
-  std::ifstream in(path);
-  if(!in) throw SMT::File_error("instance " + I.name + ": cannot open landmark file " + path);
-  std::vector<std::size_t> lm;
-  std::string line;
-  int ln = 0;
-  while(std::getline(in, line)) {
-    ++ln;
-    const auto h = line.find('#');
-    if(h != std::string::npos) line.resize(h);
-    std::istringstream ss(line);
-    long long v;
-    if(!(ss >> v)) {
-      std::string rest;
-      if(std::istringstream(line) >> rest) throw SMT::File_error(path + ":" + std::to_string(ln) + ": expected a vertex index, found '" + rest + "'");
-      continue;
-    }
-    std::string extra;
-    if(ss >> extra) throw SMT::File_error(path + ":" + std::to_string(ln) + ": one vertex index per line expected, found '" + extra + "'");
-    if(v < 0 || static_cast<std::size_t>(v) >= nt)
-      throw SMT::File_error(path + ":" + std::to_string(ln) + ": vertex index " + std::to_string(v) + " out of range [0, " + std::to_string(nt) + ")");
-    if(std::find(lm.begin(), lm.end(), static_cast<std::size_t>(v)) != lm.end())
-      throw SMT::File_error(path + ":" + std::to_string(ln) + ": vertex " + std::to_string(v) + " is already the landmark of an earlier layout vertex");
-    lm.push_back(static_cast<std::size_t>(v));
+  const std::vector<std::size_t> lm = smt_tool::read_landmark_file(path);
+  for(std::size_t i = 0; i < lm.size(); ++i) {
+    if(lm[i] >= nt)
+      throw SMT::File_error(path + ": landmark " + std::to_string(i) + ": vertex index " + std::to_string(lm[i]) +
+                            " out of range [0, " + std::to_string(nt) + ")");
+    if(std::find(lm.begin(), lm.begin() + i, lm[i]) != lm.begin() + i)
+      throw SMT::File_error(path + ": landmark " + std::to_string(i) + ": vertex " + std::to_string(lm[i]) +
+                            " is already the landmark of an earlier layout vertex");
   }
   if(lm.size() != nl)
     throw SMT::File_error(path + ": " + std::to_string(lm.size()) + " landmarks, expected one per layout vertex (" + std::to_string(nl) + ")");
