@@ -61,7 +61,10 @@ static const char* usage =
     "                    DIR/embedding.obj and DIR/embedding.ply (refined target with the paths\n"
     "                    as polylines / edges)\n"
     "  --svg F           SVG snapshot of the embedding\n"
-    "  --json            print a JSON summary on stdout\n"
+    "  --json            print a JSON summary on stdout: cost, lower_bound, gap, proven,\n"
+    "                    time_s, time_to_best_s, states, peak_memory_mb, the greedy runs\n"
+    "                    (greedy: method, success, completed, cost, time_s, status), late_greedy,\n"
+    "                    best_greedy_cost, greedy_incomplete, path searches, the embedding\n"
     "  --quiet           no progress on stderr (errors are still printed)\n"
     "  --help            this text\n"
     "The layout is a closed surface; the target a triangle mesh of the same genus once its\n"
@@ -111,6 +114,24 @@ static void write_svg(const std::string& file, const SMT::Layout_embedding& E) {
   for(int l = 0; l < E.number_of_layout_vertices(); ++l)
     svg.add_marker(m.point[E.landmark(l)], "#000000", 4.0, std::to_string(l));
   svg.write_file(file);
+}
+
+// The greedy runs behind a result, as a JSON array: those of the bnb initialization, or the
+// one greedy method that ran.
+static std::string greedy_runs_json(const std::vector<SMT::Greedy_summary>& runs) {
+  std::string s = "[";
+  for(std::size_t i = 0; i < runs.size(); ++i) {
+    const SMT::Greedy_summary& g = runs[i];
+    smt_tool::Json_object o;
+    o.add("method", SMT::greedy_method_name(g.method))
+        .add("success", g.success)
+        .add("completed", g.completed)
+        .add("cost", g.cost)
+        .add("time_s", g.time_s)
+        .add("status", g.status);
+    s += (i ? "," : "") + o.str();
+  }
+  return s + "]";
 }
 
 static int run(int argc, char** argv) {
@@ -200,6 +221,8 @@ static int run(int argc, char** argv) {
     r = SMT::greedy_embedding(M0, gm, settings);
   }
   const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<SMT::Greedy_summary> greedy_runs = b.greedy;
+  if(!bnb) greedy_runs.push_back({gm, r.success, r.cost, r.time_s, r.status, !r.interrupted});
   const SMT::Embedding_validation v = SMT::validate_embedding(r.embedding);
   const bool ok = r.success && v.valid && v.complete;
   if(!quiet) {
@@ -243,6 +266,12 @@ static int run(int argc, char** argv) {
         .add("states", bnb ? b.states_explored : std::size_t(0))
         .add("peak_memory_mb", bnb ? b.peak_memory_mb : 0.0)
         .add("best_source", bnb ? b.best_source : method)
+        .add("late_greedy", bnb ? b.late_greedy : std::size_t(0))
+        .add("best_greedy_cost", bnb ? b.best_greedy_cost : r.cost)
+        .add("greedy_incomplete", bnb ? b.greedy_incomplete : std::size_t(r.interrupted ? 1 : 0))
+        .raw("greedy", greedy_runs_json(greedy_runs))
+        .add("path_searches", bnb ? b.path_searches : r.path_searches)
+        .add("settled_nodes", bnb ? b.settled_nodes : r.settled_nodes)
         .add("threads", bnb ? b.threads : 1)
         .add("path_model", SMT::path_model_name(path_model))
         .add("layout_vertices", M0.number_of_layout_vertices())

@@ -373,6 +373,40 @@ int main() {
       SMT_CHECK_LE(q.time_s, elapsed);
       SMT_CHECK(!q.proven);
     }
+    // Issue 7 guarantee: with greedy initialization the cost is never above a greedy method
+    // that completed, and the methods that did not are counted. The search starts at once and
+    // stops after one state; with `finish_greedy` every method then runs to its end (none can
+    // be left out), without it the ones cut short are reported as incomplete.
+    for(const bool finish : {true, false}) {
+      SMT::Branch_and_bound_settings g;
+      g.time_limit = 30;
+      g.greedy_time_fraction = 0.0;
+      g.max_states = 1;
+      g.finish_greedy = finish;
+      const SMT::Branch_and_bound_result q = SMT::branch_and_bound_embedding(M0, g);
+      double best = std::numeric_limits<double>::infinity();
+      std::size_t incomplete = 0;
+      for(const auto& run : q.greedy) {
+        if(run.success) best = std::min(best, run.cost);
+        if(!run.completed) ++incomplete;
+        SMT_CHECK(!run.success || run.completed);
+      }
+      SMT_CHECK_EQ(q.greedy.size(), g.greedy_methods.size());
+      SMT_CHECK_EQ(q.best_greedy_cost, best);
+      SMT_CHECK_EQ(q.greedy_incomplete, incomplete);
+      SMT_CHECK_LE(q.cost, q.best_greedy_cost);
+      SMT_CHECK(q.status != "time_limit");  // the search ended early: `finish_greedy` applies
+      if(finish) {
+        SMT_CHECK_EQ(q.greedy_incomplete, std::size_t(0));
+        SMT_CHECK(std::isfinite(q.best_greedy_cost));
+        // The same greedy results as the methods run alone.
+        for(const auto& run : q.greedy) {
+          const SMT::Greedy_result alone = SMT::greedy_embedding(M0, run.method);
+          SMT_CHECK_EQ(run.success, alone.success);
+          if(run.success && alone.success) SMT_CHECK_EQ(run.cost, alone.cost);
+        }
+      }
+    }
     // Progress output goes to the given stream and can be silenced.
     std::ostringstream out;
     SMT::Branch_and_bound_settings p = exact_settings();

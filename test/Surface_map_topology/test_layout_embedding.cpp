@@ -154,6 +154,36 @@ static void run_all_methods(const SMT::Layout_embedding& M0, const std::string& 
   }
 }
 
+// Candidate reuse of the greedy methods (issue 7): identical runs with and without it (the
+// reference recomputes every candidate in every round), and every candidate of every round is
+// either searched or reused, so the reference's search count is the sum of both.
+static bool same_greedy_run(const SMT::Greedy_result& a, const SMT::Greedy_result& b) {
+  return a.success == b.success && a.status == b.status && a.cost == b.cost && a.embedding.paths() == b.embedding.paths() &&
+         a.embedding.insertion_sequence() == b.embedding.insertion_sequence() && a.embedding.mesh().to == b.embedding.mesh().to &&
+         a.embedding.mesh().point == b.embedding.mesh().point && a.postponed_swirls == b.postponed_swirls &&
+         a.forced_swirls == b.forced_swirls && a.refused_blocking == b.refused_blocking;
+}
+static std::size_t reuse_runs = 0, reused_total = 0, reference_searches = 0;
+static void check_candidate_reuse(const SMT::Layout_embedding& M0, const std::string& label, SMT::Path_model model) {
+  for(SMT::Greedy_method m : all_methods) {
+    SMT::Greedy_settings on, off;
+    on.path_model = off.path_model = model;
+    off.reuse_candidates = false;
+    const SMT::Greedy_result r = SMT::greedy_embedding(M0, m, on), ref = SMT::greedy_embedding(M0, m, off);
+    const bool same = same_greedy_run(r, ref);
+    SMT_CHECK(same);
+    if(!same)
+      std::cerr << label << " " << SMT::greedy_method_name(m) << " (" << SMT::path_model_name(model) << "): reuse changed the run: "
+                << r.status << " cost " << r.cost << " vs " << ref.status << " cost " << ref.cost << std::endl;
+    SMT_CHECK_EQ(ref.reused_candidates, std::size_t(0));
+    SMT_CHECK_EQ(r.path_searches + r.reused_candidates, ref.path_searches);
+    SMT_CHECK(r.settled_nodes <= ref.settled_nodes);
+    ++reuse_runs;
+    reused_total += r.reused_candidates;
+    reference_searches += ref.path_searches;
+  }
+}
+
 // Conflict detection (thesis 4.4.5) must be sound: when no candidate conflicts at a state,
 // inserting all candidates in any order gives a valid embedding of cost = lower bound.
 static int conflict_free_roots = 0, roots = 0;
@@ -179,6 +209,27 @@ static void check_candidates(const SMT::Layout_embedding& M0, const std::string&
   }
 }
 
+// A decimation layout of the benchmark (family F2: 16 landmarks, 42 edges, cow) where most
+// candidates survive an insertion, in both path models.
+static void test_candidate_reuse_large() {
+  const std::string tp = smt_test::cgal_mesh_or_skip("cow.off");
+  if(tp.empty()) return;
+  const std::string base = std::string(SMT_SOURCE_DIR) + "/../../benchmark/Surface_map_topology/layout/F2/cow_k16_w1";
+  std::ifstream in(base + ".landmarks");
+  std::vector<std::size_t> lm;
+  for(std::size_t v; in >> v;) lm.push_back(v);
+  SMT_CHECK_EQ(lm.size(), std::size_t(16));
+  if(lm.size() != 16) return;
+  const Surface_mesh target = to_cgal_mesh<Surface_mesh>(read_soup(tp));
+  const Surface_mesh layout = to_cgal_mesh<Surface_mesh>(read_soup(base + ".off"));
+  const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, layout, lm, no_orientation_check());
+  SMT_CHECK_EQ(M0.number_of_layout_edges(), 42);
+  const std::size_t before = reused_total;
+  check_candidate_reuse(M0, "cow/F2 k16", SMT::Path_model::refined_midpoints);
+  check_candidate_reuse(M0, "cow/F2 k16", SMT::Path_model::original_midpoints);
+  SMT_CHECK(reused_total > before);
+}
+
 static void test_targets() {
   const char* targets[] = {"sphere.off", "larger_sphere.off", "cow.off", "homer.off"};
   const char* layouts[] = {"tetrahedron", "cube", "octahedron"};
@@ -200,6 +251,7 @@ static void test_targets() {
       SMT_CHECK(!SMT::validate_embedding(M0).complete);
       run_all_methods(M0, label + " extremal", false);
       check_candidates(M0, label + " extremal");
+      check_candidate_reuse(M0, label + " extremal", SMT::Path_model::refined_midpoints);
       // Random landmarks with fixed seeds (thesis 4.5, Fig. 4.8 setting).
       const int seeds = std::string(tn) == "homer.off" ? 3 : 8;
       for(int seed = 0; seed < seeds; ++seed) {
@@ -207,6 +259,7 @@ static void test_targets() {
         SMT::Layout_embedding R0 = SMT::make_layout_embedding(target, layout, rl, no_orientation_check());
         run_all_methods(R0, label + " seed " + std::to_string(seed), true);
         check_candidates(R0, label + " seed " + std::to_string(seed));
+        if(seed == 0) check_candidate_reuse(R0, label + " seed 0", SMT::Path_model::original_midpoints);
       }
     }
   }
@@ -215,10 +268,13 @@ static void test_targets() {
 // ------------------------------------------------------------------------------------------
 // Same results on Surface_mesh, Polyhedron_3 (with ids) and OpenMesh.
 template <class Mesh>
-static std::vector<SMT::Greedy_result> results_on(const Mesh& target, const Surface_mesh& layout, const std::vector<std::size_t>& lm) {
+static std::vector<SMT::Greedy_result> results_on(const Mesh& target, const Surface_mesh& layout, const std::vector<std::size_t>& lm,
+                                                  bool reuse_candidates = true) {
   std::vector<SMT::Greedy_result> out;
   SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, layout, lm, no_orientation_check());
-  for(SMT::Greedy_method m : all_methods) out.push_back(SMT::greedy_embedding(M0, m));
+  SMT::Greedy_settings settings;
+  settings.reuse_candidates = reuse_candidates;
+  for(SMT::Greedy_method m : all_methods) out.push_back(SMT::greedy_embedding(M0, m, settings));
   return out;
 }
 
@@ -245,8 +301,12 @@ static void test_mesh_types() {
     Polyhedron poly = to_cgal_mesh<Polyhedron>(ts);
     CGAL::set_halfedgeds_items_id(poly);
     SMT_CHECK(same_results(ref, results_on(poly, layout, lm)));
+    // Candidate reuse (issue 7) changes nothing: the reference without it, on every mesh type.
+    SMT_CHECK(same_results(ref, results_on(poly, layout, lm, false)));
+    SMT_CHECK(same_results(ref, results_on(to_cgal_mesh<Surface_mesh>(ts), layout, lm, false)));
 #ifdef SMT_HAS_OPENMESH
     SMT_CHECK(same_results(ref, results_on(to_open_mesh(ts), layout, lm)));
+    SMT_CHECK(same_results(ref, results_on(to_open_mesh(ts), layout, lm, false)));
     // Layout given as OpenMesh polygons as well.
     Open_mesh olayout = to_open_mesh(ls);
     SMT::Layout_embedding M0 = SMT::make_layout_embedding(to_cgal_mesh<Surface_mesh>(ts), olayout, lm, no_orientation_check());
@@ -559,6 +619,10 @@ int main() {
   test_mesh_types();
   test_io();
   test_targets();
+  test_candidate_reuse_large();
+  SMT_CHECK(reused_total > 0);
+  std::cout << "greedy candidate reuse: " << reuse_runs << " runs identical to the reference; " << reused_total << " of its "
+            << reference_searches << " candidate searches reused\n";
   std::cout << "greedy baselines (sphere, larger_sphere, cow, homer x tetrahedron, cube, octahedron):\n";
   for(const auto& kv : stats) {
     const Instance_stats& s = kv.second;

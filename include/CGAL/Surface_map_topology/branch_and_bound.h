@@ -68,11 +68,16 @@ struct Branch_and_bound_settings {
   Path_model greedy_path_model = Path_model::refined_midpoints;
   /// Share of `time_limit` after which the search starts even if greedy methods are still
   /// running (wall clock). Methods are started in list order on up to `threads` threads of
-  /// their own; those not started by then are skipped, those running continue until the time
-  /// limit or the end of the search, and their result is offered as incumbent at the end (it
-  /// does not influence the search). The published code runs all greedy methods one after
-  /// another without such a cap.
+  /// their own; those not started by then wait, those running continue until the time limit
+  /// or the end of the search (see `finish_greedy`), and their result is offered as incumbent
+  /// at the end (it does not influence the search). The published code runs all greedy
+  /// methods one after another without such a cap.
   double greedy_time_fraction = 0.5;
+  /// When the search ends before the time limit (proof, gap, exhausted queue, state or memory
+  /// limit), the greedy methods still running or not started yet run to their end (each within
+  /// the time limit) before the result is returned, so that it is never worse than any greedy
+  /// method that completes within the limit. False: they are stopped at once.
+  bool finish_greedy = true;
   /// Redundant states by embedding hash, compared exactly on equal hashes (4.4.4).
   bool use_hashing = true;
   /// Delay non-conflicting insertions and close conflict-free branches (4.4.5).
@@ -148,6 +153,10 @@ struct Greedy_summary {
   double cost = std::numeric_limits<double>::infinity();  ///< its cost
   double time_s = 0;                                      ///< its run time
   std::string status;                                     ///< its status message
+  /// It ran to its end (a complete embedding or a dead end); false when it was not started,
+  /// was stopped by the time limit or failed with an exception: the result of the
+  /// branch-and-bound is then not compared with what the method would have found.
+  bool completed = false;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -189,6 +198,12 @@ struct Branch_and_bound_result {
   std::size_t dead_end_completions = 0;  ///< dead ends completed in the thesis model (`complete_dead_ends`)
   /// Greedy runs that finished after the search had started and improved the final incumbent.
   std::size_t late_greedy = 0;
+  /// Lowest cost of the greedy runs that succeeded (infinite if none). Guarantee: with greedy
+  /// initialization, `cost <= best_greedy_cost` (every completed greedy result is offered).
+  double best_greedy_cost = std::numeric_limits<double>::infinity();
+  /// Greedy methods that did not run to their end (`Greedy_summary::completed` false): not
+  /// started or stopped by the time limit; the guarantee above does not cover them.
+  std::size_t greedy_incomplete = 0;
   std::size_t solutions = 0;         ///< complete embeddings reached by the search
   std::size_t path_searches = 0;     ///< constrained shortest path searches
   std::size_t settled_nodes = 0;     ///< nodes settled by those searches (machine-independent work)
@@ -324,17 +339,18 @@ private:
 
 /// The greedy initialization's runs (4.4.1): each method on a thread of its own, at most
 /// `slots` at a time, started in list order. `wait_until()` returns when all are done or the
-/// initialization budget is spent; methods not started by then are skipped, running ones
-/// continue until `stop` is set (their results are taken when the search ends, so they never
-/// influence the search itself, which stays deterministic). Exceptions of a method end that
-/// method only (reported in its status).
+/// initialization budget is spent; methods not started by then wait for `resume()`, running
+/// ones continue until they end or `stop` is set (their results are taken when the search
+/// ends, so they never influence the search itself, which stays deterministic). Exceptions of
+/// a method end that method only (reported in its status).
 class Bnb_greedy_runs {
 public:
   /// Starts the runs; `stop` is the flag the jobs watch (set by the destructor, so an exception
   /// leaving the search does not wait for the greedy runs' time limit).
   Bnb_greedy_runs(int m, int slots, std::atomic<bool>& stop, std::function<void(int)> job)
       : job_(std::move(job)), stop_(stop), done_(m, 0), started_(m, 0), error_(m) {
-    for(int t = 0; t < std::max(1, std::min(slots, m)); ++t) threads_.emplace_back([this, m] { work(m); });
+    alive_ = std::max(1, std::min(slots, m));
+    for(int t = 0; t < alive_; ++t) threads_.emplace_back([this, m] { work(m); });
   }
   ~Bnb_greedy_runs() {
     stop_ = true;
@@ -348,6 +364,20 @@ public:
     std::unique_lock<std::mutex> lock(mutex_);
     cv_.wait_until(lock, until, [this] { return finished_ == static_cast<int>(done_.size()); });
     closed_ = true;
+  }
+  /// Lets the methods not started by `wait_until()` start after all, on up to `slots` threads
+  /// (those still running included); then `join()` waits for every method to end.
+  void resume(int slots) {
+    const int m = static_cast<int>(done_.size());
+    int spawn = 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if(stop_) return;
+      closed_ = false;
+      spawn = std::max(0, std::min(slots - alive_, m - next_));
+      alive_ += spawn;
+    }
+    for(int t = 0; t < spawn; ++t) threads_.emplace_back([this, m] { work(m); });
   }
   void join() {
     for(auto& t : threads_)
@@ -379,7 +409,7 @@ private:
       int i;
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        if(closed_ || stop_ || next_ >= m) return;
+        if(closed_ || stop_ || next_ >= m) { --alive_; return; }
         i = next_++;
         started_[i] = 1;
       }
@@ -408,7 +438,7 @@ private:
   std::vector<std::thread> threads_;
   std::mutex mutex_;
   std::condition_variable cv_;
-  int next_ = 0, finished_ = 0;
+  int next_ = 0, finished_ = 0, alive_ = 0;  // alive_: worker loops not yet returned
   bool closed_ = false;
 };
 
@@ -535,22 +565,28 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     }
     R.greedy_time_s = bnb_now_s(t0);
   }
-  // At the end of the search: stop and collect the greedy runs that outlived the budget, offer
-  // their results (they do not change the search, only the final incumbent), record all runs.
+  // At the end of the search: collect the greedy runs that outlived the budget (stopped at once
+  // at the time limit; otherwise, with `finish_greedy`, run to their end, the methods not
+  // started yet included), offer their results (they do not change the search, only the final
+  // incumbent), record all runs.
   auto collect_greedy = [&] {
     if(!greedy_runs) return;
-    stop_greedy = true;
+    if(settings.finish_greedy && !time_up()) greedy_runs->resume(T);
+    else stop_greedy = true;
     greedy_runs->join();
     std::vector<char> late(m_greedy, 0);
     for(int i = 0; i < m_greedy; ++i) late[i] = greedy_runs->started(i) && !greedy_taken[i];
     for(int i = 0; i < m_greedy; ++i) {
-      Greedy_summary g{settings.greedy_methods[i], false, inf, 0, "not started: greedy budget spent"};
+      Greedy_summary g{settings.greedy_methods[i], false, inf, 0, "not started: greedy budget spent", false};
       if(greedy_runs->started(i)) {
         const std::string err = greedy_runs->error(i);
-        g = {gr[i].method, gr[i].success && err.empty(), gr[i].cost, gr[i].time_s, err.empty() ? gr[i].status : "error: " + err};
-        if(late[i]) g.status += " (finished after the search started)";
+        g = {gr[i].method, gr[i].success && err.empty(), gr[i].cost, gr[i].time_s, err.empty() ? gr[i].status : "error: " + err,
+             err.empty() && !gr[i].interrupted};
+        if(late[i] && g.completed) g.status += " (finished after the search started)";
       }
       R.greedy.push_back(g);
+      if(g.success) R.best_greedy_cost = std::min(R.best_greedy_cost, g.cost);
+      if(!g.completed) ++R.greedy_incomplete;
       if(late[i] && g.success && offer(gr[i].embedding, std::string(greedy_method_name(gr[i].method)) + " (late)")) ++R.late_greedy;
     }
     greedy_runs.reset();

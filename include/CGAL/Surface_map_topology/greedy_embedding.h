@@ -58,6 +58,10 @@ struct Greedy_settings {
   /// When not null: the run stops like at the time limit as soon as this flag is true (checked
   /// between path searches; used by `branch_and_bound_embedding()` for runs outliving its search).
   const std::atomic<bool>* stop = nullptr;
+  /// Keep a candidate path across an insertion when the insertion provably cannot change its
+  /// search (the condition is stated at `greedy_embedding()`); false recomputes every candidate
+  /// in every round. The results are identical either way; true needs far fewer searches.
+  bool reuse_candidates = true;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -70,6 +74,8 @@ struct Greedy_result {
   bool success = false;
   /// "ok", or why the method stopped (dead end, time limit).
   std::string status;
+  /// Stopped by the time limit or by `Greedy_settings::stop` before its end (a dead end is an end).
+  bool interrupted = false;
   /// The embedding reached (complete when `success`).
   Layout_embedding embedding;
   double cost = std::numeric_limits<double>::infinity();  ///< total Euclidean length if success
@@ -80,6 +86,12 @@ struct Greedy_result {
   std::string warning;
   /// Seconds spent.
   double time_s = 0;
+  /// Constrained shortest path searches run (`Embedding_path_search::find()` calls).
+  std::size_t path_searches = 0;
+  /// Nodes settled by those searches (machine-independent work).
+  std::size_t settled_nodes = 0;
+  /// Candidate paths taken over from an earlier round instead of searched again.
+  std::size_t reused_candidates = 0;
 };
 
 namespace internal {
@@ -238,6 +250,67 @@ inline std::vector<double> landmark_eccentricity(const Layout_embedding& M) {
   return score;
 }
 
+/// A candidate path p(M, e) of a greedy round with what it takes to decide whether a later
+/// insertion leaves its search unchanged (see `greedy_embedding()`).
+struct Greedy_candidate {
+  Traced_path path;
+  /// Whether `path` may be taken over (false: trace it again).
+  bool reusable = false;
+  /// The sectors the search used at the source and target landmark (`Layout_embedding::sector`).
+  std::pair<int, int> sector_source{-1, -1}, sector_target{-1, -1};
+  /// The nodes the search settled (`Path_node` encoding), sorted.
+  std::vector<int> settled;
+};
+
+/// The nodes an insertion can affect, as seen by a later search: the corners and edge
+/// midpoints (`Path_node` encoding, sorted) of every target face whose connectivity or whose
+/// elements' blocked flags the insertion of `nodes` into `M` changes: the two faces of each
+/// crossed (split) edge, the two faces of each edge the path runs along, and the faces around
+/// each interior path vertex. A search that settled none of them read none of these faces.
+inline std::vector<int> insertion_footprint(const Layout_embedding& M, const std::vector<int>& nodes) {
+  const Halfedge_mesh& m = M.mesh();
+  std::vector<int> faces;
+  auto edge_faces = [&](int ed) {
+    for(int s = 0; s < 2; ++s)
+      if(m.face[2 * ed + s] >= 0) faces.push_back(m.face[2 * ed + s]);
+  };
+  for(std::size_t k = 0; k < nodes.size(); ++k) {
+    const int n = nodes[k];
+    if(Path_node::is_midpoint(n)) { edge_faces(Path_node::edge_of(n)); continue; }
+    if(k + 1 < nodes.size() && !Path_node::is_midpoint(nodes[k + 1]))
+      edge_faces(Halfedge_mesh::edge(m.find_halfedge(n, nodes[k + 1])));
+    if(k == 0 || k + 1 == nodes.size()) continue;  // landmarks: only their sectors change
+    const int h0 = m.vertex_out[n];
+    int h = h0;
+    do {
+      if(m.face[h] >= 0) faces.push_back(m.face[h]);
+      h = m.ccw(h);
+    } while(h != h0);
+  }
+  std::vector<int> touched;
+  touched.reserve(6 * faces.size());
+  for(int f : faces) {
+    int h = m.face_he[f];
+    do {
+      touched.push_back(Path_node::vertex(m.to[h]));
+      touched.push_back(Path_node::midpoint(Halfedge_mesh::edge(h)));
+      h = m.next[h];
+    } while(h != m.face_he[f]);
+  }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  return touched;
+}
+
+/// Whether the search of candidate `c` settled a node of an insertion's footprint.
+inline bool footprint_meets(const Greedy_candidate& c, const std::vector<int>& footprint) {
+  const std::vector<int>& a = footprint.size() <= c.settled.size() ? footprint : c.settled;
+  const std::vector<int>& b = footprint.size() <= c.settled.size() ? c.settled : footprint;
+  for(int n : a)
+    if(std::binary_search(b.begin(), b.end(), n)) return true;
+  return false;
+}
+
 } // namespace layout
 } // namespace internal
 
@@ -257,11 +330,29 @@ inline int count_swirls(const Layout_embedding& M) {
 /// Runs one greedy method from the (usually empty) embedding `start`. Each round traces a
 /// candidate path p(M, e) for every unembedded edge (4.3.2), then inserts one according to the
 /// method's rule; ties go to the smaller layout edge index, so results are deterministic.
+///
+/// Candidate reuse (`Greedy_settings::reuse_candidates`, issue 7): a candidate p(M, e') traced
+/// in an earlier round is kept, and its search not run again, when that search would repeat
+/// step by step. A search (`Embedding_path_search::find()`, all its attempts) reads, besides the
+/// sectors of e' at its landmarks, only the connectivity, positions and blocked flags of the
+/// target faces incident to the nodes it settles (around a settled vertex; the two faces of a
+/// settled midpoint's edge): it pushes only neighbours within those faces, and the faces it
+/// checks for a repeated use are those of the path's nodes. Inserting a path P changes only
+/// the faces of the edges P crosses (split) or runs along, the faces around P's interior
+/// vertices (now blocked), the outgoing direction of the split edges' ends, and the sectors
+/// at P's landmarks; every other element keeps its index and data, and midpoint node numbers
+/// shift by the number of new vertices, which keeps their order (the heap's tie-break). Hence
+/// the candidate of e' is kept when, for every path inserted since it was traced, its search
+/// settled no corner and no edge midpoint of those faces, and both of its sectors are
+/// unchanged; otherwise it is traced again. Results are identical with and without reuse
+/// (tested on three mesh types, both path models).
 /// \param start the starting embedding (its paths are kept)
 /// \param method the greedy method
-/// \param settings the time limit, Praun's repulsion strength and the path model
-/// \return the result (a failure is reported, not thrown). Complexity: one candidate search
-/// per unembedded edge per round, with as many rounds as layout edges.
+/// \param settings the time limit, Praun's repulsion strength, the path model and candidate reuse
+/// \return the result (a failure is reported, not thrown). Complexity: without reuse, one
+/// candidate search per unembedded edge per round, with as many rounds as layout edges; with
+/// reuse, one per round for each candidate the last insertion may change, plus
+/// O(|P| log S) lookups per kept candidate (S settled nodes), and memory for the settled nodes.
 inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_method method,
                                       const Greedy_settings& settings = Greedy_settings()) {
   using namespace internal::layout;
@@ -291,24 +382,53 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
   for(int e = 0; e < ne; ++e)
     if(M.is_embedded(e)) comps.unite(M.layout().edge_source(e), M.layout().edge_target(e));
   Embedding_path_search search(settings.path_model);
-  std::vector<Traced_path> cand(ne);
+  std::vector<Greedy_candidate> cand(ne);
   auto stopped = [&] { return settings.stop && settings.stop->load(std::memory_order_relaxed); };
+  auto finish = [&](const std::string& status) {
+    R.status = status;
+    R.path_searches = static_cast<std::size_t>(search.statistics().searches);
+    R.settled_nodes = static_cast<std::size_t>(search.statistics().settled);
+    R.time_s = elapsed();
+  };
+  // Inserts the candidate of `e` into M and forgets the candidates the insertion may change.
+  auto insert_candidate = [&](int e) {
+    if(settings.reuse_candidates) {
+      const std::vector<int> footprint = insertion_footprint(M, cand[e].path.nodes);
+      for(int f = 0; f < ne; ++f)
+        if(f != e && cand[f].reusable && footprint_meets(cand[f], footprint)) cand[f].reusable = false;
+    }
+    M.insert_path(e, cand[e].path.nodes);
+    cand[e].reusable = false;
+    cand[e].settled = std::vector<int>();
+  };
   while(!M.is_complete()) {
     if(elapsed() > settings.time_limit || stopped()) {
-      R.status = std::string(stopped() ? "stopped" : "time limit reached") + " after " + std::to_string(M.number_of_embedded_edges()) + " of " + std::to_string(ne) + " edges";
-      R.time_s = elapsed();
+      R.interrupted = true;
+      finish(std::string(stopped() ? "stopped" : "time limit reached") + " after " + std::to_string(M.number_of_embedded_edges()) + " of " + std::to_string(ne) + " edges");
       return R;
     }
     for(int e = 0; e < ne; ++e) {
       if(M.is_embedded(e)) continue;
       if(stopped()) break;  // reported by the check above
-      cand[e] = search.find(M, e, metric);
-      if(!cand[e].found) {
-        R.status = "dead end: layout edge " + std::to_string(e) + " is blocked after " +
-                   std::to_string(M.number_of_embedded_edges()) + " insertions";
-        R.time_s = elapsed();
+      Greedy_candidate& c = cand[e];
+      if(c.reusable && c.sector_source == M.sector(2 * e) && c.sector_target == M.sector(2 * e + 1)) {
+        ++R.reused_candidates;
+        continue;
+      }
+      c.settled.clear();
+      if(settings.reuse_candidates) search.set_settled_log(&c.settled);
+      c.path = search.find(M, e, metric);
+      search.set_settled_log(nullptr);
+      if(!c.path.found) {
+        finish("dead end: layout edge " + std::to_string(e) + " is blocked after " +
+               std::to_string(M.number_of_embedded_edges()) + " insertions");
         return R;
       }
+      c.reusable = settings.reuse_candidates;
+      c.sector_source = M.sector(2 * e);
+      c.sector_target = M.sector(2 * e + 1);
+      std::sort(c.settled.begin(), c.settled.end());
+      c.settled.erase(std::unique(c.settled.begin(), c.settled.end()), c.settled.end());
     }
     if(stopped()) continue;  // candidates incomplete: the check at the loop head reports it
     // Candidates ordered by the method's key.
@@ -317,7 +437,7 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
     for(int e = 0; e < ne; ++e) {
       if(M.is_embedded(e)) continue;
       const int a = M.layout().edge_source(e), b = M.layout().edge_target(e);
-      Key k{0, 0, 0, cand[e].cost, e};
+      Key k{0, 0, 0, cand[e].path.cost, e};
       if(tree_first && comps.count > 1 && comps.find(a) == comps.find(b)) k.tree = 1;
       if(method == Greedy_method::schreiner) k.cls = 2 - extremal[a] - extremal[b];
       keys.push_back(k);
@@ -325,7 +445,7 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
     // Swirl detection only where it can change the decision (among the eligible keys).
     if(swirl_detection)
       for(Key& k : keys)
-        if(k.tree == 0) k.swirl = path_swirls(M, k.e, cand[k.e].nodes) ? 1 : 0;
+        if(k.tree == 0) k.swirl = path_swirls(M, k.e, cand[k.e].path.nodes) ? 1 : 0;
     std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
       return std::tie(x.tree, x.cls, x.swirl, x.cost, x.e) < std::tie(y.tree, y.cls, y.swirl, y.cost, y.e);
     });
@@ -337,19 +457,22 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
     if(method == Greedy_method::kraevoy) {
       for(const Key& k : keys) {
         Layout_embedding trial = M;
-        trial.insert_path(k.e, cand[k.e].nodes);
-        if(blocked_edges(trial).empty()) { M = std::move(trial); chosen = k.e; break; }
+        trial.insert_path(k.e, cand[k.e].path.nodes);
+        if(blocked_edges(trial).empty()) {
+          chosen = k.e;
+          insert_candidate(chosen);  // the trial's insertion, with the cache bookkeeping
+          break;
+        }
         ++R.refused_blocking;
       }
       if(chosen < 0) {
-        R.status = "dead end: every candidate insertion blocks a future path after " +
-                   std::to_string(M.number_of_embedded_edges()) + " insertions";
-        R.time_s = elapsed();
+        finish("dead end: every candidate insertion blocks a future path after " +
+               std::to_string(M.number_of_embedded_edges()) + " insertions");
         return R;
       }
     } else {
       chosen = keys.front().e;
-      M.insert_path(chosen, cand[chosen].nodes);
+      insert_candidate(chosen);
     }
     comps.unite(M.layout().edge_source(chosen), M.layout().edge_target(chosen));
   }
@@ -367,9 +490,8 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
     }
   }
   R.success = true;
-  R.status = "ok";
   R.cost = M.cost();
-  R.time_s = elapsed();
+  finish("ok");
   return R;
 }
 

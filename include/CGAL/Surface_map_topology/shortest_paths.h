@@ -361,6 +361,12 @@ public:
     return none;
   }
 
+  /// Records the nodes that later searches settle: while `log` is not null, each search appends
+  /// every node it settles (`Path_node` encoding, all attempts of a `find()`) to `*log`. Used by
+  /// `greedy_embedding()` to prove that an insertion leaves a search's result unchanged.
+  /// \param log the vector to append to, or null to stop recording
+  void set_settled_log(std::vector<int>* log) { settled_log_ = log; }
+
   /// Counts of searches, settled nodes and retries since construction.
   /// \return the counts
   const Statistics& statistics() const { return stats_; }
@@ -515,6 +521,7 @@ private:
       if(done_[u] == stamp_) continue;
       done_[u] = stamp_;
       ++stats_.settled;
+      if(settled_log_) settled_log_->push_back(u < nv ? Path_node::vertex(u) : Path_node::midpoint(Mesh::edge(u - nv)));
       if(u == t) { reached = true; break; }
       const double du = dist_[u];
       const internal::layout::Vec3 pu = pos(u);
@@ -576,6 +583,7 @@ private:
   Statistics stats_;
   Path_model model_ = Path_model::refined_midpoints;
   std::shared_ptr<const Landmark_distances> table_;
+  std::vector<int>* settled_log_ = nullptr;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef

@@ -413,3 +413,9 @@ smt_tool_case(ccg_truncated_source    compatible_cut_graph 1 "truncated.off: fil
 smt_tool_case(ccg_state_limit         compatible_cut_graph 2 "the cover search reached the state limit (1)"                                ${CCGONE} ${CCA} ${CCOUT} --max-states 1 --quiet)
 smt_tool_case(ccg_svg_unwritable      compatible_cut_graph 1 "(does the folder exist and is it writable?)"                                 "@WORK@/map.vtpm" ${CCA} --output-vtpm @WORK@/map.vtpm --svg @WORK@/blocker/x.svg --quiet)
 smt_tool_case(ccg_ok                  compatible_cut_graph 0 "stdout:\"check_equal\":true"                                                 "+@WORK@/map.vtpm|+${SVG}" ${CCA} ${CCOUT} --json)
+# --- embed_layout --json: the greedy runs behind a result (issue 7) ----------------------------
+set(ELJ ${ES} --landmarks ${TD}/tetra_sphere.landmarks --json --quiet)
+smt_tool_case(el_json_bnb_greedy_fields embed_layout 0 "stdout:\"late_greedy\":0,\"best_greedy_cost\":"                          "" ${ELJ})
+smt_tool_case(el_json_bnb_greedy_runs   embed_layout 0 "stdout:{\"method\":\"praun\",\"success\":true,\"completed\":true,"         "" ${ELJ})
+smt_tool_case(el_json_bnb_incomplete    embed_layout 0 "stdout:\"greedy_incomplete\":0,\"greedy\":"                                "" ${ELJ})
+smt_tool_case(el_json_kraevoy_run       embed_layout 0 "stdout:{\"method\":\"kraevoy\",\"success\":true,\"completed\":true,"       "" ${ELJ} --method kraevoy)
