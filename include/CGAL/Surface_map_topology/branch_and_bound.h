@@ -68,15 +68,17 @@ struct Branch_and_bound_settings {
   Path_model greedy_path_model = Path_model::refined_midpoints;
   /// Share of `time_limit` after which the search starts even if greedy methods are still
   /// running (wall clock). Methods are started in list order on up to `threads` threads of
-  /// their own; those not started by then wait, those running continue until the time limit
-  /// or the end of the search (see `finish_greedy`), and their result is offered as incumbent
-  /// at the end (it does not influence the search). The published code runs all greedy
-  /// methods one after another without such a cap.
+  /// their own, also after the search has started (as threads free up), and run until they
+  /// end, the time limit or the end of the search (see `finish_greedy`); a result finished
+  /// after the start of the search is offered as incumbent at its end (it does not influence
+  /// the search). The published code runs all greedy methods one after another without such
+  /// a cap.
   double greedy_time_fraction = 0.5;
   /// When the search ends before the time limit (proof, gap, exhausted queue, state or memory
   /// limit), the greedy methods still running or not started yet run to their end (each within
   /// the time limit) before the result is returned, so that it is never worse than any greedy
-  /// method that completes within the limit. False: they are stopped at once.
+  /// method that completes within the limit. False: they are stopped at once (and those not
+  /// started are skipped).
   bool finish_greedy = true;
   /// Redundant states by embedding hash, compared exactly on equal hashes (4.4.4).
   bool use_hashing = true;
@@ -339,18 +341,17 @@ private:
 
 /// The greedy initialization's runs (4.4.1): each method on a thread of its own, at most
 /// `slots` at a time, started in list order. `wait_until()` returns when all are done or the
-/// initialization budget is spent; methods not started by then wait for `resume()`, running
-/// ones continue until they end or `stop` is set (their results are taken when the search
-/// ends, so they never influence the search itself, which stays deterministic). Exceptions of
-/// a method end that method only (reported in its status).
+/// initialization budget is spent; the threads go on starting methods next to the search until
+/// every method has run or `stop` is set (results finished after `wait_until()` are taken when
+/// the search ends, so they never influence the search itself, which stays deterministic).
+/// Exceptions of a method end that method only (reported in its status).
 class Bnb_greedy_runs {
 public:
   /// Starts the runs; `stop` is the flag the jobs watch (set by the destructor, so an exception
   /// leaving the search does not wait for the greedy runs' time limit).
   Bnb_greedy_runs(int m, int slots, std::atomic<bool>& stop, std::function<void(int)> job)
       : job_(std::move(job)), stop_(stop), done_(m, 0), started_(m, 0), error_(m) {
-    alive_ = std::max(1, std::min(slots, m));
-    for(int t = 0; t < alive_; ++t) threads_.emplace_back([this, m] { work(m); });
+    for(int t = 0; t < std::max(1, std::min(slots, m)); ++t) threads_.emplace_back([this, m] { work(m); });
   }
   ~Bnb_greedy_runs() {
     stop_ = true;
@@ -359,26 +360,12 @@ public:
   Bnb_greedy_runs(const Bnb_greedy_runs&) = delete;
   Bnb_greedy_runs& operator=(const Bnb_greedy_runs&) = delete;
 
-  /// Waits until every method is done or `until`; no method starts afterwards.
+  /// Waits until every method is done or `until`.
   void wait_until(std::chrono::steady_clock::time_point until) {
     std::unique_lock<std::mutex> lock(mutex_);
     cv_.wait_until(lock, until, [this] { return finished_ == static_cast<int>(done_.size()); });
-    closed_ = true;
   }
-  /// Lets the methods not started by `wait_until()` start after all, on up to `slots` threads
-  /// (those still running included); then `join()` waits for every method to end.
-  void resume(int slots) {
-    const int m = static_cast<int>(done_.size());
-    int spawn = 0;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if(stop_) return;
-      closed_ = false;
-      spawn = std::max(0, std::min(slots - alive_, m - next_));
-      alive_ += spawn;
-    }
-    for(int t = 0; t < spawn; ++t) threads_.emplace_back([this, m] { work(m); });
-  }
+  /// Waits for the threads: every method has run, or was skipped after `stop` was set.
   void join() {
     for(auto& t : threads_)
       if(t.joinable()) t.join();
@@ -409,7 +396,7 @@ private:
       int i;
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        if(closed_ || stop_ || next_ >= m) { --alive_; return; }
+        if(stop_ || next_ >= m) return;
         i = next_++;
         started_[i] = 1;
       }
@@ -438,8 +425,7 @@ private:
   std::vector<std::thread> threads_;
   std::mutex mutex_;
   std::condition_variable cv_;
-  int next_ = 0, finished_ = 0, alive_ = 0;  // alive_: worker loops not yet returned
-  bool closed_ = false;
+  int next_ = 0, finished_ = 0;
 };
 
 /// Children of an expansion evaluated together (bounds the number of state copies alive; a
@@ -571,13 +557,12 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   // incumbent), record all runs.
   auto collect_greedy = [&] {
     if(!greedy_runs) return;
-    if(settings.finish_greedy && !time_up()) greedy_runs->resume(T);
-    else stop_greedy = true;
+    if(!settings.finish_greedy || time_up()) stop_greedy = true;
     greedy_runs->join();
     std::vector<char> late(m_greedy, 0);
     for(int i = 0; i < m_greedy; ++i) late[i] = greedy_runs->started(i) && !greedy_taken[i];
     for(int i = 0; i < m_greedy; ++i) {
-      Greedy_summary g{settings.greedy_methods[i], false, inf, 0, "not started: greedy budget spent", false};
+      Greedy_summary g{settings.greedy_methods[i], false, inf, 0, "not started before the end of the search", false};
       if(greedy_runs->started(i)) {
         const std::string err = greedy_runs->error(i);
         g = {gr[i].method, gr[i].success && err.empty(), gr[i].cost, gr[i].time_s, err.empty() ? gr[i].status : "error: " + err,
