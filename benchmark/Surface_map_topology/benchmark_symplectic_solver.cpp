@@ -7,7 +7,10 @@
 // noise. Prints one JSON line per instance.
 //
 // Usage: benchmark_symplectic_solver [noise=0.25] [time_limit_s=60] [gmax=12] [seeds=1]
-//                                    [gram=spd|identity|spd-correlated] [gmin=1]
+//                                    [gram=spd|identity|spd-correlated] [gmin=1] [share=default]
+//                                    [node_limit=none] [verbosity=0]
+// "share" is Symplectic_matching_parameters::heuristic_share (0: no dive share, the solver of
+// session 3); "node_limit" makes hard instances stop at a machine-independent point.
 // "spd-correlated" draws the noise with covariance noise^2 G^{-1}, the noise model of the
 // field alignment (5.16), where T is a least-squares solution in the metric G.
 #include <CGAL/Surface_map_topology/symplectic_matching.h>
@@ -48,6 +51,9 @@ int main(int argc, char** argv) {
   const int seeds = argc > 4 ? std::atoi(argv[4]) : 1;
   const std::string gram = argc > 5 ? argv[5] : "spd";
   const int gmin = argc > 6 ? std::atoi(argv[6]) : 1;
+  const double share = argc > 7 ? std::atof(argv[7]) : SMT::Symplectic_matching_parameters().heuristic_share;
+  const long long node_limit = argc > 8 ? std::atoll(argv[8]) : 0;
+  const int verbosity = argc > 9 ? std::atoi(argv[9]) : 0;
   for(int g = gmin; g <= gmax; ++g)
     for(int seed = 0; seed < seeds; ++seed) {
       std::mt19937_64 rng(1000003ull * g + seed);
@@ -74,12 +80,14 @@ int main(int argc, char** argv) {
       const Eigen::MatrixXd T = truth.cast<double>() + E;
       SMT::Symplectic_matching_parameters p;
       p.time_limit_s = time_limit;
-      p.verbosity = 0;
+      p.verbosity = verbosity;
+      p.heuristic_share = share;
+      if(node_limit > 0) p.node_limit = static_cast<std::uint64_t>(node_limit);
       const auto r = SMT::solve_symplectic_matching(G, T, omega_a, omega_b, p);
       std::cout << "{\"genus\":" << g << ",\"seed\":" << seed << ",\"noise\":" << noise << ",\"gram\":\"" << gram
-                << "\",\"time_s\":" << r.time_s << ",\"nodes\":" << r.nodes << ",\"status\":\""
+                << "\",\"share\":" << share << ",\"time_s\":" << r.time_s << ",\"nodes\":" << r.nodes << ",\"status\":\""
                 << SMT::to_string(r.status) << "\",\"objective\":" << r.objective << ",\"lower_bound\":" << r.lower_bound
-                << ",\"gap\":" << r.gap << ",\"rounds\":" << r.rounds << ",\"candidates\":" << r.candidates
+                << ",\"gap\":" << r.gap << ",\"rounds\":" << r.rounds << ",\"candidates\":" << r.candidates << ",\"heuristic_work\":" << r.heuristic_work
                 << ",\"rounded_is_symplectic\":" << (r.rounded_is_symplectic ? "true" : "false")
                 << ",\"recovered_truth\":" << (r.Mbar == truth ? "true" : "false")
                 << ",\"truth_objective\":" << SMT::symplectic_matching_objective(G, T, truth)

@@ -10,6 +10,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -387,7 +388,7 @@ void test_coset_dive() {
     double ub = std::numeric_limits<double>::infinity();
     int leaves = 0, valid = 0;
     Integer_matrix best;
-    SMT::internal::coset_dive(in.G, in.T, pairing, mins, ub, 1000, 2, 1, [&](const Integer_matrix& M) {
+    SMT::internal::coset_dive(in.G, in.T, pairing, ub, 1000, 2, 1, [&](const Integer_matrix& M) {
       ++leaves;
       if(SMT::is_dual_symplectic(M, in.omega_a, in.omega_b)) {
         ++valid;
@@ -399,6 +400,93 @@ void test_coset_dive() {
     SMT_CHECK_EQ(valid, leaves);
     SMT_CHECK(best == in.Mbar);
   }
+}
+
+SMT::internal::Pairing make_pairing(const Instance& in) {
+  SMT::internal::Pairing pairing;
+  pairing.n = static_cast<int>(in.G.rows());
+  pairing.P = SMT::exact_inverse_unimodular(in.omega_b);
+  pairing.Q = SMT::exact_inverse_unimodular(in.omega_a);
+  pairing.p_max = pairing.P.cwiseAbs().maxCoeff();
+  return pairing;
+}
+
+bool matrix_less(const Integer_matrix& a, const Integer_matrix& b) {
+  return std::lexicographical_compare(a.data(), a.data() + a.size(), b.data(), b.data() + b.size());
+}
+
+// The dive passes with exactly D discrepancies (used by the dive's share of the work) partition
+// the paths of one pass with at most D_max: without an incumbent (no pruning), the leaves of
+// the passes D = 0..D_max are those of the single pass, each exactly once.
+void test_dive_passes_partition() {
+  for(int g = 2; g <= 3; ++g) {
+    const Instance in = make_instance(g, g == 2, false, 0.4, 7100 + g);
+    const SMT::internal::Pairing pairing = make_pairing(in);
+    SMT::Symplectic_matching_parameters p = quiet();
+    SMT::internal::Solve_budget budget(p);
+    const double none = std::numeric_limits<double>::infinity();
+    const int d_max = 3;
+    std::vector<Integer_matrix> at_most, exactly;
+    SMT::internal::Dive_pass single;
+    SMT::internal::coset_dive_pass(in.G, in.T, pairing, {}, {}, none, 3, d_max, false, single,
+                                   [&](const Integer_matrix& M) { at_most.push_back(M); }, budget);
+    SMT_CHECK(single.complete);
+    std::size_t work = 0;
+    int nonempty_passes = 0;
+    for(int D = 0; D <= d_max; ++D) {
+      SMT::internal::Dive_pass pass;
+      const std::size_t before = exactly.size();
+      SMT::internal::coset_dive_pass(in.G, in.T, pairing, {}, {}, none, 3, D, true, pass,
+                                     [&](const Integer_matrix& M) { exactly.push_back(M); }, budget);
+      SMT_CHECK(pass.complete);
+      if(exactly.size() > before) ++nonempty_passes;
+      work += pass.work;
+    }
+    SMT_CHECK(at_most.size() >= 10);
+    SMT_CHECK(nonempty_passes >= 3);
+    std::sort(at_most.begin(), at_most.end(), matrix_less);
+    std::sort(exactly.begin(), exactly.end(), matrix_less);
+    SMT_CHECK(std::adjacent_find(exactly.begin(), exactly.end()) == exactly.end()); // no leaf twice
+    SMT_CHECK(at_most == exactly);
+    for(const Integer_matrix& M : exactly) SMT_CHECK(SMT::is_dual_symplectic(M, in.omega_a, in.omega_b));
+    // A work limit stops a pass: it is then reported incomplete.
+    SMT::internal::Dive_pass limited;
+    limited.max_work = work / 4;
+    SMT::internal::coset_dive_pass(in.G, in.T, pairing, {}, {}, none, 3, d_max, true, limited,
+                                   [](const Integer_matrix&) {}, budget);
+    SMT_CHECK(!limited.complete);
+  }
+}
+
+// Hard instances (isotropic noise comparable to the lattice spacing) stopped by a node limit:
+// the dive's share of the work never makes the best matrix worse than the plain
+// branch-and-bound (share 0) with the same node limit, improves it on some, is deterministic
+// (node counts included), and stays out of the way of easy instances.
+void test_dive_share() {
+  int improved = 0;
+  for(int trial = 0; trial < 4; ++trial) {
+    const Instance in = make_instance(5 + trial % 2, false, false, 0.45, 7300 + trial);
+    SMT::Symplectic_matching_parameters p = quiet(600);
+    p.node_limit = 3000;
+    p.heuristic_share = 0;
+    const auto plain = SMT::solve_symplectic_matching(in.G, in.T, in.omega_a, in.omega_b, p);
+    p.heuristic_share = SMT::Symplectic_matching_parameters().heuristic_share;
+    const auto shared = SMT::solve_symplectic_matching(in.G, in.T, in.omega_a, in.omega_b, p);
+    const auto again = SMT::solve_symplectic_matching(in.G, in.T, in.omega_a, in.omega_b, p);
+    check_result_valid(plain, in);
+    check_result_valid(shared, in);
+    SMT_CHECK_EQ(plain.heuristic_work, std::size_t(0));
+    SMT_CHECK(shared.heuristic_work > 0);
+    SMT_CHECK_LE(shared.objective, plain.objective + 1e-9);
+    if(shared.objective < plain.objective - 1e-9) ++improved;
+    std::cout << "dive share, genus " << 5 + trial % 2 << ": objective " << plain.objective << " -> " << shared.objective
+              << " (" << plain.nodes << ", " << shared.nodes << " nodes, dive work " << shared.heuristic_work << ")"
+              << std::endl;
+    SMT_CHECK(again.Mbar == shared.Mbar);
+    SMT_CHECK_EQ(again.nodes, shared.nodes);
+    SMT_CHECK_EQ(again.heuristic_work, shared.heuristic_work);
+  }
+  SMT_CHECK(improved > 0);
 }
 
 // Small noise: the true matrix is recovered and proven optimal.
@@ -414,6 +502,7 @@ void test_recovers_truth() {
       SMT_CHECK(r.Mbar == in.Mbar);
       check_result_valid(r, in);
       SMT_CHECK_NEAR(r.gap, 0.0, 1e-8);
+      SMT_CHECK_EQ(r.heuristic_work, std::size_t(0)); // solved before the dive's first share
       ++count;
     }
   SMT_CHECK_EQ(count, 16);
@@ -467,7 +556,7 @@ void test_brute_force_genus1() {
 
 // Genus 2: compare with an exhaustive column search that uses none of the solver's machinery.
 void test_brute_force_genus2() {
-  int non_symplectic_rounding = 0;
+  int non_symplectic_rounding = 0, shared_runs = 0;
   for(std::uint64_t seed = 0; seed < 8; ++seed) {
     const Instance in = make_instance(2, seed % 2 == 0, seed % 4 < 2, 0.3 + 0.03 * double(seed), 4000 + seed, 2);
     const double ub = SMT::symplectic_matching_objective(in.G, in.T, in.Mbar);
@@ -477,8 +566,17 @@ void test_brute_force_genus2() {
     check_result_valid(res, in);
     SMT_CHECK_NEAR(res.objective, best, 1e-9 * (1 + best));
     if(!res.rounded_is_symplectic) ++non_symplectic_rounding;
+    // The dive's share interleaved from the first checkpoint on: same proven optimum.
+    SMT::Symplectic_matching_parameters p = quiet();
+    p.heuristic_checkpoint = 1;
+    const auto interleaved = SMT::solve_symplectic_matching(in.G, in.T, in.omega_a, in.omega_b, p);
+    SMT_CHECK(interleaved.status == SMT::Symplectic_matching_status::optimal);
+    check_result_valid(interleaved, in);
+    SMT_CHECK_NEAR(interleaved.objective, best, 1e-9 * (1 + best));
+    if(interleaved.heuristic_work > 0) ++shared_runs;
   }
   SMT_CHECK(non_symplectic_rounding > 0);
+  SMT_CHECK(shared_runs > 0); // some searches lasted past the first checkpoint
 }
 
 // A target whose rounding is singular (hence not symplectic) still yields the proven optimum.
@@ -661,6 +759,7 @@ int main() {
   test_lattice_reduction();
   test_cosets();
   test_coset_dive();
+  test_dive_passes_partition();
   lap("basis and lattice");
   test_sublattice_enumeration();
   test_pair_bound();
@@ -674,6 +773,8 @@ int main() {
   test_brute_force_genus2();
   lap("brute force");
   test_rounding_not_symplectic();
+  test_dive_share();
+  lap("dive share");
   test_time_limit();
   lap("limits");
   test_determinism();

@@ -85,6 +85,15 @@ struct Symplectic_matching_parameters {
   double progress_interval_s = 2.0;
   /// Improve every feasible matrix by a descent over symplectic transvections (cheap).
   bool local_search = true;
+  /// Share of the work given to the limited-discrepancy dive (the primal heuristic) once the
+  /// branch-and-bound has done `heuristic_checkpoint` domain computations: the dive may then
+  /// do `heuristic_share / (1 - heuristic_share)` times as many coset searches as the
+  /// branch-and-bound does domain computations (clamped to 0.95). 0 turns it off. Work is
+  /// counted, not timed, so the result stays deterministic.
+  double heuristic_share = 0.5;
+  /// Branch-and-bound work (domain computations) before the first share of the dive; later
+  /// shares follow at twice, four times, ... this amount.
+  std::uint64_t heuristic_checkpoint = 4096;
   /// A column domain of the branch-and-bound is computed by enumerating the affine sublattice
   /// of the vectors that satisfy the pairing constraints when the parent domain holds more than
   /// this many vectors, and by filtering the parent domain otherwise. Both give the same set,
@@ -128,6 +137,9 @@ struct Symplectic_matching_result {
   int rounds = 0;
   /// Candidate column vectors generated.
   std::size_t candidates = 0;
+  /// Work units (coset searches) spent by the dive's share of the work
+  /// (`Symplectic_matching_parameters::heuristic_share`); 0 if the share was never due.
+  std::size_t heuristic_work = 0;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -912,57 +924,122 @@ coset_best(const Coset& c, const Eigen::MatrixXd& G, const Eigen::VectorXd& t, s
 // Constructive heuristic: a dive over columns. Each step fixes the free column whose coset
 // optimum is most certain (largest margin to its second-best coset vector, the ordering of
 // successive-cancellation decoders); pairing equations with the new column then shrink every
-// other coset. Limited discrepancy search (Harvey & Ginsberg 1995): pass D explores every path
-// that takes, in total, at most D steps away from the cheapest coset vector (choosing the i-th
-// cheapest costs i), so early, least informed decisions are revisited first. `node_budget`
-// bounds the total number of fixed columns over all passes.
+// other coset. Limited discrepancy search (Harvey & Ginsberg 1995): a pass with discrepancy D
+// explores the paths that take, in total, D steps away from the cheapest coset vector
+// (choosing the i-th cheapest costs i), so early, least informed decisions are revisited first.
+// A node is pruned when the fixed cost plus a lower bound of the free columns reaches the
+// incumbent: the cheapest vector of each free coset, and for two free symplectic partners at
+// least their pair minimum (Pair_bounds below), when `partner` / `pair_min` are given.
+struct Dive_pass {
+  std::size_t max_fixings = std::numeric_limits<std::size_t>::max(); // columns fixed in this pass
+  std::size_t max_work = std::numeric_limits<std::size_t>::max();    // work units (see `work`)
+  std::size_t fixings = 0;
+  // Work units spent: one per coset closest-vector search, n per complete matrix offered (the
+  // offer polishes it by transvection descent, which costs about as much as n searches).
+  std::size_t work = 0;
+  bool complete = false; // every path of the pass was explored (no limit stopped it)
+};
+
+// Lower bound of the free columns other than `skip_a`, `skip_b` (fixed[l] false) from lower
+// bounds lb of the single columns: two free partners (partner[l], empty if none are known)
+// cost at least their pair minimum pair_min[l].
+inline double free_columns_bound(const std::vector<char>& fixed, const std::vector<double>& lb,
+                                 const std::vector<int>& partner, const std::vector<double>& pair_min, int skip_a,
+                                 int skip_b = -1) {
+  const int n = static_cast<int>(fixed.size());
+  double s = 0;
+  for(int l = 0; l < n; ++l) {
+    if(fixed[l] || l == skip_a || l == skip_b) continue;
+    const int p = partner.empty() ? -1 : partner[l];
+    if(p >= 0 && !fixed[p] && p != skip_a && p != skip_b) {
+      if(p > l) s += std::max(lb[l] + lb[p], pair_min[l]);
+    } else {
+      s += lb[l];
+    }
+  }
+  return s;
+}
+
+// One pass. `exact`: only paths with exactly D discrepancies (improved LDS, Korf 1996, so that
+// consecutive passes do not repeat each other); otherwise at most D.
 template <class Offer>
-void coset_dive(const Eigen::MatrixXd& G, const Eigen::MatrixXd& T, const Pairing& pairing,
-                const std::vector<double>& min_cost, double& incumbent, std::size_t node_budget,
-                std::size_t width, int max_discrepancy, Offer offer, Solve_budget& budget) {
+void coset_dive_pass(const Eigen::MatrixXd& G, const Eigen::MatrixXd& T, const Pairing& pairing,
+                     const std::vector<int>& partner, const std::vector<double>& pair_min, const double& incumbent,
+                     std::size_t width, int discrepancy, bool exact, Dive_pass& pass, Offer offer,
+                     Solve_budget& budget) {
   const int n = pairing.n;
-  std::vector<bool> fixed(n, false);
+  const int max_step = static_cast<int>(std::max<std::size_t>(width, 1)) - 1; // largest discrepancy of one step
+  std::vector<char> fixed(n, 0);
+  std::vector<double> lb(n, 0.0);
   Integer_matrix M = Integer_matrix::Zero(n, n);
-  std::size_t nodes = 0;
-  const double all_min = std::accumulate(min_cost.begin(), min_cost.end(), 0.0);
-  std::function<void(int, double, std::vector<Coset>&, double, int)> rec =
-      [&](int depth, double partial, std::vector<Coset>& cs, double rest, int discrepancy) {
-        if(depth == n) { offer(M); return; }
-        if(nodes >= node_budget || budget.out_of_time()) return;
-        int k = -1;
-        double best_margin = -1, regret_sum = 0;
-        std::vector<std::pair<double, std::vector<std::int64_t>>> options;
-        for(int l = 0; l < n; ++l) {
-          if(fixed[l]) continue;
-          auto b = coset_best(cs[l], G, T.col(l), std::max<std::size_t>(width, 2), budget);
-          if(b.empty()) return; // dead end (or unusable coset)
-          regret_sum += b[0].first - min_cost[l];
-          const double margin = b.size() > 1 ? b[1].first - b[0].first : std::numeric_limits<double>::max();
-          if(margin > best_margin) { best_margin = margin; k = l; options = std::move(b); }
-        }
-        if(partial + rest + regret_sum >= incumbent) return; // coset optima bound every free column
-        fixed[k] = true;
-        for(std::size_t i = 0; i < options.size() && i < width && int(i) <= discrepancy; ++i) {
-          const auto& opt = options[i];
-          if(++nodes > node_budget) break;
-          const double rest_k = rest - min_cost[k];
-          if(partial + opt.first + rest_k >= incumbent) break;
-          std::vector<std::int64_t> u(n, 0); // u = P^T m_k: pairing with column k is u . x
-          for(int a = 0; a < n; ++a)
-            for(int r = 0; r < n; ++r) u[a] += pairing.P(r, a) * opt.second[r];
-          std::vector<Coset> next = cs;
-          bool ok = true;
-          for(int l = 0; l < n && ok; ++l)
-            if(!fixed[l]) ok = coset_add_equation(next[l], u, pairing.Q(k, l));
-          if(!ok) continue;
-          for(int a = 0; a < n; ++a) M(a, k) = opt.second[a];
-          rec(depth + 1, partial + opt.first, next, rest_k, discrepancy - int(i));
-        }
-        fixed[k] = false;
-      };
-  for(int D = 0; D <= max_discrepancy && nodes < node_budget && !budget.out_of_time(); ++D) {
-    std::vector<Coset> cosets(n, full_coset(n));
-    rec(0, 0.0, cosets, all_min, D);
+  bool stopped = false;
+  // Lower bound of the free columns other than `skip`, from the coset minima in `lb`.
+  auto free_bound = [&](int skip) { return free_columns_bound(fixed, lb, partner, pair_min, skip); };
+  std::function<void(int, double, std::vector<Coset>&, int)> rec = [&](int depth, double partial,
+                                                                        std::vector<Coset>& cs, int left) {
+    if(depth == n) {
+      if(exact && left != 0) return;
+      pass.work += std::size_t(n);
+      offer(M);
+      return;
+    }
+    if(exact && left > (n - depth) * max_step) return; // the discrepancies left cannot be spent
+    if(pass.fixings >= pass.max_fixings || pass.work >= pass.max_work || budget.out_of_time()) {
+      stopped = true;
+      return;
+    }
+    int k = -1;
+    double best_margin = -1;
+    std::vector<std::pair<double, std::vector<std::int64_t>>> options;
+    for(int l = 0; l < n; ++l) {
+      if(fixed[l]) continue;
+      auto b = coset_best(cs[l], G, T.col(l), std::max<std::size_t>(width, 2), budget);
+      ++pass.work;
+      if(b.empty()) return; // dead end (or unusable coset)
+      lb[l] = b[0].first;
+      const double margin = b.size() > 1 ? b[1].first - b[0].first : std::numeric_limits<double>::max();
+      if(margin > best_margin) { best_margin = margin; k = l; options = std::move(b); }
+    }
+    if(partial + free_bound(-1) >= incumbent) return; // coset optima bound every free column
+    const double rest_k = free_bound(k);
+    fixed[k] = 1;
+    for(std::size_t i = 0; i < options.size() && i < width && int(i) <= left; ++i) {
+      if(exact && left - int(i) > (n - depth - 1) * max_step) continue;
+      const auto& opt = options[i];
+      if(partial + opt.first + rest_k >= incumbent) break;
+      if(++pass.fixings > pass.max_fixings) { stopped = true; break; }
+      std::vector<std::int64_t> u(n, 0); // u = P^T m_k: pairing with column k is u . x
+      for(int a = 0; a < n; ++a)
+        for(int r = 0; r < n; ++r) u[a] += pairing.P(r, a) * opt.second[r];
+      std::vector<Coset> next = cs;
+      bool ok = true;
+      for(int l = 0; l < n && ok; ++l)
+        if(!fixed[l]) ok = coset_add_equation(next[l], u, pairing.Q(k, l));
+      if(!ok) continue;
+      for(int a = 0; a < n; ++a) M(a, k) = opt.second[a];
+      const std::vector<double> saved = lb; // the child overwrites the bounds of the free columns
+      rec(depth + 1, partial + opt.first, next, left - int(i));
+      lb = saved;
+      if(stopped) break;
+    }
+    fixed[k] = 0;
+  };
+  std::vector<Coset> cosets(n, full_coset(n));
+  rec(0, 0.0, cosets, discrepancy);
+  pass.complete = !stopped && !budget.timed_out();
+}
+
+// Passes D = 0, 1, ..., max_discrepancy (each with at most D discrepancies), sharing the bound
+// `node_budget` on the total number of fixed columns.
+template <class Offer>
+void coset_dive(const Eigen::MatrixXd& G, const Eigen::MatrixXd& T, const Pairing& pairing, double& incumbent,
+                std::size_t node_budget, std::size_t width, int max_discrepancy, Offer offer, Solve_budget& budget) {
+  std::size_t used = 0;
+  for(int D = 0; D <= max_discrepancy && used < node_budget && !budget.out_of_time(); ++D) {
+    Dive_pass pass;
+    pass.max_fixings = node_budget - used;
+    coset_dive_pass(G, T, pairing, {}, {}, incumbent, width, D, false, pass, offer, budget);
+    used += pass.fixings;
   }
 }
 
@@ -1187,6 +1264,75 @@ inline Pair_bounds pair_bounds(const Reduced_lattice& lat, const Eigen::MatrixXd
 }
 
 // ------------------------------------------------------------------------------------------
+// Share of the primal heuristic. A branch-and-bound round below the incumbent proves a lower
+// bound but cannot improve the incumbent, so on hard instances (a large excess, see the
+// manual) the best matrix would stay the one of the first dive for the whole time limit. The
+// schedule gives the limited-discrepancy dive a fixed share s of the work: once the
+// branch-and-bound has done W units of work (domain computations), the dive may have done
+// s / (1 - s) W units (coset searches). It is consulted at checkpoints W = c, 2c, 4c, ..., so
+// easy instances, solved before the first checkpoint, never see it. Its passes run with
+// exactly D = 0, 1, 2, ... discrepancies; a pass stopped by its quota is restarted with the
+// next quota, which is about as large as all earlier ones together, so restarts cost at most
+// a constant factor. Work is counted, never timed: the schedule is deterministic.
+// ------------------------------------------------------------------------------------------
+
+class Dive_schedule {
+public:
+  using Offer = std::function<void(const Integer_matrix&)>;
+  Dive_schedule(const Eigen::MatrixXd& G, const Eigen::MatrixXd& T, const Pairing& pairing, const Pair_bounds& pairs,
+                const double& incumbent, Offer offer, double share, std::uint64_t first_checkpoint, Solve_budget& budget)
+      : G_(G), T_(T), pairing_(pairing), pairs_(pairs), incumbent_(incumbent), offer_(std::move(offer)),
+        ratio_(share > 0 ? std::min(share, 0.95) / (1 - std::min(share, 0.95)) : 0.0),
+        next_(std::max<std::uint64_t>(first_checkpoint, 1)), max_pass_(pairing.n * (int(width_) - 1)), budget_(budget) {}
+
+  // Called with the branch-and-bound work done so far; runs the dive when a checkpoint is due.
+  // Returns the work at which the next checkpoint is due.
+  std::uint64_t at(std::uint64_t bnb_work) {
+    if(bnb_work < next_ || ratio_ <= 0) return next_;
+    while(next_ <= bnb_work) next_ *= 2;
+    const double allowed = ratio_ * double(bnb_work);
+    if(allowed > double(work_)) spend(static_cast<std::size_t>(allowed - double(work_)));
+    return next_;
+  }
+  // Runs passes until `quota` work units are spent or every pass is done.
+  void spend(std::size_t quota) {
+    const double start = budget_.elapsed(); // for the progress notes only, never for a decision
+    std::size_t spent = 0;
+    while(spent < quota && pass_ <= max_pass_ && !budget_.out_of_time()) {
+      Dive_pass p;
+      p.max_work = quota - spent;
+      coset_dive_pass(G_, T_, pairing_, pairs_.partner, pairs_.pair_min, incumbent_, width_, pass_, true, p, offer_,
+                      budget_);
+      spent += p.work;
+      work_ += p.work;
+      if(!p.complete) break;
+      ++pass_;
+    }
+    seconds_ += budget_.elapsed() - start;
+  }
+  std::uint64_t next() const { return next_; }
+  std::size_t work() const { return work_; }
+  int pass() const { return pass_; }
+  double seconds() const { return seconds_; }
+
+private:
+  static constexpr std::size_t width_ = 3;
+  const Eigen::MatrixXd& G_;
+  const Eigen::MatrixXd& T_;
+  const Pairing& pairing_;
+  const Pair_bounds& pairs_;
+  const double& incumbent_;
+  Offer offer_;
+  double ratio_;
+  std::uint64_t next_;
+  int max_pass_;
+  Solve_budget& budget_;
+  int pass_ = 0;
+  std::size_t work_ = 0;
+  double seconds_ = 0;
+};
+
+// ------------------------------------------------------------------------------------------
 // Depth-first branch-and-bound over columns (thesis 5.4.6 replaced by an exact method).
 // A node fixes some columns; every free column keeps its domain: the integer vectors that pair
 // correctly (exactly, in integers) with all fixed columns and whose cost fits the remaining
@@ -1243,6 +1389,15 @@ public:
   // Number of domains computed by sublattice enumeration and by filtering.
   std::uint64_t enumerated() const { return enumerated_; }
   std::uint64_t filtered() const { return filtered_; }
+  // Work of this search: domain computations (enumerations and filterings).
+  std::uint64_t work() const { return enumerated_ + filtered_; }
+  // `hook(offset + work())` is called once the work reaches `next`, and returns the next
+  // threshold (the checkpoints of Dive_schedule). It may improve the incumbent.
+  void set_work_hook(std::uint64_t offset, std::uint64_t next, std::function<std::uint64_t(std::uint64_t)> hook) {
+    work_offset_ = offset;
+    next_work_ = next;
+    work_hook_ = std::move(hook);
+  }
 
   double progress_bound_ = 0; // bound shown in progress lines
 
@@ -1336,12 +1491,18 @@ private:
     // counted by enumeration (without storing) only if no list is complete.
     bool any_complete = false;
     for(int k = 0; k < n_; ++k) any_complete |= lists_[k].complete >= thr - free_bound(lb, k);
+    // Counting stops at an n-th of the room left for candidates: all counts together then visit
+    // at most that many vectors (a hard round used to spend its whole time limit counting the
+    // vectors of columns whose lists could not be stored anyway). No column under the cap:
+    // the candidate limit stops the exact search.
+    const std::size_t cap = room() / std::size_t(n_) + 1;
     for(int k = 0; k < n_; ++k) {
       const double limit_k = thr - free_bound(lb, k);
       if(any_complete && lists_[k].complete < limit_k) continue;
-      const std::size_t c = count_column(k, limit_k, best);
+      const bool stored = lists_[k].complete >= limit_k;
+      const std::size_t c = count_column(k, limit_k, stored ? best : std::min(best, cap));
       if(budget_.out_of_time()) { stop_ = Stop::time; return -1; }
-      if(c < best) { best = c; branch = k; limit = limit_k; }
+      if(c < best && (stored || c < cap)) { best = c; branch = k; limit = limit_k; }
     }
     if(branch < 0) { stop_ = Stop::candidates; return -1; } // no list could be stored
     if(!grow_list(branch, limit)) return -1;
@@ -1385,6 +1546,7 @@ private:
       if((*nodes_ & 0x7) == 0) {
         if(budget_.out_of_time()) { stop_ = Stop::time; break; }
         budget_.progress(*nodes_, *incumbent_, progress_bound_);
+        if(work_hook_ && work_offset_ + work() >= next_work_) next_work_ = work_hook_(work_offset_ + work());
       }
       const bool feasible = filter_children(depth, branch, c, partial + c_cost);
       if(stop_ != Stop::none) break;
@@ -1503,6 +1665,8 @@ private:
   std::vector<std::int64_t> u_;      // P^T c of the column just fixed
   std::size_t stored_ = 0, peak_stored_ = 0;
   std::uint64_t enumerated_ = 0, filtered_ = 0;
+  std::function<std::uint64_t(std::uint64_t)> work_hook_;
+  std::uint64_t work_offset_ = 0, next_work_ = std::numeric_limits<std::uint64_t>::max();
 };
 
 inline Integer_matrix round_matrix(const Eigen::MatrixXd& T) {
@@ -1649,6 +1813,7 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
     }
   };
 
+  std::size_t heuristic_work = 0; // copied from the dive schedule (declared below) into the result
   auto finish = [&](Symplectic_matching_status status, double lower_bound) {
     res.status = status;
     res.lower_bound = std::min(lower_bound, res.objective);
@@ -1660,6 +1825,7 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
     }
     res.symplectic_verified = res.Mbar.size() != 0 && is_dual_symplectic(res.Mbar, omega_a, omega_b);
     res.time_s = budget.elapsed();
+    res.heuristic_work = heuristic_work;
     budget.progress(res.nodes, res.objective, res.lower_bound, true);
     return res;
   };
@@ -1700,7 +1866,7 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
   auto dive_once = [&] {
     if(dived) return;
     dived = true;
-    coset_dive(G, target, pairing, mins, ub, std::size_t(64) * n, 3, 2, [&](const Integer_matrix& M) { offer(M, true); },
+    coset_dive(G, target, pairing, ub, std::size_t(64) * n, 3, 2, [&](const Integer_matrix& M) { offer(M, true); },
                budget);
     budget.note("after the coset dive: incumbent " + std::to_string(ub));
   };
@@ -1729,6 +1895,23 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
     offer(M, true);
     return ub;
   };
+  // The dive's share of the work, consulted at checkpoints of the branch-and-bound work (also
+  // inside a round: one round may take the whole time limit).
+  Dive_schedule schedule(G, target, pairing, pairs, ub, [&](const Integer_matrix& M) { offer(M, true); },
+                         params.heuristic_share, params.heuristic_checkpoint, budget);
+  std::uint64_t bnb_work = 0;
+  auto dive_share = [&](std::uint64_t work) {
+    const double before = ub;
+    const std::size_t work_before = schedule.work();
+    const std::uint64_t next = schedule.at(work);
+    heuristic_work = schedule.work();
+    if(heuristic_work != work_before)
+      budget.note("dive share at " + std::to_string(work) + " branch-and-bound units: pass " +
+                std::to_string(schedule.pass()) + ", " + std::to_string(schedule.work()) + " units, " +
+                std::to_string(schedule.seconds()) + " s in the dive, incumbent " + std::to_string(ub) +
+                (ub < before ? " (improved)" : ""));
+    return next;
+  };
   for(;;) {
     const double tol = std::max(params.absolute_gap, params.relative_gap * std::abs(ub));
     if(ub - proven <= tol) return finish(Symplectic_matching_status::optimal, std::max(proven, ub - tol));
@@ -1752,7 +1935,9 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
     }
     Column_search search(lists, lat, target, pairing, pairs, list_total, budget);
     search.progress_bound_ = proven;
+    search.set_work_hook(bnb_work, schedule.next(), dive_share);
     const Column_search::Stop stop = search.run(level, ub, res.nodes, record);
+    bnb_work += search.work();
     total = list_total + search.peak_stored();
     res.candidates = std::max(res.candidates, total);
     budget.note("round " + std::to_string(res.rounds) + ": level " + std::to_string(level) + ", " +
@@ -1762,8 +1947,8 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
     if(stop == Column_search::Stop::candidates) {
       // The exact search ran out of memory for its candidates: spend the remaining time on
       // wider dives, which need no lists, so the best matrix keeps improving until the time limit.
-      coset_dive(G, target, pairing, mins, ub, std::numeric_limits<std::size_t>::max(), 3, 8,
-                 [&](const Integer_matrix& M) { offer(M, true); }, budget);
+      schedule.spend(std::numeric_limits<std::size_t>::max());
+      heuristic_work = schedule.work();
       return finish(Symplectic_matching_status::candidate_limit, proven);
     }
     if(stop == Column_search::Stop::time) return finish(Symplectic_matching_status::time_limit, proven);
@@ -1776,6 +1961,7 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
     }
     proven = std::max(proven, level); // no feasible matrix costs less than `level`
     budget.progress(res.nodes, ub, proven);
+    dive_share(bnb_work);
     delta *= 2.0;
   }
 }
@@ -1815,7 +2001,8 @@ inline std::string to_json(const Symplectic_matching_result& r) {
   s << ",\"gap\":";
   num(r.gap);
   s << ",\"nodes\":" << r.nodes << ",\"time_s\":" << r.time_s << ",\"rounds\":" << r.rounds
-    << ",\"candidates\":" << r.candidates << ",\"rounded_is_symplectic\":" << (r.rounded_is_symplectic ? "true" : "false")
+    << ",\"candidates\":" << r.candidates << ",\"heuristic_work\":" << r.heuristic_work
+    << ",\"rounded_is_symplectic\":" << (r.rounded_is_symplectic ? "true" : "false")
     << ",\"symplectic_verified\":" << (r.symplectic_verified ? "true" : "false") << ",\"Mbar\":" << to_json(r.Mbar)
     << "}";
   return s.str();
