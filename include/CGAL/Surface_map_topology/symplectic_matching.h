@@ -1907,9 +1907,9 @@ inline Symplectic_matching_result solve_symplectic_matching(const Eigen::MatrixX
     heuristic_work = schedule.work();
     if(heuristic_work != work_before)
       budget.note("dive share at " + std::to_string(work) + " branch-and-bound units: pass " +
-                std::to_string(schedule.pass()) + ", " + std::to_string(schedule.work()) + " units, " +
-                std::to_string(schedule.seconds()) + " s in the dive, incumbent " + std::to_string(ub) +
-                (ub < before ? " (improved)" : ""));
+                  std::to_string(schedule.pass()) + ", " + std::to_string(schedule.work()) + " units, " +
+                  std::to_string(schedule.seconds()) + " s in the dive, incumbent " + std::to_string(ub) +
+                  (ub < before ? " (improved)" : ""));
     return next;
   };
   for(;;) {
