@@ -104,11 +104,12 @@ std::vector<std::size_t> random_landmarks(std::size_t nt, std::size_t nl, unsign
 // with Path_model::original_midpoints; with the thesis model (refined_midpoints) refinement
 // opens shortcuts and the checks find violations, which the counters report.
 struct Brute_force {
-  explicit Brute_force(SMT::Path_model m) : search(m) {}
+  explicit Brute_force(SMT::Path_model m) : search(m), unchecked(m) {}
   double best = std::numeric_limits<double>::infinity();
   long leaves = 0, dead = 0, bound_checks = 0, bound_violations = 0, monotone_checks = 0, decreases = 0;
   double worst_violation = 0, worst_decrease = 0, required_slack = 0;
-  SMT::Embedding_path_search search;
+  SMT::Embedding_path_search search, unchecked;
+  std::uint64_t closed_goals = 0;  // searches failed at the goal test
   bool check_bounds = false;
 
   double run(const SMT::Layout_embedding& M, double parent_lb = -1) {
@@ -134,7 +135,15 @@ struct Brute_force {
     for(int e = 0; e < M.number_of_layout_edges(); ++e) {
       if(M.is_embedded(e)) continue;
       SMT::Traced_path p = search.find(M, e);
-      if(!p.found) { ++dead; continue; }
+      if(!p.found) {
+        // A search failing at the goal test fails without it too.
+        const std::uint64_t closed = search.statistics().closed_goals;
+        unchecked.set_goal_check(false);
+        SMT_CHECK(!unchecked.find(M, e).found);
+        if(closed > 0) closed_goals = closed;
+        ++dead;
+        continue;
+      }
       SMT::Layout_embedding child = M;
       child.insert_path(e, p.nodes);
       sub = std::min(sub, run(child, lb));
@@ -182,9 +191,44 @@ const Config configs[] = {
     {"2 threads", [](SMT::Branch_and_bound_settings& s) { s.threads = 2; }},
     {"4-bit hash (collisions)", [](SMT::Branch_and_bound_settings& s) { s.hash_bits = 4; }},
     {"straight-line A* heuristic", [](SMT::Branch_and_bound_settings& s) { s.use_landmark_heuristic = false; }},
+    {"uncapped searches", [](SMT::Branch_and_bound_settings& s) { s.capped_searches = false; }},
 };
 
 bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
+
+// Candidate searches of the sound model along one insertion sequence (index order): with the
+// landmark table (arc lengths read from it) the costs equal those of the plain straight-line
+// search; a cap below the cost stops the search with a bound in [cap, cost], a cap above it
+// changes nothing.
+long capped_checks = 0, reference_capped = 0, total_closed_goals = 0;
+void check_searches(const SMT::Layout_embedding& M0, const std::string& label) {
+  std::vector<char> all(M0.number_of_layout_vertices(), 1);
+  auto table = std::make_shared<const SMT::Landmark_distances>(M0, all);
+  SMT::Embedding_path_search plain(SMT::Path_model::original_midpoints), fast(SMT::Path_model::original_midpoints);
+  fast.set_landmark_distances(table);
+  SMT::Layout_embedding M = M0;
+  for(int step = 0; step < M0.number_of_layout_edges(); ++step) {
+    int next = -1;
+    std::vector<int> next_nodes;
+    for(int e = 0; e < M.number_of_layout_edges(); ++e) {
+      if(M.is_embedded(e)) continue;
+      const SMT::Traced_path a = plain.find(M, e), b = fast.find(M, e);
+      SMT_CHECK_EQ(a.found, b.found);
+      if(!a.found || !b.found) continue;
+      SMT_CHECK(close(a.cost, b.cost) && close(a.graph_cost, b.graph_cost));
+      if(!close(a.cost, b.cost)) std::cerr << label << ": edge " << e << " cost " << b.cost << " with the table, " << a.cost << " without" << std::endl;
+      const SMT::Traced_path below = fast.find(M, e, SMT::Path_metric(), 0.999 * b.graph_cost);
+      SMT_CHECK(below.capped && !below.found);
+      SMT_CHECK(below.graph_cost >= 0.999 * b.graph_cost && below.graph_cost <= b.graph_cost * (1 + 1e-12));
+      const SMT::Traced_path above = fast.find(M, e, SMT::Path_metric(), 1.001 * b.graph_cost);
+      SMT_CHECK(above.found && !above.capped && above.nodes == b.nodes);
+      ++capped_checks;
+      if(next < 0) { next = e; next_nodes = b.nodes; }
+    }
+    if(next < 0) break;
+    M.insert_path(next, next_nodes);
+  }
+}
 
 long total_bound_decreases = 0, instances = 0;
 long refined_violations = 0, refined_decreases = 0, refined_checks = 0;
@@ -193,9 +237,11 @@ double total_bnb_s = 0;
 
 void check_instance(const SMT::Layout_embedding& M0, const std::string& label, bool check_bounds, bool all_configs) {
   ++instances;
+  check_searches(M0, label);
   Brute_force bf(SMT::Path_model::original_midpoints);
   bf.check_bounds = check_bounds;
   bf.run(M0);
+  total_closed_goals += static_cast<long>(bf.closed_goals);
   SMT_CHECK(std::isfinite(bf.best));
   if(!std::isfinite(bf.best)) { std::cerr << label << ": brute force found no embedding" << std::endl; return; }
   if(check_bounds) {
@@ -261,10 +307,22 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     if(std::string(c.name) == "4-bit hash (collisions)") SMT_CHECK(r.hash_collisions > 0 || r.redundant == 0);
     // Determinism: same embedding as the full configuration when nothing but threads differs.
     if(first) { reference = r; first = false; }
-    else if(std::string(c.name) == "2 threads" || std::string(c.name) == "4-bit hash (collisions)") {
-      SMT_CHECK(r.insertion_sequence == reference.insertion_sequence);
+    else if(std::string(c.name) == "2 threads" || std::string(c.name) == "4-bit hash (collisions)" ||
+            std::string(c.name) == "uncapped searches") {
+      // Capped searches prune the same children; the embedding can be reached by another
+      // insertion order when a pruned child would have completed it again with a cost a
+      // rounding error below the incumbent's (summed in another order).
+      const bool uncapped = std::string(c.name) == "uncapped searches";
+      if(uncapped) {
+        SMT_CHECK_EQ(r.capped_searches, std::size_t(0));
+        reference_capped += static_cast<long>(reference.capped_searches);
+      }
+      SMT_CHECK(uncapped || r.insertion_sequence == reference.insertion_sequence);
       SMT_CHECK(r.states_explored == reference.states_explored);
       SMT_CHECK(r.embedding.same_embedding(reference.embedding));
+      if((!uncapped && r.insertion_sequence != reference.insertion_sequence) || r.states_explored != reference.states_explored)
+        std::cerr << label << " [" << c.name << "]: " << r.states_explored << " states vs " << reference.states_explored
+                  << " in the full configuration, cost " << r.cost << " vs " << reference.cost << std::endl;
     }
   }
   // Dead ends completed in the thesis model: incumbents can only get better, the bound and
@@ -388,6 +446,11 @@ int main() {
   // the slack used for that model covers the measured overshoot.
   SMT_CHECK(refined_decreases > 0);
   SMT_CHECK(max_required_slack < refined_slack);
+  SMT_CHECK(capped_checks > 0);
+  SMT_CHECK(reference_capped > 0);    // the capped searches and the goal test
+  SMT_CHECK(total_closed_goals > 0);  // are exercised by the configurations above
+  std::cout << capped_checks << " capped/table search comparisons; " << reference_capped << " capped searches in the full configuration; "
+            << total_closed_goals << " brute-force searches failed at the goal test" << std::endl;
   std::cout << "thesis model: " << refined_violations << " prefix bounds above the best completion, " << refined_decreases << " of "
             << refined_checks << " children below their parent; slack needed " << max_required_slack << std::endl;
   std::cout << instances << " instances; bnb total " << total_bnb_s << " s; children with a fresh bound below the parent's: "

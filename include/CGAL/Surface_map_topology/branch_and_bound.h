@@ -95,8 +95,17 @@ struct Branch_and_bound_settings {
   /// edge (4.4.7); otherwise every child recomputes all its candidate paths. With
   /// `Path_model::original_midpoints` a reused candidate is still a shortest path (the paths
   /// inserted since share no element with it and the graph only shrinks), so it is also
-  /// inserted as is; the thesis model retraces candidates cached by an ancestor.
+  /// inserted as is, and a conflict-free state (4.4.5) is completed with its candidates as
+  /// they are; the thesis model retraces candidates cached by an ancestor.
   bool cache_candidate_paths = true;
+  /// Early pruning inside the candidate searches: each search of a child stops as soon as the
+  /// child's bound is known to reach the pruning threshold (1 - alpha) UB (A* keys bound the
+  /// cost of every path through the open nodes), counting the candidates still to be traced
+  /// with their parent's bound in the sound model (a lower bound there). The same children are
+  /// pruned as when all their searches run to the end, except that a child whose search would
+  /// have ended blocked may be counted as pruned instead of a dead end (and then gets no
+  /// `complete_dead_ends` completion). Off: the searches of session 3 (speed comparisons).
+  bool capped_searches = true;
   /// With `Path_model::original_midpoints`: A* guided by the distances to the landmarks in the
   /// empty embedding (`Landmark_distances`, computed once per call), exact like the straight-line
   /// heuristic but settling far fewer nodes. Off: straight-line distances (for benchmarks).
@@ -194,6 +203,8 @@ struct Branch_and_bound_result {
   std::size_t settled_nodes = 0;     ///< nodes settled by those searches (machine-independent work)
   /// Candidates reused from the parent (exactly: the inserted path leaves them valid and shortest).
   std::size_t reused_candidates = 0;
+  /// Candidate searches stopped at their cost cap (`capped_searches`): the child was pruned.
+  std::size_t capped_searches = 0;
   /// States dropped without a proof that they have no completion (no realizable path although
   /// the search graph had one, or a failed completion of a conflict-free state); their parent's
   /// bound stays in the global lower bound.
@@ -640,7 +651,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     int blocked = -1;  // edge found blocked
     double raw_lb = 0;
     int nconf = 0;
-    std::size_t searches = 0, reused = 0;
+    std::size_t searches = 0, reused = 0, capped = 0;
     double t_candidates = 0, t_conflicts = 0, t_closure = 0;  // profile
     Layout_embedding completed;
     // Kept after `M` is dropped (chunked children): M was complete, its embedded edges, and
@@ -690,16 +701,31 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       // deterministic; the partial bound (<= the full one) enters the global lower bound.
       double partial = 0;
       const bool early = settings.use_candidate_path_bounds && settings.bound_slack == 0 && std::isfinite(UB);
+      // With `capped_searches`, an edge still to be traced counts with the bound of its
+      // parent's candidate in the sound model (the parent's graph contains the child's, so that
+      // distance is a lower bound here too), and each search stops at the cost where the
+      // child's bound would reach the pruning threshold: same pruning decisions, the searches
+      // of pruned children (blocked ones among them) end early.
+      const bool capped = early && settings.capped_searches;
+      auto todo_lower = [&](int f) {
+        return capped && sound_model && parent_cand && (*parent_cand)[f] ? (*parent_cand)[f]->bound : 0.0;
+      };
+      const double threshold = (1.0 - alpha) * UB;
       if(early) {
         partial = M.cost();
         for(int f = 0; f < ne; ++f)
           if(ev.all[f]) partial += ev.all[f]->bound;
+        for(int f : todo) partial += todo_lower(f);
       }
       for(std::size_t k = 0; k < todo.size(); ++k) {
         if(early && prunable(partial)) { ev.pruned_early = true; ev.raw_lb = partial; return; }
         if(time_up()) { ev.aborted = true; return; }
-        Traced_path p = search.find(M, todo[k]);
+        partial -= todo_lower(todo[k]);
+        // The cap is raised by a rounding margin, so that a capped search always prunes.
+        const double cap = capped ? (threshold - partial) + 1e-12 * threshold : inf;
+        Traced_path p = search.find(M, todo[k], Path_metric(), cap);
         ++ev.searches;
+        if(p.capped) { ev.pruned_early = true; ev.raw_lb = partial + p.graph_cost; ++ev.capped; return; }
         if(!p.found) { ev.dead = true; ev.unrealizable = p.unrealizable; ev.blocked = todo[k]; return; }
         ev.fresh[k].edge = todo[k];
         ev.fresh[k].cost = p.cost;
@@ -724,11 +750,17 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       }
       if(settings.use_delayed_insertions && ev.nconf == 0) {
         // No conflicts (4.4.5): every order of the remaining insertions gives this embedding;
-        // insert them (fresh searches, increasing edge index) and close the branch.
+        // insert them (increasing edge index) and close the branch. In the sound model with
+        // the cache the candidates are inserted as they are: no two of them share an element
+        // or leave a landmark in the wrong order, and the graph only shrinks, so each stays a
+        // valid shortest path while the others are inserted (as a reused candidate of a
+        // child, 4.4.7). Otherwise: fresh searches.
         Bnb_timer timer(ev.t_closure);
         Layout_embedding C = M;
+        const bool as_is = sound_model && settings.cache_candidate_paths;
         for(int f = 0; f < ne; ++f) {
           if(C.is_embedded(f)) continue;
+          if(as_is && ev.all[f]) { C.insert_path(f, ev.all[f]->nodes); continue; }
           if(time_up()) { ev.aborted = true; return; }
           Traced_path p = search.find(C, f);
           ++ev.searches;
@@ -948,6 +980,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       R.time_conflicts_s += evals[k].t_conflicts;
       R.time_closure_s += evals[k].t_closure;
       R.reused_candidates += evals[k].reused;
+      R.capped_searches += evals[k].capped;
     }
     if(aborted) {
       // Interrupted by the time limit: the parent stays unexpanded and keeps its bound.

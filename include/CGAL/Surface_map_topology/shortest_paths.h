@@ -70,6 +70,10 @@ struct Traced_path {
   /// No inserted path was found although the search graph connects the landmarks (every
   /// retry used a target face twice): not a proven dead end.
   bool unrealizable = false;
+  /// The first search stopped at the cost cap given to `Embedding_path_search::find()`
+  /// (`found` is false): every path of the edge costs at least `graph_cost` (>= the cap), and
+  /// nothing else is known, neither the path nor whether the edge is blocked.
+  bool capped = false;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -187,7 +191,24 @@ public:
     rows_.resize(M.number_of_layout_vertices());
     for(int l = 0; l < M.number_of_layout_vertices(); ++l)
       if(which.empty() || which[l]) rows_[l] = dijkstra(T, M.landmark(l), n0, e0);
+    arc_lengths(T);
   }
+
+  /// Lengths of the arcs of the empty embedding's graph, by original element: `edge[e]`
+  /// between the ends of edge e, `face[h]` from the source of h across its face to the midpoint
+  /// of `next[h]`, `mid[h]` between the midpoints of h and `next[h]` (0 for boundary
+  /// halfedges). Every arc of a later state's graph in `Path_model::original_midpoints` is
+  /// one of them with the same length, computed here from the same points in the same way
+  /// (|a - b| is symmetric in floating point), so searches may read them instead of
+  /// recomputing them: identical distances, no square roots.
+  struct Arc_lengths {
+    std::vector<double> edge;  ///< per original edge
+    std::vector<double> face;  ///< per original halfedge
+    std::vector<double> mid;   ///< per original halfedge
+  };
+  /// The arc lengths of the original target (see `Arc_lengths`).
+  /// \return the table
+  const Arc_lengths& arcs() const { return arcs_; }
 
   /// Whether the table was built for this (original) target.
   /// \param M an embedding
@@ -200,13 +221,27 @@ public:
   /// Bytes held.
   /// \return the bytes of the stored rows
   std::size_t bytes() const {
-    std::size_t b = 0;
+    std::size_t b = (arcs_.edge.capacity() + arcs_.face.capacity() + arcs_.mid.capacity()) * sizeof(double);
     for(const auto& r : rows_) b += r.capacity() * sizeof(double);
     return b;
   }
 
 private:
   using Mesh = internal::layout::Halfedge_mesh;
+
+  void arc_lengths(const Mesh& T) {
+    const int nh = T.number_of_halfedges();
+    arcs_.edge.resize(T.number_of_edges());
+    arcs_.face.assign(nh, 0.0);
+    arcs_.mid.assign(nh, 0.0);
+    for(int e = 0; e < T.number_of_edges(); ++e) arcs_.edge[e] = internal::layout::vdist(T.point[T.to[2 * e + 1]], T.point[T.to[2 * e]]);
+    for(int h = 0; h < nh; ++h) {
+      if(T.face[h] < 0) continue;
+      const int g = T.next[h];
+      arcs_.face[h] = internal::layout::vdist(T.point[T.from(h)], T.midpoint(Mesh::edge(g)));
+      arcs_.mid[h] = internal::layout::vdist(T.midpoint(Mesh::edge(h)), T.midpoint(Mesh::edge(g)));
+    }
+  }
 
   static std::vector<double> dijkstra(const Mesh& T, int source, int n0, int e0) {
     const double inf = std::numeric_limits<double>::infinity();
@@ -255,6 +290,7 @@ private:
 
   std::shared_ptr<const Mesh> target_;
   std::vector<std::vector<double>> rows_;
+  Arc_lengths arcs_;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -264,6 +300,57 @@ private:
 ///
 namespace internal {
 namespace layout {
+
+/// Min-heap of (key, node) pairs, ordered lexicographically, 4-ary (half the depth of a binary
+/// heap: the searches spend most of their time popping). Any exact min-heap pops the same
+/// sequence when the pairs are distinct, which they are in the searches (a node is pushed again
+/// only with a smaller key), so replacing `std::priority_queue` changes no result. Kept by the
+/// searcher, so its storage is reused from search to search.
+class Search_heap {
+public:
+  struct Item {
+    double key;
+    int id;
+  };
+  void clear() { a_.clear(); }
+  bool empty() const { return a_.empty(); }
+  const Item& top() const { return a_.front(); }
+  void push(double key, int id) {
+    std::size_t i = a_.size();
+    a_.push_back({key, id});
+    const Item x = a_[i];
+    while(i > 0) {
+      const std::size_t p = (i - 1) / 4;
+      if(!less(x, a_[p])) break;
+      a_[i] = a_[p];
+      i = p;
+    }
+    a_[i] = x;
+  }
+  void pop() {
+    const Item x = a_.back();
+    a_.pop_back();
+    const std::size_t n = a_.size();
+    if(n == 0) return;
+    std::size_t i = 0;
+    while(true) {
+      const std::size_t c = 4 * i + 1;
+      if(c >= n) break;
+      std::size_t m = c;
+      const std::size_t end = std::min(c + 4, n);
+      for(std::size_t j = c + 1; j < end; ++j)
+        if(less(a_[j], a_[m])) m = j;
+      if(!less(a_[m], x)) break;
+      a_[i] = a_[m];
+      i = m;
+    }
+    a_[i] = x;
+  }
+
+private:
+  static bool less(const Item& x, const Item& y) { return x.key < y.key || (x.key == y.key && x.id < y.id); }
+  std::vector<Item> a_;
+};
 
 /// Directions a path of layout halfedge `lh` may leave its landmark `v` in (the sector of
 /// thesis 4.3.4, between the embedded neighbors of `lh` at `v`): `edge_dir[h] = stamp` for the
@@ -312,8 +399,17 @@ public:
     /// \var retries
     /// Searches repeated because a path used a face twice.
 
+    /// \var settled_failed
+    /// Nodes settled by attempts that reached no path (dead ends: the whole reachable part).
+
+    /// \var capped
+    /// Searches stopped at their cost cap.
+
+    /// \var closed_goals
+    /// Attempts that failed at once because no arc enters the goal landmark.
+
     /// Calls of `find()`.
-    std::uint64_t searches = 0, settled = 0, retries = 0;
+    std::uint64_t searches = 0, settled = 0, retries = 0, settled_failed = 0, capped = 0, closed_goals = 0;
   };
 
   /// A searcher for paths of the given model (the thesis model by default).
@@ -326,6 +422,10 @@ public:
   /// Changes the path model of later searches.
   /// \param model the new path model
   void set_path_model(Path_model model) { model_ = model; }
+  /// Whether a search first tests that some arc enters the goal (default on; off only to
+  /// check in tests that the test changes no result).
+  /// \param on the new setting
+  void set_goal_check(bool on) { goal_check_ = on; }
   /// A* heuristic table for `Path_model::original_midpoints` (ignored by the other model and
   /// for embeddings of another target): same paths' costs, fewer settled nodes.
   /// \param table the table (null to use the straight-line heuristic)
@@ -337,15 +437,23 @@ public:
   /// \param M the embedding state
   /// \param e an unembedded layout edge
   /// \param metric the path metric
-  /// \return the path, or `found == false` (with `unrealizable` when only face-repeating paths exist)
+  /// \param cap cost cap of the first search (infinite: none): once every open node's A* key
+  /// (cost so far plus the admissible, consistent heuristic, a lower bound of every path through
+  /// it) is at least `cap`, the search stops and returns `capped` with that key as `graph_cost`.
+  /// The branch-and-bound passes the cost at which a child would be pruned (issue 7, speed).
+  /// \return the path, or `found == false` (with `unrealizable` when only face-repeating paths
+  /// exist, `capped` when the cap was reached)
   /// \pre `!M.is_embedded(e)`
   /// Complexity: O((V + E) log(V + E)) of the refined target per attempt.
-  Traced_path find(const Layout_embedding& M, int e, const Path_metric& metric = Path_metric()) {
+  Traced_path find(const Layout_embedding& M, int e, const Path_metric& metric = Path_metric(),
+                   double cap = std::numeric_limits<double>::infinity()) {
     ++stats_.searches;
     banned_stamp_++;
     double graph_cost = std::numeric_limits<double>::infinity();
     for(int attempt = 0; attempt < 8; ++attempt) {
-      Traced_path p = search(M, e, metric);
+      // Retries only ban faces: their costs are >= the first one's, which is the bound.
+      Traced_path p = search(M, e, metric, attempt == 0 ? cap : std::numeric_limits<double>::infinity());
+      if(p.capped) { ++stats_.capped; return p; }
       if(attempt == 0) graph_cost = p.cost;
       p.graph_cost = graph_cost;
       if(!p.found) { p.unrealizable = attempt > 0; return p; }
@@ -434,7 +542,7 @@ private:
     internal::layout::mark_sector_directions(M, lh, v, edge_dir_, face_dir_, stamp_);
   }
 
-  Traced_path search(const Layout_embedding& M, int e, const Path_metric& metric) {
+  Traced_path search(const Layout_embedding& M, int e, const Path_metric& metric, double cap) {
     const Mesh& mesh = M.mesh();
     const int nv = mesh.number_of_vertices();
     const int nh = mesh.number_of_halfedges();
@@ -480,9 +588,30 @@ private:
     };
     auto face_ok = [&](int f) { return f >= 0 && banned_[f] != banned_stamp_; };
 
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    auto relax = [&](int from, int to, const internal::layout::Vec3& pf, double df) {
+    using Item = internal::layout::Search_heap::Item;
+    internal::layout::Search_heap& queue = heap_;
+    queue.clear();
+    // Path_model::original_midpoints: no vertex created by a split (all lie on paths anyway)
+    // and no midpoint of an edge created by refinement (it has a new vertex as an end).
+    const bool original_only = model_ == Path_model::original_midpoints;
+    const int n0 = mesh.original_vertices;
+    // With the table in the sound model, every arc relaxed below lies in an intact original
+    // triangle (its corners and the ends of its crossed edges are original vertices), so its
+    // length and its nodes' heuristic are read from the table (identical values).
+    const Landmark_distances::Arc_lengths* arcs = H && original_only && !weighted ? &table_->arcs() : nullptr;
+    auto table_heuristic = [&](int node) { return node < nv ? (*H)[node] : (*H)[n0 + Mesh::edge(node - nv)]; };
+    // `known`: the arc's length from the table (read only when `arcs`).
+    auto relax = [&](int from, int to, const internal::layout::Vec3& pf, double df, double known) {
+      if(arcs) {
+        const double d = df + known;
+        if(seen_[to] != stamp_ || d < dist_[to]) {
+          seen_[to] = stamp_;
+          dist_[to] = d;
+          parent_[to] = from;
+          queue.push(d + table_heuristic(to), to);
+        }
+        return;
+      }
       const internal::layout::Vec3 pt = pos(to);
       const double len = internal::layout::vdist(pf, pt);
       const double d = df + (weighted ? len * 0.5 * (wt(from) + wt(to)) : len);
@@ -490,34 +619,55 @@ private:
         seen_[to] = stamp_;
         dist_[to] = d;
         parent_[to] = from;
-        queue.emplace(d + heuristic(to, pt), to);
+        queue.push(d + heuristic(to, pt), to);
       }
     };
-    // Path_model::original_midpoints: no vertex created by a split (all lie on paths anyway)
-    // and no midpoint of an edge created by refinement (it has a new vertex as an end).
-    const bool original_only = model_ == Path_model::original_midpoints;
-    const int n0 = mesh.original_vertices;
     auto vertex_free = [&](int w) { return !M.is_vertex_blocked(w) && (!original_only || w < n0); };
     auto midpoint_free = [&](int h) {
       return !M.is_edge_embedded(Mesh::edge(h)) && !mesh.is_boundary_edge(Mesh::edge(h)) &&
              (!original_only || (mesh.to[h] < n0 && mesh.to[h ^ 1] < n0));
     };
 
+    // A goal with no arc into it (every direction of its sector blocked) is unreachable: fail
+    // at once instead of settling the whole part of the graph reachable from the source. The
+    // arcs into t tested here are those the loop below relaxes (edge steps from a free vertex
+    // or the source, face steps from a free midpoint of the face opposite t), so the outcome
+    // is the same.
+    bool enterable = !goal_check_;
+    if(goal_check_) {
+      const int g0 = mesh.vertex_out[t];
+      int g = g0;
+      do {
+        const int w = mesh.to[g];
+        if(edge_dir_[g] == stamp_ && !M.is_edge_embedded(Mesh::edge(g)) && (w == s || vertex_free(w))) enterable = true;
+        if(face_ok(mesh.face[g]) && face_dir_[g] == stamp_ && midpoint_free(mesh.next[g])) enterable = true;
+        g = mesh.ccw(g);
+      } while(!enterable && g != g0);
+    }
+    if(!enterable) { ++stats_.closed_goals; return Traced_path(); }
+    const std::uint64_t settled_before = stats_.settled;
     seen_[s] = stamp_;
     dist_[s] = 0;
     parent_[s] = -1;
-    queue.emplace(heuristic(s, P[s]), s);
+    queue.push(heuristic(s, P[s]), s);
     bool reached = false;
     while(!queue.empty()) {
       const Item it = queue.top();
+      if(it.key >= cap) {
+        // Keys never decrease (consistent heuristic) and bound every path through their node.
+        Traced_path capped;
+        capped.capped = true;
+        capped.graph_cost = it.key;
+        return capped;
+      }
+      const int u = it.id;
       queue.pop();
-      const int u = it.second;
       if(done_[u] == stamp_) continue;
       done_[u] = stamp_;
       ++stats_.settled;
       if(u == t) { reached = true; break; }
       const double du = dist_[u];
-      const internal::layout::Vec3 pu = pos(u);
+      const internal::layout::Vec3 pu = arcs ? internal::layout::Vec3{{0, 0, 0}} : pos(u);
       if(u < nv) {
         const bool at_source = (u == s);
         const int h0 = mesh.vertex_out[u];
@@ -526,12 +676,12 @@ private:
           const int w = mesh.to[h];
           // Edge step u -> w.
           if((!at_source || edge_dir_[h] == stamp_) && !M.is_edge_embedded(Mesh::edge(h))) {
-            if(w == t ? edge_dir_[h ^ 1] == stamp_ : vertex_free(w)) relax(u, w, pu, du);
+            if(w == t ? edge_dir_[h ^ 1] == stamp_ : vertex_free(w)) relax(u, w, pu, du, arcs ? arcs->edge[Mesh::edge(h)] : 0.0);
           }
           // Step across face(h) to the midpoint of the opposite edge.
           if(face_ok(mesh.face[h]) && (!at_source || face_dir_[h] == stamp_)) {
             const int o = mesh.next[h];
-            if(midpoint_free(o)) relax(u, nv + o, pu, du);
+            if(midpoint_free(o)) relax(u, nv + o, pu, du, arcs ? arcs->face[h] : 0.0);
           }
           h = mesh.ccw(h);
         } while(h != h0);
@@ -540,13 +690,14 @@ private:
         if(!face_ok(mesh.face[k])) continue;
         const int kn = mesh.next[k], kp = mesh.next[kn];
         const int c = mesh.to[kn];
-        if(c == t ? face_dir_[kp] == stamp_ : vertex_free(c)) relax(u, c, pu, du);
-        if(midpoint_free(kn)) relax(u, nv + kn, pu, du);
-        if(midpoint_free(kp)) relax(u, nv + kp, pu, du);
+        // Table: c to the midpoint of k is the face arc of kp (next[kp] == k).
+        if(c == t ? face_dir_[kp] == stamp_ : vertex_free(c)) relax(u, c, pu, du, arcs ? arcs->face[kp] : 0.0);
+        if(midpoint_free(kn)) relax(u, nv + kn, pu, du, arcs ? arcs->mid[k] : 0.0);
+        if(midpoint_free(kp)) relax(u, nv + kp, pu, du, arcs ? arcs->mid[kp] : 0.0);
       }
     }
     Traced_path result;
-    if(!reached) return result;
+    if(!reached) { stats_.settled_failed += stats_.settled - settled_before; return result; }
     result.found = true;
     result.cost = dist_[t];
     std::vector<int> rev;
@@ -576,6 +727,8 @@ private:
   Statistics stats_;
   Path_model model_ = Path_model::refined_midpoints;
   std::shared_ptr<const Landmark_distances> table_;
+  internal::layout::Search_heap heap_;
+  bool goal_check_ = true;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
