@@ -27,9 +27,14 @@ namespace {
 const char* const usage =
     "usage: benchmark_robustness [--map-case double_torus_id|bob_tri_on_donut] [--defect noise|outliers|sparsity]\n"
     "                            [--seeds N] [--levels L1,L2,...] [--time-limit S] [--smoothness W]\n"
-    "                            [--robust-iterations R]\n"
-    "Prints one JSON line per level (level, measured, fraction_equal, mean_time_s) and a summary line\n"
-    "with the first level at which the inferred map changed.";
+    "                            [--decades K] [--robust-iterations R] [--center 0|1] [--details]\n"
+    "Prints one JSON line per level (level, measured, fraction_equal, the seeds that kept the map,\n"
+    "mean_time_s) and a summary line with the first level at which the inferred map changed and the\n"
+    "last level before it. --smoothness, --decades and --robust-iterations set the map's\n"
+    "Interpolation_options smoothness_weight, smoothness_decades (0: no cross-validated choice of\n"
+    "the weight) and robust_iterations; --center 0 turns off the named parameter center_fields of\n"
+    "infer_homology_map (default 1, as in the library). --details adds one line per seed with the\n"
+    "inferred result (matrices, unconstrained solution, objective).";
 
 std::string reference_path(const std::string& name) { return std::string(SMT_SHARED_DATA_DIR) + "/homology_inference/" + name; }
 
@@ -46,8 +51,8 @@ std::vector<double> parse_levels(const std::string& s) {
 }
 
 int run(int argc, char** argv) {
-  const smt_tool::Arguments args(argc, argv, {"--help", "-h"}, {"--map-case", "--defect", "--seeds", "--levels", "--time-limit", "--smoothness",
-                                                        "--robust-iterations"});
+  const smt_tool::Arguments args(argc, argv, {"--help", "-h", "--details"}, {"--map-case", "--defect", "--seeds", "--levels", "--time-limit", "--smoothness",
+                                                        "--robust-iterations", "--center", "--decades"});
   if(args.flag("--help") || args.flag("-h")) {
     std::cout << usage << std::endl;
     return 0;
@@ -81,13 +86,24 @@ int run(int argc, char** argv) {
   SMT::Vertex_to_point_map reference = SMT::IO::read_vertex_to_point_map(reference_path(map_file), a, b, map_np);
   SMT::Interpolation_options interpolation = reference.options();
   interpolation.robust_iterations = static_cast<int>(args.integer("--robust-iterations", interpolation.robust_iterations));
+  interpolation.smoothness_decades = static_cast<int>(args.integer("--decades", interpolation.smoothness_decades));
   reference.set_options(interpolation);
-  const auto np = SMT::parameters::time_limit(time_limit);
-  const SMT::Integer_matrix expected = SMT::infer_homology_map(a, b, reference, np).homology_matrix;
+  const bool details = args.flag("--details");
+  const bool center = args.integer("--center", 1) != 0;
+  const auto np = SMT::parameters::time_limit(time_limit).center_fields(center);
+  const auto undegraded = SMT::infer_homology_map(a, b, reference, np);
+  const SMT::Integer_matrix expected = undegraded.homology_matrix;
+  {
+    smt_tool::Json_object json;
+    json.add("map_case", map_case).add("undegraded_status", undegraded.status).add("undegraded_symplectic", undegraded.symplectic)
+        .add("field_mean_modulus", undegraded.field_mean.cwiseAbs().maxCoeff());
+    std::cout << json.str() << std::endl;
+  }
 
-  double first_change = std::numeric_limits<double>::quiet_NaN();
+  double first_change = std::numeric_limits<double>::quiet_NaN(), last_kept = first_change;
   for(double level : levels) {
     int equal = 0;
+    std::string kept;
     double measured = 0, time = 0;
     for(int seed = 0; seed < seeds; ++seed) {
       std::mt19937 random(static_cast<unsigned>(7919 * seed + 17));
@@ -101,11 +117,19 @@ int run(int argc, char** argv) {
       SMT::Vertex_to_point_map degraded(a, b, points, map_np);
       degraded.set_options(interpolation);
       const auto r = SMT::infer_homology_map(a, b, degraded, np);
-      equal += r.symplectic && r.homology_matrix == expected;
+      const bool same = r.symplectic && r.homology_matrix == expected;
+      equal += same;
+      kept += same ? '1' : '0';
+      if(details) { // the inferred matrices of each degraded map, to see how it went wrong
+        smt_tool::Json_object seed_json;
+        seed_json.add("level", level).add("seed", seed).add("same", same).merge(SMT::to_json(r));
+        std::cout << seed_json.str() << std::endl;
+      }
       time += r.total_time_s;
     }
     const double fraction = double(equal) / seeds;
     if(fraction < 1 && std::isnan(first_change)) first_change = level;
+    if(std::isnan(first_change)) last_kept = level;
     smt_tool::Json_object json;
     json.add("map_case", map_case)
         .add("defect", defect)
@@ -113,11 +137,12 @@ int run(int argc, char** argv) {
         .add("measured", measured / seeds)
         .add("seeds", seeds)
         .add("fraction_equal", fraction)
+        .add("seeds_kept", kept)
         .add("mean_time_s", time / seeds);
     std::cout << json.str() << std::endl;
   }
   smt_tool::Json_object summary;
-  summary.add("map_case", map_case).add("defect", defect).add("first_level_changed", first_change);
+  summary.add("map_case", map_case).add("defect", defect).add("first_level_changed", first_change).add("last_level_kept", last_kept);
   std::cout << summary.str() << std::endl;
   return 0;
 }

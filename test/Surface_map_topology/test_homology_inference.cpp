@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 
 namespace SMT = CGAL::Surface_map_topology;
 using smt_test::Surface_mesh;
@@ -211,12 +212,72 @@ void test_sparse_landmarks_agree_with_dense_map() {
   }
 }
 
+// Permutes `fraction` of the mapped points among themselves: the outliers of thesis 5.5.2. Own
+// Fisher-Yates shuffles on mt19937 (whose output the standard fixes, unlike std::shuffle's).
+std::vector<SMT::Barycentric_point> with_outliers(std::vector<SMT::Barycentric_point> points, double fraction,
+                                                  unsigned seed) {
+  std::mt19937 random(seed);
+  auto shuffle = [&](auto& v) {
+    for(std::size_t k = v.size(); k > 1; --k) std::swap(v[k - 1], v[random() % k]);
+  };
+  std::vector<std::size_t> mapped;
+  for(std::size_t v = 0; v < points.size(); ++v)
+    if(points[v].is_mapped()) mapped.push_back(v);
+  shuffle(mapped);
+  mapped.resize(static_cast<std::size_t>(std::llround(fraction * mapped.size())));
+  std::vector<SMT::Barycentric_point> moved;
+  for(std::size_t v : mapped) moved.push_back(points[v]);
+  shuffle(moved);
+  for(std::size_t k = 0; k < mapped.size(); ++k) points[mapped[k]] = moved[k];
+  return points;
+}
+
+// Outliers mix every transferred field with the mean of the field over A (a permuted sample
+// carries the value of a random vertex): the transfer gives about (1 - p) z + p mu, whose
+// winding about 0 is lost once p |mu| > 1 - p. Centering the fields (`center_fields`) makes
+// the mixture (1 - p)(z - mu), which keeps the periods for every p < 1, and the
+// cross-validated smoothness weight (`Interpolation_options::smoothness_decades`) averages the
+// scattered values over more samples. The double torus id map with 80% outliers: both together
+// keep the undegraded map; without them (the behaviour before) the inference does not.
+void test_outlier_robustness() {
+  const std::string a_path = reference("double_torus_round_iso.obj"), b_path = reference("double_torus_blocky.obj");
+  if(a_path.empty() || b_path.empty()) return smt_test::skip("double torus reference data");
+  Surface_mesh a, b;
+  SMT::IO::read_surface_mesh(a_path, a, true);
+  SMT::IO::read_surface_mesh(b_path, b, true);
+  const auto map = SMT::IO::read_vertex_to_point_map(reference("double_torus_round_iso_on_blocky_id.vtpm"), a, b);
+  const SMT::Integer_matrix expected = SMT::infer_homology_map(a, b, map).homology_matrix;
+  SMT_CHECK(expected == SMT::infer_homology_map(a, b, map, SMT::parameters::center_fields(false)).homology_matrix);
+  SMT::Interpolation_options robust = map.options(), fixed = map.options();
+  robust.smoothness_decades = 3; // lambda cross-validated among 1e-3, ..., 1
+  fixed.smoothness_decades = 0;  // lambda = 1e-3
+  for(unsigned seed : {1u, 2u}) {
+    SMT::Vertex_to_point_map degraded(a, b, with_outliers(map.points(), 0.8, seed));
+    degraded.set_options(robust);
+    const auto r = SMT::infer_homology_map(a, b, degraded, SMT::parameters::center_fields(true));
+    SMT_CHECK(r.symplectic);
+    SMT_CHECK(r.homology_matrix == expected);
+    SMT::Transfer_statistics stats;
+    SMT::Periodic_fields z = SMT::encode_periodic(r.basis_a.indexed_mesh(), r.harmonic_a.forms, r.basis_a.base_vertex_index());
+    z.rowwise() -= r.field_mean;
+    degraded.transfer(z, stats);
+    SMT_CHECK(stats.smoothness_weight > 1e-3); // the hold-out chose more smoothing
+    degraded.set_options(fixed);
+    const auto before = SMT::infer_homology_map(a, b, degraded, SMT::parameters::center_fields(false));
+    SMT_CHECK(!(before.homology_matrix == expected));
+    std::cout << "double torus id, 80% outliers, seed " << seed << ": field means |mu| up to "
+              << r.field_mean.cwiseAbs().maxCoeff() << "; kept " << (r.homology_matrix == expected) << ", before "
+              << (before.homology_matrix == expected) << std::endl;
+  }
+}
+
 } // namespace
 
 int main() {
   test_double_torus_twists();
   test_rounding_not_symplectic();
   test_sparse_landmarks_agree_with_dense_map();
+  test_outlier_robustness();
   test_torus_sl2z();
   test_identity_with_two_base_vertices();
   test_genus_mismatch_and_trivial();

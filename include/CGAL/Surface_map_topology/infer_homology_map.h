@@ -5,7 +5,8 @@
 //  1. homology bases of A and B by tree-cotree (2.3.4) and their intersection forms (2.4.4);
 //  2. harmonic cohomology bases dual to them (5.4.3);
 //  3. periodic encoding z^j = exp(2 pi i phi^j) of A's basis (5.4.4);
-//  4. transfer of the periodic fields to B through the input map (5.4.5);
+//  4. transfer of the periodic fields to B through the input map (5.4.5), centered on their
+//     mean over A (robust to outliers and noise, 5.5.2);
 //  5. decoding of the transferred fields to cocycles on B (5.4.4);
 //  6. symplectic cohomology matching (5.4.6): the integer matrix Mbar with
 //     Mbar Omega_A Mbar^T = Omega_B that best explains the transferred cocycles, solved to
@@ -101,6 +102,9 @@ struct Homology_inference_result {
   std::uint64_t solver_nodes = 0;
   /// Exact check of M^T Omega_B M = Omega_A on the returned matrix.
   bool symplectic = false;
+  /// Mean mu of each periodic field of A over its used vertices (transferred as z - mu with the
+  /// named parameter `center_fields`, the default).
+  Eigen::RowVectorXcd field_mean;
   /// Edges of B where a transferred field had a modulus near 0 (5.4.5); their values are 0.
   std::size_t unreliable_edges = 0;
   /// \var harmonic_time_s
@@ -150,6 +154,16 @@ inline Eigen::VectorXd one_form_mass(const Indexed_mesh& m) {
   return w;
 }
 
+/// Per-column mean of periodic fields over the used vertices of `m` (the mean value a sample
+/// carries when the samples are the vertices). |mean| < 1 for unit fields that are not constant.
+inline Eigen::RowVectorXcd periodic_mean(const Indexed_mesh& m, const Periodic_fields& z) {
+  Eigen::RowVectorXcd mean = Eigen::RowVectorXcd::Zero(z.cols());
+  int used = 0;
+  for(int v = 0; v < m.num_vertices(); ++v)
+    if(!m.is_isolated(v)) mean += z.row(v), ++used;
+  return used ? Eigen::RowVectorXcd(mean / double(used)) : mean;
+}
+
 /// T_ij = integral of the transferred cocycle j along B's loop i (Eq. 5.14).
 template <class Mesh>
 Eigen::MatrixXd loop_integrals(const Homology_basis<Mesh>& basis, const Eigen::MatrixXd& forms) {
@@ -180,6 +194,16 @@ Eigen::MatrixXd loop_integrals(const Homology_basis<Mesh>& basis, const Eigen::M
 ///     \cgalParamDescription{the objective of the symplectic matching (Eq. 5.16 or 5.15)}
 ///     \cgalParamType{`Homology_objective`}
 ///     \cgalParamDefault{`Homology_objective::field_alignment`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{center_fields}
+///     \cgalParamDescription{whether the periodic fields are transferred as z - mu, mu their mean
+///       over A's vertices (`Homology_inference_result::field_mean`): a defect that moves samples to
+///       unrelated places (outliers, large noise, thesis 5.5.2) mixes the transferred field with mu,
+///       which erases its periods once p |mu| > 1 - p; the centered mixture (1 - p)(z - mu) keeps them
+///       for every p < 1, and on a clean map the decoded cocycle changes only by an exact 1-form.
+///       See the manual page on robustness.}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{time_limit}
 ///     \cgalParamDescription{seconds for the integer program}
@@ -234,7 +258,9 @@ Homology_inference_result<SourceMesh, TargetMesh> infer_homology_map(const Sourc
   const auto t2 = std::chrono::steady_clock::now();
   const internal::Indexed_mesh& ma = r.basis_a.indexed_mesh();
   const internal::Indexed_mesh& mb = r.basis_b.indexed_mesh();
-  const Periodic_fields z_a = encode_periodic(ma, r.harmonic_a.forms, r.basis_a.base_vertex_index());
+  Periodic_fields z_a = encode_periodic(ma, r.harmonic_a.forms, r.basis_a.base_vertex_index());
+  r.field_mean = internal::periodic_mean(ma, z_a);
+  if(internal::parameter_or(np, internal_np::center_fields, true)) z_a.rowwise() -= r.field_mean;
   const Periodic_fields z_b = map.transfer(z_a);
   if(z_b.rows() != mb.num_vertices() || z_b.cols() != z_a.cols()) {
     std::ostringstream s;

@@ -130,6 +130,16 @@ struct Interpolation_options {
   int robust_iterations = 0;
   /// Smallest weight a sample keeps in the reweighting.
   double robust_floor = 1e-3;
+  /// Decades of smoothness weights chosen among by cross-validation: lambda is the weight among
+  /// `smoothness_weight` times 10^k, k = 0, ..., `smoothness_decades`, whose fit to half of the
+  /// samples (even positions) best predicts the other half (least held-out squared error, the
+  /// smallest weight on ties); 0 keeps `smoothness_weight`. Defects that scatter the values
+  /// (noise, outliers, 5.5.2) need more smoothing than a clean map; see
+  /// `internal::cross_validated_smoothness()`. Needs at least `cross_validation_min_samples`.
+  int smoothness_decades = 0;
+  /// Fewest samples for the cross-validation (sparser maps keep `smoothness_weight`: their fit
+  /// is an exact interpolation, on which lambda has no effect).
+  std::size_t cross_validation_min_samples = 100;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -143,7 +153,7 @@ struct Transfer_statistics {
   std::size_t samples = 0;
   /// Used target vertices in no sampled triangle: their values come from the smoothness term alone.
   std::size_t uncovered_target_vertices = 0;
-  /// The smoothness weight lambda used (0 for functional maps).
+  /// The smoothness weight lambda used, after the cross-validated choice if any (0 for functional maps).
   double smoothness_weight = 0;
   /// The smoothness term used (after the automatic choice).
   Smoothness_energy smoothness_energy = Smoothness_energy::squared_laplacian;
@@ -401,6 +411,77 @@ inline void phase_agreement_weights(const std::vector<Fit_sample>& samples, cons
   }
 }
 
+/// The parts of the interpolation that do not depend on the samples' weights or on lambda.
+struct Interpolation_operator {
+  const Indexed_mesh& target;
+  std::vector<double> cot_weights, scaled_inverse_mass;
+  int used = 1;
+  bool squared = true;
+};
+
+/// Solves the normal equations of the interpolation for the samples `samples` (weights already
+/// scaled by sqrt(omega_s), `root[k]` = sqrt(omega_s)) with smoothness weight `lambda`; adds the
+/// assembly, factorization and solve times to `st`. Returns real parts, then imaginary parts.
+inline Eigen::MatrixXd solve_interpolation(const Interpolation_operator& op, const std::vector<Fit_sample>& samples,
+                                           const std::vector<double>& root, const Periodic_fields& z_a, double lambda,
+                                           Transfer_statistics& st) {
+  const auto ta = std::chrono::steady_clock::now();
+  const int n = op.target.num_vertices();
+  const Eigen::MatrixXd rhs = fit_right_hand_side(n, samples, root, z_a);
+  double total_weight = 0;
+  for(double r : root) total_weight += r * r;
+  const double c = lambda * total_weight / op.used;
+  const Eigen::SparseMatrix<double> system =
+      interpolation_system(op.target, samples, c, op.cot_weights, op.scaled_inverse_mass, op.squared);
+  st.assembly_time_s += map_seconds_since(ta);
+  const auto t1 = std::chrono::steady_clock::now();
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> solver(system);
+  if(solver.info() != Eigen::Success) throw Numerical_error("Cholesky factorization of the interpolation system failed");
+  st.factorization_time_s += map_seconds_since(t1);
+  const auto t2 = std::chrono::steady_clock::now();
+  Eigen::MatrixXd x = solver.solve(rhs);
+  if(solver.info() != Eigen::Success || !x.allFinite()) throw Numerical_error("interpolation solve failed");
+  st.solve_time_s += map_seconds_since(t2);
+  return x;
+}
+
+/// Squared error of the fitted field `x` (real parts, then imaginary parts) at the samples.
+inline double fit_error(const std::vector<Fit_sample>& samples, const Eigen::MatrixXd& x, const Periodic_fields& z_a) {
+  const Eigen::Index columns = z_a.cols();
+  double error = 0;
+  for(const Fit_sample& s : samples)
+    for(Eigen::Index j = 0; j < columns; ++j) {
+      std::complex<double> value = 0;
+      for(int a = 0; a < 3; ++a) value += s.weights[a] * std::complex<double>(x(s.vertices[a], j), x(s.vertices[a], columns + j));
+      error += std::norm(value - z_a(s.source, j));
+    }
+  return error;
+}
+
+/// Smoothness weight chosen by two-fold hold-out (thesis 5.4.5 fixes lambda = 1e-3; the
+/// defects of 5.5.2 call for more): the samples at even positions are fitted with every
+/// candidate lambda_0 10^k (k = 0, ..., decades), and the candidate whose field predicts the
+/// samples at odd positions with the least squared error wins (the smaller on ties). On a clean
+/// map the held-out samples agree with their neighbours and the least smoothing predicts them
+/// best; when values are scattered (a displaced or permuted sample carries the value of another
+/// place) averaging over more samples predicts better, which is the trade-off lambda sets. Costs
+/// decades + 1 extra factorizations of a system with half the fit terms. Returns lambda_0 when
+/// there are fewer than `min_samples` samples.
+inline double cross_validated_smoothness(const Interpolation_operator& op, const std::vector<Fit_sample>& samples,
+                                         const Periodic_fields& z_a, double lambda_0, int decades,
+                                         std::size_t min_samples, Transfer_statistics& st) {
+  if(decades <= 0 || samples.size() < std::max<std::size_t>(min_samples, 2)) return lambda_0;
+  std::vector<Fit_sample> train, held_out;
+  for(std::size_t k = 0; k < samples.size(); ++k) (k % 2 == 0 ? train : held_out).push_back(samples[k]);
+  const std::vector<double> root(train.size(), 1.0);
+  double best = lambda_0, best_error = std::numeric_limits<double>::infinity(), lambda = lambda_0;
+  for(int k = 0; k <= decades; ++k, lambda *= 10) {
+    const double error = fit_error(held_out, solve_interpolation(op, train, root, z_a, lambda, st), z_a);
+    if(error < best_error) best_error = error, best = lambda;
+  }
+  return best;
+}
+
 /// Harmonic least-squares interpolation (5.4.5) of sampled values on the triangle mesh B:
 ///
 ///   minimize  (1/S) sum_s |sum_k w_sk z~(v_sk) - z_A(source_s)|^2
@@ -438,10 +519,10 @@ inline Periodic_fields harmonic_interpolation(const Indexed_mesh& target, const 
   const auto t0 = std::chrono::steady_clock::now();
   st = Transfer_statistics();
   st.source_vertices = source_vertices;
-  const double lambda = options.smoothness_weight;
-  if(!(lambda > 0) || !std::isfinite(lambda)) {
+  const double lambda_0 = options.smoothness_weight;
+  if(!(lambda_0 > 0) || !std::isfinite(lambda_0)) {
     std::ostringstream s;
-    s << "the smoothness weight must be positive and finite (got " << lambda << ")";
+    s << "the smoothness weight must be positive and finite (got " << lambda_0 << ")";
     throw Invalid_input(s.str());
   }
   if(samples.empty()) throw Invalid_input("the map has no samples (every source vertex is unmapped): nothing to transfer");
@@ -450,7 +531,6 @@ inline Periodic_fields harmonic_interpolation(const Indexed_mesh& target, const 
   const Eigen::Index columns = z_a.cols();
   st.target_vertices = static_cast<std::size_t>(n);
   st.samples = samples.size();
-  st.smoothness_weight = lambda;
 
   // Which vertices some sample touches.
   std::vector<char> covered(n, 0);
@@ -463,39 +543,24 @@ inline Periodic_fields harmonic_interpolation(const Indexed_mesh& target, const 
   const int used = std::max(1, target.num_used_vertices());
   st.smoothness_energy = chosen_smoothness_energy(target, covered, options);
   // Smoothness term abar L M^{-1} L (or L), scaled by lambda S / n, plus the fit terms P^T P.
-  const Cotangent_weights cot = cotangent_weights(target);
+  Interpolation_operator op{target, cotangent_weights(target).weights, std::vector<double>(n), used,
+                            st.smoothness_energy == Smoothness_energy::squared_laplacian};
   const std::vector<double> mass = lumped_mass(target);
   double mean_mass = 0;
   for(int v = 0; v < n; ++v) mean_mass += mass[v];
   mean_mass /= used;
-  std::vector<double> scaled_inverse_mass(n);
-  for(int v = 0; v < n; ++v) scaled_inverse_mass[v] = mass[v] > 0 ? mean_mass / mass[v] : 0.0;
-  const bool squared = st.smoothness_energy == Smoothness_energy::squared_laplacian;
+  for(int v = 0; v < n; ++v) op.scaled_inverse_mass[v] = mass[v] > 0 ? mean_mass / mass[v] : 0.0;
   st.assembly_time_s = map_seconds_since(t0);
+  const double lambda = cross_validated_smoothness(op, samples, z_a, lambda_0, options.smoothness_decades,
+                                                   options.cross_validation_min_samples, st);
+  st.smoothness_weight = lambda;
 
   // Sample weights omega_s (1 in the first round), applied as sqrt(omega_s) to both sides.
   std::vector<Fit_sample> weighted = samples;
   std::vector<double> root(samples.size(), 1.0);
   Eigen::MatrixXd x;
   for(int round = 0;; ++round) {
-    const auto ta = std::chrono::steady_clock::now();
-    const Eigen::MatrixXd rhs = fit_right_hand_side(n, weighted, root, z_a);
-    double total_weight = 0;
-    for(double r : root) total_weight += r * r;
-    const double c = lambda * total_weight / used;
-    const Eigen::SparseMatrix<double> system =
-        interpolation_system(target, weighted, c, cot.weights, scaled_inverse_mass, squared);
-    st.assembly_time_s += map_seconds_since(ta);
-
-    const auto t1 = std::chrono::steady_clock::now();
-    Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> solver(system);
-    if(solver.info() != Eigen::Success) throw Numerical_error("Cholesky factorization of the interpolation system failed");
-    st.factorization_time_s += map_seconds_since(t1);
-
-    const auto t2 = std::chrono::steady_clock::now();
-    x = solver.solve(rhs);
-    if(solver.info() != Eigen::Success || !x.allFinite()) throw Numerical_error("interpolation solve failed");
-    st.solve_time_s += map_seconds_since(t2);
+    x = solve_interpolation(op, weighted, root, z_a, lambda, st);
     if(round == options.robust_iterations) break;
     const auto t3 = std::chrono::steady_clock::now();
     phase_agreement_weights(samples, x, z_a, options.robust_floor, root);
