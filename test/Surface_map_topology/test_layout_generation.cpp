@@ -102,7 +102,7 @@ void embed_back(const Surface_mesh& target, const Surface_mesh& layout, const st
 template <class Layout_a, class Layout_b>
 bool same_layout(const Layout_a& a, const Layout_b& b) {
   return a.triangles == b.triangles && a.landmarks == b.landmarks && a.points == b.points && a.collapses == b.collapses &&
-         a.edge_walks == b.edge_walks;
+         a.flips == b.flips && a.retriangulations == b.retriangulations && a.edge_walks == b.edge_walks;
 }
 
 /// Surfaces of positive genus: the layout has the mesh's genus, the same on the three mesh
@@ -115,6 +115,7 @@ void test_genus(const Surface_mesh& sm, const Mesh_b& other_b, const Mesh_c& oth
   SMT_CHECK(SMT::farthest_point_landmarks(other_b, k) == lm);
   const auto L = SMT::generate_layout(sm, lm);
   const Surface_mesh layout = check_layout(sm, L, lm, what, genus);
+  SMT_CHECK(SMT::farthest_point_landmarks(other_c, k) == lm);
   SMT_CHECK(same_layout(L, SMT::generate_layout(other_b, lm)));
   SMT_CHECK(same_layout(L, SMT::generate_layout(other_c, lm)));
   const SMT::Homology_basis<Surface_mesh> basis(sm);
@@ -128,7 +129,8 @@ void test_genus(const Surface_mesh& sm, const Mesh_b& other_b, const Mesh_c& oth
   for(const auto& f : R.faces) disks += f.disk;
   for(std::size_t e = 0; e < R.prescribed_offsets.size(); ++e) in_class += R.achieved_offsets[e] == R.prescribed_offsets[e];
   std::cout << what << ": genus " << L.genus << ", " << L.number_of_faces() << " faces, " << L.collapses << " collapses ("
-            << L.unchecked_collapses << " unchecked), " << L.flips << " flips; embedded back: " << R.status << ", " << disks
+            << L.unchecked_collapses << " unchecked), " << L.flips << " flips (" << L.searched_flips << " searched), "
+            << L.retriangulations << " retriangulations (" << L.unchecked_retriangulations << " unchecked); embedded back: " << R.status << ", " << disks
             << " disk faces, " << in_class << " of " << R.prescribed_offsets.size() << " edges in their class, length "
             << R.length << "; plain shortest paths: " << (R.shortest_path_embedding_complete ? "complete" : "incomplete")
             << ", " << R.edges_in_other_class << " edges in another class" << std::endl;
@@ -152,9 +154,16 @@ void test_higher_genus() {
     Polyhedron ph;
     smt_test::build_mesh(smt_test::torus_soup(24, 12), sm);
     smt_test::build_mesh(smt_test::torus_soup(24, 12), ph);
-    // (OpenMesh is compared on eight.off: on this regular grid, exactly equal distances are
-    // ordered by the halfedge order of the mesh type.)
+#ifdef SMT_HAS_OPENMESH
+    // The grid's exactly equal edge lengths make every tie count: the three mesh types agree
+    // because ties go by vertex index and the coordinates are the same doubles (CGAL 5.5's
+    // OpenMesh point map rounds to float; smt_test::build_mesh writes them again exactly).
+    Open_mesh om;
+    smt_test::build_mesh(smt_test::torus_soup(24, 12), om);
+    test_genus(sm, ph, om, 12, 1, "torus 24x12 k=12");
+#else
     test_genus(sm, ph, ph, 12, 1, "torus 24x12 k=12");
+#endif
   }
   const std::string path = smt_test::cgal_mesh_or_skip("eight.off");
   if(path.empty()) return;
@@ -165,7 +174,9 @@ void test_higher_genus() {
 #else
   const Polyhedron& om = ph;
 #endif
-  for(std::size_t k : {16, 20}) test_genus(sm, ph, om, k, 2, "eight k=" + std::to_string(k));
+  // k = 10 is the least vertex count of a simplicial genus-2 triangulation: the coarse
+  // triangulations are irreducible, removals need retriangulated links and flip searches.
+  for(std::size_t k : {10, 12, 16, 20}) test_genus(sm, ph, om, k, 2, "eight k=" + std::to_string(k));
   // Too few landmarks for a simplicial triangulation of genus 2.
   std::vector<std::size_t> nine = SMT::farthest_point_landmarks(sm, 16);
   nine.resize(9);

@@ -18,7 +18,10 @@
 // face a triangle, no two edges between the same two vertices, the layout embedding's data
 // model), and a simplicial triangulation of genus g needs at least
 // `minimum_triangulation_vertices(g)` vertices (Heawood's bound; 10 for g = 2, Jungerman and
-// Ringel), so fewer landmarks are refused up front. Every layout edge also keeps the walk of
+// Ringel), so fewer landmarks are refused up front. Near that bound the triangulation is dense
+// and every collapse of a remaining vertex can fail the link condition (the coarse triangulation
+// is irreducible); such a vertex is then removed with another triangulation of its link polygon
+// than the collapse's fan, one whose diagonals are not yet edges. Every layout edge also keeps the walk of
 // the input mesh it replaces (a collapse u -> v turns edge w - u into w - u - v), so its class
 // relative to its ends is known: on a surface of positive genus that is what an embedding of
 // the layout back into the mesh must follow for its faces to be disks (thesis 4.6.1).
@@ -154,6 +157,21 @@ struct Generated_layout {
   /// an embedding uses). Counted in `collapses` as well.
   std::size_t unchecked_collapses = 0;
 
+  /// Vertex removals with a new triangulation of the removed vertex's link polygon, done when no
+  /// collapse was valid (a halfedge collapse fills the polygon with one fan; another
+  /// triangulation can avoid the edges that block every fan). Not counted in `collapses`.
+  std::size_t retriangulations = 0;
+
+  /// Those of the `retriangulations` whose new triangles do not all pass the normal test (done
+  /// only when nothing else is left; the connectivity is what an embedding uses).
+  std::size_t unchecked_retriangulations = 0;
+
+  /// Those of the `flips` found by the bounded search over flip sequences (at most 3 flips in a
+  /// row) after which a remaining vertex can be removed; done when neither a collapse, a
+  /// retriangulation nor a single flip removes one (irreducible coarse triangulations of
+  /// positive genus). Counted in `unchecked_flips` too (they only keep triangles non-degenerate).
+  std::size_t searched_flips = 0;
+
   /// Number of layout vertices (= number of landmarks).
   /// \return the number of layout vertices
   std::size_t number_of_vertices() const { return points.size(); }
@@ -288,6 +306,10 @@ public:
     bool progress_since_retry = false;
     int next_report = 1;
     std::size_t flips_left = 10 * static_cast<std::size_t>(m_.num_vertices()) + 100; // termination guard
+    // Single flips at remaining vertices can undo each other; after as many flips in a row as
+    // there are vertices left without a vertex removed, the bounded flip search takes over.
+    std::size_t flips_in_a_row = 0;
+    int alive_at_last_flip = alive_count_;
     while(alive_count_ > goal) {
       // Rejected candidates may become valid after neighboring collapses: retry them before a
       // worse class of candidates is tried, or when nothing else is left.
@@ -304,7 +326,15 @@ public:
         // Stuck: flip an edge at a remaining non-landmark vertex to lower its degree (a vertex of
         // degree 3 always passes the link condition), then retry everything.
         bool unchecked = false;
-        if(flips_left > 0 && flip_somewhere(unchecked)) {
+        if(retriangulate_somewhere(true, unchecked)) {
+          // Vertex removal with a new triangulation of its link polygon (the decimation of
+          // Schroeder et al. 1992): the generalization of a halfedge collapse, whose fan is only
+          // one of the polygon's triangulations; it keeps the surface simplicial and its genus.
+          ++stats.retriangulations;
+        } else if(flips_left > 0 && (alive_at_last_flip != alive_count_ || flips_in_a_row < static_cast<std::size_t>(alive_count_)) &&
+                  flip_somewhere(unchecked)) {
+          flips_in_a_row = alive_at_last_flip == alive_count_ ? flips_in_a_row + 1 : 1;
+          alive_at_last_flip = alive_count_;
           --flips_left;
           ++stats.flips;
           if(unchecked) ++stats.unchecked_flips;
@@ -313,6 +343,15 @@ public:
           // dense): a collapse that passes the link condition but not the normal test.
           ++stats.collapses;
           ++stats.unchecked_collapses;
+        } else if(retriangulate_somewhere(false, unchecked)) {
+          ++stats.retriangulations;
+          ++stats.unchecked_retriangulations;
+        } else if(const std::size_t n = flip_search_and_remove(3, 200000, unchecked)) {
+          stats.flips += n;
+          stats.unchecked_flips += n;
+          stats.searched_flips += n;
+          ++stats.retriangulations;
+          if(unchecked) ++stats.unchecked_retriangulations;
         } else {
           throw_stuck(retry);
         }
@@ -464,12 +503,7 @@ private:
   /// agreeing with both old ones (exact test).
   bool try_flip(int u, int w, bool strict) {
     int f1 = -1, f2 = -1, x = -1, y = -1;
-    for(int f : vertex_faces_[u]) {
-      const int a = apex_after(face_[f], u, w), b = apex_after(face_[f], w, u);
-      if(a >= 0) f1 = f, x = a;
-      if(b >= 0) f2 = f, y = b;
-    }
-    if(f1 < 0 || f2 < 0 || x == y || adjacent(x, y) || neighbors(u).size() <= 3 || neighbors(w).size() <= 3) return false;
+    if(!flip_faces(u, w, f1, f2, x, y)) return false;
     const auto& P = m_.points;
     const std::array<int, 3> g1{{u, y, x}}, g2{{y, w, x}};
     for(const auto& g : {g1, g2}) {
@@ -481,15 +515,95 @@ private:
     // The new edge x - y replaces x - u - y, homotopic to it in the quadrilateral x u y w.
     set_walk(x, y, join(walk(x, u), walk(u, y)));
     walk_.erase(key(u, w));
-    face_[f1] = g1;  // was (u, w, x)
-    face_[f2] = g2;  // was (w, u, y)
+    apply_flip(u, w, f1, f2, x, y);
+    if(!is_landmark_[x]) queue_.push(candidate(x, y));
+    if(!is_landmark_[y]) queue_.push(candidate(y, x));
+    return true;
+  }
+
+  /// The two faces (u, w, x) and (w, u, y) of edge u - w, if flipping it to x - y keeps a
+  /// simplicial surface: x - y is not an edge yet and u and w keep degree >= 3.
+  bool flip_faces(int u, int w, int& f1, int& f2, int& x, int& y) const {
+    f1 = f2 = x = y = -1;
+    for(int f : vertex_faces_[u]) {
+      const int a = apex_after(face_[f], u, w), b = apex_after(face_[f], w, u);
+      if(a >= 0) f1 = f, x = a;
+      if(b >= 0) f2 = f, y = b;
+    }
+    return f1 >= 0 && f2 >= 0 && x != y && !adjacent(x, y) && neighbors(u).size() > 3 && neighbors(w).size() > 3;
+  }
+
+  /// The combinatorial part of a flip (faces and incidences; no walks, no candidates).
+  void apply_flip(int u, int w, int f1, int f2, int x, int y) {
+    face_[f1] = {{u, y, x}}; // was (u, w, x)
+    face_[f2] = {{y, w, x}}; // was (w, u, y)
     remove_incidence(w, f1);
     vertex_faces_[y].push_back(f1);
     remove_incidence(u, f2);
     vertex_faces_[x].push_back(f2);
-    if(!is_landmark_[x]) queue_.push(candidate(x, y));
-    if(!is_landmark_[y]) queue_.push(candidate(y, x));
-    return true;
+  }
+
+  /// Whether some remaining non-landmark vertex can be removed: its link polygon has a
+  /// triangulation without existing edges (a valid collapse is such a triangulation, a fan).
+  bool some_vertex_removable() const {
+    for(int u = 0; u < m_.num_vertices(); ++u) {
+      if(!alive_[u] || is_landmark_[u]) continue;
+      const std::vector<int> L = link_cycle(u);
+      int bad = 0;
+      if(L.size() >= 3 && L.size() == vertex_faces_[u].size() && !link_triangulation(u, L, bad, false).empty()) return true;
+    }
+    return false;
+  }
+
+  /// Depth-first search over sequences of `depth` edge flips (each keeping the surface
+  /// simplicial with non-degenerate triangles; edges in face order) for a triangulation in which
+  /// some remaining vertex is removable. Every flip is undone on the way back (a flip of the new
+  /// edge restores the two faces); `sequence` receives the flips found. `budget` counts flips.
+  bool search_flips(int depth, std::vector<std::pair<int, int>>& sequence, std::size_t& budget) {
+    std::vector<std::pair<int, int>> edges;
+    for(std::size_t f = 0; f < face_.size(); ++f)
+      if(face_alive_[f])
+        for(int k = 0; k < 3; ++k)
+          if(face_[f][k] < face_[f][(k + 1) % 3]) edges.push_back({face_[f][k], face_[f][(k + 1) % 3]});
+    const auto& P = m_.points;
+    for(const auto& [a, b] : edges) {
+      if(budget == 0) return false;
+      int f1, f2, x, y;
+      if(!flip_faces(a, b, f1, f2, x, y) || !normals_agree(P[a], P[y], P[x], P[a], P[y], P[x]) ||
+         !normals_agree(P[y], P[b], P[x], P[y], P[b], P[x]))
+        continue;
+      --budget;
+      apply_flip(a, b, f1, f2, x, y);
+      sequence.push_back({a, b});
+      const bool found = depth <= 1 ? some_vertex_removable() : search_flips(depth - 1, sequence, budget);
+      int g1, g2, p, q;
+      flip_faces(x, y, g1, g2, p, q); // p, q are a, b again
+      apply_flip(x, y, g1, g2, p, q);
+      if(found) return true;
+      sequence.pop_back();
+    }
+    return false;
+  }
+
+  /// Last resort when no vertex is removable and no single flip helps: the shortest sequence of
+  /// at most `max_depth` flips (iterative deepening, at most `budget` flips tried) after which a
+  /// remaining vertex can be removed; the flips are done (with their walks) and the vertex
+  /// removed (`retriangulate_somewhere()`). The flip graph of a surface's triangulations is what
+  /// is searched; the search keeps the surface simplicial and its genus. Returns the flips done,
+  /// 0 if none was found.
+  std::size_t flip_search_and_remove(int max_depth, std::size_t budget, bool& unchecked) {
+    for(int depth = 1; depth <= max_depth; ++depth) {
+      std::vector<std::pair<int, int>> sequence;
+      if(!search_flips(depth, sequence, budget)) {
+        if(budget == 0) return 0;
+        continue;
+      }
+      for(const auto& [a, b] : sequence)
+        if(!try_flip(a, b, false)) throw Error("internal error: layout generation could not replay a flip");
+      if(!retriangulate_somewhere(false, unchecked)) throw Error("internal error: layout generation found no removal after its flips");
+      return sequence.size();
+    }
+    return 0;
   }
 
   /// One flip at the first remaining non-landmark vertex (by index) that admits one: a flip
@@ -541,6 +655,138 @@ private:
         return true;
       }
     return false;
+  }
+
+  /// The link of u as a cycle, in the orientation of the faces around u: for every face
+  /// (u, a, b) the cycle goes a -> b. Empty if the faces around u do not form one simple cycle.
+  std::vector<int> link_cycle(int u) const {
+    std::unordered_map<int, int> after;
+    for(int f : vertex_faces_[u]) {
+      const std::array<int, 3>& t = face_[f];
+      const int i = t[0] == u ? 0 : (t[1] == u ? 1 : 2);
+      if(!after.emplace(t[(i + 1) % 3], t[(i + 2) % 3]).second) return {};
+    }
+    std::vector<int> cycle;
+    int start = std::numeric_limits<int>::max();
+    for(const auto& [a, b] : after) start = std::min(start, a);
+    for(int x = start; cycle.size() <= after.size();) {
+      cycle.push_back(x);
+      const auto it = after.find(x);
+      if(it == after.end()) return {};
+      x = it->second;
+      if(x == start) break;
+    }
+    if(cycle.size() != after.size()) return {};
+    return cycle;
+  }
+
+  /// A triangulation of the link polygon of u, for removing u: no diagonal may already be an
+  /// edge of the surface (that would make two edges between the same vertices). Chosen by
+  /// interval dynamic programming, lexicographically minimizing (triangles whose normal
+  /// disagrees with that of an old triangle of the sector it spans, exact test; total diagonal
+  /// length). Returns the triangles (oriented like the old faces) and the count of disagreeing
+  /// triangles, or an empty vector if every triangulation needs an existing edge.
+  std::vector<std::array<int, 3>> link_triangulation(int u, const std::vector<int>& L, int& bad, bool geometry = true) const {
+    const int d = static_cast<int>(L.size());
+    const double inf = std::numeric_limits<double>::infinity();
+    // best[i][j]: (bad, length) of the sub-polygon L[i..j], i < j, closed by the chord i - j.
+    std::vector<std::vector<std::pair<int, double>>> best(
+        d, std::vector<std::pair<int, double>>(d, {std::numeric_limits<int>::max(), inf}));
+    std::vector<std::vector<int>> split(d, std::vector<int>(d, -1));
+    auto chord_ok = [&](int i, int j) { return j == i + 1 || (i == 0 && j == d - 1) || !adjacent(L[i], L[j]); };
+    auto chord_length = [&](int i, int j) {
+      return (j == i + 1 || (i == 0 && j == d - 1)) ? 0.0 : distance(m_.points[L[i]], m_.points[L[j]]);
+    };
+    for(int i = 0; i + 1 < d; ++i) best[i][i + 1] = {0, 0.0};
+    for(int span = 2; span < d; ++span)
+      for(int i = 0; i + span < d; ++i) {
+        const int j = i + span;
+        if(!chord_ok(i, j)) continue;
+        for(int k = i + 1; k < j; ++k) {
+          if(best[i][k].second == inf || best[k][j].second == inf) continue;
+          // The new triangle (L[i], L[k], L[j]) replaces the old triangles (u, L[m], L[m+1]) of
+          // the sector i <= m < j: its normal must agree with theirs.
+          int b = best[i][k].first + best[k][j].first;
+          const Vec &x = m_.points[L[i]], &y = m_.points[L[k]], &z = m_.points[L[j]];
+          bool agrees = !geometry || normals_agree(x, y, z, x, y, z);
+          for(int q = i; geometry && agrees && q < j; ++q) agrees = normals_agree(x, y, z, m_.points[u], m_.points[L[q]], m_.points[L[q + 1]]);
+          b += agrees ? 0 : 1;
+          const std::pair<int, double> c{b, best[i][k].second + best[k][j].second + chord_length(i, j)};
+          if(c < best[i][j]) {
+            best[i][j] = c;
+            split[i][j] = k;
+          }
+        }
+      }
+    std::vector<std::array<int, 3>> out;
+    if(best[0][d - 1].second == inf) return out;
+    bad = best[0][d - 1].first;
+    std::vector<std::pair<int, int>> todo{{0, d - 1}};
+    while(!todo.empty()) {
+      const auto [i, j] = todo.back();
+      todo.pop_back();
+      if(j == i + 1) continue;
+      const int k = split[i][j];
+      out.push_back({L[i], L[k], L[j]});
+      todo.push_back({i, k});
+      todo.push_back({k, j});
+    }
+    return out;
+  }
+
+  /// Removes the first remaining non-landmark vertex (by index) whose link polygon has a
+  /// triangulation without existing edges (`link_triangulation()`), with every new triangle
+  /// passing the normal test if `strict`; otherwise the one with the fewest failing triangles
+  /// (`unchecked` is then set). Every new edge x - y replaces the walk x - u - y (homotopic in the
+  /// star of u), so the classes of the layout edges are kept.
+  bool retriangulate_somewhere(bool strict, bool& unchecked) {
+    int best_u = -1, best_bad = std::numeric_limits<int>::max();
+    std::vector<std::array<int, 3>> best_tris;
+    for(int u = 0; u < m_.num_vertices(); ++u) {
+      if(!alive_[u] || is_landmark_[u]) continue;
+      const std::vector<int> L = link_cycle(u);
+      if(L.size() < 3 || L.size() != vertex_faces_[u].size()) continue;
+      int bad = 0;
+      std::vector<std::array<int, 3>> tris = link_triangulation(u, L, bad);
+      if(tris.empty() || (strict && bad > 0) || bad >= best_bad) continue;
+      best_u = u;
+      best_bad = bad;
+      best_tris = std::move(tris);
+      if(bad == 0) break;
+    }
+    if(best_u < 0) return false;
+    unchecked = best_bad > 0;
+    remove_with_triangles(best_u, best_tris);
+    return true;
+  }
+
+  /// Removes u and fills its link polygon with `tris` (new faces), updating the walks.
+  void remove_with_triangles(int u, const std::vector<std::array<int, 3>>& tris) {
+    const std::vector<int> before = neighbors(u);
+    for(const auto& t : tris)
+      for(int k = 0; k < 3; ++k) {
+        const int x = t[k], y = t[(k + 1) % 3];
+        if(x < y && !adjacent(x, y)) set_walk(x, y, join(walk(x, u), walk(u, y)));
+      }
+    for(int w : before) walk_.erase(key(w, u));
+    for(int f : std::vector<int>(vertex_faces_[u])) {
+      face_alive_[f] = 0;
+      for(int w : face_[f])
+        if(w != u) remove_incidence(w, f);
+    }
+    vertex_faces_[u].clear();
+    alive_[u] = 0;
+    --alive_count_;
+    for(const auto& t : tris) {
+      const int f = static_cast<int>(face_.size());
+      face_.push_back(t);
+      face_alive_.push_back(1);
+      for(int w : t) vertex_faces_[w].push_back(f);
+    }
+    // The link vertices have new neighbors: new candidates.
+    for(int w : before)
+      if(!is_landmark_[w])
+        for(int x : neighbors(w)) queue_.push(candidate(w, x));
   }
 
   void remove_incidence(int v, int f) {
@@ -733,9 +979,11 @@ std::vector<std::size_t> farthest_point_landmarks(const TriangleMesh& mesh, std:
 /// product of its normals before and after). Candidates are ordered by `collapse_priority`
 /// with the vertex indices as the final tie-break; rejected candidates are retried after
 /// other collapses. Near the end, a remaining vertex can be blocked by separating triangles
-/// (link condition) on every edge; then one edge at it is flipped (if the flip keeps the
-/// surface simplicial and passes the same exact normal test), which lowers its degree, and
-/// the collapses are retried. The result is checked independently: a closed, connected, manifold,
+/// (link condition) on every edge; then a remaining vertex is removed and its link polygon
+/// triangulated anew without edges the surface already has (vertex removal, of which a
+/// collapse is the special case of a fan; exact normal test), or, if no vertex admits that,
+/// one edge at a remaining vertex is flipped (keeping the surface simplicial, same exact
+/// normal test), which lowers its degree, and the collapses are retried. The result is checked independently: a closed, connected, manifold,
 /// simplicial triangle surface of genus g with one vertex per landmark. Every layout edge keeps
 /// the walk of input edges it replaces (`Generated_layout::edge_walks`), which prescribes its
 /// class when the layout is embedded back on a surface of positive genus.

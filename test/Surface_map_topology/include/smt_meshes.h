@@ -65,6 +65,10 @@ void build_mesh(const CGAL::Surface_map_topology::IO::Polygon_soup& soup, Mesh& 
   std::vector<Point_3> points;
   for(const auto& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.polygons, mesh);
+  // CGAL 5.5's point map for OpenMesh rounds to float on put(): write the exact coordinates
+  // again (else equal edge lengths of generated grids differ on OpenMesh and break ties).
+  std::size_t i = 0;
+  for(auto v : vertices(mesh)) CGAL::Surface_map_topology::IO::internal::rewrite_point_exactly(mesh, v, soup.points[i++], 0);
 }
 
 } // namespace smt_test
