@@ -1,7 +1,8 @@
 // transfer_layout: embeds a layout given on a surface A into a surface B so that every layout
 // edge lies, relative to its endpoints, in the homology class that a vertex-to-point map
 // A -> B prescribes (thesis 5.5.5, Fig. 5.17), instead of along plain shortest paths, which
-// miss twists of the map. The layout is first embedded on A by shortest paths; both embeddings
+// miss twists of the map. The layout is first embedded on A by branch-and-bound or a greedy
+// method (--method; by default the first of them whose embedding is cellular); both embeddings
 // are checked to be cellular (every layout face a disk, thesis 4.6.1).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "smt_tool.h"
@@ -19,6 +20,7 @@
 #include <CGAL/Surface_map_topology/topology.h>
 #include <CGAL/Surface_map_topology/transfer_layout.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -31,11 +33,12 @@ namespace {
 const char* const usage =
     "usage: transfer_layout --source A --target B --vtpm F --layout L --landmarks FA [options]\n"
     "\n"
-    "Embeds the layout L (a polygon mesh of the genus of A and B) on A by shortest paths, with\n"
-    "layout vertex i at vertex FA[i] of A, then on B so that every layout edge has, relative to\n"
-    "its endpoints, the homology class of the image of its path on A under the map F (summed\n"
-    "integer cocycles of B); each path is a constrained shortest path in the covering graph\n"
-    "V x Z^2g. Both embeddings must cut their surface into disks (one per layout face).\n"
+    "Embeds the layout L (a polygon mesh of the genus of A and B) on A as non-crossing shortest\n"
+    "paths (--method), with layout vertex i at vertex FA[i] of A, then on B so that every layout\n"
+    "edge has, relative to its endpoints, the homology class of the image of its path on A\n"
+    "under the map F (summed integer cocycles of B); each path is a constrained shortest path in\n"
+    "the covering graph V x Z^2g. Both embeddings must cut their surface into disks (one per\n"
+    "layout face).\n"
     "  --source A        source surface (OFF, OBJ, PLY, STL; closed triangle mesh)\n"
     "  --target B        target surface\n"
     "  --vtpm F          vertex-to-point map from A to B (.vtpm)\n"
@@ -47,6 +50,14 @@ const char* const usage =
     "                    OBJ polylines) into DIR (created if missing)\n"
     "  --svg F           SVG snapshot of B with the transferred paths (red: in another class than\n"
     "                    the plain shortest path) and the landmarks\n"
+    "  --method M        how the layout is embedded on A: auto (default: branch-and-bound, then\n"
+    "                    greedy, kraevoy, schreiner, praun; the first embedding that is valid\n"
+    "                    with every face a disk is used) | bnb | greedy | kraevoy | schreiner |\n"
+    "                    praun (that method only)\n"
+    "  --time-limit S    seconds for the embedding on A (branch-and-bound, and each greedy\n"
+    "                    method; default 20)\n"
+    "  --bnb-states N    stop branch-and-bound after N expanded states (0: no limit, default;\n"
+    "                    a limit makes the result independent of the machine's speed)\n"
     "  --max-states N    largest number of cover states of one path search (default 4000000)\n"
     "  --no-compare      do not embed the layout on B by plain shortest paths for comparison\n"
     "  --json            print one JSON object\n"
@@ -67,10 +78,23 @@ std::string offsets_json(const std::vector<SMT::Integer_vector>& offsets) {
 
 int run(int argc, char** argv) {
   const smt_tool::Arguments args(argc, argv, {"--json", "--quiet", "--help", "-h", "--no-compare"},
-                                 {"--source", "--target", "--vtpm", "--layout", "--landmarks", "--output", "--svg", "--max-states"});
+                                 {"--source", "--target", "--vtpm", "--layout", "--landmarks", "--output", "--svg", "--max-states",
+                                  "--method", "--time-limit", "--bnb-states"});
   if(smt_tool::help_or_check_required(args, usage, {"--source", "--target", "--vtpm", "--layout", "--landmarks"})) return smt_tool::success;
   const long max_states = args.integer("--max-states", 4000000);
   if(max_states < 1) throw smt_tool::Usage_error("--max-states must be positive");
+  const std::string method_name = args.value("--method", "auto");
+  const std::vector<std::pair<std::string, SMT::Cellular_embedding_method>> methods = {
+      {"auto", SMT::Cellular_embedding_method::automatic},   {"bnb", SMT::Cellular_embedding_method::branch_and_bound},
+      {"greedy", SMT::Cellular_embedding_method::shortest_first}, {"kraevoy", SMT::Cellular_embedding_method::kraevoy},
+      {"schreiner", SMT::Cellular_embedding_method::schreiner}, {"praun", SMT::Cellular_embedding_method::praun}};
+  const auto method = std::find_if(methods.begin(), methods.end(), [&](const auto& m) { return m.first == method_name; });
+  if(method == methods.end())
+    throw smt_tool::Usage_error("unknown --method '" + method_name + "' (expected auto, bnb, greedy, kraevoy, schreiner or praun)");
+  const double time_limit = args.number("--time-limit", 20.0);
+  if(!(time_limit > 0)) throw smt_tool::Usage_error("--time-limit must be a positive number of seconds");
+  const long bnb_states = args.integer("--bnb-states", 0);
+  if(bnb_states < 0) throw smt_tool::Usage_error("--bnb-states must be non-negative");
   const bool quiet = args.flag("--quiet") || args.flag("--json");
   const auto t0 = std::chrono::steady_clock::now();
 
@@ -86,20 +110,22 @@ int run(int argc, char** argv) {
   const std::vector<int> ids = SMT::IO::read_landmarks(args.value("--landmarks"), a);
   const std::vector<std::size_t> landmarks(ids.begin(), ids.end());
 
-  // Embedding on A by plain shortest paths; it must be cellular (thesis 4.6.1).
+  // Embedding on A by the chosen method(s); it must be valid and cellular (thesis 4.6.1).
   const SMT::Layout_embedding start_a = SMT::make_layout_embedding(a, layout, landmarks);
-  const SMT::Greedy_result on_a = SMT::greedy_embedding(start_a, SMT::Greedy_method::shortest_first);
+  SMT::Branch_and_bound_settings bnb;
+  bnb.time_limit = time_limit;
+  bnb.max_states = static_cast<std::size_t>(bnb_states);
+  bnb.progress = !quiet;
+  const SMT::Cellular_embedding_result on_a = SMT::cellular_layout_embedding(start_a, method->second, bnb);
+  if(!quiet)
+    for(const std::string& line : on_a.attempts) std::cerr << "transfer_layout: on the source, " << line << std::endl;
   if(!on_a.success) {
-    std::cerr << "transfer_layout: no embedding of the layout on the source: " << on_a.status << std::endl;
+    std::cerr << "transfer_layout: no cellular embedding of the layout on the source (thesis 4.6.1) by --method "
+              << method_name << ":";
+    for(const std::string& line : on_a.attempts) std::cerr << " [" << line << "]";
+    std::cerr << "; choose other landmarks, a finer layout or another method" << std::endl;
     return smt_tool::no_solution;
   }
-  for(const auto& f : SMT::layout_face_topology(on_a.embedding))
-    if(!f.disk) {
-      std::cerr << "transfer_layout: the shortest-path embedding on the source is not cellular: layout face " << f.face
-                << " has Euler characteristic " << f.euler_characteristic << " and " << f.boundary_loops
-                << " boundary loops (thesis 4.6.1); choose other landmarks or a finer layout" << std::endl;
-      return smt_tool::no_solution;
-    }
   const SMT::Homology_basis<Mesh> basis_a(a), basis_b(b);
   const std::vector<int> lm_b = SMT::transferred_landmarks(on_a.embedding, F);
   const SMT::Layout_embedding start_b = SMT::make_layout_embedding(b, layout, std::vector<std::size_t>(lm_b.begin(), lm_b.end()));
@@ -175,6 +201,7 @@ int run(int argc, char** argv) {
         .add("status", R.status)
         .add("valid", R.validation.valid)
         .add("disk_faces", disks)
+        .add("source_method", on_a.method)
         .add("source_length", on_a.cost)
         .add("length", R.length)
         .add("compared", options.compare_with_shortest_paths)
@@ -192,7 +219,8 @@ int run(int argc, char** argv) {
   } else if(!args.flag("--quiet")) {
     std::cout << "layout of " << R.embedding.number_of_layout_vertices() << " vertices, " << R.embedding.number_of_layout_edges()
               << " edges, " << R.embedding.number_of_layout_faces() << " faces transferred to " << args.value("--target")
-              << " (genus " << basis_b.genus() << "): valid, " << disks << " disk faces, length " << R.length << "\n";
+              << " (genus " << basis_b.genus() << "): valid, " << disks << " disk faces, length " << R.length
+              << " (on the source: " << on_a.method << ", length " << on_a.cost << ")\n";
     if(options.compare_with_shortest_paths)
       std::cout << "plain shortest paths on the target: length " << R.shortest_path_length << ", "
                 << R.edges_in_other_class << " edges in another class than the map prescribes\n";

@@ -21,6 +21,7 @@
 #define CGAL_SURFACE_MAP_TOPOLOGY_TRANSFER_LAYOUT_H
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
+#include <CGAL/Surface_map_topology/branch_and_bound.h>
 #include <CGAL/Surface_map_topology/cohomology_basis.h>
 #include <CGAL/Surface_map_topology/exceptions.h>
 #include <CGAL/Surface_map_topology/generate_layout.h>
@@ -607,6 +608,100 @@ inline bool is_cellular_embedding(const Layout_embedding& M) {
   for(const auto& t : layout_face_topology(M))
     if(!t.disk) return false;
   return true;
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Method of `cellular_layout_embedding()`.
+enum class Cellular_embedding_method {
+  /// Branch-and-bound first, then the greedy methods (shortest first, Kraevoy, Schreiner,
+  /// Praun): the first complete, valid embedding whose faces are all disks is kept.
+  automatic,
+  branch_and_bound, ///< `branch_and_bound_embedding()` only (thesis 4.4)
+  shortest_first,   ///< `Greedy_method::shortest_first` only
+  praun,            ///< `Greedy_method::praun` only
+  kraevoy,          ///< `Greedy_method::kraevoy` only
+  schreiner         ///< `Greedy_method::schreiner` only
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Result of `cellular_layout_embedding()`.
+struct Cellular_embedding_result {
+  /// Whether `embedding` is complete, valid (`validate_embedding()`) and every face a disk.
+  bool success = false;
+  /// The method that produced `embedding`: "bnb", "greedy", "praun", "kraevoy" or "schreiner"
+  /// (empty if none succeeded).
+  std::string method;
+  /// One line per method tried, in order: its name and its outcome ("ok", or why it was refused).
+  std::vector<std::string> attempts;
+  /// The embedding (the last method's partial or non-cellular result when `success` is false).
+  Layout_embedding embedding;
+  /// Total Euclidean length of `embedding`.
+  double cost = 0;
+};
+
+namespace internal {
+
+/// Why a complete embedding is refused as the cellular source of a transfer: empty if it is
+/// valid with all faces disks (thesis 4.6.1).
+inline std::string cellularity_problem(const Layout_embedding& M) {
+  if(!M.is_complete()) return "incomplete";
+  const Embedding_validation v = validate_embedding(M);
+  if(!v.valid) return "invalid: " + (v.errors.empty() ? std::string() : v.errors.front());
+  for(const auto& f : layout_face_topology(M))
+    if(!f.disk)
+      return "layout face " + std::to_string(f.face) + " is not a disk (Euler characteristic " +
+             std::to_string(f.euler_characteristic) + ", " + std::to_string(f.boundary_loops) + " boundary loops)";
+  return std::string();
+}
+
+} // namespace internal
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// A cellular embedding of a layout (every face a disk, thesis 4.6.1) by the embedding methods
+/// of chapter 4: branch-and-bound (4.4) and the greedy baselines. On a surface of positive genus
+/// a shortest-path embedding need not be cellular, and the methods differ in which paths they
+/// take; `Cellular_embedding_method::automatic` tries branch-and-bound first (the shortest
+/// embedding it finds within `settings`, which includes the greedy methods' results) and then
+/// each greedy method, and keeps the first that is complete, valid and cellular.
+/// \param start the embedding to complete (all landmarks, no paths yet)
+/// \param method which method(s) to try
+/// \param settings the branch-and-bound settings (time, state and memory limits, threads); a
+///   `max_states` limit makes the result independent of the machine
+/// \return the embedding, the method that made it and the outcome of every method tried
+/// Complexity: that of the methods tried (branch-and-bound bounded by `settings`).
+inline Cellular_embedding_result cellular_layout_embedding(const Layout_embedding& start,
+                                                           Cellular_embedding_method method = Cellular_embedding_method::automatic,
+                                                           const Branch_and_bound_settings& settings = Branch_and_bound_settings()) {
+  Cellular_embedding_result R;
+  R.embedding = start;
+  auto accept = [&R](const std::string& name, bool found, const std::string& status, const Layout_embedding& M) {
+    const std::string problem = found ? internal::cellularity_problem(M) : "no embedding (" + status + ")";
+    R.attempts.push_back(name + ": " + (problem.empty() ? std::string("ok") : problem));
+    R.embedding = M;
+    R.cost = M.cost();
+    if(!problem.empty()) return false;
+    R.success = true;
+    R.method = name;
+    return true;
+  };
+  using C = Cellular_embedding_method;
+  if(method == C::automatic || method == C::branch_and_bound) {
+    const Branch_and_bound_result b = branch_and_bound_embedding(start, settings);
+    if(accept("bnb", b.found, b.status + (b.message.empty() ? "" : ": " + b.message), b.embedding)) return R;
+    if(method == C::branch_and_bound) return R;
+  }
+  const std::vector<std::pair<C, Greedy_method>> greedy = {{C::shortest_first, Greedy_method::shortest_first},
+                                                           {C::kraevoy, Greedy_method::kraevoy},
+                                                           {C::schreiner, Greedy_method::schreiner},
+                                                           {C::praun, Greedy_method::praun}};
+  for(const auto& [c, g] : greedy) {
+    if(method != C::automatic && method != c) continue;
+    Greedy_settings gs;
+    gs.time_limit = settings.time_limit;
+    const Greedy_result r = greedy_embedding(start, g, gs);
+    if(accept(greedy_method_name(g), r.success, r.status, r.embedding)) return R;
+  }
+  return R;
 }
 
 /// \ingroup PkgSurfaceMapTopologyRef
