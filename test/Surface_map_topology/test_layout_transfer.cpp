@@ -6,8 +6,10 @@
 // homology map, and the results are identical on Surface_mesh, Polyhedron_3 and OpenMesh.
 // On the double torus (genus 2, reference data) a layout generated on A (generate_layout.h) and
 // embedded there in its decimation classes is transferred to B through the reference map with
-// a full twist: all paths in their prescribed classes, valid, all faces disks, cycles agreeing
-// with the inferred M, while plain shortest paths put edges into other classes.
+// a full twist and through the identity composed with the Dehn twist along B's basis loops 0
+// and 1: all paths in their prescribed classes, valid, all faces disks, cycles agreeing
+// with the inferred M, while plain shortest paths miss every twist. The embedding on A by the
+// chapter-4 methods (`cellular_layout_embedding()`, what the tool uses) is tested on a torus.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "smt_meshes.h"
 #include "smt_test.h"
@@ -290,9 +292,11 @@ void double_torus_scenario() {
     offsets_a[e] = ca.offset_of_vertices(on_a.embedding.mesh(), on_a.embedding.path(e));
   const SMT::Vertex_to_point_map F_id = SMT::IO::read_vertex_to_point_map(pid, a, b);
   SMT::Integer_matrix M_id;
-  int dehn_other = 0, dehn_plain_disagree = 0;
+  int dehn_plain_disagree = 0;
   // 0: identity map, 1: the reference map with a full twist, 2 + k: the identity composed with
   // the Dehn twist along basis loop k = 0, 1 of B (homology map T_k M_id, mapping_class.h).
+  // Loops 2 and 3 are left out: on a 3-ring ribbon the inferred map of the loop-2 twist is not
+  // T_2 M_id, and its transfer reaches the state limit (4.15M states) after 26 of 78 edges.
   for(int which = 0; which < 4; ++which) {
     const bool twisted = which == 1;
     const std::string name = which == 0 ? "double torus identity" : twisted ? "double torus full twist"
@@ -330,13 +334,58 @@ void double_torus_scenario() {
     } else {
       const SMT::Integer_matrix T = SMT::dehn_twist_matrix_along_basis_loop(SMT::intersection_form(basis_b), which - 2);
       SMT_CHECK(inferred.homology_matrix == SMT::compose_homology_maps(T, M_id));
-      dehn_other += R.edges_in_other_class > 0;
+      // Every Dehn twist is missed by plain shortest paths (Fig. 5.17 d): some edge lies in
+      // another class rel its ends, or the plain embedding does not even complete.
+      SMT_CHECK(R.edges_in_other_class > 0 || !R.shortest_path_embedding_complete);
       dehn_plain_disagree += c.plain_agree < c.plain_cycles;
     }
   }
-  // The Dehn twists are missed by plain shortest paths, also in homology.
-  SMT_CHECK(dehn_other > 0);
+  // ... and at least one of them also in homology (a fundamental cycle in another class).
   SMT_CHECK(dehn_plain_disagree > 0);
+}
+
+/// The embedding on A by the methods of chapter 4 (`cellular_layout_embedding()`, what the tool
+/// uses): branch-and-bound first by default, each greedy method alone, branch-and-bound alone.
+void source_methods() {
+  const Torus_shape sa{24, 12, 2.0, 0.7, 0.0}, sl{4, 3, 2.0, 0.7, 0.0};
+  Surface_mesh a, layout;
+  smt_test::build_mesh(torus(sa), a);
+  smt_test::build_mesh(torus(sl), layout);
+  std::vector<std::size_t> landmarks;
+  for(int i = 0; i < sl.n; ++i)
+    for(int j = 0; j < sl.m; ++j) landmarks.push_back(static_cast<std::size_t>((6 * i) * sa.m + 4 * j));
+  const SMT::Layout_embedding start = SMT::make_layout_embedding(a, layout, landmarks);
+  SMT::Branch_and_bound_settings bs;
+  bs.max_states = 200; // reproducible across machines
+  bs.time_limit = 60;
+  const SMT::Cellular_embedding_result best = SMT::cellular_layout_embedding(start, SMT::Cellular_embedding_method::automatic, bs);
+  for(const auto& line : best.attempts) std::cout << "source methods, automatic: " << line << std::endl;
+  SMT_CHECK(best.success);
+  SMT_CHECK_EQ(best.method, std::string("bnb"));
+  SMT_CHECK_EQ(best.attempts.size(), std::size_t(1));
+  SMT_CHECK(SMT::is_cellular_embedding(best.embedding) && SMT::validate_embedding(best.embedding).valid);
+  SMT_CHECK_EQ(best.cost, best.embedding.cost());
+  const std::vector<std::pair<SMT::Cellular_embedding_method, std::string>> greedy = {
+      {SMT::Cellular_embedding_method::shortest_first, "greedy"},
+      {SMT::Cellular_embedding_method::kraevoy, "kraevoy"},
+      {SMT::Cellular_embedding_method::schreiner, "schreiner"},
+      {SMT::Cellular_embedding_method::praun, "praun"}};
+  for(const auto& [m, name] : greedy) {
+    const SMT::Cellular_embedding_result r = SMT::cellular_layout_embedding(start, m, bs);
+    std::cout << "source methods, " << name << " alone: " << r.attempts.front() << ", length " << r.cost << std::endl;
+    SMT_CHECK_EQ(r.attempts.size(), std::size_t(1));
+    SMT_CHECK_EQ(r.attempts.front().rfind(name + ": ", 0), std::size_t(0));
+    if(r.success) {
+      SMT_CHECK_EQ(r.method, name);
+      SMT_CHECK(SMT::is_cellular_embedding(r.embedding));
+      SMT_CHECK_LE(best.cost, r.cost * (1 + 1e-12)); // bnb starts from the greedy results
+    }
+  }
+  // Branch-and-bound alone gives the same embedding as the automatic method's first attempt.
+  const SMT::Cellular_embedding_result only_bnb = SMT::cellular_layout_embedding(start, SMT::Cellular_embedding_method::branch_and_bound, bs);
+  SMT_CHECK(only_bnb.success);
+  SMT_CHECK_EQ(only_bnb.method, std::string("bnb"));
+  SMT_CHECK_EQ(only_bnb.cost, best.cost);
 }
 
 void bad_inputs() {
@@ -439,6 +488,7 @@ int main(int argc, char** argv) {
 #else
   smt_test::skip("OpenMesh not available");
 #endif
+  source_methods();
   double_torus_scenario();
   bad_inputs();
   return smt_test::summary();

@@ -210,6 +210,7 @@ smt_tool_case(dtm_vtpm_nan           dehn_twist_map 1 "nan.vtpm:6: barycentric w
 smt_tool_case(dtm_vtpm_target_mismatch dehn_twist_map 1 "torus_6x4.vtpm:2: header says 24 target vertices, the target mesh has 6"               ${DGONE} --source ${TORUS} --target ${OCTA} --vtpm ${TORUS_MAP} --loop 0 ${DOUT})
 smt_tool_case(dtm_svg_unwritable_after_vtpm dehn_twist_map 1 "(does the folder exist and is it writable?)" @WORK@/g.vtpm ${DT} --loop 0 --output-vtpm @WORK@/g.vtpm --svg @WORK@/blocker/x.svg --quiet)
 smt_tool_case(dtm_ok                 dehn_twist_map 0 ""                                                                                        "+@WORK@/g.vtpm|+${SVG}" ${DT} --loop 0 ${DOUT} --quiet)
+smt_tool_case(dtm_ok_json            dehn_twist_map 0 "stdout:\"genus\":1,\"curve\":\"basis loop 1\",\"loop\":1,\"direction\":-1"               "+@WORK@/g.vtpm" ${DT} --loop 1 --inverse --output-vtpm @WORK@/g.vtpm --json)
 
 # --- functional_map_homology ------------------------------------------------------------------
 set(FT --source ${TORUS} --target ${TORUS} --vtpm ${TORUS_MAP})
@@ -357,6 +358,13 @@ smt_tool_case(tl_svg_unwritable      transfer_layout 1 "(does the folder exist a
 smt_tool_case(tl_output_unwritable   transfer_layout 1 "blocker/out: cannot create the output folder"                                          ${SVG} ${TLA} ${TLALL} --svg ${SVG} --output @WORK@/blocker/out --quiet)
 smt_tool_case(tl_state_limit         transfer_layout 2 "state limit: no valid path of layout edge"                                            ${TLGONE} ${TLA} ${TLALL} --max-states 1 ${TLOUT} --quiet)
 smt_tool_case(tl_ok                  transfer_layout 0 "stdout:\"valid\":true,\"disk_faces\":48"                                              "+${SVG}|+@WORK@/out/transferred.json|+@WORK@/out/source.obj" ${TLA} ${TLALL} ${TLOUT} --json)
+# transfer_layout --method (the embedding on A): names, limits, the default (branch-and-bound) and a greedy method
+smt_tool_case(tl_bad_method          transfer_layout 1 "unknown --method 'fast' (expected auto, bnb, greedy, kraevoy, schreiner or praun)"     ${TLGONE} ${TLA} ${TLALL} --method fast ${TLOUT})
+smt_tool_case(tl_bad_time_limit      transfer_layout 1 "--time-limit must be a positive number of seconds"                                     ${TLGONE} ${TLA} ${TLALL} --time-limit 0 ${TLOUT})
+smt_tool_case(tl_bad_bnb_states      transfer_layout 1 "--bnb-states must be non-negative"                                                     ${TLGONE} ${TLA} ${TLALL} --bnb-states -1 ${TLOUT})
+smt_tool_case(tl_ok_auto_is_bnb      transfer_layout 0 "stdout:\"disk_faces\":48,\"source_method\":\"bnb\""                                  "+${SVG}" ${TLA} ${TLALL} --svg ${SVG} --bnb-states 50 --json)
+smt_tool_case(tl_ok_greedy           transfer_layout 0 "stdout:\"disk_faces\":48,\"source_method\":\"greedy\""                               "+${SVG}" ${TLA} ${TLALL} --svg ${SVG} --method greedy --json)
+smt_tool_case(tl_ok_kraevoy_text     transfer_layout 0 "stdout:(on the source: kraevoy, length"                                                 "" ${TLA} ${TLALL} --method kraevoy)
 
 # --- reader robustness (H1, issue 6): PLY, fan triangulation, header sizes, .inp --------------
 # The package's own PLY reader (ASCII and binary; counts checked against the data that follows).
