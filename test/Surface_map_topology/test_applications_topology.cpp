@@ -299,6 +299,15 @@ void test_paths_on_cgal_meshes() {
     check_paths_on_mesh(sm, name + " Surface_mesh", a);
     check_paths_on_mesh(poly, name + " Polyhedron_3", b);
     SMT_CHECK(a == b);
+#ifdef SMT_HAS_OPENMESH
+    if(name == "eight.off") { // and on OpenMesh (one mesh keeps the test short)
+      smt_test::Open_mesh om;
+      SMT_CHECK(load(path, om));
+      std::vector<std::vector<int>> c;
+      check_paths_on_mesh(om, name + " OpenMesh", c);
+      SMT_CHECK(a == c);
+    }
+#endif
   }
 }
 
@@ -518,6 +527,14 @@ void test_dehn_twists_of_maps() {
       SMT_CHECK(load(path, poly));
       const Twist_report b = check_twists(poly, name + " (Polyhedron_3)", loops, true);
       SMT_CHECK(a.matrices == b.matrices);
+#ifdef SMT_HAS_OPENMESH
+      smt_test::Open_mesh om; // and on OpenMesh
+      SMT_CHECK(load(path, om));
+      const Twist_report c = check_twists(om, name + " (OpenMesh)", loops, true);
+      SMT_CHECK(a.matrices == c.matrices);
+#else
+      smt_test::skip("OpenMesh not available");
+#endif
     }
   }
 }
