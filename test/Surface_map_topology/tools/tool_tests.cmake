@@ -210,7 +210,7 @@ smt_tool_case(dtm_vtpm_nan           dehn_twist_map 1 "nan.vtpm:6: barycentric w
 smt_tool_case(dtm_vtpm_target_mismatch dehn_twist_map 1 "torus_6x4.vtpm:2: header says 24 target vertices, the target mesh has 6"               ${DGONE} --source ${TORUS} --target ${OCTA} --vtpm ${TORUS_MAP} --loop 0 ${DOUT})
 smt_tool_case(dtm_svg_unwritable_after_vtpm dehn_twist_map 1 "(does the folder exist and is it writable?)" @WORK@/g.vtpm ${DT} --loop 0 --output-vtpm @WORK@/g.vtpm --svg @WORK@/blocker/x.svg --quiet)
 smt_tool_case(dtm_ok                 dehn_twist_map 0 ""                                                                                        "+@WORK@/g.vtpm|+${SVG}" ${DT} --loop 0 ${DOUT} --quiet)
-smt_tool_case(dtm_ok_json            dehn_twist_map 0 "stdout:\"genus\":1,\"curve\":\"basis loop 1\",\"loop\":1,\"direction\":-1"               "+@WORK@/g.vtpm" ${DT} --loop 1 --inverse --output-vtpm @WORK@/g.vtpm --json)
+smt_tool_case(dtm_ok_json            dehn_twist_map 0 "stdout:\"genus\":1,\"curve\":\"basis loop 0\",\"loop\":0,\"direction\":-1"               "+@WORK@/g.vtpm" ${DT} --loop 0 --inverse --output-vtpm @WORK@/g.vtpm --json)
 
 # --- functional_map_homology ------------------------------------------------------------------
 set(FT --source ${TORUS} --target ${TORUS} --vtpm ${TORUS_MAP})
