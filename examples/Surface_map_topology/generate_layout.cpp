@@ -170,6 +170,9 @@ int run(int argc, char** argv) {
         .add("flips", layout.flips)
         .add("unchecked_flips", layout.unchecked_flips)
         .add("unchecked_collapses", layout.unchecked_collapses)
+        .add("retriangulations", layout.retriangulations)
+        .add("unchecked_retriangulations", layout.unchecked_retriangulations)
+        .add("searched_flips", layout.searched_flips)
         .add_array("landmarks", layout.landmarks)
         .add("time_s", seconds);
     if(!walked.empty()) json.add_array("walked_landmarks", walked);
