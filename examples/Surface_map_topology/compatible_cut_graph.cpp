@@ -37,7 +37,9 @@ const char* const usage =
     "  --time-limit S   seconds for each homology inference (default 60)\n"
     "  --max-states N   cover states per loop search (default 1000000)\n"
     "  --weights W      disk parametrization: uniform, mean_value (default) or cotangent\n"
-    "  --no-check       do not infer the homology map of G again (by default it must equal M)\n"
+    "  --output-inverse-vtpm H  also write the inverse homeomorphism B -> A to H\n"
+    "  --no-check       do not infer the homology maps of G (and H) again (by default they must\n"
+    "                   equal M and M^-1)\n"
     "  --svg F          SVG snapshot of A with its loops\n"
     "  --svg-target F   SVG snapshot of B with its loops\n"
     "  --json           print one JSON object\n"
@@ -45,7 +47,7 @@ const char* const usage =
     "  --help           this text\n"
     "\n"
     "Exit codes: 0 success, 1 usage or input error, 2 no loop system within the limits, a\n"
-    "parametrization that is not injective, or a map G whose homology map is not M.";
+    "parametrization that is not injective, or a map G (H) whose homology map is not M (M^-1).";
 
 SMT::Parametrization_weights parse_weights(const std::string& w) {
   if(w == "uniform") return SMT::Parametrization_weights::uniform;
@@ -69,7 +71,7 @@ void write_svg(const std::string& path, const Mesh& mesh, const SMT::Cut_loop_sy
 int run(int argc, char** argv) {
   const smt_tool::Arguments args(argc, argv, {"--json", "--quiet", "--help", "-h", "--no-check"},
                                  {"--source", "--target", "--vtpm", "--output-vtpm", "--time-limit", "--max-states",
-                                  "--weights", "--svg", "--svg-target"});
+                                  "--weights", "--svg", "--svg-target", "--output-inverse-vtpm"});
   if(args.flag("--help") || args.flag("-h")) {
     std::cout << usage << std::endl;
     return smt_tool::success;
@@ -104,8 +106,11 @@ int run(int argc, char** argv) {
     return smt_tool::no_solution;
   }
   const SMT::Vertex_to_point_map G(a, b, r.forward);
-  bool check_equal = true;
-  SMT::Integer_matrix check;
+  const bool inverse = args.has("--output-inverse-vtpm");
+  const SMT::Vertex_to_point_map H(b, a, r.inverse);
+  bool check_equal = true, check_inverse_equal = true;
+  SMT::Integer_matrix check, check_inverse;
+  const auto t_check = std::chrono::steady_clock::now();
   if(!args.flag("--no-check")) {
     check = SMT::infer_homology_map(a, b, G, SMT::parameters::time_limit(time_limit)).homology_matrix;
     check_equal = check == r.homology_matrix;
@@ -114,10 +119,25 @@ int run(int argc, char** argv) {
                 << ", not M = " << SMT::to_json(r.homology_matrix) << std::endl;
       return smt_tool::no_solution;
     }
+    if(inverse) {
+      const SMT::Integer_matrix expected = SMT::exact_inverse_unimodular(r.homology_matrix);
+      check_inverse = SMT::infer_homology_map(b, a, H, SMT::parameters::time_limit(time_limit)).homology_matrix;
+      check_inverse_equal = check_inverse == expected;
+      if(!check_inverse_equal) {
+        std::cerr << "compatible_cut_graph: the homology map of the constructed inverse is " << SMT::to_json(check_inverse)
+                  << ", not M^-1 = " << SMT::to_json(expected) << std::endl;
+        return smt_tool::no_solution;
+      }
+    }
   }
+  const double check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_check).count();
   smt_tool::Output_files outputs;
   outputs.add(args.value("--output-vtpm"));
   SMT::IO::write_vertex_to_point_map(args.value("--output-vtpm"), G);
+  if(inverse) {
+    outputs.add(args.value("--output-inverse-vtpm"));
+    SMT::IO::write_vertex_to_point_map(args.value("--output-inverse-vtpm"), H);
+  }
   if(args.has("--svg")) {
     outputs.add(args.value("--svg"));
     write_svg(args.value("--svg"), a, r.on_a, "A: loops in classes e_i");
@@ -136,6 +156,7 @@ int run(int argc, char** argv) {
         .add("target", args.value("--target"))
         .add("vtpm", args.value("--vtpm"))
         .add("output_vtpm", args.value("--output-vtpm"))
+        .raw("output_inverse_vtpm", inverse ? "\"" + smt_tool::json_escape(args.value("--output-inverse-vtpm")) + "\"" : std::string("null"))
         .add("genus", r.genus)
         .raw("homology_matrix", SMT::to_json(r.homology_matrix))
         .add_array("rotation", r.rotation)
@@ -145,10 +166,16 @@ int run(int argc, char** argv) {
         .add_array("loop_lengths_b", lengths_b)
         .add("states_a", r.on_a.states)
         .add("states_b", r.on_b.states)
+        .add("inference_s", r.inference_seconds)
+        .add("search_s", r.search_seconds)
+        .add("overlay_s", r.overlay_seconds)
+        .add("check_s", check_seconds)
         .add("simplicity_retries", r.on_a.simplicity_retries + r.on_b.simplicity_retries)
         .add("intersections_match", r.intersections_match)
         .add("root_splits_a", r.root_splits_a)
         .add("root_splits_b", r.root_splits_b)
+        .add("wall_splits_a", r.wall_splits_a)
+        .add("wall_splits_b", r.wall_splits_b)
         .add("chord_splits_a", r.chord_splits_a)
         .add("chord_splits_b", r.chord_splits_b)
         .add("disk_triangles_a", r.disk_triangles_a)
@@ -156,9 +183,12 @@ int run(int argc, char** argv) {
         .add("inverted_faces", r.inverted_faces)
         .add("degenerate_faces", r.degenerate_faces)
         .add("outside_locations", r.outside_locations)
+        .add("inverse_outside_locations", r.inverse_outside_locations)
         .add("checked", !args.flag("--no-check"))
         .raw("check_homology_matrix", args.flag("--no-check") ? std::string("null") : SMT::to_json(check))
         .add("check_equal", check_equal)
+        .raw("check_inverse_homology_matrix", args.flag("--no-check") || !inverse ? std::string("null") : SMT::to_json(check_inverse))
+        .add("check_inverse_equal", check_inverse_equal)
         .add("time_s", seconds);
     std::cout << json.str() << std::endl;
   } else if(!quiet) {
@@ -173,6 +203,8 @@ int run(int argc, char** argv) {
               << r.disk_triangles_a << " and " << r.disk_triangles_b << " triangles, " << r.inverted_faces << " inverted, "
               << r.degenerate_faces << " degenerate\n";
     if(!args.flag("--no-check")) std::cout << "homology map of the constructed map: " << SMT::to_json(check) << " (equal to M)\n";
+    if(!args.flag("--no-check") && inverse)
+      std::cout << "homology map of the constructed inverse: " << SMT::to_json(check_inverse) << " (equal to M^-1)\n";
     std::cout << "wrote " << args.value("--output-vtpm") << " in " << seconds << " s" << std::endl;
   }
   return smt_tool::success;

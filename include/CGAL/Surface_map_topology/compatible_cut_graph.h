@@ -12,13 +12,13 @@
 //   decomposition (2.3.4): contracting the shortest-path tree to the root leaves a one-vertex,
 //   one-face graph whose loops are the bridge edges, i.e. the basis loops. The order of the
 //   bridge ends along the boundary of the contracted tree is that rotation.
-// - The root's link is refined until it has room for 4g ends, and the ends are assigned to
-//   halfedges spread evenly around the root in the order of the rotation.
-// - The loops are found one at a time on each surface by A* on the covering graph V x Z^{2g}
-//   (as in homology_constrained_paths.h) between their assigned halfedges, with the vertices of
-//   the loops found before (and the first vertices of those to come) blocked. A walk that
-//   visits a vertex twice (a touching, not simple loop) is rejected and the search repeated
-//   with that vertex blocked.
+// - The loops are traced one at a time on each surface by A* on the covering graph V x Z^{2g}
+//   (as in homology_constrained_paths.h), avoiding the loops found before, on a surface refined
+//   on demand: edges with both ends on the cut graph are split (so that earlier loops cannot
+//   wall in a region), and each loop end goes into the sector of the root the rotation
+//   prescribes, through any free halfedge there (a link edge is split when a sector has no
+//   room). A walk that visits a vertex twice (a touching, not simple loop) is rejected and the
+//   search repeated with that vertex blocked.
 // - One vertex, 2g loops, and a rotation with one face make the complement a disk (Euler
 //   characteristic), on A and on B alike, whatever the classes; the classes make the overlay
 //   induce M on homology.
@@ -37,6 +37,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -67,11 +68,13 @@ struct Cut_loop_system {
   std::vector<double> lengths;
   /// Loop i as points (its vertices, root first and last), for drawing.
   std::vector<std::vector<std::array<double, 3>>> polylines;
-  /// The out-halfedge of the root of each loop end, assigned before the searches: entry 2i is
-  /// the first halfedge of loop i, entry 2i+1 the opposite of its last halfedge.
+  /// The out-halfedge of the root of each loop end: entry 2i is the first halfedge of loop i,
+  /// entry 2i+1 the opposite of its last halfedge.
   std::vector<int> end_halfedges;
   /// Cover states created by all searches.
   std::size_t states = 0;
+  /// States settled by the Dijkstras of the projected A* bounds (one-dimensional covers).
+  std::size_t bound_states = 0;
   /// Searches repeated because a walk visited a vertex twice.
   int simplicity_retries = 0;
 };
@@ -97,6 +100,14 @@ struct Compatible_cut_graph_result {
   Cut_loop_system on_b;
   /// The homeomorphism: one point on B per vertex of A (`.vtpm` convention).
   std::vector<Barycentric_point> forward;
+  /// Its inverse, the overlay the other way: one point on A per vertex of B.
+  std::vector<Barycentric_point> inverse;
+  /// Wall-clock seconds of the homology inference (the overload that takes a map; else 0).
+  double inference_seconds = 0;
+  /// Wall-clock seconds spent tracing the loops on both surfaces (searches and refinement).
+  double search_seconds = 0;
+  /// Wall-clock seconds of the cuts, the two disk parametrizations and both overlays.
+  double overlay_seconds = 0;
   /// Vertices of A's cut disk (after the chord splits).
   std::size_t disk_vertices_a = 0;
   /// Vertices of B's cut disk (after the chord splits).
@@ -109,16 +120,22 @@ struct Compatible_cut_graph_result {
   int chord_splits_a = 0;
   /// Edges of B split because both ends lay on the cut.
   int chord_splits_b = 0;
-  /// Edges of the root's link on A split so that the root has room for 4g loop ends.
+  /// Edges of the root's link on A split to give a sector of the root room for a loop end.
   int root_splits_a = 0;
-  /// Edges of the root's link on B split so that the root has room for 4g loop ends.
+  /// Edges of the root's link on B split to give a sector of the root room for a loop end.
   int root_splits_b = 0;
+  /// Edges of A split while tracing because both ends lay on the loops found before (walls).
+  int wall_splits_a = 0;
+  /// Edges of B split while tracing because both ends lay on the loops found before (walls).
+  int wall_splits_b = 0;
   /// Inverted triangles of the two disk parametrizations (exact orientation test).
   std::size_t inverted_faces = 0;
   /// Degenerate triangles of the two disk parametrizations (exact orientation test).
   std::size_t degenerate_faces = 0;
   /// Interior vertices of A whose parameter point fell outside every triangle of B's disk.
   std::size_t outside_locations = 0;
+  /// Interior vertices of B whose parameter point fell outside every triangle of A's disk.
+  std::size_t inverse_outside_locations = 0;
   /// Exact check: the loops' intersection numbers equal Omega_A on A and M^T Omega_B M on B.
   bool intersections_match = false;
   /// The map is a homeomorphism of the cut disks: success, both parametrizations injective.
@@ -168,18 +185,18 @@ inline Original_point combine(const Original_point& p, double s, const Original_
   return r;
 }
 
-// The surface with the root's neighbourhood refined: the edges of the root's link are split
-// at their midpoints until the root has at least `min_degree` neighbours, so that the 4g loop
-// ends fit into distinct halfedges and can leave the root's star by distinct vertices. The
-// cocycles are extended to the new edges (closed on every triangle), original vertices keep
-// their indices, new vertices are combinations of original ones.
+// The surface as it is refined while the loops are traced (on-demand refinement): edges are
+// split at their midpoints, the integer cocycles are extended to the new edges (closed on
+// every triangle, so that every walk keeps its class), original vertices keep their indices and
+// new vertices are combinations of original ones. `Refined_surface` is its indexed snapshot.
 struct Refined_surface {
   Indexed_mesh mesh;
   std::vector<int> cocycle; // edges x n
   int n = 0;
   int root = -1;
   int original_vertices = 0;
-  int splits = 0;
+  int root_splits = 0; // link edges split to make room for loop ends
+  int wall_splits = 0; // edges split because both ends lay on the cut graph
   std::vector<Original_point> original;
   Cover cover() const {
     Cover c;
@@ -190,87 +207,129 @@ struct Refined_surface {
   }
 };
 
-inline Refined_surface refine_root(const Cover& c, int root, int min_degree) {
-  const Indexed_mesh& m = *c.m;
-  const int n = c.n;
-  std::vector<Vec3> points = m.points;
-  std::vector<std::array<int, 3>> faces;
-  for(int f = 0; f < m.num_faces(); ++f) faces.push_back(m.triangle(f));
-  auto key = [](int a, int b) { return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b); };
-  std::unordered_map<std::uint64_t, std::vector<int>> value; // cocycle of directed edge a->b, a < b
-  for(int h = 0; h < m.num_halfedges(); h += 2) {
-    std::vector<int> x(n);
-    for(int i = 0; i < n; ++i) x[i] = c.step(h, i);
-    int a = m.source(h), b = m.target(h);
-    if(a > b) {
-      std::swap(a, b);
-      for(int& y : x) y = -y;
+class Refinable_surface {
+public:
+  explicit Refinable_surface(const Cover& c) : n_(c.n), original_vertices_(c.m->num_vertices()) {
+    const Indexed_mesh& m = *c.m;
+    points_ = m.points;
+    for(int v = 0; v < m.num_vertices(); ++v) original_.push_back({{v, 1.0}});
+    for(int f = 0; f < m.num_faces(); ++f) faces_.push_back(m.triangle(f));
+    for(int h = 0; h < m.num_halfedges(); h += 2) {
+      std::vector<int> x(n_);
+      for(int i = 0; i < n_; ++i) x[i] = c.step(h, i);
+      set(m.source(h), m.target(h), std::move(x));
     }
-    value[key(a, b)] = x;
   }
-  auto get = [&](int a, int b) {
-    std::vector<int> x = value.at(key(std::min(a, b), std::max(a, b)));
+
+  static std::uint64_t key(int a, int b) {
+    if(a > b) std::swap(a, b);
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+  }
+
+  // Splits the given edges (vertex pairs) at their midpoints in one pass over the faces: a
+  // triangle with one, two or three split edges becomes two, three or four triangles.
+  void split_edges(const std::vector<std::pair<int, int>>& edges) {
+    std::unordered_map<std::uint64_t, int> mid;
+    for(const auto& e : edges) {
+      const int lo = std::min(e.first, e.second), hi = std::max(e.first, e.second);
+      if(!mid.emplace(key(lo, hi), static_cast<int>(points_.size())).second) continue;
+      const Vec3 &p = points_[lo], &q = points_[hi];
+      points_.push_back({{(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2}});
+      original_.push_back(combine(original_[lo], 0.5, original_[hi], 0.5));
+      // The halves: a(lo->mid) = a(lo->hi), a(mid->hi) = 0.
+      std::vector<int> x = get(lo, hi);
+      set(static_cast<int>(points_.size()) - 1, hi, std::vector<int>(n_, 0));
+      set(lo, static_cast<int>(points_.size()) - 1, std::move(x));
+    }
+    std::vector<std::array<int, 3>> next;
+    for(const auto& t : faces_) {
+      std::array<int, 3> m;
+      int count = 0;
+      for(int c = 0; c < 3; ++c) {
+        auto it = mid.find(key(t[c], t[(c + 1) % 3]));
+        m[c] = it == mid.end() ? -1 : it->second;
+        count += m[c] >= 0;
+      }
+      if(count == 0) {
+        next.push_back(t);
+        continue;
+      }
+      // A potential of the cocycle on the triangle gives the values of the new inner edges.
+      std::unordered_map<int, std::vector<int>> phi;
+      phi[t[0]] = std::vector<int>(n_, 0);
+      phi[t[1]] = get(t[0], t[1]);
+      phi[t[2]] = get(t[0], t[2]);
+      for(int c = 0; c < 3; ++c)
+        if(m[c] >= 0) {
+          std::vector<int> x = phi[t[c]];
+          const std::vector<int> y = get(t[c], m[c]);
+          for(int i = 0; i < n_; ++i) x[i] += y[i];
+          phi[m[c]] = x;
+        }
+      std::vector<std::array<int, 3>> pieces;
+      if(count == 3) {
+        pieces = {{{t[0], m[0], m[2]}}, {{m[0], t[1], m[1]}}, {{m[2], m[1], t[2]}}, {{m[0], m[1], m[2]}}};
+      } else {
+        int r = 0;
+        if(count == 1) while(m[r] < 0) ++r;
+        else while(m[r] < 0 || m[(r + 1) % 3] < 0) ++r;
+        const int a = t[r], b = t[(r + 1) % 3], c = t[(r + 2) % 3], mab = m[r], mbc = m[(r + 1) % 3];
+        if(count == 1) pieces = {{{a, mab, c}}, {{mab, b, c}}};
+        else pieces = {{{mab, b, mbc}}, {{a, mab, mbc}}, {{a, mbc, c}}};
+      }
+      for(const auto& q : pieces) {
+        for(int c = 0; c < 3; ++c) {
+          const int x = q[c], y = q[(c + 1) % 3];
+          if(value_.count(key(x, y))) continue;
+          std::vector<int> d(n_);
+          for(int i = 0; i < n_; ++i) d[i] = phi[y][i] - phi[x][i];
+          set(x, y, std::move(d));
+        }
+        next.push_back(q);
+      }
+    }
+    faces_ = std::move(next);
+    for(const auto& e : mid) value_.erase(e.first); // the split edges are gone (needed above)
+  }
+
+  // The indexed snapshot (halfedge indices change with every refinement).
+  Refined_surface snapshot(int root) const {
+    Refined_surface r;
+    r.n = n_;
+    r.root = root;
+    r.original_vertices = original_vertices_;
+    r.original = original_;
+    std::vector<std::vector<int>> polygons;
+    for(const auto& f : faces_) polygons.push_back({f[0], f[1], f[2]});
+    r.mesh = build_indexed_mesh(points_, polygons);
+    r.cocycle.assign(static_cast<std::size_t>(r.mesh.num_edges()) * n_, 0);
+    for(int e = 0; e < r.mesh.num_edges(); ++e) {
+      const std::vector<int> x = get(r.mesh.source(2 * e), r.mesh.target(2 * e));
+      std::copy(x.begin(), x.end(), r.cocycle.begin() + static_cast<std::ptrdiff_t>(e) * n_);
+    }
+    return r;
+  }
+
+private:
+  std::vector<int> get(int a, int b) const {
+    std::vector<int> x = value_.at(key(a, b));
     if(a > b)
       for(int& y : x) y = -y;
     return x;
-  };
-  auto set = [&](int a, int b, std::vector<int> x) {
-    if(a > b) {
-      std::swap(a, b);
+  }
+  void set(int a, int b, std::vector<int> x) {
+    if(a > b)
       for(int& y : x) y = -y;
-    }
-    value[key(a, b)] = std::move(x);
-  };
-  Refined_surface r;
-  r.n = n;
-  r.root = root;
-  r.original_vertices = m.num_vertices();
-  for(int v = 0; v < m.num_vertices(); ++v) r.original.push_back({{v, 1.0}});
-  auto degree = [&]() {
-    int d = 0;
-    for(const auto& f : faces) d += f[0] == root || f[1] == root || f[2] == root;
-    return d;
-  };
-  while(degree() < min_degree) {
-    std::vector<std::pair<int, int>> link;
-    for(const auto& f : faces)
-      for(int k = 0; k < 3; ++k)
-        if(f[k] == root) link.emplace_back(f[(k + 1) % 3], f[(k + 2) % 3]);
-    for(const auto& e : link) {
-      const int u = e.first, w = e.second, mid = static_cast<int>(points.size());
-      points.push_back({{(points[u][0] + points[w][0]) / 2, (points[u][1] + points[w][1]) / 2, (points[u][2] + points[w][2]) / 2}});
-      r.original.push_back(combine(r.original[u], 0.5, r.original[w], 0.5));
-      const std::vector<int> uw = get(u, w);
-      std::vector<std::array<int, 3>> next;
-      for(const auto& f : faces) {
-        int k = 0;
-        while(k < 3 && !((f[k] == u && f[(k + 1) % 3] == w) || (f[k] == w && f[(k + 1) % 3] == u))) ++k;
-        if(k == 3) { next.push_back(f); continue; }
-        const int a = f[k], b = f[(k + 1) % 3], z = f[(k + 2) % 3];
-        // a(mid->z) = a(a->z) - a(a->mid), with a(u->mid) = a(u->w) and a(mid->w) = 0.
-        std::vector<int> mz = get(a, z);
-        if(a == u)
-          for(int i = 0; i < n; ++i) mz[i] -= uw[i];
-        set(mid, z, mz);
-        next.push_back({{a, mid, z}});
-        next.push_back({{mid, b, z}});
-      }
-      set(u, mid, uw);
-      set(mid, w, std::vector<int>(n, 0));
-      faces = std::move(next);
-      ++r.splits;
-    }
+    value_[key(a, b)] = std::move(x);
   }
-  std::vector<std::vector<int>> polygons;
-  for(const auto& f : faces) polygons.push_back({f[0], f[1], f[2]});
-  r.mesh = build_indexed_mesh(points, polygons);
-  r.cocycle.assign(static_cast<std::size_t>(r.mesh.num_edges()) * n, 0);
-  for(int e = 0; e < r.mesh.num_edges(); ++e) {
-    const std::vector<int> x = get(r.mesh.source(2 * e), r.mesh.target(2 * e));
-    for(int i = 0; i < n; ++i) r.cocycle[static_cast<std::size_t>(e) * n + i] = x[i];
-  }
-  return r;
-}
+
+  int n_ = 0;
+  int original_vertices_ = 0;
+  std::vector<Vec3> points_;
+  std::vector<Original_point> original_;
+  std::vector<std::array<int, 3>> faces_;
+  std::unordered_map<std::uint64_t, std::vector<int>> value_; // cocycle of a->b for a < b
+};
 
 // Out-halfedges of v in counterclockwise order, starting at `first`.
 inline std::vector<int> ccw_fan(const Indexed_mesh& m, int first) {
@@ -344,10 +403,12 @@ struct Key_hash {
   }
 };
 
-inline Loop_search_result search_loop(const Cover& cover, const std::vector<double>& heuristic, int root,
-                                      const std::vector<char>& blocked, const std::vector<int>& starts,
-                                      const std::vector<char>& end_ok, const Integer_vector& goal, double cutoff,
-                                      std::size_t max_states) {
+// `bound(w, offset)` is an admissible, consistent lower bound on the rest of the walk from
+// state (w, offset) (infinite: the goal cannot be reached from there).
+template <class Bound>
+Loop_search_result search_loop(const Cover& cover, const Bound& bound, int root, const std::vector<char>& blocked,
+                               const std::vector<int>& starts, const std::vector<char>& end_ok, const Integer_vector& goal,
+                               double cutoff, std::size_t max_states) {
   const Indexed_mesh& m = *cover.m;
   const int n = cover.n;
   const int stride = n + 1;
@@ -375,19 +436,21 @@ inline Loop_search_result search_loop(const Cover& cover, const std::vector<doub
     const int w = m.target(h);
     key[0] = w;
     for(int i = 0; i < n; ++i) key[1 + i] = (offset ? offset[i] : 0) + cover.step(h, i);
-    if(index.size() >= max_states && index.find(key) == index.end()) return false;
-    const int t = state_of(key);
-    if(!closed[t] && g < dist[t]) {
-      dist[t] = g;
-      parent_state[t] = parent;
-      parent_halfedge[t] = h;
-      q.emplace(g + heuristic[w], t);
-    }
+    auto it = index.find(key);
+    if(it != index.end() && (closed[it->second] || g >= dist[it->second])) return true;
+    const double lower = bound(w, key.data() + 1);
+    if(!std::isfinite(lower)) return true;
+    if(it == index.end() && index.size() >= max_states) return false;
+    const int t = it != index.end() ? it->second : state_of(key);
+    dist[t] = g;
+    parent_state[t] = parent;
+    parent_halfedge[t] = h;
+    q.emplace(g + lower, t);
     return true;
   };
   for(int s : starts) {
     const int w = m.target(s);
-    if(w == root || blocked[w] || !std::isfinite(heuristic[w])) continue;
+    if(w == root || blocked[w]) continue;
     if(!relax(-1, s, nullptr, m.length(s))) { r.state_limit = true; break; }
   }
   int reached = -1;
@@ -455,6 +518,89 @@ inline std::vector<double> distances_to_root(const Indexed_mesh& m, int root, co
   return d;
 }
 
+// Stronger A* bounds than the plain distance to the root, which ignores the class: for each
+// coordinate i, the exact distance from (root, 0) on the one-dimensional cover V x Z of
+// cocycle i alone, through free vertices. Projecting (v, o) to (v, o_i) sends every walk of the
+// full cover to a walk of the same length there, and the cover graph is symmetric, so
+// D_i(v, o_i - goal_i) bounds the rest of any walk from (v, o) to (root, goal) from below. Each
+// Dijkstra stops after `budget` settled states; a state it did not settle is at least as far as
+// the last settled one, which keeps the bound admissible and consistent.
+class Projected_bound {
+public:
+  Projected_bound(const Cover& cover, int root, const std::vector<char>& blocked, std::size_t budget) {
+    for(int i = 0; i < cover.n; ++i) tables_.push_back(dijkstra(cover, root, blocked, budget, i));
+  }
+
+  // The bound at vertex v with lattice offset `offset` for a loop of class `goal`.
+  double operator()(int v, const int* offset, const Integer_vector& goal) const {
+    double bound = 0;
+    for(std::size_t i = 0; i < tables_.size(); ++i) {
+      const Table& t = tables_[i];
+      const long x = offset[i] - static_cast<long>(goal(static_cast<Eigen::Index>(i)));
+      auto it = t.distance.find(key(v, x));
+      bound = std::max(bound, it == t.distance.end() ? t.radius : it->second);
+    }
+    return bound;
+  }
+
+  // States settled by all the Dijkstras.
+  std::size_t states() const {
+    std::size_t s = 0;
+    for(const Table& t : tables_) s += t.distance.size();
+    return s;
+  }
+
+private:
+  struct Table {
+    std::unordered_map<std::uint64_t, double> distance;
+    double radius = std::numeric_limits<double>::infinity();
+  };
+
+  static std::uint64_t key(int v, long x) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(v)) << 32) | static_cast<std::uint32_t>(static_cast<std::int32_t>(x));
+  }
+
+  static Table dijkstra(const Cover& cover, int root, const std::vector<char>& blocked, std::size_t budget, int i) {
+    const Indexed_mesh& m = *cover.m;
+    Table t;
+    std::unordered_map<std::uint64_t, double> tentative;
+    using Entry = std::pair<double, std::pair<int, long>>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> q;
+    q.push({0.0, {root, 0}});
+    tentative[key(root, 0)] = 0;
+    while(!q.empty()) {
+      const auto [d, state] = q.top();
+      q.pop();
+      const auto [v, x] = state;
+      if(t.distance.count(key(v, x))) continue;
+      if(t.distance.size() == budget) {
+        t.radius = d;
+        break;
+      }
+      t.distance.emplace(key(v, x), d);
+      if(v == root && !(x == 0 && d == 0)) continue; // walks do not pass through the root
+      const int first = m.out_halfedge[v];
+      int h = first;
+      do {
+        const int w = m.target(h);
+        if(w == root || !blocked[w]) {
+          const long y = x + cover.step(h, i);
+          const double dw = d + m.length(h);
+          auto [it, inserted] = tentative.emplace(key(w, y), dw);
+          if(inserted || dw < it->second) {
+            it->second = dw;
+            q.push({dw, {w, y}});
+          }
+        }
+        h = m.cw_rotated(h);
+      } while(h != first);
+    }
+    return t;
+  }
+
+  std::vector<Table> tables_;
+};
+
 // Vertices a walk visits twice (the root, at both ends, excepted).
 inline std::vector<int> repeated_vertices(const Indexed_mesh& m, const std::vector<int>& walk) {
   std::vector<int> seen;
@@ -466,124 +612,246 @@ inline std::vector<int> repeated_vertices(const Indexed_mesh& m, const std::vect
   return repeated;
 }
 
-// Finds loop k of a system: class `goal`, from the root halfedge assigned to its start to the
-// one assigned to its end, simple, avoiding the loops found before and the first vertices of
-// the loops still to come. Returns false (with `status`) when no such loop is found.
-inline bool find_loop(const Cover& cover, int root, int k, const Integer_vector& goal, std::vector<char>& blocked,
-                      Cut_loop_system& system, std::size_t max_states, int max_retries, std::string& status) {
-  const Indexed_mesh& m = *cover.m;
-  const int start = system.end_halfedges[2 * k], end = system.end_halfedges[2 * k + 1];
-  std::vector<char> local = blocked;
-  local[m.target(start)] = local[m.target(end)] = 0;
-  std::vector<char> end_ok(m.num_halfedges(), 0);
-  end_ok[end] = 1;
+// Loops of one side traced one after another on a surface refined on demand. Two refinements
+// keep every later loop possible (5.5.4 needs the loops to exist; a plain vertex-blocking search
+// fails on the double-torus twists because earlier loops wall in the start of a later one):
+// - Walls: every edge that is not a loop edge but has both ends on the cut graph (the root, the
+//   loops traced so far, and the vertices blocked for the current search) is split. The cut
+//   graph is then a full subcomplex, so the complement deformation retracts onto the subcomplex
+//   of the free vertices: the free vertices of the complement form a connected graph that carries
+//   all of the complement's homology, and no region can be walled in.
+// - Room at the root: the ends of a loop are not fixed in advance. Each goes into the sector of
+//   the root (between the ends placed so far) that the rotation prescribes, through any free
+//   halfedge of that sector; a sector with too few free halfedges gets one more by splitting an
+//   edge of the root's link.
+// Loops in a prescribed class then always exist: the complement of loops with independent
+// classes is connected, and two partial loop systems with the same rotation and classes differ
+// by a homeomorphism whose effect on the next loop's class is a cycle of the complement.
+struct Loop_tracing {
+  explicit Loop_tracing(const Cover& c, int r) : surface(c), root(r), loops(static_cast<std::size_t>(c.n)) {
+    snap = surface.snapshot(root);
+  }
+  Refinable_surface surface;
+  Refined_surface snap; // the current indexed snapshot
+  int root = -1;
+  std::vector<std::vector<int>> loops; // vertex sequences from the root to the root; empty: not traced
+  int root_splits = 0;
+  int wall_splits = 0;
+  void split(const std::vector<std::pair<int, int>>& edges) {
+    surface.split_edges(edges);
+    snap = surface.snapshot(root);
+  }
+};
+
+// The root, the inner vertices of the loops traced so far, and `extra`.
+inline std::vector<char> cut_vertices(const Loop_tracing& t, const std::vector<int>& extra) {
+  std::vector<char> cut(t.snap.mesh.num_vertices(), 0);
+  cut[t.root] = 1;
+  for(const auto& loop : t.loops)
+    for(int v : loop) cut[v] = 1;
+  for(int v : extra) cut[v] = 1;
+  return cut;
+}
+
+// Splits the walls (see above); returns whether there were any.
+inline bool split_walls(Loop_tracing& t, const std::vector<int>& extra) {
+  const Indexed_mesh& m = t.snap.mesh;
+  const std::vector<char> cut = cut_vertices(t, extra);
+  std::vector<char> loop_edge(m.num_edges(), 0);
+  for(const auto& loop : t.loops)
+    for(std::size_t k = 0; k + 1 < loop.size(); ++k) {
+      const int h = m.find_halfedge(loop[k], loop[k + 1]);
+      if(h == Indexed_mesh::null) throw Numerical_error("compatible cut graph: a refinement split a loop edge");
+      loop_edge[Indexed_mesh::edge(h)] = 1;
+    }
+  std::vector<std::pair<int, int>> walls;
+  for(int e = 0; e < m.num_edges(); ++e)
+    if(!loop_edge[e] && cut[m.source(2 * e)] && cut[m.target(2 * e)]) walls.emplace_back(m.source(2 * e), m.target(2 * e));
+  if(walls.empty()) return false;
+  t.split(walls);
+  t.wall_splits += static_cast<int>(walls.size());
+  return true;
+}
+
+// The free root halfedges through which loop k may leave (`starts`) and return (`ends`): the
+// sectors between the ends placed so far that the rotation prescribes for codes 2k and 2k+1.
+// Returns false, with the link edge to split in `split`, when a sector has too little room.
+inline bool choose_ends(const Loop_tracing& t, const std::vector<char>& cut, const std::vector<int>& rotation, int k,
+                        std::vector<int>& starts, std::vector<int>& ends, std::pair<int, int>& split) {
+  const Indexed_mesh& m = t.snap.mesh;
+  const std::vector<int> fan = ccw_fan(m, m.out_halfedge[t.root]);
+  const int d = static_cast<int>(fan.size()), ends_total = static_cast<int>(rotation.size());
+  std::vector<int> code_at(d, -1), position_of_code(ends_total, -1), rank(ends_total, -1);
+  for(int j = 0; j < ends_total; ++j) rank[rotation[j]] = j;
+  for(int p = 0; p < d; ++p)
+    for(std::size_t i = 0; i < t.loops.size(); ++i) {
+      const auto& loop = t.loops[i];
+      if(loop.empty()) continue;
+      if(m.target(fan[p]) == loop[1]) code_at[p] = static_cast<int>(2 * i);
+      if(m.target(fan[p]) == loop[loop.size() - 2]) code_at[p] = static_cast<int>(2 * i + 1);
+    }
+  for(int p = 0; p < d; ++p)
+    if(code_at[p] >= 0) position_of_code[code_at[p]] = p;
+  // The placed end that precedes code c in the rotation (-1: none placed).
+  auto predecessor = [&](int c) {
+    for(int j = 1; j < ends_total; ++j) {
+      const int e = rotation[(rank[c] - j + ends_total) % ends_total];
+      if(e / 2 != k && position_of_code[e] >= 0) return e;
+    }
+    return -1;
+  };
+  // Free halfedges of the sector after fan position p (after position -1: the whole fan).
+  auto sector = [&](int p, int& first) {
+    std::vector<int> free;
+    first = p < 0 ? 0 : p;
+    for(int j = p < 0 ? 0 : 1; j < d; ++j) {
+      const int h = fan[(first + j) % d];
+      if(code_at[(first + j) % d] >= 0) break;
+      if(!cut[m.target(h)]) free.push_back(h);
+    }
+    return free;
+  };
+  const int ps = predecessor(2 * k), pe = predecessor(2 * k + 1);
+  int first_s = 0, first_e = 0;
+  const std::vector<int> fs = sector(ps < 0 ? -1 : position_of_code[ps], first_s);
+  const std::vector<int> fe = sector(pe < 0 ? -1 : position_of_code[pe], first_e);
+  auto room = [&](int first) {
+    split = {m.target(fan[first]), m.target(fan[(first + 1) % d])};
+    return false;
+  };
+  if(ps != pe) {
+    if(fs.empty()) return room(first_s);
+    if(fe.empty()) return room(first_e);
+    starts = fs;
+    ends = fe;
+    return true;
+  }
+  // Both ends in one sector: the one the rotation meets first takes the first half.
+  if(fs.size() < 2) return room(first_s);
+  bool start_first = true;
+  if(ps >= 0)
+    for(int j = 1; j < ends_total; ++j) {
+      const int e = rotation[(rank[ps] + j) % ends_total];
+      if(e / 2 == k) {
+        start_first = e == 2 * k;
+        break;
+      }
+    }
+  const std::size_t half = fs.size() / 2;
+  std::vector<int> a(fs.begin(), fs.begin() + static_cast<std::ptrdiff_t>(half)), b(fs.begin() + static_cast<std::ptrdiff_t>(half), fs.end());
+  starts = start_first ? a : b;
+  ends = start_first ? b : a;
+  return true;
+}
+
+// Traces loop k (class `goal`) on the refined surface; a walk that visits a vertex twice is
+// rejected and the search repeated with that vertex blocked (and the walls around it split).
+inline bool trace_loop(Loop_tracing& t, const std::vector<int>& rotation, int k, const Integer_vector& goal,
+                       std::size_t max_states, int max_retries, bool projected_bound, Cut_loop_system& system,
+                       std::string& status) {
+  std::vector<int> extra;
   for(int attempt = 0; attempt <= max_retries; ++attempt) {
-    const std::vector<double> heuristic = distances_to_root(m, root, local);
-    const Loop_search_result best = search_loop(cover, heuristic, root, local, {start}, end_ok, goal,
-                                                std::numeric_limits<double>::infinity(), max_states);
+    std::vector<int> starts, ends;
+    std::pair<int, int> split;
+    for(;;) {
+      if(split_walls(t, extra)) continue;
+      if(choose_ends(t, cut_vertices(t, extra), rotation, k, starts, ends, split)) break;
+      t.split({split});
+      ++t.root_splits;
+    }
+    const Indexed_mesh& m = t.snap.mesh;
+    const Cover cover = t.snap.cover();
+    const std::vector<char> blocked = cut_vertices(t, extra);
+    std::vector<char> end_ok(m.num_halfedges(), 0);
+    for(int h : ends) end_ok[h] = 1;
+    const std::vector<double> plain = distances_to_root(m, t.root, blocked);
+    Loop_search_result best;
+    if(projected_bound) {
+      const Projected_bound projected(cover, t.root, blocked, 4 * static_cast<std::size_t>(m.num_vertices()));
+      system.bound_states += projected.states();
+      best = search_loop(cover, [&](int w, const int* offset) { return std::max(plain[w], projected(w, offset, goal)); }, t.root,
+                         blocked, starts, end_ok, goal, std::numeric_limits<double>::infinity(), max_states);
+    } else {
+      best = search_loop(cover, [&](int w, const int*) { return plain[w]; }, t.root, blocked, starts, end_ok, goal,
+                         std::numeric_limits<double>::infinity(), max_states);
+    }
     system.states += best.states;
     if(best.state_limit) {
       status = "loop " + std::to_string(k) + ": the cover search reached the state limit (" + std::to_string(max_states) + ")";
       return false;
     }
     if(!best.found) {
-      status = "loop " + std::to_string(k) + ": no simple loop in the prescribed class avoids the loops found before";
+      status = "loop " + std::to_string(k) + ": no loop in the prescribed class avoids the loops found before";
       return false;
     }
     const std::vector<int> repeated = repeated_vertices(m, best.halfedges);
     if(!repeated.empty()) {
-      for(int v : repeated) local[v] = 1;
+      extra.insert(extra.end(), repeated.begin(), repeated.end());
       ++system.simplicity_retries;
       continue;
     }
-    for(std::size_t j = 0; j + 1 < best.halfedges.size(); ++j) blocked[m.target(best.halfedges[j])] = 1;
-    system.loops[k] = best.halfedges;
-    system.lengths[k] = best.length;
-    Integer_vector c = Integer_vector::Zero(cover.n);
-    for(int h : best.halfedges)
-      for(int i = 0; i < cover.n; ++i) c(i) += cover.step(h, i);
-    system.classes[k] = c;
-    system.polylines[k].push_back(m.points[root]);
-    for(int h : best.halfedges) system.polylines[k].push_back(m.points[m.target(h)]);
+    std::vector<int>& loop = t.loops[static_cast<std::size_t>(k)];
+    loop.push_back(t.root);
+    for(int h : best.halfedges) loop.push_back(m.target(h));
     return true;
   }
   status = "loop " + std::to_string(k) + ": no simple loop after " + std::to_string(max_retries) + " repeated searches";
   return false;
 }
 
-// All 2g loops of one side: loop i in class column i of `classes`. The 4g loop ends are
-// assigned to root halfedges spread evenly around the root in the order of the rotation
-// before any search, so that every loop finds its ends free and the cyclic order at the root
-// is the rotation by construction (a greedy choice of ends can leave no room between two
-// ends for a later loop).
-inline bool find_loop_system(const Cover& cover, int root, const std::vector<int>& rotation, const Integer_matrix& classes,
-                             std::size_t shift, std::size_t max_states, int max_retries, bool progress, const char* side,
-                             Cut_loop_system& system, std::string& status) {
-  const Indexed_mesh& m = *cover.m;
+// The loops as halfedges of the final refined surface, with their classes, lengths, drawings
+// and ends; checks exactly that the ends at the root are in the order of the rotation.
+inline void record_loops(const Loop_tracing& t, const std::vector<int>& rotation, const char* side, Cut_loop_system& system) {
+  const Indexed_mesh& m = t.snap.mesh;
+  const Cover cover = t.snap.cover();
   const int n = cover.n;
-  system = Cut_loop_system();
-  system.root = root;
+  system.root = t.root;
   system.loops.assign(n, {});
-  system.classes.assign(n, Integer_vector());
+  system.classes.assign(n, Integer_vector::Zero(n));
   system.lengths.assign(n, 0.0);
   system.polylines.assign(n, {});
   system.end_halfedges.assign(2 * n, -1);
-  const std::vector<int> fan = ccw_fan(m, m.out_halfedge[root]);
-  const std::size_t d = fan.size(), ends = rotation.size();
-  if(d < ends) throw Numerical_error("compatible cut graph: the root has fewer halfedges than loop ends");
-  std::vector<char> blocked(m.num_vertices(), 0);
-  blocked[root] = 1;
-  for(std::size_t j = 0; j < ends; ++j) {
-    const int h = fan[(j * d / ends + shift) % d];
-    system.end_halfedges[static_cast<std::size_t>(rotation[j])] = h;
-    blocked[m.target(h)] = 1; // reserved for its own loop
+  for(int i = 0; i < n; ++i) {
+    const auto& loop = t.loops[static_cast<std::size_t>(i)];
+    for(std::size_t k = 0; k + 1 < loop.size(); ++k) {
+      const int h = m.find_halfedge(loop[k], loop[k + 1]);
+      system.loops[i].push_back(h);
+      system.lengths[i] += m.length(h);
+      for(int j = 0; j < n; ++j) system.classes[i](j) += cover.step(h, j);
+    }
+    for(int v : loop) system.polylines[i].push_back(m.points[v]);
+    system.end_halfedges[2 * i] = system.loops[i].front();
+    system.end_halfedges[2 * i + 1] = Indexed_mesh::opposite(system.loops[i].back());
   }
-  for(int k = 0; k < n; ++k) {
-    if(!find_loop(cover, root, k, classes.col(k), blocked, system, max_states, max_retries, status)) {
+  std::vector<int> seen;
+  for(int h : ccw_fan(m, system.end_halfedges[static_cast<std::size_t>(rotation[0])]))
+    for(int c = 0; c < 2 * n; ++c)
+      if(system.end_halfedges[c] == h) seen.push_back(c);
+  if(seen != rotation) throw Numerical_error(std::string("compatible cut graph: the loop ends on ") + side + " are not in the prescribed order");
+}
+
+// All 2g loops of one side, loop i in class column i of `classes`, on `surface` (the input
+// refined on demand). Returns false (with `status`) when a loop is not found within the limits.
+inline bool find_loop_system(const Cover& original, int root, const std::vector<int>& rotation, const Integer_matrix& classes,
+                             std::size_t max_states, int max_retries, bool projected_bound, bool progress, const char* side,
+                             Refined_surface& surface, Cut_loop_system& system, std::string& status) {
+  Loop_tracing t(original, root);
+  system = Cut_loop_system();
+  for(int k = 0; k < original.n; ++k) {
+    if(!trace_loop(t, rotation, k, classes.col(k), max_states, max_retries, projected_bound, system, status)) {
       status = std::string("surface ") + side + ", " + status;
       return false;
     }
     if(progress)
-      std::cerr << "compatible cut graph: " << side << " loop " << k << ": " << system.loops[k].size() << " edges, length "
-                << system.lengths[k] << ", " << system.states << " states so far" << std::endl;
+      std::cerr << "compatible cut graph: " << side << " loop " << k << ": " << t.loops[k].size() - 1 << " edges, "
+                << system.states << " states so far, " << t.wall_splits << " wall and " << t.root_splits
+                << " root splits" << std::endl;
   }
-  // Exact check of the construction: the loops use the assigned ends, in the rotation's order.
-  std::vector<int> seen;
-  for(int h : ccw_fan(m, system.end_halfedges[static_cast<std::size_t>(rotation[0])]))
-    for(int c = 0; c < 2 * n; ++c) {
-      const int used = c % 2 == 0 ? system.loops[c / 2].front() : Indexed_mesh::opposite(system.loops[c / 2].back());
-      if(used == h) seen.push_back(c);
-    }
-  if(seen != rotation) throw Numerical_error(std::string("compatible cut graph: the loop ends on ") + side + " are not in the prescribed order");
+  record_loops(t, rotation, side, system);
+  surface = t.snap;
+  surface.root_splits = t.root_splits;
+  surface.wall_splits = t.wall_splits;
   return true;
-}
-
-// A loop system on the surface refined around a root; when a loop cannot be found (earlier
-// loops can wall off the reserved first vertex of a later one), the construction is repeated
-// with the end assignment shifted by one halfedge, then at the neighbours of the root.
-inline bool find_refined_loop_system(const Cover& original, int root, int min_degree, const std::vector<int>& rotation,
-                                     const Integer_matrix& classes, std::size_t max_states, int max_retries, int attempts,
-                                     bool progress, const char* side, Refined_surface& surface, Cut_loop_system& system,
-                                     std::string& status) {
-  const Indexed_mesh& m = *original.m;
-  std::vector<int> roots{root};
-  for(int h : ccw_fan(m, m.out_halfedge[root])) roots.push_back(m.target(h));
-  int tried = 0;
-  for(int candidate : roots)
-    for(std::size_t shift = 0; shift < 2; ++shift) {
-      if(tried == attempts) {
-        status += " (" + std::to_string(tried) + " attempts)";
-        return false;
-      }
-      ++tried;
-      surface = refine_root(original, candidate, min_degree);
-      const Cover c = surface.cover();
-      if(find_loop_system(c, candidate, rotation, classes, shift, max_states, max_retries, progress, side, system, status))
-        return true;
-      if(progress) std::cerr << "compatible cut graph: " << status << "; trying again" << std::endl;
-    }
-  status += " (" + std::to_string(tried) + " attempts)";
-  return false;
 }
 
 // One cut disk: the mesh cut along the loops (cut vertices duplicated, one copy per sector),
@@ -754,6 +1022,56 @@ inline std::vector<double> arc_lengths(const Indexed_mesh& m, const std::vector<
   return acc;
 }
 
+// The overlay of the cut disk of X onto that of Y: one point of Y's original surface per
+// original vertex of X (indices kept by the refinement). The root goes to the root, a vertex on
+// loop i to the point at the same relative arc length on loop i of Y, every other vertex through
+// its parameter point to the triangle of Y's disk that contains it (exact point location);
+// `outside` counts the parameter points that fell outside every triangle.
+inline std::vector<Barycentric_point> overlay(const Refined_surface& sx, const Cut_loop_system& lx, const Patch_parametrization& px,
+                                              const Refined_surface& sy, const Cut_loop_system& ly, const Cut_disk& dy,
+                                              const Patch_parametrization& py, const Indexed_mesh& original_y, std::size_t& outside) {
+  const Indexed_mesh& rx = sx.mesh;
+  const Indexed_mesh& ry = sy.mesh;
+  const std::size_t n = lx.loops.size();
+  std::vector<int> loop_of(rx.num_vertices(), -1), position(rx.num_vertices(), -1);
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t k = 1; k < lx.loops[i].size(); ++k) {
+      loop_of[rx.source(lx.loops[i][k])] = static_cast<int>(i);
+      position[rx.source(lx.loops[i][k])] = static_cast<int>(k);
+    }
+  std::vector<std::vector<double>> arc_x, arc_y;
+  for(std::size_t i = 0; i < n; ++i) {
+    arc_x.push_back(arc_lengths(rx, lx.loops[i]));
+    arc_y.push_back(arc_lengths(ry, ly.loops[i]));
+  }
+  const Patch_point_locator locator(py);
+  std::vector<Barycentric_point> image(static_cast<std::size_t>(sx.original_vertices));
+  outside = 0;
+  for(int v = 0; v < sx.original_vertices; ++v) {
+    if(rx.is_isolated(v)) continue;
+    Original_point terms;
+    if(v == sx.root) {
+      terms = sy.original[static_cast<std::size_t>(sy.root)];
+    } else if(loop_of[v] >= 0) {
+      const int i = loop_of[v];
+      const double t = arc_x[i][static_cast<std::size_t>(position[v])];
+      const auto& acc = arc_y[i];
+      std::size_t k = static_cast<std::size_t>(std::upper_bound(acc.begin(), acc.end(), t) - acc.begin());
+      k = std::min(std::max<std::size_t>(k, 1), acc.size() - 1);
+      const double len = acc[k] - acc[k - 1];
+      const double x = len > 0 ? std::min(1.0, std::max(0.0, (t - acc[k - 1]) / len)) : 0.0;
+      const int h = ly.loops[i][k - 1];
+      terms = combine(sy.original[ry.source(h)], 1 - x, sy.original[ry.target(h)], x);
+    } else {
+      const Patch_location loc = locator.locate(px.uv_of(v));
+      if(!loc.inside) ++outside;
+      for(int c = 0; c < 3; ++c) terms = combine(terms, 1.0, dy.original[static_cast<std::size_t>(loc.vertices[c])], loc.weights[c]);
+    }
+    image[static_cast<std::size_t>(v)] = to_point(original_y, terms);
+  }
+  return image;
+}
+
 } // namespace cut_graph
 } // namespace internal
 
@@ -778,10 +1096,13 @@ std::vector<int> tree_cotree_rotation(const Homology_basis<FaceGraph>& basis) {
 /// Loop i on A lies in the class of basis loop i of `basis_a`, loop i on B in class M e_i of
 /// `basis_b`; all loops are simple, meet only at the roots (A: the base vertex of `basis_a`; B:
 /// `root_b`) and leave and enter them in the order `tree_cotree_rotation(basis_a)`, so both
-/// surfaces are cut into a disk bounded by the same 4g-gon. Both disks are parametrized onto
+/// surfaces are cut into a disk bounded by the same 4g-gon. The loops are traced one after
+/// another on surfaces refined on demand (edges between loops split, room made in the root's
+/// sectors), which guarantees that every later loop still exists. Both disks are parametrized onto
 /// the regular 4g-gon (corners: the copies of the root; sides: the loops, by arc length), the
 /// vertices of A on a loop go to the point at the same relative arc length on the loop of B,
-/// the others through the common polygon (exact point location).
+/// the others through the common polygon (exact point location); the inverse map B -> A is
+/// the same overlay the other way.
 /// \tparam SourceMesh, TargetMesh models of `FaceListGraph` (closed triangle surfaces)
 /// \tparam NamedParameters a sequence of named parameters
 /// \param basis_a homology basis of A (its base vertex is A's root)
@@ -821,7 +1142,6 @@ Compatible_cut_graph_result compatible_cut_graph(const Homology_basis<SourceMesh
   internal::require_triangles(ma, "compatible cut graph");
   internal::require_triangles(mb, "compatible cut graph");
   const std::size_t max_states = internal::parameter_or(np, internal_np::node_limit, std::size_t(1000000));
-  const int attempts = 8;
   const bool progress = internal::parameter_or(np, internal_np::progress, false);
   Parametrization_options popt;
   popt.weights = internal::parameter_or(np, internal_np::parametrization_weights, Parametrization_weights::mean_value);
@@ -831,18 +1151,22 @@ Compatible_cut_graph_result compatible_cut_graph(const Homology_basis<SourceMesh
   r.genus = g;
   r.homology_matrix = M;
   r.rotation = internal::cut_graph::rotation_of_tree_cotree(basis_a);
-  // Room at the roots for 4g distinct loop ends (see `refine_root()`).
-  const int min_degree = 8 * g; // every other halfedge free between two loop ends
   Refined_surface sa, sb;
   const Integer_matrix identity = Integer_matrix::Identity(2 * g, 2 * g);
-  if(!find_refined_loop_system(make_cover(basis_a), basis_a.base_vertex_index(), min_degree, r.rotation, identity, max_states,
-                               max_retries, attempts, progress, "A", sa, r.on_a, r.status))
+  const auto search_start = std::chrono::steady_clock::now();
+  const bool projected = true;
+  if(!find_loop_system(make_cover(basis_a), basis_a.base_vertex_index(), r.rotation, identity, max_states, max_retries, projected,
+                       progress, "A", sa, r.on_a, r.status))
     return r;
-  if(!find_refined_loop_system(make_cover(basis_b), root_b, min_degree, r.rotation, M, max_states, max_retries, attempts,
-                               progress, "B", sb, r.on_b, r.status))
+  if(!find_loop_system(make_cover(basis_b), root_b, r.rotation, M, max_states, max_retries, projected, progress, "B", sb, r.on_b,
+                       r.status))
     return r;
-  r.root_splits_a = sa.splits;
-  r.root_splits_b = sb.splits;
+  r.search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - search_start).count();
+  r.root_splits_a = sa.root_splits;
+  r.root_splits_b = sb.root_splits;
+  r.wall_splits_a = sa.wall_splits;
+  r.wall_splits_b = sb.wall_splits;
+  const auto overlay_start = std::chrono::steady_clock::now();
   const internal::Indexed_mesh& ra = sa.mesh;
   const internal::Indexed_mesh& rb = sb.mesh;
   // Exact check: intersection numbers of the embedded loops (on the refined meshes).
@@ -880,42 +1204,9 @@ Compatible_cut_graph_result compatible_cut_graph(const Homology_basis<SourceMesh
     std::cerr << "compatible cut graph: disks parametrized (" << r.inverted_faces << " inverted, " << r.degenerate_faces
               << " degenerate triangles)" << std::endl;
 
-  // Overlay: original vertices of A (indices kept by the refinement) to points of original B.
-  std::vector<int> loop_of(ra.num_vertices(), -1), position(ra.num_vertices(), -1);
-  for(int i = 0; i < 2 * g; ++i)
-    for(std::size_t k = 1; k < r.on_a.loops[i].size(); ++k) {
-      loop_of[ra.source(r.on_a.loops[i][k])] = i;
-      position[ra.source(r.on_a.loops[i][k])] = static_cast<int>(k);
-    }
-  std::vector<std::vector<double>> arc_a, arc_b;
-  for(int i = 0; i < 2 * g; ++i) {
-    arc_a.push_back(arc_lengths(ra, r.on_a.loops[i]));
-    arc_b.push_back(arc_lengths(rb, r.on_b.loops[i]));
-  }
-  const Patch_point_locator locator(pb);
-  r.forward.resize(ma.num_vertices());
-  for(int v = 0; v < ma.num_vertices(); ++v) {
-    if(ma.is_isolated(v)) continue;
-    Original_point terms;
-    if(v == sa.root) {
-      terms = sb.original[static_cast<std::size_t>(sb.root)];
-    } else if(loop_of[v] >= 0) {
-      const int i = loop_of[v];
-      const double t = arc_a[i][static_cast<std::size_t>(position[v])];
-      const auto& acc = arc_b[i];
-      std::size_t k = static_cast<std::size_t>(std::upper_bound(acc.begin(), acc.end(), t) - acc.begin());
-      k = std::min(std::max<std::size_t>(k, 1), acc.size() - 1);
-      const double len = acc[k] - acc[k - 1];
-      const double x = len > 0 ? std::min(1.0, std::max(0.0, (t - acc[k - 1]) / len)) : 0.0;
-      const int h = r.on_b.loops[i][k - 1];
-      terms = combine(sb.original[rb.source(h)], 1 - x, sb.original[rb.target(h)], x);
-    } else {
-      const Patch_location loc = locator.locate(pa.uv_of(v));
-      if(!loc.inside) ++r.outside_locations;
-      for(int c = 0; c < 3; ++c) terms = combine(terms, 1.0, db.original[static_cast<std::size_t>(loc.vertices[c])], loc.weights[c]);
-    }
-    r.forward[v] = to_point(mb, terms);
-  }
+  r.forward = overlay(sa, r.on_a, pa, sb, r.on_b, db, pb, mb, r.outside_locations);
+  r.inverse = overlay(sb, r.on_b, pb, sa, r.on_a, da, pa, ma, r.inverse_outside_locations);
+  r.overlay_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - overlay_start).count();
   r.success = true;
   r.status = "ok";
   return r;
@@ -945,7 +1236,9 @@ Compatible_cut_graph_result compatible_cut_graph(const SourceMesh& a, const Targ
     throw Invalid_input("compatible cut graph: the map is from " + std::to_string(map.number_of_source_vertices()) + " to " +
                         std::to_string(map.number_of_target_vertices()) + " vertices, the meshes have " +
                         std::to_string(num_vertices(a)) + " and " + std::to_string(num_vertices(b)));
+  const auto inference_start = std::chrono::steady_clock::now();
   const auto inferred = infer_homology_map(a, b, map, np);
+  const double inference_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - inference_start).count();
   if(inferred.genus == 0)
     throw Invalid_input("compatible cut graph: the surfaces have genus 0; there are no loops to cut along");
   if(!inferred.symplectic)
@@ -957,7 +1250,9 @@ Compatible_cut_graph_result compatible_cut_graph(const SourceMesh& a, const Targ
     const std::array<double, 3> w = map.weights(static_cast<std::size_t>(root_a));
     root_b = t[static_cast<std::size_t>(std::max_element(w.begin(), w.end()) - w.begin())];
   }
-  return compatible_cut_graph(inferred.basis_a, inferred.basis_b, inferred.homology_matrix, root_b, np);
+  Compatible_cut_graph_result r = compatible_cut_graph(inferred.basis_a, inferred.basis_b, inferred.homology_matrix, root_b, np);
+  r.inference_seconds = inference_seconds;
+  return r;
 }
 
 } // namespace Surface_map_topology
