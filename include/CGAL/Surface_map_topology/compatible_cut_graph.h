@@ -786,7 +786,17 @@ inline bool trace_loop(Loop_tracing& t, const std::vector<int>& rotation, int k,
     }
     const std::vector<int> repeated = repeated_vertices(m, best.halfedges);
     if(!repeated.empty()) {
-      extra.insert(extra.end(), repeated.begin(), repeated.end());
+      // Block the vertex and its free neighbours: a contractible obstacle (the walls around it
+      // are split next), which moves the touching point further than one vertex would.
+      for(int v : repeated) {
+        extra.push_back(v);
+        const int first = m.out_halfedge[v];
+        int h = first;
+        do {
+          if(!blocked[m.target(h)]) extra.push_back(m.target(h));
+          h = m.cw_rotated(h);
+        } while(h != first);
+      }
       ++system.simplicity_retries;
       continue;
     }
@@ -831,27 +841,62 @@ inline void record_loops(const Loop_tracing& t, const std::vector<int>& rotation
 }
 
 // All 2g loops of one side, loop i in class column i of `classes`, on `surface` (the input
-// refined on demand). Returns false (with `status`) when a loop is not found within the limits.
+// refined on demand). The loops are traced in the order 0, 1, ..., 2g-1; when a loop is not
+// found (a shortest walk in its class keeps touching itself), the whole system is traced again
+// in other orders (reversed, then the cyclic shifts), at most `orders` times. Returns false
+// (with `status`) when no order succeeds within the limits.
 inline bool find_loop_system(const Cover& original, int root, const std::vector<int>& rotation, const Integer_matrix& classes,
                              std::size_t max_states, int max_retries, bool projected_bound, bool progress, const char* side,
-                             Refined_surface& surface, Cut_loop_system& system, std::string& status) {
-  Loop_tracing t(original, root);
-  system = Cut_loop_system();
-  for(int k = 0; k < original.n; ++k) {
-    if(!trace_loop(t, rotation, k, classes.col(k), max_states, max_retries, projected_bound, system, status)) {
-      status = std::string("surface ") + side + ", " + status;
-      return false;
-    }
-    if(progress)
-      std::cerr << "compatible cut graph: " << side << " loop " << k << ": " << t.loops[k].size() - 1 << " edges, "
-                << system.states << " states so far, " << t.wall_splits << " wall and " << t.root_splits
-                << " root splits" << std::endl;
+                             Refined_surface& surface, Cut_loop_system& system, std::string& status, int orders = 4) {
+  const int n = original.n;
+  std::vector<std::vector<int>> candidates;
+  std::vector<int> order(n);
+  for(int k = 0; k < n; ++k) order[k] = k;
+  candidates.push_back(order);
+  candidates.emplace_back(order.rbegin(), order.rend());
+  for(int shift = 1; shift < n; ++shift) {
+    std::vector<int> o(n);
+    for(int k = 0; k < n; ++k) o[k] = (k + shift) % n;
+    candidates.push_back(o);
   }
-  record_loops(t, rotation, side, system);
-  surface = t.snap;
-  surface.root_splits = t.root_splits;
-  surface.wall_splits = t.wall_splits;
-  return true;
+  std::size_t states = 0, bound_states = 0;
+  int retries = 0, tried = 0;
+  for(int attempt = 0; attempt < std::min<int>(orders, static_cast<int>(candidates.size())); ++attempt) {
+    ++tried;
+    Loop_tracing t(original, root);
+    system = Cut_loop_system();
+    bool ok = true;
+    for(int k : candidates[attempt]) {
+      if(!trace_loop(t, rotation, k, classes.col(k), max_states, max_retries, projected_bound, system, status)) {
+        status = std::string("surface ") + side + ", " + status;
+        ok = false;
+        break;
+      }
+      if(progress)
+        std::cerr << "compatible cut graph: " << side << " loop " << k << ": " << t.loops[k].size() - 1 << " edges, "
+                  << system.states << " states so far, " << t.wall_splits << " wall and " << t.root_splits << " root splits"
+                  << std::endl;
+    }
+    states += system.states;
+    bound_states += system.bound_states;
+    retries += system.simplicity_retries;
+    if(!ok) {
+      if(system.states >= max_states || status.find("state limit") != std::string::npos) break;
+      if(progress) std::cerr << "compatible cut graph: " << status << "; trying another order" << std::endl;
+      continue;
+    }
+    record_loops(t, rotation, side, system);
+    system.states = states;
+    system.bound_states = bound_states;
+    system.simplicity_retries = retries;
+    surface = t.snap;
+    surface.root_splits = t.root_splits;
+    surface.wall_splits = t.wall_splits;
+    return true;
+  }
+  system.states = states;
+  status += " (" + std::to_string(tried) + (tried == 1 ? " order" : " orders") + " of the loops tried)";
+  return false;
 }
 
 // One cut disk: the mesh cut along the loops (cut vertices duplicated, one copy per sector),
@@ -1145,7 +1190,7 @@ Compatible_cut_graph_result compatible_cut_graph(const Homology_basis<SourceMesh
   const bool progress = internal::parameter_or(np, internal_np::progress, false);
   Parametrization_options popt;
   popt.weights = internal::parameter_or(np, internal_np::parametrization_weights, Parametrization_weights::mean_value);
-  const int max_retries = 200;
+  const int max_retries = 40;
 
   Compatible_cut_graph_result r;
   r.genus = g;
