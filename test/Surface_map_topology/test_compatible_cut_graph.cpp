@@ -50,7 +50,8 @@ bool loops_simple_and_disjoint(const SMT::Cut_loop_system& s) {
 
 // Runs the construction for the map F and checks everything the result claims.
 template <class Mesh>
-SMT::Compatible_cut_graph_result check_map(const Mesh& a, const Mesh& b, const SMT::Vertex_to_point_map& F, const std::string& name) {
+SMT::Compatible_cut_graph_result check_map(const Mesh& a, const Mesh& b, const SMT::Vertex_to_point_map& F, const std::string& name,
+                                           bool check_inverse) {
   std::cerr << "== " << name << std::endl;
   const SMT::Compatible_cut_graph_result r = SMT::compatible_cut_graph(a, b, F, SMT::parameters::time_limit(60.0));
   SMT_CHECK(r.success);
@@ -76,14 +77,24 @@ SMT::Compatible_cut_graph_result check_map(const Mesh& a, const Mesh& b, const S
   const auto back = SMT::infer_homology_map(a, b, G, SMT::parameters::time_limit(60.0));
   SMT_CHECK(back.symplectic);
   SMT_CHECK(back.homology_matrix == r.homology_matrix);
+  // The inverse overlay B -> A: its homology map is M^-1, exactly.
+  SMT_CHECK_EQ(r.inverse.size(), static_cast<std::size_t>(num_vertices(b)));
+  if(check_inverse) {
+    const SMT::Vertex_to_point_map H(b, a, r.inverse);
+    SMT_CHECK_EQ(H.number_of_mapped_vertices(), static_cast<std::size_t>(num_vertices(b)));
+    const auto inverse = SMT::infer_homology_map(b, a, H, SMT::parameters::time_limit(60.0));
+    SMT_CHECK(inverse.symplectic);
+    SMT_CHECK(inverse.homology_matrix == SMT::inverse_homology_map(r.homology_matrix));
+  }
   std::cerr << name << ": M = " << SMT::to_json(r.homology_matrix) << ", inferred from G " << SMT::to_json(back.homology_matrix)
-            << ", loops A/B " << r.on_a.states << "/" << r.on_b.states << " states, " << r.outside_locations
-            << " outside locations" << std::endl;
+            << ", loops A/B " << r.on_a.states << "/" << r.on_b.states << " states, " << r.wall_splits_a << "/" << r.wall_splits_b
+            << " wall splits, " << r.outside_locations << "/" << r.inverse_outside_locations << " outside locations" << std::endl;
   return r;
 }
 
 template <class Mesh>
-bool run_pair(const std::string& sa, const std::string& sb, const std::string& map, SMT::Compatible_cut_graph_result* out = nullptr) {
+bool run_pair(const std::string& sa, const std::string& sb, const std::string& map, SMT::Compatible_cut_graph_result* out = nullptr,
+              bool check_inverse = true) {
   const std::string pa = smt_test::shared_data("homology_inference/" + sa), pb = smt_test::shared_data("homology_inference/" + sb),
                     pm = smt_test::shared_data("homology_inference/" + map);
   if(pa.empty() || pb.empty() || pm.empty()) {
@@ -94,7 +105,7 @@ bool run_pair(const std::string& sa, const std::string& sb, const std::string& m
   SMT_CHECK(load(pa, a));
   SMT_CHECK(load(pb, b));
   const SMT::Vertex_to_point_map F = SMT::IO::read_vertex_to_point_map(pm, a, b);
-  auto r = check_map(a, b, F, map);
+  auto r = check_map(a, b, F, map, check_inverse);
   if(out) *out = std::move(r);
   return true;
 }
@@ -147,6 +158,8 @@ Point_pairs twisted_torus() {
   const auto back = SMT::infer_homology_map(a, b, G, SMT::parameters::time_limit(30.0));
   SMT_CHECK(back.homology_matrix == M);
   SMT_CHECK(M != SMT::Integer_matrix::Identity(2, 2));
+  const SMT::Vertex_to_point_map H(b, a, r.inverse);
+  SMT_CHECK(SMT::infer_homology_map(b, a, H, SMT::parameters::time_limit(30.0)).homology_matrix == SMT::inverse_homology_map(M));
   return point_pairs(a, G);
 }
 
@@ -189,23 +202,26 @@ int main() {
   // (success, injective, M inferred again), not compared point by point. The double torus
   // below, read with our reader, is compared exactly on all three mesh types.
   SMT_CHECK(!om.empty());
-  // The reference data: bob_tri to donut (genus 1), the double torus with three twists (genus 2).
+  // The reference data: bob_tri to donut (genus 1), the double torus with its four maps (genus 2).
   run_pair<Surface_mesh>("bob_tri.obj", "donut.obj", "bob_tri_on_donut.vtpm");
-  // (The full and half twists fail at present: no loop system within the retries; see the manual.)
-  SMT::Compatible_cut_graph_result id, handle;
-  run_pair<Surface_mesh>("double_torus_round_iso.obj", "double_torus_blocky.obj", "double_torus_round_iso_on_blocky_id.vtpm", &id);
-  if(run_pair<Surface_mesh>("double_torus_round_iso.obj", "double_torus_blocky.obj",
-                            "double_torus_round_iso_on_blocky_handle_twist.vtpm", &handle)) {
+  const std::string round = "double_torus_round_iso.obj", blocky = "double_torus_blocky.obj";
+  SMT::Compatible_cut_graph_result id, handle, full;
+  run_pair<Surface_mesh>(round, blocky, "double_torus_round_iso_on_blocky_id.vtpm", &id, false);
+  // The full twist failed before the on-demand refinement (earlier loops walled in a later
+  // one); a Dehn twist about the separating waist, it acts on homology as the untwisted map.
+  // (The half twist still fails: see the manual.)
+  if(run_pair<Surface_mesh>(round, blocky, "double_torus_round_iso_on_blocky_full_twist.vtpm", &full) && id.success)
+    SMT_CHECK(full.homology_matrix == id.homology_matrix);
+  if(run_pair<Surface_mesh>(round, blocky, "double_torus_round_iso_on_blocky_handle_twist.vtpm", &handle, false)) {
     // The twists have different homology maps, so the constructed maps differ in topology.
     SMT_CHECK(id.homology_matrix != handle.homology_matrix);
     // The same map on the other two mesh types: identical results.
     SMT::Compatible_cut_graph_result on_polyhedron, on_openmesh;
-    run_pair<Polyhedron>("double_torus_round_iso.obj", "double_torus_blocky.obj",
-                         "double_torus_round_iso_on_blocky_handle_twist.vtpm", &on_polyhedron);
-    run_pair<Open_mesh>("double_torus_round_iso.obj", "double_torus_blocky.obj",
-                        "double_torus_round_iso_on_blocky_handle_twist.vtpm", &on_openmesh);
+    run_pair<Polyhedron>(round, blocky, "double_torus_round_iso_on_blocky_handle_twist.vtpm", &on_polyhedron, false);
+    run_pair<Open_mesh>(round, blocky, "double_torus_round_iso_on_blocky_handle_twist.vtpm", &on_openmesh, false);
     SMT_CHECK(on_polyhedron.forward == handle.forward);
     SMT_CHECK(on_openmesh.forward == handle.forward);
+    SMT_CHECK(on_polyhedron.inverse == handle.inverse);
   }
   return smt_test::summary();
 }

@@ -413,3 +413,16 @@ smt_tool_case(ccg_truncated_source    compatible_cut_graph 1 "truncated.off: fil
 smt_tool_case(ccg_state_limit         compatible_cut_graph 2 "the cover search reached the state limit (1)"                                ${CCGONE} ${CCA} ${CCOUT} --max-states 1 --quiet)
 smt_tool_case(ccg_svg_unwritable      compatible_cut_graph 1 "(does the folder exist and is it writable?)"                                 "@WORK@/map.vtpm" ${CCA} --output-vtpm @WORK@/map.vtpm --svg @WORK@/blocker/x.svg --quiet)
 smt_tool_case(ccg_ok                  compatible_cut_graph 0 "stdout:\"check_equal\":true"                                                 "+@WORK@/map.vtpm|+${SVG}" ${CCA} ${CCOUT} --json)
+# --- compatible_cut_graph: the inverse map and the double-torus twists -------------------------
+# The tool checks that the homology map of the written map is M and that of the inverse M^-1
+# (exit 2 otherwise); the full twist of the reference data runs here as well as in
+# test_compatible_cut_graph (there without the inverse check).
+smt_tool_case(ccg_inverse_ok          compatible_cut_graph 0 "stdout:\"check_inverse_equal\":true"                                         "+@WORK@/map.vtpm|+@WORK@/inverse.vtpm" ${CCA} --output-vtpm @WORK@/map.vtpm --output-inverse-vtpm @WORK@/inverse.vtpm --json)
+smt_tool_case(ccg_inverse_unwritable  compatible_cut_graph 1 "blocker/inverse.vtpm: cannot create a temporary file in its folder"          "@WORK@/map.vtpm" ${CCA} --output-vtpm @WORK@/map.vtpm --output-inverse-vtpm @WORK@/blocker/inverse.vtpm --quiet)
+set(_ccg_data ${SMT_SHARED_DATA_DIR}/homology_inference)
+if(EXISTS ${_ccg_data}/double_torus_round_iso_on_blocky_full_twist.vtpm)
+  smt_tool_case(ccg_double_torus_full_twist compatible_cut_graph 0 "stdout:\"check_inverse_equal\":true" "+@WORK@/map.vtpm|+@WORK@/inverse.vtpm"
+                --source ${_ccg_data}/double_torus_round_iso.obj --target ${_ccg_data}/double_torus_blocky.obj
+                --vtpm ${_ccg_data}/double_torus_round_iso_on_blocky_full_twist.vtpm
+                --output-vtpm @WORK@/map.vtpm --output-inverse-vtpm @WORK@/inverse.vtpm --json --quiet)
+endif()
