@@ -202,7 +202,7 @@ int main() {
   // (success, injective, M inferred again), not compared point by point. The double torus
   // below, read with our reader, is compared exactly on all three mesh types.
   SMT_CHECK(!om.empty());
-  // The reference data: bob_tri to donut (genus 1), the double torus with its four maps (genus 2).
+  // The reference data: bob_tri to donut (genus 1), three of the four double-torus maps (genus 2).
   run_pair<Surface_mesh>("bob_tri.obj", "donut.obj", "bob_tri_on_donut.vtpm");
   const std::string round = "double_torus_round_iso.obj", blocky = "double_torus_blocky.obj";
   SMT::Compatible_cut_graph_result id, handle, full;
