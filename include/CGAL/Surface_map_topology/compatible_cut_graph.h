@@ -1199,7 +1199,9 @@ Compatible_cut_graph_result compatible_cut_graph(const Homology_basis<SourceMesh
   Refined_surface sa, sb;
   const Integer_matrix identity = Integer_matrix::Identity(2 * g, 2 * g);
   const auto search_start = std::chrono::steady_clock::now();
-  const bool projected = true;
+  // The plain bound: the projected one creates 8-13x fewer cover states but its Dijkstras cost
+  // more than they save (benchmark_compatible_cut_graph: 3-6x the time on the reference data).
+  const bool projected = false;
   if(!find_loop_system(make_cover(basis_a), basis_a.base_vertex_index(), r.rotation, identity, max_states, max_retries, projected,
                        progress, "A", sa, r.on_a, r.status))
     return r;
