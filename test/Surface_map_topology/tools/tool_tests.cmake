@@ -427,3 +427,16 @@ smt_tool_case(el_json_bnb_greedy_fields embed_layout 0 "stdout:\"late_greedy\":0
 smt_tool_case(el_json_bnb_greedy_runs   embed_layout 0 "stdout:{\"method\":\"praun\",\"success\":true,\"completed\":true,"         "" ${ELJ})
 smt_tool_case(el_json_bnb_incomplete    embed_layout 0 "stdout:\"greedy_incomplete\":0,\"greedy\":"                                "" ${ELJ})
 smt_tool_case(el_json_kraevoy_run       embed_layout 0 "stdout:{\"method\":\"kraevoy\",\"success\":true,\"completed\":true,"       "" ${ELJ} --method kraevoy)
+# --- compatible_cut_graph: the inverse map and the double-torus twists -------------------------
+# The tool checks that the homology map of the written map is M and that of the inverse M^-1
+# (exit 2 otherwise); the full twist of the reference data runs here as well as in
+# test_compatible_cut_graph (there without the inverse check).
+smt_tool_case(ccg_inverse_ok          compatible_cut_graph 0 "stdout:\"check_inverse_equal\":true"                                         "+@WORK@/map.vtpm|+@WORK@/inverse.vtpm" ${CCA} --output-vtpm @WORK@/map.vtpm --output-inverse-vtpm @WORK@/inverse.vtpm --json)
+smt_tool_case(ccg_inverse_unwritable  compatible_cut_graph 1 "blocker/inverse.vtpm: cannot create a temporary file in its folder"          "@WORK@/map.vtpm" ${CCA} --output-vtpm @WORK@/map.vtpm --output-inverse-vtpm @WORK@/blocker/inverse.vtpm --quiet)
+set(_ccg_data ${SMT_SHARED_DATA_DIR}/homology_inference)
+if(EXISTS ${_ccg_data}/double_torus_round_iso_on_blocky_full_twist.vtpm)
+  smt_tool_case(ccg_double_torus_full_twist compatible_cut_graph 0 "stdout:\"check_inverse_equal\":true" "+@WORK@/map.vtpm|+@WORK@/inverse.vtpm"
+                --source ${_ccg_data}/double_torus_round_iso.obj --target ${_ccg_data}/double_torus_blocky.obj
+                --vtpm ${_ccg_data}/double_torus_round_iso_on_blocky_full_twist.vtpm
+                --output-vtpm @WORK@/map.vtpm --output-inverse-vtpm @WORK@/inverse.vtpm --json --quiet)
+endif()
