@@ -10,6 +10,7 @@
 #include <CGAL/Surface_map_topology/greedy_embedding.h>
 
 #include "smt_layout_input.h"
+#include "smt_random_landmarks.h"
 #include "smt_tool.h"
 
 #include <algorithm>
@@ -55,15 +56,7 @@ SMT::Greedy_method method_of(const std::string& name) {
   throw smt_tool::Usage_error("unknown method '" + name + "' (expected greedy, praun, kraevoy or schreiner)");
 }
 
-std::vector<std::size_t> random_landmarks(std::size_t nt, std::size_t nl, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::vector<std::size_t> lm;
-  while(lm.size() < nl) {
-    const std::size_t v = static_cast<std::size_t>(rng() % nt);
-    if(std::find(lm.begin(), lm.end(), v) == lm.end()) lm.push_back(v);
-  }
-  return lm;
-}
+using smt_tool::random_landmarks;
 
 int run(int argc, char** argv) {
   const smt_tool::Arguments args(argc, argv, {"--help", "-h", "--quiet"},

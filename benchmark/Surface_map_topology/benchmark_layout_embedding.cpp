@@ -31,6 +31,7 @@
 #include <CGAL/Surface_map_topology/validate_embedding.h>
 
 #include "smt_layout_input.h" // read_landmark_file
+#include "smt_random_landmarks.h"
 
 #include <algorithm>
 #include <chrono>
@@ -129,15 +130,8 @@ std::vector<std::size_t> landmarks_from_file(const Instance& I, std::size_t nt, 
 
 std::vector<std::size_t> landmarks_for(const Instance& I, const Mesh& target, const Mesh& layout) {
   const std::size_t nt = num_vertices(target), nl = num_vertices(layout);
-  if(I.landmarks.rfind("random:", 0) == 0) {
-    std::mt19937 rng(static_cast<unsigned>(std::stoul(I.landmarks.substr(7))));
-    std::vector<std::size_t> lm;
-    while(lm.size() < nl) {
-      const std::size_t v = static_cast<std::size_t>(rng() % nt);
-      if(std::find(lm.begin(), lm.end(), v) == lm.end()) lm.push_back(v);
-    }
-    return lm;
-  }
+  if(I.landmarks.rfind("random:", 0) == 0)
+    return smt_tool::random_landmarks(nt, nl, static_cast<unsigned>(std::stoul(I.landmarks.substr(7))));
   if(I.landmarks == "extremal") {
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     for(auto v : vertices(target))

@@ -13,7 +13,9 @@ foreach(source ${smt_test_sources})
     continue()
   endif()
   smt_add_program(${source} TEST)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  # smt_random_landmarks.h (the benchmark manifest's random:SEED rule) lives with the tools' helpers.
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                             ${PROJECT_SOURCE_DIR}/../../examples/Surface_map_topology/include)
 endforeach()
 
 # find_package(Surface_map_topology) from an outside project, against the installed package.

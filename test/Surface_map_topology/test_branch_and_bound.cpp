@@ -8,6 +8,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include "smt_soup.h"
+#include "smt_random_landmarks.h"
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/branch_and_bound.h>
@@ -87,15 +88,7 @@ Soup random_layout(int extra_edges, unsigned seed) {
   return s;
 }
 
-std::vector<std::size_t> random_landmarks(std::size_t nt, std::size_t nl, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::vector<std::size_t> lm;
-  while(lm.size() < nl) {
-    const std::size_t v = static_cast<std::size_t>(rng() % nt);
-    if(std::find(lm.begin(), lm.end(), v) == lm.end()) lm.push_back(v);
-  }
-  return lm;
-}
+using smt_tool::random_landmarks;
 
 // Brute force over all insertion orders with the same path search (depth-first, prefixes
 // shared). With `check_bounds`, it also verifies at every prefix that the candidate lower bound

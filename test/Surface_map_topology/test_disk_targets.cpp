@@ -11,6 +11,7 @@
 
 #include "smt_meshes.h" // mesh types: Surface_mesh, Polyhedron, Open_mesh
 #include "smt_soup.h"
+#include "smt_random_landmarks.h"
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/branch_and_bound.h>
@@ -90,15 +91,7 @@ Soup grid_disk(int n) {
 
 std::string layout_path(const std::string& name) { return smt_test::test_data("layouts/" + name + ".off"); }
 
-std::vector<std::size_t> random_landmarks(std::size_t nt, std::size_t nl, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::vector<std::size_t> lm;
-  while(lm.size() < nl) {
-    const std::size_t v = static_cast<std::size_t>(rng() % nt);
-    if(std::find(lm.begin(), lm.end(), v) == lm.end()) lm.push_back(v);
-  }
-  return lm;
-}
+using smt_tool::random_landmarks;
 
 SMT::Layout_embedding_options disk_options() {
   SMT::Layout_embedding_options o;

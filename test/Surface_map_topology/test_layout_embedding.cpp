@@ -9,6 +9,7 @@
 
 #include "smt_meshes.h" // mesh types: Surface_mesh, Polyhedron, Open_mesh
 #include "smt_soup.h"
+#include "smt_random_landmarks.h"
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/greedy_embedding.h>
@@ -62,15 +63,7 @@ static std::vector<std::size_t> extremal_landmarks(const Soup& target, const Sou
   return SMT::match_landmarks_by_position(t, l);
 }
 
-static std::vector<std::size_t> random_landmarks(std::size_t nt, std::size_t nl, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::vector<std::size_t> lm;
-  while(lm.size() < nl) {
-    const std::size_t v = static_cast<std::size_t>(rng() % nt);
-    if(std::find(lm.begin(), lm.end(), v) == lm.end()) lm.push_back(v);
-  }
-  return lm;
-}
+using smt_tool::random_landmarks;
 
 static SMT::Layout_embedding_options no_orientation_check() {
   SMT::Layout_embedding_options o;
