@@ -150,12 +150,18 @@ bool is_transvection(const SMT::Integer_matrix& t) {
   return true;
 }
 
-void test_double_torus_twists() {
+// The double-torus pair of the reference data (round_iso -> blocky); false when it is absent.
+bool read_double_torus_pair(Surface_mesh& a, Surface_mesh& b) {
   const std::string a_path = reference("double_torus_round_iso.obj"), b_path = reference("double_torus_blocky.obj");
-  if(a_path.empty() || b_path.empty()) return smt_test::skip("double torus reference data");
-  Surface_mesh a, b;
+  if(a_path.empty() || b_path.empty()) return false;
   SMT::IO::read_surface_mesh(a_path, a, true);
   SMT::IO::read_surface_mesh(b_path, b, true);
+  return true;
+}
+
+void test_double_torus_twists() {
+  Surface_mesh a, b;
+  if(!read_double_torus_pair(a, b)) return smt_test::skip("double torus reference data");
   std::map<std::string, SMT::Integer_matrix> M;
   for(const std::string twist : {"id", "full_twist", "half_twist", "handle_twist"}) {
     const auto map = SMT::IO::read_vertex_to_point_map(reference("double_torus_round_iso_on_blocky_" + twist + ".vtpm"), a, b);
@@ -240,11 +246,8 @@ std::vector<SMT::Barycentric_point> with_outliers(std::vector<SMT::Barycentric_p
 // scattered values over more samples. The double torus id map with 80% outliers: both together
 // keep the undegraded map; without them (the behaviour before) the inference does not.
 void test_outlier_robustness() {
-  const std::string a_path = reference("double_torus_round_iso.obj"), b_path = reference("double_torus_blocky.obj");
-  if(a_path.empty() || b_path.empty()) return smt_test::skip("double torus reference data");
   Surface_mesh a, b;
-  SMT::IO::read_surface_mesh(a_path, a, true);
-  SMT::IO::read_surface_mesh(b_path, b, true);
+  if(!read_double_torus_pair(a, b)) return smt_test::skip("double torus reference data");
   const auto map = SMT::IO::read_vertex_to_point_map(reference("double_torus_round_iso_on_blocky_id.vtpm"), a, b);
   const SMT::Integer_matrix expected = SMT::infer_homology_map(a, b, map).homology_matrix;
   SMT_CHECK(expected == SMT::infer_homology_map(a, b, map, SMT::parameters::center_fields(false)).homology_matrix);

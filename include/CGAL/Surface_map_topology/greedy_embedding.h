@@ -280,12 +280,7 @@ inline std::vector<int> insertion_footprint(const Layout_embedding& M, const std
     if(k + 1 < nodes.size() && !Path_node::is_midpoint(nodes[k + 1]))
       edge_faces(Halfedge_mesh::edge(m.find_halfedge(n, nodes[k + 1])));
     if(k == 0 || k + 1 == nodes.size()) continue;  // landmarks: only their sectors change
-    const int h0 = m.vertex_out[n];
-    int h = h0;
-    do {
-      if(m.face[h] >= 0) faces.push_back(m.face[h]);
-      h = m.ccw(h);
-    } while(h != h0);
+    m.append_faces_around(n, faces);
   }
   std::vector<int> touched;
   touched.reserve(6 * faces.size());

@@ -346,12 +346,7 @@ private:
       if(d > heuristic_[p]) continue;
       faces.clear();
       if(p < nv) {
-        const int h0 = mesh.vertex_out[p];
-        int h = h0;
-        do {
-          if(mesh.face[h] >= 0) faces.push_back(mesh.face[h]);
-          h = mesh.ccw(h);
-        } while(h != h0);
+        mesh.append_faces_around(p, faces);
       } else {
         for(int s = 0; s < 2; ++s)
           if(mesh.face[2 * (p - nv) + s] >= 0) faces.push_back(mesh.face[2 * (p - nv) + s]);

@@ -76,6 +76,15 @@ struct Halfedge_mesh {
     return -1;
   }
 
+  /// Appends the faces around vertex `v` (ccw from `vertex_out[v]`, holes skipped) to `out`.
+  void append_faces_around(int v, std::vector<int>& out) const {
+    const int h0 = vertex_out[v];
+    int h = h0;
+    do {
+      if(face[h] >= 0) out.push_back(face[h]);
+      h = ccw(h);
+    } while(h != h0);
+  }
   int degree(int v) const {
     int d = 0;
     const int h0 = vertex_out[v];
