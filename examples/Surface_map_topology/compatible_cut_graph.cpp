@@ -171,6 +171,7 @@ int run(int argc, char** argv) {
         .add("overlay_s", r.overlay_seconds)
         .add("check_s", check_seconds)
         .add("simplicity_retries", r.on_a.simplicity_retries + r.on_b.simplicity_retries)
+        .add("simple_searches", r.on_a.simple_searches + r.on_b.simple_searches)
         .add("intersections_match", r.intersections_match)
         .add("root_splits_a", r.root_splits_a)
         .add("root_splits_b", r.root_splits_b)

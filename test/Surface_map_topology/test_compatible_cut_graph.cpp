@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 
 namespace SMT = CGAL::Surface_map_topology;
@@ -202,14 +203,13 @@ int main() {
   // (success, injective, M inferred again), not compared point by point. The double torus
   // below, read with our reader, is compared exactly on all three mesh types.
   SMT_CHECK(!om.empty());
-  // The reference data: bob_tri to donut (genus 1), three of the four double-torus maps (genus 2).
+  // The reference data: bob_tri to donut (genus 1), the four double-torus maps (genus 2).
   run_pair<Surface_mesh>("bob_tri.obj", "donut.obj", "bob_tri_on_donut.vtpm");
   const std::string round = "double_torus_round_iso.obj", blocky = "double_torus_blocky.obj";
   SMT::Compatible_cut_graph_result id, handle, full;
   run_pair<Surface_mesh>(round, blocky, "double_torus_round_iso_on_blocky_id.vtpm", &id, false);
   // The full twist failed before the on-demand refinement (earlier loops walled in a later
   // one); a Dehn twist about the separating waist, it acts on homology as the untwisted map.
-  // (The half twist still fails: see the manual.)
   if(run_pair<Surface_mesh>(round, blocky, "double_torus_round_iso_on_blocky_full_twist.vtpm", &full) && id.success)
     SMT_CHECK(full.homology_matrix == id.homology_matrix);
   if(run_pair<Surface_mesh>(round, blocky, "double_torus_round_iso_on_blocky_handle_twist.vtpm", &handle, false)) {
@@ -222,6 +222,22 @@ int main() {
     SMT_CHECK(on_polyhedron.forward == handle.forward);
     SMT_CHECK(on_openmesh.forward == handle.forward);
     SMT_CHECK(on_polyhedron.inverse == handle.inverse);
+  }
+  // The half twist (one half turned by 180 degrees about the waist) failed before the
+  // simple-loop search: on B the shortest walk in the class of loop 1 runs out to a handle and
+  // back along the same path, and blocking the touching vertices only moves the doubled path.
+  SMT::Compatible_cut_graph_result half;
+  if(run_pair<Surface_mesh>(round, blocky, "double_torus_round_iso_on_blocky_half_twist.vtpm", &half) && id.success &&
+     half.success) {
+    // Relative to the untwisted map it acts on A's homology as an involution with eigenvalues
+    // (-1, -1, 1, 1): not the identity, squares to it, trace 0.
+    const SMT::Integer_matrix relative = SMT::exact_product(SMT::inverse_homology_map(id.homology_matrix), half.homology_matrix);
+    const SMT::Integer_matrix I4 = SMT::Integer_matrix::Identity(4, 4);
+    SMT_CHECK(relative != I4);
+    SMT_CHECK(SMT::exact_product(relative, relative) == I4);
+    SMT_CHECK_EQ(relative.trace(), std::int64_t(0));
+    // The shortest walk touched itself somewhere, and the simple-loop search answered it.
+    SMT_CHECK(half.on_a.simple_searches + half.on_b.simple_searches > 0);
   }
   return smt_test::summary();
 }

@@ -77,6 +77,9 @@ struct Cut_loop_system {
   std::size_t bound_states = 0;
   /// Searches repeated because a walk visited a vertex twice.
   int simplicity_retries = 0;
+  /// Searches for walks that never revisit a vertex, run when the shortest walk in a class
+  /// touched itself (the simple-loop search of `compatible_cut_graph()`).
+  int simple_searches = 0;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -405,10 +408,17 @@ struct Key_hash {
 
 // `bound(w, offset)` is an admissible, consistent lower bound on the rest of the walk from
 // state (w, offset) (infinite: the goal cannot be reached from there).
+//
+// With `simple`, a state is never extended to a vertex on its own walk (its chain of parents):
+// every walk found then visits each vertex once, i.e. it is a simple loop. Each state keeps the
+// one walk that reached it first, so this search is no longer exact (a state reached first by a
+// walk that blocks every continuation hides the others); it is the answer to shortest walks that
+// touch or cross themselves however the obstacles move (the half twist of the double torus: the
+// shortest walk in the class runs to a handle and back along the same path, a doubled band).
 template <class Bound>
 Loop_search_result search_loop(const Cover& cover, const Bound& bound, int root, const std::vector<char>& blocked,
                                const std::vector<int>& starts, const std::vector<char>& end_ok, const Integer_vector& goal,
-                               double cutoff, std::size_t max_states) {
+                               double cutoff, std::size_t max_states, bool simple = false) {
   const Indexed_mesh& m = *cover.m;
   const int n = cover.n;
   const int stride = n + 1;
@@ -454,6 +464,8 @@ Loop_search_result search_loop(const Cover& cover, const Bound& bound, int root,
     if(!relax(-1, s, nullptr, m.length(s))) { r.state_limit = true; break; }
   }
   int reached = -1;
+  // on_walk[v] == s + 1: v lies on the walk of state s (the closed states' walks are fixed).
+  std::vector<int> on_walk(simple ? static_cast<std::size_t>(m.num_vertices()) : 0, 0);
   while(!q.empty() && !r.state_limit) {
     const auto [f, s] = q.top();
     q.pop();
@@ -465,11 +477,13 @@ Loop_search_result search_loop(const Cover& cover, const Bound& bound, int root,
       reached = s;
       break;
     }
+    if(simple)
+      for(int t = s; t >= 0; t = parent_state[t]) on_walk[keys[static_cast<std::size_t>(t) * stride]] = s + 1;
     const int first = m.out_halfedge[v];
     int h = first;
     do {
       const int w = m.target(h);
-      bool ok = !blocked[w];
+      bool ok = !blocked[w] && (!simple || on_walk[w] != s + 1);
       if(w == root) {
         ok = end_ok[Indexed_mesh::opposite(h)] != 0;
         for(int i = 0; i < n && ok; ++i)
@@ -784,7 +798,19 @@ inline bool trace_loop(Loop_tracing& t, const std::vector<int>& rotation, int k,
       status = "loop " + std::to_string(k) + ": no loop in the prescribed class avoids the loops found before";
       return false;
     }
-    const std::vector<int> repeated = repeated_vertices(m, best.halfedges);
+    std::vector<int> repeated = repeated_vertices(m, best.halfedges);
+    if(!repeated.empty()) {
+      // The shortest walk touches itself: search again for a walk that never revisits a vertex
+      // (see search_loop); blocking the touching vertices is the fallback when it finds none.
+      ++system.simple_searches;
+      Loop_search_result simple = search_loop(cover, [&](int w, const int*) { return plain[w]; }, t.root, blocked, starts, end_ok,
+                                              goal, std::numeric_limits<double>::infinity(), max_states, true);
+      system.states += simple.states;
+      if(simple.found && repeated_vertices(m, simple.halfedges).empty()) {
+        best = std::move(simple);
+        repeated.clear();
+      }
+    }
     if(!repeated.empty()) {
       // Block the vertex and its free neighbours: a contractible obstacle (the walls around it
       // are split next), which moves the touching point further than one vertex would.
@@ -860,7 +886,7 @@ inline bool find_loop_system(const Cover& original, int root, const std::vector<
     candidates.push_back(o);
   }
   std::size_t states = 0, bound_states = 0;
-  int retries = 0, tried = 0;
+  int retries = 0, simple_searches = 0, tried = 0;
   for(int attempt = 0; attempt < std::min<int>(orders, static_cast<int>(candidates.size())); ++attempt) {
     ++tried;
     Loop_tracing t(original, root);
@@ -874,12 +900,13 @@ inline bool find_loop_system(const Cover& original, int root, const std::vector<
       }
       if(progress)
         std::cerr << "compatible cut graph: " << side << " loop " << k << ": " << t.loops[k].size() - 1 << " edges, "
-                  << system.states << " states so far, " << t.wall_splits << " wall and " << t.root_splits << " root splits"
+                  << system.states << " states so far, " << system.simple_searches << " simple-loop searches, " << t.wall_splits << " wall and " << t.root_splits << " root splits"
                   << std::endl;
     }
     states += system.states;
     bound_states += system.bound_states;
     retries += system.simplicity_retries;
+    simple_searches += system.simple_searches;
     if(!ok) {
       if(system.states >= max_states || status.find("state limit") != std::string::npos) break;
       if(progress) std::cerr << "compatible cut graph: " << status << "; trying another order" << std::endl;
@@ -889,6 +916,7 @@ inline bool find_loop_system(const Cover& original, int root, const std::vector<
     system.states = states;
     system.bound_states = bound_states;
     system.simplicity_retries = retries;
+    system.simple_searches = simple_searches;
     surface = t.snap;
     surface.root_splits = t.root_splits;
     surface.wall_splits = t.wall_splits;

@@ -440,3 +440,10 @@ if(EXISTS ${_ccg_data}/double_torus_round_iso_on_blocky_full_twist.vtpm)
                 --vtpm ${_ccg_data}/double_torus_round_iso_on_blocky_full_twist.vtpm
                 --output-vtpm @WORK@/map.vtpm --output-inverse-vtpm @WORK@/inverse.vtpm --json --quiet)
 endif()
+# --- compatible_cut_graph: the half twist (needs the simple-loop search) -------------------------
+if(EXISTS ${_ccg_data}/double_torus_round_iso_on_blocky_half_twist.vtpm)
+  smt_tool_case(ccg_double_torus_half_twist compatible_cut_graph 0 "stdout:\"check_inverse_equal\":true" "+@WORK@/map.vtpm|+@WORK@/inverse.vtpm"
+                --source ${_ccg_data}/double_torus_round_iso.obj --target ${_ccg_data}/double_torus_blocky.obj
+                --vtpm ${_ccg_data}/double_torus_round_iso_on_blocky_half_twist.vtpm
+                --output-vtpm @WORK@/map.vtpm --output-inverse-vtpm @WORK@/inverse.vtpm --json --quiet)
+endif()
