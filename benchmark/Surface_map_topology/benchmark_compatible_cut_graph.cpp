@@ -5,7 +5,8 @@
 // on the one-dimensional cover of that cocycle), alternately in the same process, best of N.
 // Prints one JSON line per map: cover states created, states settled for the bounds, seconds,
 // and the ratios projected / plain; total loop lengths of both (equal when both searches are
-// optimal and break ties alike).
+// optimal and break ties alike); the searches for simple loops, run when a shortest walk touched
+// itself (the half twist).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -31,6 +32,7 @@ namespace {
 struct Run {
   bool ok = false;
   std::size_t states = 0, bound_states = 0;
+  int simple_searches = 0;
   double seconds = 1e100, length = 0;
   std::string status;
 };
@@ -51,6 +53,7 @@ Run trace(const Basis_a& basis_a, const Basis_b& basis_b, const SMT::Integer_mat
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.states = la.states + lb.states;
   run.bound_states = la.bound_states + lb.bound_states;
+  run.simple_searches = la.simple_searches + lb.simple_searches;
   for(double l : la.lengths) run.length += l;
   for(double l : lb.lengths) run.length += l;
   return run;
@@ -87,7 +90,8 @@ void measure(const std::string& dir, const std::string& a_name, const std::strin
             << ",\"plain_s\":" << plain.seconds << ",\"projected_s\":" << projected.seconds
             << ",\"state_ratio\":" << static_cast<double>(projected.states) / static_cast<double>(std::max<std::size_t>(1, plain.states))
             << ",\"time_ratio\":" << projected.seconds / plain.seconds << ",\"plain_length\":" << plain.length
-            << ",\"projected_length\":" << projected.length << "}" << std::endl;
+            << ",\"projected_length\":" << projected.length << ",\"plain_simple_searches\":" << plain.simple_searches
+            << ",\"projected_simple_searches\":" << projected.simple_searches << "}" << std::endl;
   if(!plain.ok) std::cerr << map_name << " (plain): " << plain.status << std::endl;
   if(!projected.ok) std::cerr << map_name << " (projected): " << projected.status << std::endl;
 }
@@ -102,7 +106,7 @@ int main(int argc, char** argv) {
     if(arg == "--help" || arg == "-h") {
       std::cout << "usage: benchmark_compatible_cut_graph [--repetitions N] [--data DIR]\n"
                    "Loop searches of compatible_cut_graph with the plain and the projected A* bound, on\n"
-                   "bob_tri -> donut and three double-torus maps of DIR (default: the shared\n"
+                   "bob_tri -> donut and the four double-torus maps of DIR (default: the shared\n"
                    "homology-inference data).\n";
       return 0;
     }
@@ -114,8 +118,7 @@ int main(int argc, char** argv) {
     }
   }
   measure(dir, "bob_tri.obj", "donut.obj", "bob_tri_on_donut.vtpm", repetitions);
-  // (The half twist is left out: its loop search fails on B; see the manual.)
-  for(const char* twist : {"id", "handle_twist", "full_twist"})
+  for(const char* twist : {"id", "handle_twist", "half_twist", "full_twist"})
     measure(dir, "double_torus_round_iso.obj", "double_torus_blocky.obj",
             std::string("double_torus_round_iso_on_blocky_") + twist + ".vtpm", repetitions);
   return 0;

@@ -172,6 +172,8 @@ int run(int argc, char** argv) {
         .add("check_s", check_seconds)
         .add("simplicity_retries", r.on_a.simplicity_retries + r.on_b.simplicity_retries)
         .add("simple_searches", r.on_a.simple_searches + r.on_b.simple_searches)
+        .add("touching_vertices", r.on_a.touching_vertices + r.on_b.touching_vertices)
+        .add("doubled_edges", r.on_a.doubled_edges + r.on_b.doubled_edges)
         .add("intersections_match", r.intersections_match)
         .add("root_splits_a", r.root_splits_a)
         .add("root_splits_b", r.root_splits_b)

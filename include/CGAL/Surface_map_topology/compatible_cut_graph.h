@@ -17,8 +17,9 @@
 //   on demand: edges with both ends on the cut graph are split (so that earlier loops cannot
 //   wall in a region), and each loop end goes into the sector of the root the rotation
 //   prescribes, through any free halfedge there (a link edge is split when a sector has no
-//   room). A walk that visits a vertex twice (a touching, not simple loop) is rejected and the
-//   search repeated with that vertex blocked.
+//   room). When the shortest walk visits a vertex twice (a touching, not simple loop), the loop
+//   is searched again by a search that never extends a walk to one of its own vertices (simple
+//   by construction, a heuristic); blocking the touching vertices is the fallback.
 // - One vertex, 2g loops, and a rotation with one face make the complement a disk (Euler
 //   characteristic), on A and on B alike, whatever the classes; the classes make the overlay
 //   induce M on homology.
@@ -80,6 +81,11 @@ struct Cut_loop_system {
   /// Searches for walks that never revisit a vertex, run when the shortest walk in a class
   /// touched itself (the simple-loop search of `compatible_cut_graph()`).
   int simple_searches = 0;
+  /// Vertices visited twice, summed over the shortest walks that touched themselves.
+  std::size_t touching_vertices = 0;
+  /// Edges traversed twice (in either direction), summed over the shortest walks that touched
+  /// themselves: a walk that runs out and back along one path (a doubled band) has many.
+  std::size_t doubled_edges = 0;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -413,8 +419,8 @@ struct Key_hash {
 // every walk found then visits each vertex once, i.e. it is a simple loop. Each state keeps the
 // one walk that reached it first, so this search is no longer exact (a state reached first by a
 // walk that blocks every continuation hides the others); it is the answer to shortest walks that
-// touch or cross themselves however the obstacles move (the half twist of the double torus: the
-// shortest walk in the class runs to a handle and back along the same path, a doubled band).
+// meet themselves however the obstacles move (the half twist of the double torus: the shortest
+// walk of loop 1's class on B is a figure-eight, two lobes through one vertex).
 template <class Bound>
 Loop_search_result search_loop(const Cover& cover, const Bound& bound, int root, const std::vector<char>& blocked,
                                const std::vector<int>& starts, const std::vector<char>& end_ok, const Integer_vector& goal,
@@ -626,6 +632,17 @@ inline std::vector<int> repeated_vertices(const Indexed_mesh& m, const std::vect
   return repeated;
 }
 
+// Edges a walk traverses more than once, in either direction.
+inline std::size_t doubled_edges(const std::vector<int>& walk) {
+  std::vector<int> edges;
+  for(int h : walk) edges.push_back(Indexed_mesh::edge(h));
+  std::sort(edges.begin(), edges.end());
+  std::size_t doubled = 0;
+  for(std::size_t k = 1; k < edges.size(); ++k)
+    if(edges[k] == edges[k - 1] && (k < 2 || edges[k - 1] != edges[k - 2])) ++doubled;
+  return doubled;
+}
+
 // Loops of one side traced one after another on a surface refined on demand. Two refinements
 // keep every later loop possible (5.5.4 needs the loops to exist; a plain vertex-blocking search
 // fails on the double-torus twists because earlier loops wall in the start of a later one):
@@ -758,8 +775,9 @@ inline bool choose_ends(const Loop_tracing& t, const std::vector<char>& cut, con
   return true;
 }
 
-// Traces loop k (class `goal`) on the refined surface; a walk that visits a vertex twice is
-// rejected and the search repeated with that vertex blocked (and the walls around it split).
+// Traces loop k (class `goal`) on the refined surface. A shortest walk that visits a vertex
+// twice is answered by the simple-loop search (see search_loop); when that finds nothing, the
+// touching vertices are blocked (and the walls around them split) and both searches repeated.
 inline bool trace_loop(Loop_tracing& t, const std::vector<int>& rotation, int k, const Integer_vector& goal,
                        std::size_t max_states, int max_retries, bool projected_bound, Cut_loop_system& system,
                        std::string& status) {
@@ -803,6 +821,8 @@ inline bool trace_loop(Loop_tracing& t, const std::vector<int>& rotation, int k,
       // The shortest walk touches itself: search again for a walk that never revisits a vertex
       // (see search_loop); blocking the touching vertices is the fallback when it finds none.
       ++system.simple_searches;
+      system.touching_vertices += repeated.size();
+      system.doubled_edges += doubled_edges(best.halfedges);
       Loop_search_result simple = search_loop(cover, [&](int w, const int*) { return plain[w]; }, t.root, blocked, starts, end_ok,
                                               goal, std::numeric_limits<double>::infinity(), max_states, true);
       system.states += simple.states;
@@ -887,6 +907,7 @@ inline bool find_loop_system(const Cover& original, int root, const std::vector<
   }
   std::size_t states = 0, bound_states = 0;
   int retries = 0, simple_searches = 0, tried = 0;
+  std::size_t touching = 0, doubled = 0;
   for(int attempt = 0; attempt < std::min<int>(orders, static_cast<int>(candidates.size())); ++attempt) {
     ++tried;
     Loop_tracing t(original, root);
@@ -907,6 +928,8 @@ inline bool find_loop_system(const Cover& original, int root, const std::vector<
     bound_states += system.bound_states;
     retries += system.simplicity_retries;
     simple_searches += system.simple_searches;
+    touching += system.touching_vertices;
+    doubled += system.doubled_edges;
     if(!ok) {
       if(system.states >= max_states || status.find("state limit") != std::string::npos) break;
       if(progress) std::cerr << "compatible cut graph: " << status << "; trying another order" << std::endl;
@@ -917,6 +940,8 @@ inline bool find_loop_system(const Cover& original, int root, const std::vector<
     system.bound_states = bound_states;
     system.simplicity_retries = retries;
     system.simple_searches = simple_searches;
+    system.touching_vertices = touching;
+    system.doubled_edges = doubled;
     surface = t.snap;
     surface.root_splits = t.root_splits;
     surface.wall_splits = t.wall_splits;
