@@ -16,7 +16,9 @@
 // Methods: greedy, praun, kraevoy, schreiner, bnb (all features, greedy init, default
 // threads), bnb_t1 / bnb_t2 (one / two threads), bnb_euclid (straight-line A* heuristic instead
 // of the landmark distances), bnb_nocomplete (no completion of dead ends), bnb_nocap (candidate
-// searches not capped at the pruning threshold), and the ablation configurations of Fig. 4.13,
+// searches not capped at the pruning threshold), bnb_nocachecap / bnb_cachecap0 (candidate path
+// cache without cap / with cap 0), bnb_bbN (every N-th pop by smallest bound, N = 0: never),
+// and the ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
 // abl_nomixed, abl_nobounds, abl_nocache. A suffix ":original" or ":refined" selects the path
 // model (SMT::Path_model) of any method; without it each method uses its library default.
@@ -39,6 +41,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <random>
 #include <sstream>
@@ -58,7 +61,8 @@ const char* usage =
     "  --time-limit S    seconds per instance and method (default 60)\n"
     "  --gap G           relative gap tolerance of bnb (default 0.01)\n"
     "  --methods LIST    comma-separated (default bnb,greedy,praun,kraevoy,schreiner);\n"
-    "                    also bnb_t1, bnb_t2, bnb_euclid, bnb_nocomplete, bnb_nocap and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
+    "                    also bnb_t1, bnb_t2, bnb_euclid, bnb_nocomplete, bnb_nocap, bnb_nocachecap, bnb_cachecap0, bnb_bbN\n"
+    "                    (N: best_bound_interval) and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
     "                    METHOD:original or METHOD:refined selects the path model\n"
     "  --shard K/N       run the instances with index i % N == K (0-based)\n"
     "  --output F.tsv    TSV output (default: stdout only)\n"
@@ -236,6 +240,10 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     else if(method == "bnb_euclid") s.use_landmark_heuristic = false;
     else if(method == "bnb_nocomplete") s.complete_dead_ends = false;
     else if(method == "bnb_nocap") s.capped_searches = false;
+    else if(method == "bnb_nocachecap") s.candidate_cache_mb = std::numeric_limits<double>::infinity();
+    else if(method == "bnb_cachecap0") s.candidate_cache_mb = 0;
+    else if(method.rfind("bnb_bb", 0) == 0 && method.size() > 6 && method.find_first_not_of("0123456789", 6) == std::string::npos)
+      s.best_bound_interval = static_cast<std::size_t>(std::stoul(method.substr(6)));
     else if(method.rfind("abl_", 0) == 0) {
       s.greedy_initialization = false;  // as in the thesis' ablation study
       if(method == "abl_nohash") s.use_hashing = false;
@@ -261,7 +269,8 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     std::ostringstream prof;
     prof << std::setprecision(3) << "rebuild " << r.time_rebuild_s << " insert " << r.time_insert_s << " cand " << r.time_candidates_s
          << " conf " << r.time_conflicts_s << " close " << r.time_closure_s << " greedy " << r.greedy_time_s << " searches " << r.path_searches << " settled " << r.settled_nodes
-         << " reused " << r.reused_candidates << " capped " << r.capped_searches << " completions " << r.dead_end_completions << " unrealizable " << r.unrealizable << " late_greedy " << r.late_greedy;
+         << " reused " << r.reused_candidates << " capped " << r.capped_searches << " completions " << r.dead_end_completions << " unrealizable " << r.unrealizable << " late_greedy " << r.late_greedy
+         << " dropped_caches " << r.dropped_caches << " recomputed " << r.recomputed_candidates << " peak_queue " << r.peak_queue;
     row.profile = prof.str();
     result = r.embedding;
   } else {

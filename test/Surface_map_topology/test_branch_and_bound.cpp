@@ -185,7 +185,35 @@ const Config configs[] = {
     {"4-bit hash (collisions)", [](SMT::Branch_and_bound_settings& s) { s.hash_bits = 4; }},
     {"straight-line A* heuristic", [](SMT::Branch_and_bound_settings& s) { s.use_landmark_heuristic = false; }},
     {"uncapped searches", [](SMT::Branch_and_bound_settings& s) { s.capped_searches = false; }},
+    // Memory (issue 7): every queued state's candidate paths dropped and traced again when
+    // it is popped; compared field by field with "full" (and the next two with each other).
+    {"candidate cache cap 0", [](SMT::Branch_and_bound_settings& s) { s.candidate_cache_mb = 0; }},
+    {"best-bound interval 2", [](SMT::Branch_and_bound_settings& s) { s.best_bound_interval = 2; }},
+    {"best-bound interval 2, cache cap 0", [](SMT::Branch_and_bound_settings& s) {
+       s.best_bound_interval = 2;
+       s.candidate_cache_mb = 0;
+     }},
 };
+
+// The candidate cache cap changes nothing but memory: the same search, state by state.
+long cache_comparisons = 0, total_dropped_caches = 0, total_recomputed = 0;
+void check_same_search(const SMT::Branch_and_bound_result& r, const SMT::Branch_and_bound_result& ref, const std::string& label) {
+  ++cache_comparisons;
+  total_dropped_caches += static_cast<long>(r.dropped_caches);
+  total_recomputed += static_cast<long>(r.recomputed_candidates);
+  SMT_CHECK_EQ(ref.dropped_caches, std::size_t(0));  // the default cap is far above these runs
+  SMT_CHECK(r.dropped_caches > 0 || r.peak_queue == 0);
+  const bool same = r.insertion_sequence == ref.insertion_sequence && r.cost == ref.cost && r.lower_bound == ref.lower_bound &&
+                    r.states_explored == ref.states_explored && r.states_generated == ref.states_generated && r.pruned == ref.pruned &&
+                    r.redundant == ref.redundant && r.dead_ends == ref.dead_ends && r.path_searches == ref.path_searches &&
+                    r.settled_nodes == ref.settled_nodes && r.peak_queue == ref.peak_queue &&
+                    r.lower_bound_events.size() == ref.lower_bound_events.size();
+  SMT_CHECK(same);
+  if(!same)
+    std::cerr << label << ": with cache cap 0: " << r.states_explored << " states, cost " << r.cost << ", bound " << r.lower_bound << ", "
+              << r.path_searches << " searches; without: " << ref.states_explored << ", " << ref.cost << ", " << ref.lower_bound << ", "
+              << ref.path_searches << std::endl;
+}
 
 bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
 
@@ -266,8 +294,11 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     SMT_CHECK(r.gap_reached && !r.proven);  // never "proven" from the thesis model's bound
     if(!(r.found && close(r.cost, br.best)))
       std::cerr << label << " [refined, slack]: bnb cost " << r.cost << " vs brute force " << br.best << std::endl;
+    SMT::Branch_and_bound_settings s0 = s;
+    s0.candidate_cache_mb = 0;
+    check_same_search(SMT::branch_and_bound_embedding(M0, s0), r, label + " [refined, cache cap 0]");
   }
-  SMT::Branch_and_bound_result reference;
+  SMT::Branch_and_bound_result reference, bound_pops;
   bool first = true;
   for(const Config& c : configs) {
     if(!all_configs && std::string(c.name) != "full" && std::string(c.name) != "no delayed insertions") continue;
@@ -298,6 +329,9 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     for(std::size_t k = 1; k < r.lower_bound_events.size(); ++k)
       SMT_CHECK(r.lower_bound_events[k].value >= r.lower_bound_events[k - 1].value);
     if(std::string(c.name) == "4-bit hash (collisions)") SMT_CHECK(r.hash_collisions > 0 || r.redundant == 0);
+    if(std::string(c.name) == "candidate cache cap 0") check_same_search(r, reference, label + " [cache cap 0]");
+    if(std::string(c.name) == "best-bound interval 2") bound_pops = r;
+    if(std::string(c.name) == "best-bound interval 2, cache cap 0") check_same_search(r, bound_pops, label + " [best bound, cache cap 0]");
     // Determinism: same embedding as the full configuration when nothing but threads differs.
     if(first) { reference = r; first = false; }
     else if(std::string(c.name) == "2 threads" || std::string(c.name) == "4-bit hash (collisions)" ||
@@ -476,6 +510,9 @@ int main() {
   SMT_CHECK(capped_checks > 0);
   SMT_CHECK(reference_capped > 0);    // the capped searches and the goal test
   SMT_CHECK(total_closed_goals > 0);  // are exercised by the configurations above
+  SMT_CHECK(cache_comparisons > 0 && total_dropped_caches > 0 && total_recomputed > 0);
+  std::cout << cache_comparisons << " runs with cache cap 0 identical to the uncapped ones: " << total_dropped_caches
+            << " caches dropped, " << total_recomputed << " candidate paths traced again" << std::endl;
   std::cout << capped_checks << " capped/table search comparisons; " << reference_capped << " capped searches in the full configuration; "
             << total_closed_goals << " brute-force searches failed at the goal test" << std::endl;
   std::cout << "thesis model: " << refined_violations << " prefix bounds above the best completion, " << refined_decreases << " of "

@@ -134,6 +134,19 @@ struct Branch_and_bound_settings {
   /// Memory guard: the search stops with status "memory_limit" when its own data (decision
   /// tree, queue, hash table) exceeds this many megabytes.
   double memory_limit_mb = 1024.0;
+  /// Soft cap, in megabytes, on the candidate paths cached by queued states (4.4.7). When
+  /// they exceed it, the paths of the queued states of worst priority (the last to be popped)
+  /// are dropped down to 3/4 of the cap, keeping their edges, costs and bounds; a state whose
+  /// paths were dropped traces them again when it is popped, in the same embedding with the
+  /// same searches, so the paths are the same and the search (states, bounds, costs,
+  /// sequence) does not depend on the cap (tested with a cap of 0). Counted from the data,
+  /// never from the operating system, so runs stay deterministic. Infinite: no cap.
+  double candidate_cache_mb = 32.0;
+  /// Every `best_bound_interval`-th state taken from the queue is the one of smallest lower
+  /// bound (the state that holds the global lower bound, 4.4.2) instead of the one of best
+  /// priority (4.4.6), so that the global bound rises while the priority dives for incumbents.
+  /// 0: always the priority (the thesis' rule).
+  std::size_t best_bound_interval = 0;
   /// Progress lines (elapsed, UB, LB, gap, queue size) on `progress_stream` (std::cerr if null).
   bool progress = false;
   /// Seconds between progress lines.
@@ -231,6 +244,11 @@ struct Branch_and_bound_result {
   std::size_t bound_decreases = 0;
   double max_bound_decrease = 0;     ///< largest such decrease, relative to the parent's bound
   std::size_t peak_queue = 0;        ///< largest queue size
+  /// Queued states whose candidate paths were dropped by `Branch_and_bound_settings::candidate_cache_mb`.
+  std::size_t dropped_caches = 0;
+  /// Candidate paths traced again when such states were popped (not counted in
+  /// `path_searches` and `settled_nodes`, which are the same for every cap).
+  std::size_t recomputed_candidates = 0;
   double peak_memory_mb = 0;         ///< largest size of the search's own data
   int threads = 1;                   ///< threads used
   Path_model path_model = Path_model::original_midpoints;  ///< path model of the search
@@ -511,6 +529,10 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     heuristic_table = std::make_shared<const Landmark_distances>(start, goals);
     for(auto& s : searches) s.set_landmark_distances(heuristic_table);
   }
+  // Searchers that trace dropped candidate paths again (their counts stay out of the counts
+  // that steer the completions of dead ends, so the search does not depend on the cache cap).
+  std::vector<Embedding_path_search> recompute_searches(T, Embedding_path_search(settings.path_model));
+  for(auto& s : recompute_searches) s.set_landmark_distances(heuristic_table);
   std::atomic<bool> out_of_time{false};
   auto time_up = [&] {
     if(out_of_time.load(std::memory_order_relaxed)) return true;
@@ -594,26 +616,60 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   const bool want_candidates = settings.use_candidate_path_bounds || settings.use_delayed_insertions || settings.use_mixed_priority;
   const bool want_conflicts = settings.use_delayed_insertions || settings.use_mixed_priority;
 
-  struct Entry {
-    double priority, lb;
-    int id;
-    bool operator>(const Entry& o) const {
-      if(priority != o.priority) return priority > o.priority;
-      if(lb != o.lb) return lb > o.lb;
-      return id > o.id;
+  using Entry = Bnb_entry;
+  Bnb_queue queue;
+  std::multiset<std::pair<double, int>> queue_bounds;  // for the global lower bound (4.4.2)
+  Bnb_state_hash known;  // hash -> registered nodes (4.4.4)
+  // Candidate paths held by queued states, kept under `candidate_cache_mb` (4.4.7).
+  std::size_t queued_cache_bytes = 0;
+  const double cache_cap = std::max(0.0, settings.candidate_cache_mb) * 1024.0 * 1024.0;
+  auto enqueue = [&](const Entry& q) {
+    tree.node(q.id).priority = q.priority;
+    queue.push(q);
+    queue_bounds.insert({q.lb, q.id});
+    if(tree.holds_candidate_paths(q.id)) queued_cache_bytes += tree.candidate_path_bytes(q.id);
+  };
+  // Every `best_bound_interval`-th pop takes the state of smallest bound (the one that holds
+  // the global lower bound, 4.4.2) instead of the one of best priority.
+  std::size_t pops = 0;
+  auto dequeue = [&] {
+    Entry q;
+    const std::size_t k = settings.best_bound_interval;
+    if(k > 0 && ++pops % k == 0) {
+      const int id = queue_bounds.begin()->second;
+      q = {tree.node(id).priority, queue_bounds.begin()->first, id};
+      queue.remove(id);
+    } else {
+      q = queue.top();
+      queue.pop();
+    }
+    queue_bounds.erase({q.lb, q.id});
+    if(tree.holds_candidate_paths(q.id)) queued_cache_bytes -= tree.candidate_path_bytes(q.id);
+    return q;
+  };
+  // Over the cap: drop the paths of the queued states least likely to be popped (worst
+  // priority first) down to 3/4 of the cap, so that a scan of the queue is needed only after
+  // the cache has grown by a quarter of the cap. Depends on the data only: deterministic.
+  auto trim_caches = [&] {
+    if(!(static_cast<double>(queued_cache_bytes) > cache_cap)) return;
+    std::vector<Entry> held;
+    queue.for_each([&](const Entry& q) {
+      if(tree.holds_candidate_paths(q.id)) held.push_back(q);
+    });
+    std::sort(held.begin(), held.end(), std::greater<Entry>());
+    for(const Entry& q : held) {
+      if(static_cast<double>(queued_cache_bytes) <= 0.75 * cache_cap) break;
+      queued_cache_bytes -= tree.drop_candidate_paths(q.id);
+      ++R.dropped_caches;
     }
   };
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  std::multiset<std::pair<double, int>> queue_bounds;  // for the global lower bound (4.4.2)
-  std::unordered_map<std::uint64_t, std::vector<int>> known;  // hash -> nodes (4.4.4)
-  std::size_t known_entries = 0;
   double pruned_tolerance_min = inf;  // smallest bound of a state pruned only by the tolerance
   // Smallest valid bound of the states dropped without a proof that they have no completion
   // (no realizable path although the search graph has one): kept in the global lower bound.
   double dropped_min = inf;
 
   auto memory_bytes = [&] {
-    return static_cast<double>(tree.bytes() + queue.size() * (sizeof(Entry) + 48) + known.size() * 64 + known_entries * sizeof(int) +
+    return static_cast<double>(tree.bytes() + queue.bytes() + queue_bounds.size() * 64 + known.bytes() +
                                (heuristic_table ? heuristic_table->bytes() : 0));
   };
   auto global_lb = [&] {
@@ -633,14 +689,17 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
 
   // Returns true when `M` (a new state) has an embedding already known; registers it otherwise.
   auto is_redundant = [&](const Layout_embedding& M, std::uint64_t h, int id) {
-    auto& bucket = known[h & hash_mask];
-    for(int other : bucket) {
+    const std::uint64_t key = h & hash_mask;
+    const bool found = known.find_if(key, [&](int other) {
       if(tree.same_embedding(other, M)) return true;
       ++R.hash_collisions;
+      return false;
+    });
+    if(!found) {
+      known.insert(key, id);
+      tree.register_points(id, M);
     }
-    bucket.push_back(id);
-    ++known_entries;
-    return false;
+    return found;
   };
 
   double last_progress = -inf;
@@ -658,7 +717,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     const double gap = std::isfinite(UB) && UB > 0 ? (UB - lb) / UB : inf;
     log << "[bnb] " << std::fixed << std::setprecision(2) << now << " s  UB " << std::setprecision(6) << UB << "  LB " << lb
         << "  gap " << std::setprecision(2) << (std::isfinite(gap) ? 100.0 * gap : inf) << "%  queue " << queue.size()
-        << "  states " << R.states_explored << std::defaultfloat << std::endl;
+        << "  states " << R.states_explored << "  memory " << std::setprecision(1) << memory_bytes() / (1024.0 * 1024.0) << " MB (cached paths "
+        << queued_cache_bytes / (1024.0 * 1024.0) << " MB)" << std::defaultfloat << std::endl;
   };
 
   // Evaluation of one state: candidates (some reused from the parent), bound, conflicts, and
@@ -794,6 +854,23 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     }
   };
 
+  // The candidate paths of a popped state whose paths were dropped (`candidate_cache_mb`):
+  // traced again in the same embedding M(s) by the same search (capped searches that found
+  // their path return what an uncapped one does), so they are the paths computed when the
+  // state was created; checked on cost and bound.
+  auto restore_candidate_paths = [&](int id, const Layout_embedding& M) {
+    std::vector<Bnb_candidate> c = tree.node(id).candidates;
+    pool.run(static_cast<int>(c.size()), [&](int i, int t) {
+      Traced_path p = recompute_searches[t].find(M, c[i].edge);
+      if(!p.found || p.cost != c[i].cost || p.graph_cost != c[i].bound)
+        throw Error("internal error: the dropped candidate path of layout edge " + std::to_string(c[i].edge) +
+                    " traced again differs from the cached one (cost " + std::to_string(p.cost) + " vs " + std::to_string(c[i].cost) + ")");
+      c[i].nodes = std::move(p.nodes);
+    });
+    R.recomputed_candidates += c.size();
+    tree.set_candidates(id, std::move(c));
+  };
+
   auto finish = [&](const std::string& status, const std::string& message) {
     collect_greedy();
     R.status = status;
@@ -820,6 +897,12 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       }
     if(settings.progress) {
       log << "[bnb] " << status << ": " << message << std::endl;
+      const double mb = 1024.0 * 1024.0;
+      log << std::fixed << std::setprecision(2) << "[bnb] memory at the end: " << memory_bytes() / mb << " MB: " << tree.size() << " tree nodes " << tree.node_bytes() / mb
+          << " MB, their paths and candidates " << (tree.bytes() - tree.node_bytes() - tree.point_bytes()) / mb << " MB (queued states' cached paths "
+          << queued_cache_bytes / mb << " MB), positions for the hash " << tree.point_bytes() / mb << " MB, queue " << queue.size() << " states "
+          << (queue.bytes() + queue_bounds.size() * 64) / mb << " MB, hash table " << known.bytes() / mb << " MB; peak " << R.peak_memory_mb
+          << " MB" << std::defaultfloat << std::endl;
     }
     return R;
   };
@@ -852,8 +935,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       note_pruned(root.raw_lb);
     } else {
       tree.node(id).lb = root.raw_lb;
-      queue.push({priority_of(root.raw_lb, root.nconf, ne - start.number_of_embedded_edges()), root.raw_lb, id});
-      queue_bounds.insert({root.raw_lb, id});
+      enqueue({priority_of(root.raw_lb, root.nconf, ne - start.number_of_embedded_edges()), root.raw_lb, id});
+      trim_caches();
     }
   }
 
@@ -883,9 +966,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
 
     // Late greedy runs keep their cores: the search uses the others (at least one thread).
     if(greedy_runs) pool.set_active(T - greedy_runs->running());
-    const Entry top = queue.top();
-    queue.pop();
-    queue_bounds.erase({top.lb, top.id});
+    const Entry top = dequeue();
     const int sid = top.id;
     if(prunable(top.lb)) {
       note_pruned(top.lb);
@@ -899,6 +980,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     {
       Bnb_timer timer(R.time_rebuild_s);
       Ms = tree.rebuild(start, sid);
+      if(tree.node(sid).paths_dropped) restore_candidate_paths(sid, Ms);
       cand = tree.candidates(sid, Ms, &own);
     }
     std::vector<int> children;
@@ -963,7 +1045,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         if(child_dead[i] == 2) { ++R.unrealizable; dropped_min = std::min(dropped_min, top.lb); continue; }
         if(child_dead[i]) { ++R.dead_ends; continue; }
         ++R.states_generated;
-        const int cid = tree.add_child(sid, e, std::move(child_path[i]), ev.M, settings.use_hashing);
+        const int cid = tree.add_child(sid, e, std::move(child_path[i]));
         child_id[k] = cid;
         if(settings.use_hashing && is_redundant(ev.M, ev.M.hash(), cid)) {
           ++R.redundant;
@@ -1006,8 +1088,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     if(aborted) {
       // Interrupted by the time limit: the parent stays unexpanded and keeps its bound.
       for(int k : live) tree.release(child_id[k]);
-      queue.push(top);
-      queue_bounds.insert({top.lb, top.id});
+      enqueue(top);
       return finish("time_limit", "time limit reached");
     }
     ++R.states_explored;
@@ -1044,10 +1125,10 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       if(prunable(lb)) { note_pruned(lb); tree.release(cid); continue; }
       tree.set_candidates(cid, std::move(ev.fresh));
       tree.node(cid).lb = lb;
-      queue.push({priority_of(lb, ev.nconf, ne - ev.embedded), lb, cid});
-      queue_bounds.insert({lb, cid});
+      enqueue({priority_of(lb, ev.nconf, ne - ev.embedded), lb, cid});
     }
     tree.expanded(sid);
+    trim_caches();
   }
 }
 
