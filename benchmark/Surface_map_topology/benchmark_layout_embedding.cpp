@@ -16,8 +16,9 @@
 // Methods: greedy, praun, kraevoy, schreiner, bnb (all features, greedy init, default
 // threads), bnb_t1 / bnb_t2 (one / two threads), bnb_euclid (straight-line A* heuristic instead
 // of the landmark distances), bnb_nocomplete (no completion of dead ends), bnb_nocap (candidate
-// searches not capped at the pruning threshold), and the ablation configurations of Fig. 4.13,
-// all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
+// searches not capped at the pruning threshold), bnb_bbN (every N-th expansion by smallest lower
+// bound, `bound_expansion_period` N), bnb_improve (`improve_incumbents`), and the ablation
+// configurations of Fig. 4.13, all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
 // abl_nomixed, abl_nobounds, abl_nocache. A suffix ":original" or ":refined" selects the path
 // model (SMT::Path_model) of any method; without it each method uses its library default.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -58,7 +59,9 @@ const char* usage =
     "  --time-limit S    seconds per instance and method (default 60)\n"
     "  --gap G           relative gap tolerance of bnb (default 0.01)\n"
     "  --methods LIST    comma-separated (default bnb,greedy,praun,kraevoy,schreiner);\n"
-    "                    also bnb_t1, bnb_t2, bnb_euclid, bnb_nocomplete, bnb_nocap and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
+    "                    also bnb_t1, bnb_t2, bnb_euclid, bnb_nocomplete, bnb_nocap, bnb_bbN (every N-th\n"
+    "                    expansion by smallest lower bound), bnb_improve (reordered replays of\n"
+    "                    incumbents) and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
     "                    METHOD:original or METHOD:refined selects the path model\n"
     "  --shard K/N       run the instances with index i % N == K (0-based)\n"
     "  --output F.tsv    TSV output (default: stdout only)\n"
@@ -236,6 +239,8 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     else if(method == "bnb_euclid") s.use_landmark_heuristic = false;
     else if(method == "bnb_nocomplete") s.complete_dead_ends = false;
     else if(method == "bnb_nocap") s.capped_searches = false;
+    else if(method.rfind("bnb_bb", 0) == 0 && method.size() > 6) s.bound_expansion_period = std::stoi(method.substr(6));
+    else if(method == "bnb_improve") s.improve_incumbents = true;
     else if(method.rfind("abl_", 0) == 0) {
       s.greedy_initialization = false;  // as in the thesis' ablation study
       if(method == "abl_nohash") s.use_hashing = false;
@@ -261,7 +266,7 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     std::ostringstream prof;
     prof << std::setprecision(3) << "rebuild " << r.time_rebuild_s << " insert " << r.time_insert_s << " cand " << r.time_candidates_s
          << " conf " << r.time_conflicts_s << " close " << r.time_closure_s << " greedy " << r.greedy_time_s << " searches " << r.path_searches << " settled " << r.settled_nodes
-         << " reused " << r.reused_candidates << " capped " << r.capped_searches << " completions " << r.dead_end_completions << " unrealizable " << r.unrealizable << " late_greedy " << r.late_greedy;
+         << " reused " << r.reused_candidates << " capped " << r.capped_searches << " completions " << r.dead_end_completions << " improvements " << r.improvements << " unrealizable " << r.unrealizable << " late_greedy " << r.late_greedy;
     row.profile = prof.str();
     result = r.embedding;
   } else {

@@ -185,6 +185,8 @@ const Config configs[] = {
     {"4-bit hash (collisions)", [](SMT::Branch_and_bound_settings& s) { s.hash_bits = 4; }},
     {"straight-line A* heuristic", [](SMT::Branch_and_bound_settings& s) { s.use_landmark_heuristic = false; }},
     {"uncapped searches", [](SMT::Branch_and_bound_settings& s) { s.capped_searches = false; }},
+    {"best-bound expansions (period 2)", [](SMT::Branch_and_bound_settings& s) { s.bound_expansion_period = 2; }},
+    {"best-bound expansions only (period 1)", [](SMT::Branch_and_bound_settings& s) { s.bound_expansion_period = 1; }},
 };
 
 bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
@@ -223,7 +225,7 @@ void check_searches(const SMT::Layout_embedding& M0, const std::string& label) {
   }
 }
 
-long total_bound_decreases = 0, instances = 0;
+long total_bound_decreases = 0, instances = 0, total_improvements = 0;
 long refined_violations = 0, refined_decreases = 0, refined_checks = 0;
 double max_required_slack = 0;
 double total_bnb_s = 0;
@@ -267,7 +269,7 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     if(!(r.found && close(r.cost, br.best)))
       std::cerr << label << " [refined, slack]: bnb cost " << r.cost << " vs brute force " << br.best << std::endl;
   }
-  SMT::Branch_and_bound_result reference;
+  SMT::Branch_and_bound_result reference, no_mixed;
   bool first = true;
   for(const Config& c : configs) {
     if(!all_configs && std::string(c.name) != "full" && std::string(c.name) != "no delayed insertions") continue;
@@ -298,6 +300,17 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     for(std::size_t k = 1; k < r.lower_bound_events.size(); ++k)
       SMT_CHECK(r.lower_bound_events[k].value >= r.lower_bound_events[k - 1].value);
     if(std::string(c.name) == "4-bit hash (collisions)") SMT_CHECK(r.hash_collisions > 0 || r.redundant == 0);
+    // Period 1 takes every state by smallest (bound, age) from the bound index, skipping the
+    // stale priority-queue entries: exactly the order of the bound-only priority.
+    if(std::string(c.name) == "no mixed priority") no_mixed = r;
+    if(std::string(c.name) == "best-bound expansions only (period 1)") {
+      SMT_CHECK(r.insertion_sequence == no_mixed.insertion_sequence);
+      SMT_CHECK_EQ(r.states_explored, no_mixed.states_explored);
+      SMT_CHECK_EQ(r.states_generated, no_mixed.states_generated);
+      SMT_CHECK_EQ(r.peak_queue, no_mixed.peak_queue);
+      if(r.states_explored != no_mixed.states_explored)
+        std::cerr << label << " [" << c.name << "]: " << r.states_explored << " states vs " << no_mixed.states_explored << " by bound priority" << std::endl;
+    }
     // Determinism: same embedding as the full configuration when nothing but threads differs.
     if(first) { reference = r; first = false; }
     else if(std::string(c.name) == "2 threads" || std::string(c.name) == "4-bit hash (collisions)" ||
@@ -330,6 +343,32 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     SMT_CHECK(validate_embedding(r.embedding).valid && validate_embedding(r.embedding).complete);
     if(r.dead_ends > 0) std::cout << label << ": " << r.dead_end_completions << " of " << r.dead_ends << " dead ends completed, cost "
                                   << r.cost << " vs sound optimum " << bf.best << std::endl;
+  }
+  // Improvement of incumbents by reordered replays (thesis model): only incumbents change, so
+  // the proof and the bound stay those of the sound model, the cost can only get lower, every
+  // improvement is an upper-bound event of its own, and the run is deterministic.
+  {
+    SMT::Branch_and_bound_settings s = exact_settings();
+    s.improve_incumbents = true;
+    s.improvement_share = 1.0;
+    const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+    SMT_CHECK(r.found && r.proven);
+    SMT_CHECK_LE(r.cost, bf.best * (1 + 1e-12));
+    SMT_CHECK(r.lower_bound <= bf.best * (1 + 1e-12));
+    SMT_CHECK_NEAR(r.embedding.cost(), r.cost, 1e-9);
+    const SMT::Embedding_validation v = SMT::validate_embedding(r.embedding);
+    SMT_CHECK(v.valid && v.complete);
+    std::size_t events = 0;
+    for(const auto& ev : r.upper_bound_events)
+      if(ev.source == "bnb-improvement") ++events;
+    SMT_CHECK_EQ(events, r.improvements);
+    total_improvements += static_cast<long>(r.improvements);
+    s.threads = 2;
+    const SMT::Branch_and_bound_result again = SMT::branch_and_bound_embedding(M0, s);
+    SMT_CHECK(again.insertion_sequence == r.insertion_sequence);
+    SMT_CHECK_EQ(again.states_explored, r.states_explored);
+    SMT_CHECK_EQ(again.improvements, r.improvements);
+    if(r.improvements) std::cout << label << ": " << r.improvements << " incumbents improved by replays, cost " << r.cost << " vs sound optimum " << bf.best << std::endl;
   }
   // Repeated run: identical result.
   {
@@ -476,10 +515,12 @@ int main() {
   SMT_CHECK(capped_checks > 0);
   SMT_CHECK(reference_capped > 0);    // the capped searches and the goal test
   SMT_CHECK(total_closed_goals > 0);  // are exercised by the configurations above
+  SMT_CHECK(total_improvements > 0);  // the improvement of incumbents is exercised
   std::cout << capped_checks << " capped/table search comparisons; " << reference_capped << " capped searches in the full configuration; "
             << total_closed_goals << " brute-force searches failed at the goal test" << std::endl;
   std::cout << "thesis model: " << refined_violations << " prefix bounds above the best completion, " << refined_decreases << " of "
             << refined_checks << " children below their parent; slack needed " << max_required_slack << std::endl;
+  std::cout << total_improvements << " incumbents improved by reordered replays" << std::endl;
   std::cout << instances << " instances; bnb total " << total_bnb_s << " s; children with a fresh bound below the parent's: "
             << total_bound_decreases << "; total "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s" << std::endl;

@@ -32,6 +32,7 @@
 #include <string>
 #include <thread>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -145,6 +146,25 @@ struct Branch_and_bound_settings {
   int hash_bits = 64;
   /// Stop after this many expanded states (0: no limit); makes runs reproducible across machines.
   std::size_t max_states = 0;
+  /// Best-bound expansions: every `bound_expansion_period`-th state taken from the queue is the
+  /// one of smallest lower bound (ties: oldest) instead of the one of best priority (4.4.6).
+  /// The mixed priority dives towards solutions and leaves the shallow states that hold the
+  /// global lower bound unexpanded; alternating expands them. Only the order of expansions
+  /// changes: bounds, pruning and the proof are those of 4.4.2, and the run stays
+  /// deterministic. 0: off (the thesis' order), the default: on F2 the bound rose by 0.03% in
+  /// 4000 states, far too slowly to prove more (manual).
+  int bound_expansion_period = 0;
+  /// Primal heuristic on the incumbent before the first expansion and on those found by the
+  /// search: its insertion sequence is replayed in `greedy_path_model` as it is and with each
+  /// edge moved to the front (fresh shortest paths, in parallel, the cheapest complete result
+  /// offered as incumbent, repeated while it improves). Only incumbents change; bounds,
+  /// pruning and the proof are untouched (as for greedy incumbents, the result may then be
+  /// shorter than the optimum of `path_model`). Its path searches are capped at
+  /// `improvement_share` of the other searches plus one round (counted, so runs stay
+  /// deterministic). Off by default: on F2 it shortened 2 of 5 incumbents by 0.1% (manual).
+  bool improve_incumbents = false;
+  /// Cap of the improvement's path searches relative to all other path searches.
+  double improvement_share = 0.2;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -207,6 +227,7 @@ struct Branch_and_bound_result {
   std::size_t dead_ends = 0;         ///< states with a blocked candidate (infinite bound)
   std::size_t closed_branches = 0;   ///< conflict-free states completed at once (4.4.5)
   std::size_t dead_end_completions = 0;  ///< dead ends completed in the thesis model (`complete_dead_ends`)
+  std::size_t improvements = 0;  ///< incumbents improved by replaying reordered sequences (`improve_incumbents`)
   /// Greedy runs that finished after the search had started and improved the final incumbent.
   std::size_t late_greedy = 0;
   /// Lowest cost of the greedy runs that succeeded (infinite if none). Guarantee: with greedy
@@ -503,6 +524,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   const bool sound_model = settings.path_model == Path_model::original_midpoints;
   const bool rescue = sound_model && settings.complete_dead_ends;
   std::vector<Embedding_path_search> rescue_searches(rescue ? T : 0, Embedding_path_search(Path_model::refined_midpoints));
+  std::vector<Embedding_path_search> improve_searches(settings.improve_incumbents ? T : 0, Embedding_path_search(settings.greedy_path_model));
   std::shared_ptr<const Landmark_distances> heuristic_table;
   if(sound_model && settings.use_landmark_heuristic && ne > 0) {
     // Rows only for the goals of the searches (edge targets).
@@ -605,6 +627,10 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
   std::multiset<std::pair<double, int>> queue_bounds;  // for the global lower bound (4.4.2)
+  // Queued states taken by a best-bound expansion: their entries in `queue` are stale and are
+  // skipped when they reach its top (lazy deletion; `queue_bounds` holds the live states).
+  std::unordered_set<int> taken_by_bound;
+  std::size_t pops = 0;
   std::unordered_map<std::uint64_t, std::vector<int>> known;  // hash -> nodes (4.4.4)
   std::size_t known_entries = 0;
   double pruned_tolerance_min = inf;  // smallest bound of a state pruned only by the tolerance
@@ -657,7 +683,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     last_progress = now;
     const double gap = std::isfinite(UB) && UB > 0 ? (UB - lb) / UB : inf;
     log << "[bnb] " << std::fixed << std::setprecision(2) << now << " s  UB " << std::setprecision(6) << UB << "  LB " << lb
-        << "  gap " << std::setprecision(2) << (std::isfinite(gap) ? 100.0 * gap : inf) << "%  queue " << queue.size()
+        << "  gap " << std::setprecision(2) << (std::isfinite(gap) ? 100.0 * gap : inf) << "%  queue " << queue_bounds.size()
         << "  states " << R.states_explored << std::defaultfloat << std::endl;
   };
 
@@ -794,6 +820,67 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     }
   };
 
+  // Primal heuristic (`improve_incumbents`): replays of the incumbent's sequence, as it is and
+  // with one edge moved to the front, each path a fresh shortest path; a replay stops once it
+  // costs as much as the incumbent. Results are merged in trial order (ties: first trial), so
+  // the outcome does not depend on the threads.
+  auto replay = [&](const std::vector<int>& order, Embedding_path_search& search, Layout_embedding& C) {
+    C = start;
+    for(int f : order) {
+      if(C.is_embedded(f)) continue;
+      if(time_up()) return false;
+      const Traced_path p = search.find(C, f);
+      if(!p.found) return false;
+      C.insert_path(f, p.nodes);
+      if(!(C.cost() < UB)) return false;
+    }
+    return C.is_complete();
+  };
+  auto improve_incumbent = [&] {
+    if(!settings.improve_incumbents || !R.found) return;
+    while(!time_up()) {
+      std::uint64_t other = 0, own = 0;
+      for(const auto* group : {&searches, &rescue_searches})
+        for(const auto& sr : *group) other += sr.statistics().searches;
+      for(const auto& sr : improve_searches) own += sr.statistics().searches;
+      // A replay costs at most one search per edge: as many trials as the share allows (plus one
+      // full round, for the greedy incumbent improved before the first expansion), the edges
+      // inserted last (the most squeezed ones) moved first.
+      const double allowed = settings.improvement_share * static_cast<double>(other) + static_cast<double>(ne) * (ne + 1) -
+                             static_cast<double>(own);
+      const std::size_t trials = static_cast<std::size_t>(std::max(0.0, allowed) / std::max(1, ne));
+      if(trials == 0) return;
+      const std::vector<int> seq = R.insertion_sequence;
+      std::vector<std::vector<int>> orders{seq};
+      for(auto it = seq.rbegin(); it != seq.rend() && orders.size() < trials; ++it) {
+        const int f = *it;
+        if(start.is_embedded(f)) continue;
+        std::vector<int> o{f};
+        for(int g : seq)
+          if(g != f) o.push_back(g);
+        orders.push_back(std::move(o));
+      }
+      // Each worker keeps its best (cost, trial) only: one copy of the target per worker.
+      struct Best {
+        double cost = std::numeric_limits<double>::infinity();
+        int trial = -1;
+        Layout_embedding M;
+      };
+      std::vector<Best> best(T);
+      pool.run(static_cast<int>(orders.size()), [&](int i, int t) {
+        Layout_embedding C;
+        if(!replay(orders[i], improve_searches[t], C)) return;
+        Best& b = best[t];
+        if(C.cost() < b.cost || (C.cost() == b.cost && i < b.trial)) b = {C.cost(), i, std::move(C)};
+      });
+      int w = -1;
+      for(int t = 0; t < T; ++t)
+        if(best[t].trial >= 0 && (w < 0 || best[t].cost < best[w].cost || (best[t].cost == best[w].cost && best[t].trial < best[w].trial))) w = t;
+      if(w < 0 || !offer(best[w].M, "bnb-improvement")) return;
+      ++R.improvements;
+    }
+  };
+
   auto finish = [&](const std::string& status, const std::string& message) {
     collect_greedy();
     R.status = status;
@@ -813,7 +900,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     R.peak_memory_mb = std::max(R.peak_memory_mb, memory_bytes() / (1024.0 * 1024.0));
     R.path_searches = 0;
     R.settled_nodes = 0;
-    for(const auto* group : {&searches, &rescue_searches})
+    for(const auto* group : {&searches, &rescue_searches, &improve_searches})
       for(const auto& s : *group) {
         R.path_searches += s.statistics().searches;
         R.settled_nodes += s.statistics().settled;
@@ -857,12 +944,14 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     }
   }
 
+  improve_incumbent();  // the greedy incumbent (or the root's completion)
+
   // ---- main loop (4.4.1) --------------------------------------------------------------------
   std::vector<Eval> evals;
   while(true) {
-    R.peak_queue = std::max(R.peak_queue, queue.size());
+    R.peak_queue = std::max(R.peak_queue, queue_bounds.size());
     progress(false);
-    if(queue.empty()) {
+    if(queue_bounds.empty()) {
       if(!R.found) return finish("no_solution", "every branch ends in a dead end");
       return finish("optimal", "queue exhausted");
     }
@@ -876,15 +965,25 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     if(memory_bytes() > settings.memory_limit_mb * 1024.0 * 1024.0) {
       std::ostringstream msg;
       msg << "memory limit of " << settings.memory_limit_mb << " MB reached (search data " << std::setprecision(4)
-          << memory_bytes() / (1024.0 * 1024.0) << " MB, " << tree.size() << " tree nodes, " << queue.size()
+          << memory_bytes() / (1024.0 * 1024.0) << " MB, " << tree.size() << " tree nodes, " << queue_bounds.size()
           << " queued); stopped with the incumbent; raise Branch_and_bound_settings::memory_limit_mb";
       return finish("memory_limit", msg.str());
     }
 
     // Late greedy runs keep their cores: the search uses the others (at least one thread).
     if(greedy_runs) pool.set_active(T - greedy_runs->running());
-    const Entry top = queue.top();
-    queue.pop();
+    const int period = settings.bound_expansion_period;
+    const bool by_bound = period > 0 && ++pops % static_cast<std::size_t>(period) == 0;
+    Entry top{0, 0, -1};
+    if(by_bound) {
+      top.lb = queue_bounds.begin()->first;
+      top.id = queue_bounds.begin()->second;
+      taken_by_bound.insert(top.id);
+    } else {
+      while(taken_by_bound.erase(queue.top().id)) queue.pop();
+      top = queue.top();
+      queue.pop();
+    }
     queue_bounds.erase({top.lb, top.id});
     const int sid = top.id;
     if(prunable(top.lb)) {
@@ -1006,11 +1105,13 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     if(aborted) {
       // Interrupted by the time limit: the parent stays unexpanded and keeps its bound.
       for(int k : live) tree.release(child_id[k]);
-      queue.push(top);
+      if(by_bound) taken_by_bound.erase(top.id);  // its entry in `queue` is live again
+      else queue.push(top);
       queue_bounds.insert({top.lb, top.id});
       return finish("time_limit", "time limit reached");
     }
     ++R.states_explored;
+    const double ub_before = UB;
     for(int k : live) {
       Eval& ev = evals[k];
       const int cid = child_id[k];
@@ -1048,6 +1149,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       queue_bounds.insert({lb, cid});
     }
     tree.expanded(sid);
+    if(UB < ub_before) improve_incumbent();
   }
 }
 
