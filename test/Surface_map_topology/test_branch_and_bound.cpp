@@ -193,6 +193,7 @@ const Config configs[] = {
        s.best_bound_interval = 2;
        s.candidate_cache_mb = 0;
      }},
+    {"best-bound interval 1 (bound order only)", [](SMT::Branch_and_bound_settings& s) { s.best_bound_interval = 1; }},
 };
 
 // The candidate cache cap changes nothing but memory: the same search, state by state.
@@ -251,7 +252,7 @@ void check_searches(const SMT::Layout_embedding& M0, const std::string& label) {
   }
 }
 
-long total_bound_decreases = 0, instances = 0;
+long total_bound_decreases = 0, instances = 0, total_improvements = 0;
 long refined_violations = 0, refined_decreases = 0, refined_checks = 0;
 double max_required_slack = 0;
 double total_bnb_s = 0;
@@ -298,7 +299,7 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     s0.candidate_cache_mb = 0;
     check_same_search(SMT::branch_and_bound_embedding(M0, s0), r, label + " [refined, cache cap 0]");
   }
-  SMT::Branch_and_bound_result reference, bound_pops;
+  SMT::Branch_and_bound_result reference, bound_pops, no_mixed;
   bool first = true;
   for(const Config& c : configs) {
     if(!all_configs && std::string(c.name) != "full" && std::string(c.name) != "no delayed insertions") continue;
@@ -332,6 +333,17 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     if(std::string(c.name) == "candidate cache cap 0") check_same_search(r, reference, label + " [cache cap 0]");
     if(std::string(c.name) == "best-bound interval 2") bound_pops = r;
     if(std::string(c.name) == "best-bound interval 2, cache cap 0") check_same_search(r, bound_pops, label + " [best bound, cache cap 0]");
+    // Interval 1 takes every state by smallest (bound, age) from the bound index: exactly the
+    // order of the bound-only priority.
+    if(std::string(c.name) == "no mixed priority") no_mixed = r;
+    if(std::string(c.name) == "best-bound interval 1 (bound order only)") {
+      SMT_CHECK(r.insertion_sequence == no_mixed.insertion_sequence);
+      SMT_CHECK_EQ(r.states_explored, no_mixed.states_explored);
+      SMT_CHECK_EQ(r.states_generated, no_mixed.states_generated);
+      SMT_CHECK_EQ(r.peak_queue, no_mixed.peak_queue);
+      if(r.states_explored != no_mixed.states_explored)
+        std::cerr << label << " [" << c.name << "]: " << r.states_explored << " states vs " << no_mixed.states_explored << " by bound priority" << std::endl;
+    }
     // Determinism: same embedding as the full configuration when nothing but threads differs.
     if(first) { reference = r; first = false; }
     else if(std::string(c.name) == "2 threads" || std::string(c.name) == "4-bit hash (collisions)" ||
@@ -364,6 +376,32 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     SMT_CHECK(validate_embedding(r.embedding).valid && validate_embedding(r.embedding).complete);
     if(r.dead_ends > 0) std::cout << label << ": " << r.dead_end_completions << " of " << r.dead_ends << " dead ends completed, cost "
                                   << r.cost << " vs sound optimum " << bf.best << std::endl;
+  }
+  // Improvement of incumbents by reordered replays (thesis model): only incumbents change, so
+  // the proof and the bound stay those of the sound model, the cost can only get lower, every
+  // improvement is an upper-bound event of its own, and the run is deterministic.
+  {
+    SMT::Branch_and_bound_settings s = exact_settings();
+    s.improve_incumbents = true;
+    s.improvement_share = 1.0;
+    const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+    SMT_CHECK(r.found && r.proven);
+    SMT_CHECK_LE(r.cost, bf.best * (1 + 1e-12));
+    SMT_CHECK(r.lower_bound <= bf.best * (1 + 1e-12));
+    SMT_CHECK_NEAR(r.embedding.cost(), r.cost, 1e-9);
+    const SMT::Embedding_validation v = SMT::validate_embedding(r.embedding);
+    SMT_CHECK(v.valid && v.complete);
+    std::size_t events = 0;
+    for(const auto& ev : r.upper_bound_events)
+      if(ev.source == "bnb-improvement") ++events;
+    SMT_CHECK_EQ(events, r.improvements);
+    total_improvements += static_cast<long>(r.improvements);
+    s.threads = 2;
+    const SMT::Branch_and_bound_result again = SMT::branch_and_bound_embedding(M0, s);
+    SMT_CHECK(again.insertion_sequence == r.insertion_sequence);
+    SMT_CHECK_EQ(again.states_explored, r.states_explored);
+    SMT_CHECK_EQ(again.improvements, r.improvements);
+    if(r.improvements) std::cout << label << ": " << r.improvements << " incumbents improved by replays, cost " << r.cost << " vs sound optimum " << bf.best << std::endl;
   }
   // Repeated run: identical result.
   {
@@ -513,10 +551,12 @@ int main() {
   SMT_CHECK(cache_comparisons > 0 && total_dropped_caches > 0 && total_recomputed > 0);
   std::cout << cache_comparisons << " runs with cache cap 0 identical to the uncapped ones: " << total_dropped_caches
             << " caches dropped, " << total_recomputed << " candidate paths traced again" << std::endl;
+  SMT_CHECK(total_improvements > 0);  // the improvement of incumbents is exercised
   std::cout << capped_checks << " capped/table search comparisons; " << reference_capped << " capped searches in the full configuration; "
             << total_closed_goals << " brute-force searches failed at the goal test" << std::endl;
   std::cout << "thesis model: " << refined_violations << " prefix bounds above the best completion, " << refined_decreases << " of "
             << refined_checks << " children below their parent; slack needed " << max_required_slack << std::endl;
+  std::cout << total_improvements << " incumbents improved by reordered replays" << std::endl;
   std::cout << instances << " instances; bnb total " << total_bnb_s << " s; children with a fresh bound below the parent's: "
             << total_bound_decreases << "; total "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s" << std::endl;
