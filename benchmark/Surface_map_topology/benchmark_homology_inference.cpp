@@ -2,7 +2,8 @@
 // reference data and synthetic high-genus cases. Meshes and maps are read before the clock
 // starts; the time covers bases, harmonic bases, transfer, decoding and the integer program.
 // One JSON line per case: case, genus, vertices, time_s, status, nodes, symplectic, and the
-// split of the time.
+// split of the time; closest-point cases add projection_time_s, the time of building the map
+// (the projection of A's vertices onto B), which time_s does not include.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "smt_synthetic.h"
 #include "smt_tool.h"
@@ -54,9 +55,11 @@ std::string reference_path(const std::string& name) {
 bool exists(const std::string& path) { return static_cast<bool>(std::ifstream(path)); }
 
 /// `expected`: the known homology map (synthetic cases), empty if unknown.
+/// `projection_time_s`: seconds the closest-point projection took when the map was built
+/// (before the clock of `infer_homology_map`; negative for the other kinds of maps).
 template <class Map>
 void report(const std::string& name, const Mesh& a, const Mesh& b, const Map& map, const Options& options,
-            const SMT::Integer_matrix& expected = SMT::Integer_matrix()) {
+            const SMT::Integer_matrix& expected = SMT::Integer_matrix(), double projection_time_s = -1) {
   const auto np = SMT::parameters::time_limit(options.time_limit);
   if(options.robust_iterations > 0) { // the same map with robust reweighting of its fit terms
     Map robust = map;
@@ -65,7 +68,7 @@ void report(const std::string& name, const Mesh& a, const Mesh& b, const Map& ma
     robust.set_options(o);
     Options plain = options;
     plain.robust_iterations = 0;
-    report(name, a, b, robust, plain, expected);
+    report(name, a, b, robust, plain, expected, projection_time_s);
     return;
   }
   smt_tool::Json_object baseline_json;
@@ -84,6 +87,7 @@ void report(const std::string& name, const Mesh& a, const Mesh& b, const Map& ma
   const auto r = SMT::infer_homology_map(a, b, map, np);
   smt_tool::Json_object json;
   json.add("case", name).add("vertices", r.basis_a.indexed_mesh().num_used_vertices()).merge(SMT::to_json(r));
+  if(projection_time_s >= 0) json.add("projection_time_s", projection_time_s);
   if(options.compare) json.merge(baseline_json.str());
   if(expected.size()) json.add("expected_map_recovered", r.homology_matrix == expected);
   std::cout << json.str() << std::endl;
@@ -105,12 +109,14 @@ void run_reference(const Reference_case& c, const Options& options) {
     report(c.name, a, b, SMT::IO::read_vertex_to_point_map(reference_path(c.file_a), a, b), options);
   else if(c.kind == "landmarks")
     report(c.name, a, b, SMT::IO::read_landmark_map(reference_path(c.file_a), reference_path(c.file_b), a, b), options);
-  else if(c.kind == "closest") // closest-point projection of the meshes as they are placed
-    report(c.name, a, b, SMT::Closest_point_map(a, b), options);
-  else { // closest-point projection after rigid alignment from the landmark pairs
+  else if(c.kind == "closest") { // closest-point projection of the meshes as they are placed
+    const SMT::Closest_point_map map(a, b);
+    report(c.name, a, b, map, options, SMT::Integer_matrix(), map.projection_time_s());
+  } else { // closest-point projection after rigid alignment from the landmark pairs
     const auto alignment =
         SMT::rigid_alignment(a, b, SMT::IO::read_landmarks(reference_path(c.file_a), a), SMT::IO::read_landmarks(reference_path(c.file_b), b));
-    report(c.name, a, b, SMT::Closest_point_map(a, b, alignment), options);
+    const SMT::Closest_point_map map(a, b, alignment);
+    report(c.name, a, b, map, options, SMT::Integer_matrix(), map.projection_time_s());
   }
 }
 

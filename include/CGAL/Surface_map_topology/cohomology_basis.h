@@ -6,7 +6,8 @@
 //   Poincare duals of the basis loops and the inverse of the intersection form;
 // - the harmonic representatives h^j = a^j + d phi^j of the same classes, closed on faces and
 //   co-closed with respect to the cotangent Hodge star (Gu and Yau), from one sparse Cholesky
-//   factorization of the cotangent Laplacian and 2g solves.
+//   factorization of the cotangent Laplacian (supernodal, internal/Supernodal_cholesky.h) and
+//   2g solves.
 #ifndef CGAL_SURFACE_MAP_TOPOLOGY_COHOMOLOGY_BASIS_H
 #define CGAL_SURFACE_MAP_TOPOLOGY_COHOMOLOGY_BASIS_H
 
@@ -15,6 +16,7 @@
 #include <CGAL/Surface_map_topology/integer_matrix.h>
 #include <CGAL/Surface_map_topology/intersection_form.h>
 #include <CGAL/Surface_map_topology/internal/Indexed_mesh.h>
+#include <CGAL/Surface_map_topology/internal/Supernodal_cholesky.h>
 #include <CGAL/Surface_map_topology/topology.h>
 
 #include <Eigen/Sparse>
@@ -224,14 +226,10 @@ Harmonic_basis harmonic_cohomology_basis(const Homology_basis<FaceGraph>& basis)
     if(row[v] >= 0) rhs.row(row[v]) = -div_a.row(v);
   result.assembly_time_s = internal::seconds_since(t0);
 
-  const auto t1 = std::chrono::steady_clock::now();
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
-  if(solver.info() != Eigen::Success) throw Numerical_error("factorization of the cotangent Laplacian failed");
-  result.factorization_time_s = internal::seconds_since(t1);
-
+  Eigen::MatrixXd phi_rows;
+  if(!internal::solve_positive_definite(L, rhs, phi_rows, result.factorization_time_s, result.solve_time_s))
+    throw Numerical_error("factorization of the cotangent Laplacian or the harmonic solve failed");
   const auto t2 = std::chrono::steady_clock::now();
-  const Eigen::MatrixXd phi_rows = solver.solve(rhs);
-  if(solver.info() != Eigen::Success || !phi_rows.allFinite()) throw Numerical_error("harmonic solve failed");
   Eigen::MatrixXd phi = Eigen::MatrixXd::Zero(m.num_vertices(), a.cols());
   for(int v = 0; v < m.num_vertices(); ++v)
     if(row[v] >= 0) phi.row(v) = phi_rows.row(row[v]);
@@ -240,7 +238,7 @@ Harmonic_basis harmonic_cohomology_basis(const Homology_basis<FaceGraph>& basis)
     const int h = internal::Indexed_mesh::halfedge(e);
     result.forms.row(e) += phi.row(m.target(h)) - phi.row(m.source(h));
   }
-  result.solve_time_s = internal::seconds_since(t2);
+  result.solve_time_s += internal::seconds_since(t2);
   result.edge_weights = std::move(cot.weights);
 
   // Certificates: periods, closedness and co-closedness.
@@ -249,10 +247,14 @@ Harmonic_basis harmonic_cohomology_basis(const Homology_basis<FaceGraph>& basis)
     for(Eigen::Index j = 0; j < p.size(); ++j)
       result.period_residual = std::max(result.period_residual, std::abs(p(j) - (static_cast<Eigen::Index>(i) == j ? 1.0 : 0.0)));
   }
-  for(int f = 0; f < m.num_faces(); ++f) {
-    const int h = m.face_halfedge[f];
-    const Eigen::RowVectorXd s = internal::integrate_along({h, m.next(h), m.next(m.next(h))}, result.forms);
-    result.closedness_residual = std::max(result.closedness_residual, s.cwiseAbs().maxCoeff());
+  for(int f = 0; f < m.num_faces(); ++f) { // without a temporary walk and sum per face
+    const int h[3] = {m.face_halfedge[f], m.next(m.face_halfedge[f]), m.next(m.next(m.face_halfedge[f]))};
+    for(Eigen::Index j = 0; j < result.forms.cols(); ++j) {
+      double sum = 0;
+      for(int k = 0; k < 3; ++k)
+        sum += (h[k] & 1 ? -1.0 : 1.0) * result.forms(internal::Indexed_mesh::edge(h[k]), j);
+      result.closedness_residual = std::max(result.closedness_residual, std::abs(sum));
+    }
   }
   const double scale = std::max(div_a.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
   result.coclosedness_residual = internal::divergence(m, result.edge_weights, result.forms).cwiseAbs().maxCoeff() / scale;

@@ -22,6 +22,7 @@
 #include <CGAL/Surface_map_topology/exceptions.h>
 #include <CGAL/Surface_map_topology/internal/Indexed_face_graph.h>
 #include <CGAL/Surface_map_topology/internal/Indexed_mesh.h>
+#include <CGAL/Surface_map_topology/internal/Supernodal_cholesky.h>
 #include <CGAL/Surface_map_topology/parameters.h>
 #include <CGAL/Surface_map_topology/periodic_potential.h>
 
@@ -434,14 +435,9 @@ inline Eigen::MatrixXd solve_interpolation(const Interpolation_operator& op, con
   const Eigen::SparseMatrix<double> system =
       interpolation_system(op.target, samples, c, op.cot_weights, op.scaled_inverse_mass, op.squared);
   st.assembly_time_s += map_seconds_since(ta);
-  const auto t1 = std::chrono::steady_clock::now();
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> solver(system);
-  if(solver.info() != Eigen::Success) throw Numerical_error("Cholesky factorization of the interpolation system failed");
-  st.factorization_time_s += map_seconds_since(t1);
-  const auto t2 = std::chrono::steady_clock::now();
-  Eigen::MatrixXd x = solver.solve(rhs);
-  if(solver.info() != Eigen::Success || !x.allFinite()) throw Numerical_error("interpolation solve failed");
-  st.solve_time_s += map_seconds_since(t2);
+  Eigen::MatrixXd x;
+  if(!solve_positive_definite(system, rhs, x, st.factorization_time_s, st.solve_time_s))
+    throw Numerical_error("Cholesky factorization of the interpolation system or its solve failed");
   return x;
 }
 

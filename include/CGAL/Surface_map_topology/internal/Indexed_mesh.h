@@ -181,14 +181,41 @@ inline void check_points(const std::vector<Point>& points, const std::string& wh
       }
 }
 
+// Edge ids by their smaller endpoint: each vertex keeps its edges to larger neighbours in a
+// short list with one slot per polygon side it is the smaller end of. Several times faster
+// than a hash map on meshes of 10^5 edges (no scattered probes), same numbering.
+class Edge_table {
+public:
+  Edge_table(std::size_t vertices, const std::vector<std::vector<int>>& polygons)
+      : start_(vertices + 1, 0), used_(vertices, 0) {
+    for(const auto& p : polygons)
+      for(std::size_t i = 0; i < p.size(); ++i) ++start_[std::min(p[i], p[(i + 1) % p.size()]) + 1];
+    for(std::size_t v = 0; v < vertices; ++v) start_[v + 1] += start_[v];
+    slots_.resize(start_[vertices]);
+  }
+  /// The id of edge {u, v}, which gets id `fresh` if it is new (then `.second` is true).
+  std::pair<int, bool> find_or_add(int u, int v, int fresh) {
+    const int low = std::min(u, v), high = std::max(u, v);
+    std::pair<int, int>* slot = slots_.data() + start_[low];
+    for(int i = 0; i < used_[low]; ++i)
+      if(slot[i].first == high) return {slot[i].second, false};
+    slot[used_[low]++] = {high, fresh};
+    return {fresh, true};
+  }
+
+private:
+  std::vector<std::size_t> start_;
+  std::vector<int> used_;
+  std::vector<std::pair<int, int>> slots_; // (larger endpoint, edge id)
+};
+
 // Creates the halfedge pairs and the faces' next/prev links; throws on edges used more than
 // twice or twice in one direction (the file or mesh is then not an oriented 2-manifold).
 inline void create_face_halfedges(Indexed_mesh& m, const std::vector<std::vector<int>>& polygons,
                                   const std::string& where) {
   std::size_t corners = 0;
   for(const auto& p : polygons) corners += p.size();
-  std::unordered_map<std::uint64_t, int> edge_of_pair;
-  edge_of_pair.reserve(corners);
+  Edge_table edge_of_pair(m.points.size(), polygons);
   m.target_of.reserve(2 * corners);
   std::vector<int> face_using;
   face_using.reserve(2 * corners);
@@ -200,14 +227,13 @@ inline void create_face_halfedges(Indexed_mesh& m, const std::vector<std::vector
     hs.assign(k, Indexed_mesh::null);
     for(int i = 0; i < k; ++i) {
       const int u = p[i], v = p[(i + 1) % k];
-      auto [it, inserted] = edge_of_pair.emplace(edge_key(u, v), static_cast<int>(m.target_of.size() / 2));
+      const auto [e, inserted] = edge_of_pair.find_or_add(u, v, static_cast<int>(m.target_of.size() / 2));
       if(inserted) {
         m.target_of.push_back(v); // halfedge 2e: u -> v (direction of first use)
         m.target_of.push_back(u); // halfedge 2e+1: v -> u
         face_using.push_back(Indexed_mesh::null);
         face_using.push_back(Indexed_mesh::null);
       }
-      const int e = it->second;
       const int h = m.target_of[2 * e] == v ? 2 * e : 2 * e + 1;
       if(face_using[h] != Indexed_mesh::null) {
         std::ostringstream s;
