@@ -61,8 +61,16 @@ public:
   }
 
   Eigen::ComputationInfo info() const { return info_; }
-  /// Stored entries of L, explicit zeros of merged supernodes included.
-  std::size_t factor_entries() const { return values_.size(); }
+  /// Entries of L on and below the diagonal, explicit zeros of merged supernodes included
+  /// (the dense blocks also store the unused upper triangles of their diagonal blocks).
+  std::size_t factor_entries() const {
+    std::size_t entries = 0;
+    for(int s = 0; s < supernodes(); ++s) {
+      const std::size_t k = static_cast<std::size_t>(first_[s + 1] - first_[s]);
+      entries += k * static_cast<std::size_t>(row_count(s)) - k * (k - 1) / 2;
+    }
+    return entries;
+  }
   int supernodes() const { return static_cast<int>(first_.size()) - 1; }
 
   /// A^{-1} b, one column per right-hand side. \pre `info() == Eigen::Success`.
