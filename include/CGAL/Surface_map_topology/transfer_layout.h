@@ -36,6 +36,7 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <queue>
 #include <sstream>
@@ -138,15 +139,24 @@ public:
   /// \param offset `dimension()` integers, updated
   void add_step(int from, int to, int* offset) const {
     if(from == to) return;
-    const int h = original_->find_halfedge(from, to);
-    if(h == internal::Indexed_mesh::null) {
-      std::ostringstream s;
-      s << "refined cochain: corners " << from << " and " << to << " of a refined edge are not adjacent";
-      throw Numerical_error(s.str());
-    }
+    const int h = original_halfedge(from, to);
     const int* a = &values_[static_cast<std::size_t>(internal::Indexed_mesh::edge(h)) * dimension_];
     const int sign = (h & 1) ? -1 : 1;
     for(int i = 0; i < dimension_; ++i) offset[i] += sign * a[i];
+  }
+
+  /// The value of cocycle `i` on the step between two corners (equal or adjacent original
+  /// vertices): coordinate `i` of what `add_step()` adds.
+  /// \param from corner of the first node
+  /// \param to corner of the second node
+  /// \param i index of the cocycle, 0 <= i < `dimension()`
+  /// \return the integer value, 0 if `from == to`. Throws `Numerical_error` if the corners are
+  ///   not adjacent. Complexity: the degree of `from`.
+  int step_value(int from, int to, int i) const {
+    if(from == to) return 0;
+    const int h = original_halfedge(from, to);
+    const int a = values_[static_cast<std::size_t>(internal::Indexed_mesh::edge(h)) * dimension_ + i];
+    return (h & 1) ? -a : a;
   }
 
   /// Lattice offset of a walk of path nodes of `refined` (vertices and midpoints): its class
@@ -205,6 +215,17 @@ private:
     int size = 0;
   };
 
+  // The original halfedge between two distinct corners (they must be adjacent).
+  int original_halfedge(int from, int to) const {
+    const int h = original_->find_halfedge(from, to);
+    if(h == internal::Indexed_mesh::null) {
+      std::ostringstream s;
+      s << "refined cochain: corners " << from << " and " << to << " of a refined edge are not adjacent";
+      throw Numerical_error(s.str());
+    }
+    return h;
+  }
+
   // Barycentric coordinates of a midpoint: dyadic, hence exact in double for any practical depth.
   static Support average(const Support& a, const Support& b) {
     Support r;
@@ -236,15 +257,39 @@ private:
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
+/// The A* lower bound of `Homology_constrained_embedding_search` on the cover V x Z^{2g}.
+enum class Cover_search_bound {
+  /// The exact distance to the target landmark over the points of the working mesh (vertices
+  /// and edge midpoints, straight segments inside triangles), ignoring embedded paths and the
+  /// class: every lift of a point gets the same bound.
+  distance,
+  /// The maximum of (a) the same distance through the points a path may still use (embedded
+  /// paths and the other landmarks are walls) and (b), for every cocycle i, the exact distance
+  /// on the one-dimensional cover (points x Z) of cocycle i alone from the state's point and
+  /// i-th offset to the target at the goal's i-th offset. A walk of the full cover projects to a
+  /// walk of the same length on each of these relaxations, so every term is admissible and
+  /// consistent; a one-dimensional Dijkstra stops after a budget of settled states and gives the
+  /// states it did not settle the distance it stopped at, which keeps it so. Lifts that must
+  /// wind around a handle are told apart from those that need not, which the plain distance
+  /// cannot (thesis 5.5.4 leaves the bound open).
+  projected,
+  /// `distance` first, with at most as many states as the working mesh has points (vertices
+  /// and edges); if that does not settle the path, the search is repeated with `projected`
+  /// (its bounds cost more than most paths, which need few states, but far less than the
+  /// searches of paths that must wind around a handle).
+  automatic
+};
+
+/// \ingroup PkgSurfaceMapTopologyRef
 /// Constrained shortest paths of thesis 4.3.4 in a prescribed class relative to their endpoints
 /// (5.5.4): the search graph of `Embedding_path_search` (vertices and edge midpoints of the
 /// working mesh, the same blocked elements and landmark sectors, read through the public
 /// predicates of `Layout_embedding`) lifted to the covering graph: a state is a node together
 /// with the lattice offset of the walk that reached it under a `Refined_cochain`. The goal is
-/// the target landmark at the prescribed offset. A* with the exact (unconstrained) distance to
-/// the target over the points of the working mesh as heuristic, which is admissible and
-/// consistent for every lift. Paths that would use a triangle or a vertex twice are rejected and
-/// the search is repeated with those elements banned, as in `Embedding_path_search`.
+/// the target landmark at the prescribed offset. A* with an admissible, consistent bound
+/// (`Cover_search_bound`), computed once per layout edge and reused by the repeated searches:
+/// paths that would use a triangle or a vertex twice are rejected and the search is repeated
+/// with those elements banned, as in `Embedding_path_search`.
 class Homology_constrained_embedding_search {
 public:
   /// Search statistics, accumulated over calls.
@@ -261,14 +306,29 @@ public:
     /// \var state_limit_hits
     /// Searches stopped by the state limit.
 
+    /// \var bound_states
+    /// States settled by the Dijkstras of the bounds (`Cover_search_bound::projected`: the
+    /// distance through free points and the one-dimensional covers).
+
+    /// \var projected_searches
+    /// Calls of `find()` that used the projected bound (with `Cover_search_bound::automatic`:
+    /// those whose first search with the distance bound did not settle the path).
+
     /// Calls of `find()`.
-    std::uint64_t searches = 0, states = 0, expanded = 0, retries = 0, state_limit_hits = 0;
+    std::uint64_t searches = 0, states = 0, expanded = 0, retries = 0, state_limit_hits = 0, bound_states = 0,
+                  projected_searches = 0;
   };
 
   /// \param max_states largest number of states one search may create
   /// \param attempts searches per call before giving up on realizable paths
-  explicit Homology_constrained_embedding_search(std::size_t max_states = 4000000, int attempts = 8)
-      : max_states_(max_states), attempts_(attempts) {}
+  /// \param bound the A* lower bound
+  /// \param bound_budget with `Cover_search_bound::projected`: the states each one-dimensional
+  ///   Dijkstra settles at most, as a multiple of the number of points (vertices and edges) of
+  ///   the working mesh
+  explicit Homology_constrained_embedding_search(std::size_t max_states = 4000000, int attempts = 8,
+                                                 Cover_search_bound bound = Cover_search_bound::automatic,
+                                                 double bound_budget = 6.0)
+      : max_states_(max_states), attempts_(attempts), bound_(bound), bound_budget_(bound_budget) {}
 
   /// The shortest valid extension of `M` by layout edge `e` whose walk from the source
   /// landmark to the target landmark has lattice offset `goal` under `cochain`; `found` is
@@ -279,7 +339,8 @@ public:
   /// \param goal the prescribed offset (cochain.dimension() integers)
   /// \return the path, or `found == false`. Throws `Invalid_input` if `goal` has the wrong size.
   /// Complexity: exponential in the genus in the worst case (the cover has one copy of the mesh
-  /// per reachable offset), bounded by the state limit.
+  /// per reachable offset), bounded by the state limit; the bounds cost one Dijkstra over the
+  /// points of the working mesh and, projected, 2g bounded Dijkstras on one-dimensional covers.
   Traced_path find(const Layout_embedding& M, int e, Refined_cochain& cochain, const Integer_vector& goal) {
     ++stats_.searches;
     cochain.update(M.mesh());
@@ -292,8 +353,20 @@ public:
     const auto& mesh = M.mesh();
     if(banned_face_.size() < static_cast<std::size_t>(mesh.number_of_faces())) banned_face_.resize(mesh.number_of_faces(), 0);
     if(banned_vertex_.size() < static_cast<std::size_t>(mesh.number_of_vertices())) banned_vertex_.resize(mesh.number_of_vertices(), 0);
+    bool projected = bound_ == Cover_search_bound::projected;
+    prepare_bounds(M, e, cochain, projected);
+    std::size_t limit = max_states_;
+    if(bound_ == Cover_search_bound::automatic)
+      limit = std::min(limit, static_cast<std::size_t>(mesh.number_of_vertices() + mesh.number_of_edges()));
     for(int attempt = 0; attempt < attempts_; ++attempt) {
-      Traced_path p = search(M, e, cochain, goal);
+      Traced_path p = search(M, e, cochain, goal, limit);
+      if(!p.found && last_hit_limit_ && !projected && limit < max_states_) {
+        // Automatic: the path is not among the near lifts; search again with the projected bound.
+        projected = true;
+        prepare_bounds(M, e, cochain, projected);
+        limit = max_states_;
+        p = search(M, e, cochain, goal, limit);
+      }
       if(!p.found) return p;
       std::vector<int> repeated_faces, repeated_vertices;
       const bool faces_ok = Embedding_path_search::realizable(M, p.nodes, repeated_faces);
@@ -326,6 +399,179 @@ private:
   // Embedding_path_search: edges strictly inside the sector and faces from its first boundary.
   void mark_sector(const Layout_embedding& M, int lh, int v) {
     internal::layout::mark_sector_directions(M, lh, v, edge_dir_, face_dir_, stamp_);
+  }
+
+  // The relaxation graph of the bounds: points p (vertex v, or nv + e for the midpoint of edge
+  // e), joined when they lie in a common triangle as the search moves (vertex - vertex along an
+  // edge, vertex - opposite midpoint, midpoint - opposite vertex, midpoint - midpoint), which
+  // contains every step of the search. Points and edges the search may not use are left out
+  // (embedded paths are walls): blocked vertices except the two landmarks, midpoints of
+  // embedded and boundary edges, embedded edges. Walks start at the target t (the Dijkstras
+  // run backwards; the graph is symmetric) and pass through neither landmark.
+  struct Relaxation {
+    const Mesh* mesh;
+    const Layout_embedding* M;
+    int nv, s, t;
+    bool vertex_ok(int v) const { return v == s || v == t || !M->is_vertex_blocked(v); }
+    bool midpoint_ok(int e) const { return !M->is_edge_embedded(e) && !mesh->is_boundary_edge(e); }
+    bool passes(int p) const { return p != s && p != t; }
+    Vec3 position(int p) const { return p < nv ? mesh->point[p] : mesh->midpoint(p - nv); }
+    template <class Visit>
+    void for_each_step(int p, Visit visit) const {
+      if(p < nv) {
+        const int h0 = mesh->vertex_out[p];
+        if(h0 < 0) return;
+        int h = h0;
+        do {
+          if(vertex_ok(mesh->to[h]) && !M->is_edge_embedded(Mesh::edge(h))) visit(mesh->to[h]);
+          if(mesh->face[h] >= 0 && midpoint_ok(Mesh::edge(mesh->next[h]))) visit(nv + Mesh::edge(mesh->next[h]));
+          h = mesh->ccw(h);
+        } while(h != h0);
+        return;
+      }
+      const int e = p - nv;
+      for(int side : {2 * e, 2 * e + 1}) {
+        if(mesh->face[side] < 0) continue;
+        const int kn = mesh->next[side], kp = mesh->next[kn];
+        if(vertex_ok(mesh->to[kn])) visit(mesh->to[kn]);
+        if(midpoint_ok(Mesh::edge(kn))) visit(nv + Mesh::edge(kn));
+        if(midpoint_ok(Mesh::edge(kp))) visit(nv + Mesh::edge(kp));
+      }
+    }
+  };
+
+  // Exact distances to t over the points of the relaxation.
+  void relaxed_distances_to(const Relaxation& g) {
+    heuristic_.assign(static_cast<std::size_t>(g.nv + g.mesh->number_of_edges()), std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+    heuristic_[g.t] = 0;
+    q.emplace(0.0, g.t);
+    while(!q.empty()) {
+      const double d = q.top().first; // (no structured binding: the lambda below captures it)
+      const int p = q.top().second;
+      q.pop();
+      if(d > heuristic_[p]) continue;
+      ++stats_.bound_states;
+      if(p != g.t && !g.passes(p)) continue;
+      const Vec3 x = g.position(p);
+      g.for_each_step(p, [&](int r) {
+        const double dr = d + internal::layout::vdist(x, g.position(r));
+        if(dr < heuristic_[r]) {
+          heuristic_[r] = dr;
+          q.emplace(dr, r);
+        }
+      });
+    }
+  }
+
+  // Distances on the one-dimensional cover of one cocycle: per offset x (relative to the goal)
+  // a layer of distances over the points, allocated when first reached.
+  struct Cover_table {
+    long lowest = 0;
+    std::deque<std::vector<double>> tentative;
+    std::deque<std::vector<char>> settled;
+    double radius = std::numeric_limits<double>::infinity(); // unsettled states are at least this far
+    // Distance of (p, x) to (t, 0), or `radius` if the Dijkstra did not settle it.
+    double at(int p, long x) const {
+      const long k = x - lowest;
+      if(k < 0 || k >= static_cast<long>(settled.size())) return radius;
+      const std::size_t i = static_cast<std::size_t>(k);
+      if(settled[i].empty() || !settled[i][p]) return radius;
+      return tentative[i][p];
+    }
+    // The tentative distance slot of (p, x), growing the layers as needed.
+    double& slot(int p, long x, std::size_t points) {
+      if(tentative.empty()) lowest = x;
+      while(x < lowest) {
+        tentative.emplace_front();
+        settled.emplace_front();
+        --lowest;
+      }
+      while(x >= lowest + static_cast<long>(tentative.size())) {
+        tentative.emplace_back();
+        settled.emplace_back();
+      }
+      const std::size_t k = static_cast<std::size_t>(x - lowest);
+      if(tentative[k].empty()) {
+        tentative[k].assign(points, std::numeric_limits<double>::infinity());
+        settled[k].assign(points, 0);
+      }
+      return tentative[k][p];
+    }
+  };
+
+  // Dijkstra from (t, 0) on the one-dimensional cover of cocycle i: a step p -> r changes the
+  // offset by the cocycle's value between the corners of p and r, so (p, x) is reached at the
+  // length of the shortest walk from p with offset coordinate x - goal_i to t with goal_i.
+  void cover_distances(const Relaxation& g, const std::vector<int>& corner, const Refined_cochain& cochain, int i,
+                       Cover_table& table) {
+    const std::size_t points = corner.size();
+    const std::size_t budget = static_cast<std::size_t>(bound_budget_ * static_cast<double>(points));
+    table = Cover_table();
+    struct Item {
+      double d;
+      int p;
+      long x;
+      bool operator>(const Item& o) const { return d > o.d; }
+    };
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+    table.slot(g.t, 0, points) = 0;
+    q.push({0.0, g.t, 0});
+    std::size_t done = 0;
+    while(!q.empty()) {
+      const Item it = q.top();
+      q.pop();
+      double& dp = table.slot(it.p, it.x, points);
+      const std::size_t k = static_cast<std::size_t>(it.x - table.lowest);
+      if(table.settled[k][it.p] || it.d > dp) continue;
+      if(done == budget) {
+        table.radius = it.d;
+        break;
+      }
+      table.settled[k][it.p] = 1;
+      ++done;
+      if(!(it.p == g.t && it.x == 0) && !g.passes(it.p)) continue;
+      const Vec3 x = g.position(it.p);
+      g.for_each_step(it.p, [&](int r) {
+        const long y = it.x + cochain.step_value(corner[it.p], corner[r], i);
+        const double dr = it.d + internal::layout::vdist(x, g.position(r));
+        double& slot = table.slot(r, y, points);
+        if(dr < slot) {
+          slot = dr;
+          q.push({dr, r, y});
+        }
+      });
+    }
+    stats_.bound_states += done;
+  }
+
+  // The bounds of layout edge e on the current working mesh (reused by its repeated searches:
+  // banning elements only removes steps, so they stay admissible).
+  void prepare_bounds(const Layout_embedding& M, int e, const Refined_cochain& cochain, bool projected) {
+    const Mesh& mesh = M.mesh();
+    const int nv = mesh.number_of_vertices();
+    const Relaxation g{&mesh, &M, nv, M.landmark(M.layout().edge_source(e)), M.landmark(M.layout().edge_target(e))};
+    tables_.clear();
+    if(!projected) {
+      distances_to(mesh, g.t);
+      return;
+    }
+    ++stats_.projected_searches;
+    relaxed_distances_to(g);
+    std::vector<int> corner(static_cast<std::size_t>(nv + mesh.number_of_edges()));
+    for(int p = 0; p < static_cast<int>(corner.size()); ++p)
+      corner[p] = p < nv ? cochain.vertex_corner(p) : cochain.midpoint_corner(mesh, p - nv);
+    tables_.resize(static_cast<std::size_t>(cochain.dimension()));
+    for(int i = 0; i < cochain.dimension(); ++i) cover_distances(g, corner, cochain, i, tables_[i]);
+  }
+
+  // The bound of the state at point p (vertex, or nv + edge) with lattice offset `offset`.
+  double bound(int p, const int* offset, const Integer_vector& goal) const {
+    double h = heuristic_[p];
+    for(std::size_t i = 0; i < tables_.size() && h < std::numeric_limits<double>::infinity(); ++i)
+      h = std::max(h, tables_[i].at(p, static_cast<long>(offset[i]) - static_cast<long>(goal(static_cast<Eigen::Index>(i)))));
+    return h;
   }
 
   // Exact distances to vertex t over the points (vertices and edge midpoints) of the mesh,
@@ -375,7 +621,8 @@ private:
     }
   };
 
-  Traced_path search(const Layout_embedding& M, int e, const Refined_cochain& cochain, const Integer_vector& goal) {
+  Traced_path search(const Layout_embedding& M, int e, const Refined_cochain& cochain, const Integer_vector& goal,
+                     std::size_t limit) {
     last_hit_limit_ = false;
     const Mesh& mesh = M.mesh();
     const int nv = mesh.number_of_vertices();
@@ -391,7 +638,6 @@ private:
     const int t = M.landmark(M.layout().edge_target(e));
     mark_sector(M, 2 * e, s);
     mark_sector(M, 2 * e + 1, t);
-    distances_to(mesh, t);
     // Search nodes as in Embedding_path_search: vertex v, or nv + h for the midpoint of edge(h)
     // entered from face(h). Heuristic points: vertex v, or nv + edge for a midpoint.
     auto point_of = [&](int node) { return node < nv ? node : nv + Mesh::edge(node - nv); };
@@ -412,15 +658,16 @@ private:
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
     auto relax = [&](int from_state, int to_node) {
       const double d = dist[from_state] + internal::layout::vdist(pos(keys[static_cast<std::size_t>(from_state) * stride]), pos(to_node));
-      const double h = heuristic_[point_of(to_node)];
-      if(!(h < std::numeric_limits<double>::infinity())) return;
+      if(!(heuristic_[point_of(to_node)] < std::numeric_limits<double>::infinity())) return;
       key[0] = to_node;
       for(int i = 0; i < dim; ++i) key[1 + i] = keys[static_cast<std::size_t>(from_state) * stride + 1 + i];
       cochain.add_step(corner_of(keys[static_cast<std::size_t>(from_state) * stride]), corner_of(to_node), key.data() + 1);
+      const double h = bound(point_of(to_node), key.data() + 1, goal);
+      if(!(h < std::numeric_limits<double>::infinity())) return; // unreachable in a relaxation
       auto it = index.find(key);
       int st;
       if(it == index.end()) {
-        if(index.size() >= max_states_) { last_hit_limit_ = true; return; }
+        if(index.size() >= limit) { last_hit_limit_ = true; return; }
         st = static_cast<int>(dist.size());
         index.emplace(key, st);
         keys.insert(keys.end(), key.begin(), key.end());
@@ -443,7 +690,7 @@ private:
     dist.push_back(0);
     parent.push_back(-1);
     closed.push_back(0);
-    queue.emplace(heuristic_[s], 0);
+    queue.emplace(bound(s, key.data() + 1, goal), 0);
     int reached = -1;
     while(!queue.empty()) {
       const int st = queue.top().second;
@@ -484,7 +731,7 @@ private:
       }
     }
     stats_.states += index.size();
-    if(last_hit_limit_ && reached < 0) ++stats_.state_limit_hits;
+    if(last_hit_limit_ && reached < 0 && limit >= max_states_) ++stats_.state_limit_hits;
     Traced_path result;
     if(reached < 0) return result;
     result.found = true;
@@ -504,7 +751,10 @@ private:
 
   std::size_t max_states_;
   int attempts_;
-  std::vector<double> heuristic_;
+  Cover_search_bound bound_;
+  double bound_budget_;
+  std::vector<double> heuristic_; // per point: distance to the target (through free points when projected)
+  std::vector<Cover_table> tables_; // per cocycle, projected bounds only
   std::vector<std::uint32_t> edge_dir_, face_dir_, banned_face_, banned_vertex_;
   std::uint32_t stamp_ = 0, banned_stamp_ = 0;
   bool last_hit_limit_ = false;
@@ -711,6 +961,20 @@ struct Layout_transfer_options {
   bool compare_with_shortest_paths = true;
   /// Refuse (success false) embeddings with a layout face that is not a disk (thesis 4.6.1).
   bool require_disk_faces = true;
+  /// The A* lower bound of the cover searches.
+  Cover_search_bound bound = Cover_search_bound::automatic;
+  /// Insertion order on B: false, that of the source embedding; true, shortest image walk on B
+  /// first (the length of the walk whose offset is prescribed, ties by edge index), as
+  /// `embed_generated_layout()` orders by decimation walks.
+  bool order_by_image_length = false;
+  /// When an edge meets a dead end (or the state limit), start again from the empty embedding
+  /// with that edge moved to the front of the order, at most this many times. A path in the
+  /// prescribed homology class need not be homotopic to the image path (5.6.5), so an edge
+  /// inserted late can find its class walled off by earlier paths.
+  int restarts = 0;
+  /// With `Cover_search_bound::projected`: states settled by each one-dimensional Dijkstra, as
+  /// a multiple of the number of points of the working mesh.
+  double bound_budget = 6.0;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -746,8 +1010,12 @@ struct Layout_transfer_result {
   std::vector<Layout_face_topology> faces;
   /// The validator's verdict on the transferred embedding.
   Embedding_validation validation;
-  /// Cover search statistics.
+  /// Cover search statistics (of the last run, after restarts).
   Homology_constrained_embedding_search::Statistics search;
+  /// The layout edge that could not be embedded (-1 if none).
+  int failed_edge = -1;
+  /// Restarts made (`Layout_transfer_options::restarts`).
+  int restarts = 0;
   /// Seconds spent in total.
   double time_s = 0;
 };
@@ -850,12 +1118,15 @@ inline std::vector<int> transferred_landmarks(const Layout_embedding& source, co
 ///   cocycles may be empty)
 /// \param map the map from A to B
 /// \param cochain_b integer cocycles of B's original mesh (the map's target)
+/// \param image_lengths if not null, receives per layout edge the length of the joined image walk
+///   on B (0 for edges without path)
 /// \return the prescribed offset of every layout edge (empty vectors for edges without path)
 /// Complexity: one shortest edge walk on B between each pair of consecutive images of a path's
 ///   vertices (a Dijkstra search that stops at the next image; consecutive images are near, so the
 ///   searches are local), plus the path lengths.
 inline std::vector<Integer_vector> prescribed_layout_offsets(const Layout_embedding& source, Refined_cochain& cochain_a,
-                                                             const Vertex_to_point_map& map, const Refined_cochain& cochain_b) {
+                                                             const Vertex_to_point_map& map, const Refined_cochain& cochain_b,
+                                                             std::vector<double>* image_lengths = nullptr) {
   cochain_a.update(source.mesh());
   const internal::Indexed_mesh& mb = cochain_b.original();
   if(mb.num_vertices() != static_cast<int>(map.number_of_target_vertices())) {
@@ -867,6 +1138,7 @@ inline std::vector<Integer_vector> prescribed_layout_offsets(const Layout_embedd
   std::vector<double> d(mb.num_vertices(), std::numeric_limits<double>::infinity());
   std::vector<int> parent(mb.num_vertices(), internal::Indexed_mesh::null), touched;
   std::vector<Integer_vector> result(source.number_of_layout_edges());
+  if(image_lengths) image_lengths->assign(result.size(), 0.0);
   for(int e = 0; e < source.number_of_layout_edges(); ++e) {
     if(!source.is_embedded(e)) continue;
     std::vector<int> images;
@@ -886,6 +1158,11 @@ inline std::vector<Integer_vector> prescribed_layout_offsets(const Layout_embedd
       walk.insert(walk.end(), piece.begin(), piece.end());
     }
     result[e] = cochain_b.offset_of_original_walk(walk);
+    if(image_lengths) {
+      double length = 0;
+      for(int h : walk) length += mb.length(h);
+      (*image_lengths)[e] = length;
+    }
   }
   return result;
 }
@@ -921,7 +1198,7 @@ inline Layout_transfer_result embed_in_prescribed_classes(const Layout_embedding
     throw Invalid_input(s.str());
   }
   R.achieved_offsets.assign(ne, Integer_vector());
-  Homology_constrained_embedding_search search(options.max_states, options.attempts);
+  Homology_constrained_embedding_search search(options.max_states, options.attempts, options.bound, options.bound_budget);
   for(int e : order)
     if(e < 0 || e >= ne) throw Invalid_input("layout transfer: insertion order names layout edge " + std::to_string(e));
   for(int e = 0; e < ne; ++e)
@@ -934,6 +1211,7 @@ inline Layout_transfer_result embed_in_prescribed_classes(const Layout_embedding
     }
     const Traced_path p = search.find(M, e, cochain_b, prescribed[e]);
     if(!p.found) {
+      R.failed_edge = e;
       R.status = std::string(search.hit_state_limit() ? "state limit: " : "dead end: ") + "no valid path of layout edge " +
                  std::to_string(e) + " in its prescribed class after " + std::to_string(M.number_of_embedded_edges()) +
                  " insertions";
@@ -1057,8 +1335,27 @@ Layout_transfer_result transfer_layout(const Layout_embedding& source, const Hom
   const Integer_cochains a_b = combinatorial_cohomology_basis(basis_b);
   Refined_cochain cochain_a(basis_a.indexed_mesh(), Integer_cochains(basis_a.indexed_mesh().num_edges(), 0), source.original_target());
   Refined_cochain cochain_b(basis_b.indexed_mesh(), a_b, start_b.original_target());
-  const std::vector<Integer_vector> prescribed = prescribed_layout_offsets(source, cochain_a, map, cochain_b);
-  Layout_transfer_result R = embed_with_prescribed_offsets(source, start_b, cochain_b, prescribed, options);
+  std::vector<double> image_lengths;
+  const std::vector<Integer_vector> prescribed = prescribed_layout_offsets(source, cochain_a, map, cochain_b, &image_lengths);
+  if(source.number_of_layout_edges() != start_b.number_of_layout_edges())
+    throw Invalid_input("layout transfer: the source and the target embedding have different layouts");
+  std::vector<int> order = source.insertion_sequence();
+  if(options.order_by_image_length) {
+    std::vector<std::pair<double, int>> by_length;
+    for(int e = 0; e < source.number_of_layout_edges(); ++e) by_length.push_back({image_lengths[e], e});
+    std::sort(by_length.begin(), by_length.end());
+    order.clear();
+    for(const auto& p : by_length) order.push_back(p.second);
+  }
+  Layout_transfer_result R = embed_in_prescribed_classes(start_b, cochain_b, prescribed, order, options);
+  for(int restart = 1; restart <= options.restarts && !R.success && R.failed_edge >= 0; ++restart) {
+    // Start again with the edge that failed first (a fresh cochain: the working mesh restarts).
+    order.erase(std::remove(order.begin(), order.end(), R.failed_edge), order.end());
+    order.insert(order.begin(), R.failed_edge);
+    Refined_cochain fresh(basis_b.indexed_mesh(), a_b, start_b.original_target());
+    R = embed_in_prescribed_classes(start_b, fresh, prescribed, order, options);
+    R.restarts = restart;
+  }
   if(options.compare_with_shortest_paths) internal::compare_with_shortest_paths(basis_b.indexed_mesh(), a_b, start_b, R);
   R.time_s = internal::seconds_since(t0);
   return R;
