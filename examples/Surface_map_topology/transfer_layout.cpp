@@ -59,6 +59,10 @@ const char* const usage =
     "  --bnb-states N    stop branch-and-bound after N expanded states (0: no limit, default;\n"
     "                    a limit makes the result independent of the machine's speed)\n"
     "  --max-states N    largest number of cover states of one path search (default 4000000)\n"
+    "  --bound B         A* bound of the cover searches: auto (default: distance first, projected\n"
+    "                    for paths it does not settle within as many states as B has points) |\n"
+    "                    distance (to the target landmark, ignoring the class) | projected\n"
+    "                    (also the distances on the one-dimensional covers of the cocycles)\n"
     "  --no-compare      do not embed the layout on B by plain shortest paths for comparison\n"
     "  --json            print one JSON object\n"
     "  --quiet           print nothing but errors (and the JSON object with --json)\n"
@@ -79,7 +83,7 @@ std::string offsets_json(const std::vector<SMT::Integer_vector>& offsets) {
 int run(int argc, char** argv) {
   const smt_tool::Arguments args(argc, argv, {"--json", "--quiet", "--help", "-h", "--no-compare"},
                                  {"--source", "--target", "--vtpm", "--layout", "--landmarks", "--output", "--svg", "--max-states",
-                                  "--method", "--time-limit", "--bnb-states"});
+                                  "--method", "--time-limit", "--bnb-states", "--bound"});
   if(smt_tool::help_or_check_required(args, usage, {"--source", "--target", "--vtpm", "--layout", "--landmarks"})) return smt_tool::success;
   const long max_states = args.integer("--max-states", 4000000);
   if(max_states < 1) throw smt_tool::Usage_error("--max-states must be positive");
@@ -93,6 +97,12 @@ int run(int argc, char** argv) {
     throw smt_tool::Usage_error("unknown --method '" + method_name + "' (expected auto, bnb, greedy, kraevoy, schreiner or praun)");
   const double time_limit = args.number("--time-limit", 20.0);
   if(!(time_limit > 0)) throw smt_tool::Usage_error("--time-limit must be a positive number of seconds");
+  const std::string bound_name = args.value("--bound", "auto");
+  const std::vector<std::pair<std::string, SMT::Cover_search_bound>> bounds = {
+      {"auto", SMT::Cover_search_bound::automatic}, {"distance", SMT::Cover_search_bound::distance},
+      {"projected", SMT::Cover_search_bound::projected}};
+  const auto bound = std::find_if(bounds.begin(), bounds.end(), [&](const auto& b) { return b.first == bound_name; });
+  if(bound == bounds.end()) throw smt_tool::Usage_error("unknown --bound '" + bound_name + "' (expected auto, distance or projected)");
   const long bnb_states = args.integer("--bnb-states", 0);
   if(bnb_states < 0) throw smt_tool::Usage_error("--bnb-states must be non-negative");
   const bool quiet = args.flag("--quiet") || args.flag("--json");
@@ -132,6 +142,7 @@ int run(int argc, char** argv) {
   SMT::Layout_transfer_options options;
   options.max_states = static_cast<std::size_t>(max_states);
   options.compare_with_shortest_paths = !args.flag("--no-compare");
+  options.bound = bound->second;
   if(!quiet) std::cerr << "transfer_layout: source embedded (length " << on_a.cost << "), transferring..." << std::endl;
   const SMT::Layout_transfer_result R = SMT::transfer_layout(on_a.embedding, basis_a, F, basis_b, start_b, options);
   if(!R.success) {
@@ -214,6 +225,9 @@ int run(int argc, char** argv) {
         .raw("shortest_path_offsets", offsets_json(R.shortest_path_offsets))
         .add("cover_states", R.search.states)
         .add("retries", R.search.retries)
+        .add("bound", bound_name)
+        .add("bound_states", R.search.bound_states)
+        .add("projected_searches", R.search.projected_searches)
         .add("time_s", seconds);
     std::cout << json.str() << std::endl;
   } else if(!args.flag("--quiet")) {

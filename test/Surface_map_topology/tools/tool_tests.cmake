@@ -365,6 +365,9 @@ smt_tool_case(tl_bad_bnb_states      transfer_layout 1 "--bnb-states must be non
 smt_tool_case(tl_ok_auto_is_bnb      transfer_layout 0 "stdout:\"disk_faces\":48,\"source_method\":\"bnb\""                                  "+${SVG}" ${TLA} ${TLALL} --svg ${SVG} --bnb-states 50 --json)
 smt_tool_case(tl_ok_greedy           transfer_layout 0 "stdout:\"disk_faces\":48,\"source_method\":\"greedy\""                               "+${SVG}" ${TLA} ${TLALL} --svg ${SVG} --method greedy --json)
 smt_tool_case(tl_ok_kraevoy_text     transfer_layout 0 "stdout:(on the source: kraevoy, length"                                                 "" ${TLA} ${TLALL} --method kraevoy)
+# transfer_layout --bound (the A* bound of the cover searches, session 5)
+smt_tool_case(tl_bad_bound           transfer_layout 1 "unknown --bound 'fast' (expected auto, distance or projected)"                         ${TLGONE} ${TLA} ${TLALL} --bound fast ${TLOUT})
+smt_tool_case(tl_ok_projected        transfer_layout 0 "stdout:\"bound\":\"projected\""                                                     "+${SVG}" ${TLA} ${TLALL} --svg ${SVG} --bound projected --json)
 
 # --- reader robustness (H1, issue 6): PLY, fan triangulation, header sizes, .inp --------------
 # The package's own PLY reader (ASCII and binary; counts checked against the data that follows).
