@@ -27,14 +27,18 @@ namespace {
 const char* const usage =
     "usage: benchmark_robustness [--map-case double_torus_id|bob_tri_on_donut] [--defect noise|outliers|sparsity]\n"
     "                            [--seeds N] [--levels L1,L2,...] [--time-limit S] [--smoothness W]\n"
-    "                            [--decades K] [--robust-iterations R] [--center 0|1] [--details]\n"
+    "                            [--decades K] [--robust-iterations R] [--center 0|1]\n"
+    "                            [--transfer fields|paths|automatic] [--details]\n"
     "Prints one JSON line per level (level, measured, fraction_equal, the seeds that kept the map,\n"
     "mean_time_s) and a summary line with the first level at which the inferred map changed and the\n"
     "last level before it. --smoothness, --decades and --robust-iterations set the map's\n"
     "Interpolation_options smoothness_weight, smoothness_decades (0: no cross-validated choice of\n"
     "the weight) and robust_iterations; --center 0 turns off the named parameter center_fields of\n"
-    "infer_homology_map (default 1, as in the library). --details adds one line per seed with the\n"
-    "inferred result (matrices, unconstrained solution, objective).";
+    "infer_homology_map (default 1, as in the library). --transfer sets its named parameter\n"
+    "period_transfer: fields (default, as in the library), paths (geodesic cycles between the\n"
+    "samples; levels above 32 samples fail) or automatic (paths for at most 32 samples whose\n"
+    "cycles span H_1, else fields). --details adds one line per seed with the inferred result\n"
+    "(matrices, unconstrained solution, objective).";
 
 std::string reference_path(const std::string& name) { return std::string(SMT_SHARED_DATA_DIR) + "/homology_inference/" + name; }
 
@@ -52,7 +56,7 @@ std::vector<double> parse_levels(const std::string& s) {
 
 int run(int argc, char** argv) {
   const smt_tool::Arguments args(argc, argv, {"--help", "-h", "--details"}, {"--map-case", "--defect", "--seeds", "--levels", "--time-limit", "--smoothness",
-                                                        "--robust-iterations", "--center", "--decades"});
+                                                        "--robust-iterations", "--center", "--decades", "--transfer"});
   if(args.flag("--help") || args.flag("-h")) {
     std::cout << usage << std::endl;
     return 0;
@@ -90,8 +94,17 @@ int run(int argc, char** argv) {
   reference.set_options(interpolation);
   const bool details = args.flag("--details");
   const bool center = args.integer("--center", 1) != 0;
-  const auto np = SMT::parameters::time_limit(time_limit).center_fields(center);
-  const auto undegraded = SMT::infer_homology_map(a, b, reference, np);
+  const std::string transfer_name = args.value("--transfer", "fields");
+  SMT::Period_transfer transfer = SMT::Period_transfer::fields;
+  if(transfer_name == "paths")
+    transfer = SMT::Period_transfer::sample_paths;
+  else if(transfer_name == "automatic")
+    transfer = SMT::Period_transfer::automatic;
+  else if(transfer_name != "fields")
+    throw smt_tool::Usage_error("unknown --transfer '" + transfer_name + "' (fields, paths or automatic)");
+  // The undegraded map is dense: it is always inferred by its fields.
+  const auto undegraded = SMT::infer_homology_map(a, b, reference, SMT::parameters::time_limit(time_limit).center_fields(center));
+  const auto np = SMT::parameters::time_limit(time_limit).center_fields(center).period_transfer(transfer);
   const SMT::Integer_matrix expected = undegraded.homology_matrix;
   {
     smt_tool::Json_object json;
@@ -102,7 +115,7 @@ int run(int argc, char** argv) {
 
   double first_change = std::numeric_limits<double>::quiet_NaN(), last_kept = first_change;
   for(double level : levels) {
-    int equal = 0;
+    int equal = 0, paths_used = 0, failed = 0;
     std::string kept;
     double measured = 0, time = 0;
     for(int seed = 0; seed < seeds; ++seed) {
@@ -116,16 +129,29 @@ int run(int argc, char** argv) {
         smt_synthetic::keep_samples(points, static_cast<std::size_t>(level), random), measured += level;
       SMT::Vertex_to_point_map degraded(a, b, points, map_np);
       degraded.set_options(interpolation);
-      const auto r = SMT::infer_homology_map(a, b, degraded, np);
-      const bool same = r.symplectic && r.homology_matrix == expected;
-      equal += same;
-      kept += same ? '1' : '0';
-      if(details) { // the inferred matrices of each degraded map, to see how it went wrong
+      bool same = false;
+      std::string error;
+      try {
+        const auto r = SMT::infer_homology_map(a, b, degraded, np);
+        same = r.symplectic && r.homology_matrix == expected;
+        paths_used += r.period_transfer == "sample_paths";
+        if(details) { // the inferred matrices of each degraded map, to see how it went wrong
+          smt_tool::Json_object seed_json;
+          seed_json.add("level", level).add("seed", seed).add("same", same).merge(SMT::to_json(r));
+          std::cout << seed_json.str() << std::endl;
+        }
+        time += r.total_time_s;
+      } catch(const SMT::Invalid_input& e) { // --transfer paths on too many samples or non-spanning cycles
+        error = e.what();
+        ++failed;
+      }
+      if(details && !error.empty()) {
         smt_tool::Json_object seed_json;
-        seed_json.add("level", level).add("seed", seed).add("same", same).merge(SMT::to_json(r));
+        seed_json.add("level", level).add("seed", seed).add("same", false).add("error", error);
         std::cout << seed_json.str() << std::endl;
       }
-      time += r.total_time_s;
+      equal += same;
+      kept += same ? '1' : '0';
     }
     const double fraction = double(equal) / seeds;
     if(fraction < 1 && std::isnan(first_change)) first_change = level;
@@ -138,6 +164,8 @@ int run(int argc, char** argv) {
         .add("seeds", seeds)
         .add("fraction_equal", fraction)
         .add("seeds_kept", kept)
+        .add("seeds_by_paths", paths_used)
+        .add("seeds_failed", failed)
         .add("mean_time_s", time / seeds);
     std::cout << json.str() << std::endl;
   }

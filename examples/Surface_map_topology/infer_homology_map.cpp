@@ -37,6 +37,11 @@ const char* const usage =
     "  --base-vertices VA VB     base vertices of the homology bases (default 0 0)\n"
     "  --time-limit S            time limit of the integer program in seconds (default 60)\n"
     "  --smoothness W            weight of the Laplacian term of the interpolation\n"
+    "  --transfer fields|paths|automatic\n"
+    "                            how A's cohomology basis reaches B: periodic fields (default),\n"
+    "                            geodesic cycles between the samples of a sparse map (3 to 32\n"
+    "                            landmarks or mapped vertices whose cycles span H_1; else exit 1),\n"
+    "                            or paths when they apply and fields otherwise\n"
     "  --progress                solver progress on stderr\n"
     "  --json                    print one JSON object\n"
     "  --quiet                   print nothing but errors (and the JSON object with --json)\n"
@@ -63,7 +68,10 @@ int infer_and_report(const Mesh& a, const Mesh& b, const Map& map, const Params&
     json.add("source", args.value("--source")).add("target", args.value("--target")).add("map", map_kind).merge(SMT::to_json(r));
     std::cout << json.str() << std::endl;
   } else if(!args.flag("--quiet")) {
-    std::cout << "genus " << r.genus << "; map: " << map_kind << "\n";
+    std::cout << "genus " << r.genus << "; map: " << map_kind << "; transfer: " << r.period_transfer;
+    if(r.period_transfer == "sample_paths")
+      std::cout << " (" << r.consistent_cycles << " of " << r.sample_cycles << " geodesic cycles consistent)";
+    std::cout << "\n";
     print_matrix("homology matrix M (f_*[B_A h] = [B_B M h])", r.homology_matrix);
     print_matrix("cohomology matrix Mbar = M^-T", r.cohomology_matrix);
     print_matrix("Omega_A", r.omega_a);
@@ -80,7 +88,7 @@ int infer_and_report(const Mesh& a, const Mesh& b, const Map& map, const Params&
 
 int run(int argc, char** argv) {
   const smt_tool::Arguments args(argc, argv, {"--json", "--quiet", "--help", "-h", "--project", "--progress"},
-                                 {"--source", "--target", "--vtpm", "--objective", "--time-limit", "--smoothness"},
+                                 {"--source", "--target", "--vtpm", "--objective", "--time-limit", "--smoothness", "--transfer"},
                                  {{"--landmarks", 2}, {"--fmap", 3}, {"--align", 2}, {"--base-vertices", 2}});
   if(args.flag("--help") || args.flag("-h")) {
     std::cout << usage << std::endl;
@@ -105,6 +113,14 @@ int run(int argc, char** argv) {
     bases.first = static_cast<int>(std::strtol(v[0].c_str(), &end, 10));
     bases.second = static_cast<int>(std::strtol(v[1].c_str(), &end, 10));
   }
+  SMT::Period_transfer transfer = SMT::Period_transfer::fields;
+  const std::string t = args.value("--transfer", "fields");
+  if(t == "paths")
+    transfer = SMT::Period_transfer::sample_paths;
+  else if(t == "automatic")
+    transfer = SMT::Period_transfer::automatic;
+  else if(t != "fields")
+    throw smt_tool::Usage_error("--transfer expects 'fields', 'paths' or 'automatic', found '" + t + "'");
   const double time_limit = args.number("--time-limit", 60.0);
   if(time_limit <= 0) throw smt_tool::Usage_error("--time-limit must be positive");
 
@@ -115,6 +131,7 @@ int run(int argc, char** argv) {
   const auto np = SMT::parameters::base_vertex(bases)
                       .objective(objective)
                       .time_limit(time_limit)
+                      .period_transfer(transfer)
                       .progress(args.flag("--progress") && !args.flag("--quiet"));
   if(args.has("--vtpm"))
     return infer_and_report(a, b, SMT::IO::read_vertex_to_point_map(args.value("--vtpm"), a, b, map_np), np, args, "vtpm");

@@ -8,6 +8,8 @@
 //  4. transfer of the periodic fields to B through the input map (5.4.5), centered on their
 //     mean over A (robust to outliers and noise, 5.5.2);
 //  5. decoding of the transferred fields to cocycles on B (5.4.4);
+//     (4-5 alternatively, for sparse maps: the classes of geodesic triangles and bigons between
+//     the samples on both surfaces, sample_path_periods.h);
 //  6. symplectic cohomology matching (5.4.6): the integer matrix Mbar with
 //     Mbar Omega_A Mbar^T = Omega_B that best explains the transferred cocycles, solved to
 //     proven optimality by the package's own solver (symplectic_matching.h);
@@ -22,6 +24,7 @@
 #include <CGAL/Surface_map_topology/intersection_form.h>
 #include <CGAL/Surface_map_topology/parameters.h>
 #include <CGAL/Surface_map_topology/periodic_potential.h>
+#include <CGAL/Surface_map_topology/sample_path_periods.h>
 #include <CGAL/Surface_map_topology/symplectic_matching.h>
 
 #include <chrono>
@@ -107,6 +110,20 @@ struct Homology_inference_result {
   Eigen::RowVectorXcd field_mean;
   /// Edges of B where a transferred field had a modulus near 0 (5.4.5); their values are 0.
   std::size_t unreliable_edges = 0;
+  /// How the cohomology basis was carried over: "fields" (5.4.4-5.4.5) or "sample_paths"
+  /// (`sample_path_periods()`; the objective is then the cycle least squares of
+  /// `Sample_path_periods::problem()`, whatever `objective_kind`).
+  std::string period_transfer = "fields";
+  /// Geodesic cycles (triangles and bigons) between the samples, when they were built (named
+  /// parameter `period_transfer` not `fields`), 0 otherwise.
+  std::size_t sample_cycles = 0;
+  /// Exact rank of the cycle classes on B (2g when they span H_1), when built.
+  int sample_path_rank = 0;
+  /// With "sample_paths": cycles whose equation h_B^T Mbar = h_A holds exactly for the returned
+  /// cohomology matrix.
+  std::size_t consistent_cycles = 0;
+  /// With "sample_paths": pairs of samples left out by `solve_sample_path_periods()`.
+  std::size_t sample_pairs_dropped = 0;
   /// \var harmonic_time_s
   /// Seconds spent on the harmonic bases.
 
@@ -172,6 +189,58 @@ Eigen::MatrixXd loop_integrals(const Homology_basis<Mesh>& basis, const Eigen::M
   return t;
 }
 
+/// Steps 3-5 of the pipeline: A's periodic fields (centered when `center`), transferred by `map`
+/// and decoded to 1-forms on B (one column per field).
+template <class SourceMesh, class TargetMesh, class SurfaceMap>
+Eigen::MatrixXd transferred_cocycles(Homology_inference_result<SourceMesh, TargetMesh>& r, const SurfaceMap& map,
+                                     bool center) {
+  const Indexed_mesh& ma = r.basis_a.indexed_mesh();
+  const Indexed_mesh& mb = r.basis_b.indexed_mesh();
+  Periodic_fields z_a = encode_periodic(ma, r.harmonic_a.forms, r.basis_a.base_vertex_index());
+  r.field_mean = periodic_mean(ma, z_a);
+  if(center) z_a.rowwise() -= r.field_mean;
+  const Periodic_fields z_b = map.transfer(z_a);
+  if(z_b.rows() != mb.num_vertices() || z_b.cols() != z_a.cols()) {
+    std::ostringstream s;
+    s << "the map transferred " << z_b.cols() << " fields onto " << z_b.rows() << " vertices; expected "
+      << z_a.cols() << " fields on the target's " << mb.num_vertices() << " vertices";
+    throw Invalid_input(s.str());
+  }
+  Decoded_cocycles mapped = decode_periodic(mb, z_b);
+  r.unreliable_edges = mapped.unreliable_edges;
+  return std::move(mapped.forms);
+}
+
+/// Whether the geodesic cycles between the samples of `map` are used (thesis 5.5.2, sparsity):
+/// with `Period_transfer::sample_paths` they must be (else `Invalid_input` says why), with
+/// `Period_transfer::automatic` they are when the map has correspondences, at most
+/// `sample_path_max_samples` of them, and their cycles span H_1 of B. Fills `paths`.
+template <class SourceMesh, class TargetMesh, class SurfaceMap>
+bool use_sample_paths(Homology_inference_result<SourceMesh, TargetMesh>& r, const SurfaceMap& map, Period_transfer mode,
+                      Sample_path_periods& paths) {
+  if(mode == Period_transfer::fields) return false;
+  const bool required = mode == Period_transfer::sample_paths;
+  bool available = false;
+  const std::vector<Sample_correspondence> samples = correspondences_if_any(map, available);
+  std::ostringstream why;
+  if(!available)
+    why << "sample-path transfer: the map has no sample correspondences (landmark and vertex-to-point maps have them)";
+  else if(samples.size() > sample_path_max_samples || samples.size() < 3)
+    why << "sample-path transfer: the map has " << samples.size() << " samples, the transfer uses 3 to "
+        << sample_path_max_samples << " (denser maps: Period_transfer::fields)";
+  else {
+    paths = sample_path_periods(r.basis_a, r.harmonic_a, r.basis_b, r.harmonic_b, samples);
+    r.sample_cycles = paths.cycles();
+    r.sample_path_rank = paths.rank;
+    if(paths.spans) return true;
+    why << "sample-path transfer: the " << paths.cycles() << " geodesic cycles (" << paths.triangles << " triangles, "
+        << paths.bigons << " bigons) between the " << samples.size() << " samples span a rank-" << paths.rank
+        << " part of H_1 of the target, rank " << 2 * r.genus << " is needed (too few samples, or none near some handle)";
+  }
+  if(required) throw Invalid_input(why.str());
+  return false;
+}
+
 } // namespace internal
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -205,6 +274,16 @@ Eigen::MatrixXd loop_integrals(const Homology_basis<Mesh>& basis, const Eigen::M
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{period_transfer}
+///     \cgalParamDescription{how A's cohomology basis is carried over to B: by the periodic fields
+///       (5.4.4-5.4.5), or, for sparse maps (landmark and vertex-to-point maps with at most
+///       `sample_path_max_samples` samples), by the exact classes of the geodesic triangles and
+///       bigons between the samples (`sample_path_periods()`), which keep the handles that the
+///       interpolated fields lose when few samples surround them; `Period_transfer::automatic`
+///       uses the cycles when they apply and span H_1. See the manual page on robustness.}
+///     \cgalParamType{`Period_transfer`}
+///     \cgalParamDefault{`Period_transfer::fields`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{time_limit}
 ///     \cgalParamDescription{seconds for the integer program}
 ///     \cgalParamType{`double`}
@@ -217,7 +296,8 @@ Eigen::MatrixXd loop_integrals(const Homology_basis<Mesh>& basis, const Eigen::M
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \throws Invalid_mesh if a mesh is not a closed triangle surface, Invalid_input if the genera
-///   differ or the map does not fit the meshes.
+///   differ or the map does not fit the meshes, or with `Period_transfer::sample_paths` if the
+///   map has no samples, too many, or cycles that do not span H_1.
 /// Complexity: two sparse factorizations, the transfer, and the integer program.
 /// \return the inferred maps, the bases, the certificate of the solver and the timings
 /// \tparam NamedParameters a sequence of named parameters
@@ -256,31 +336,28 @@ Homology_inference_result<SourceMesh, TargetMesh> infer_homology_map(const Sourc
   r.harmonic_time_s = seconds_since(t1);
 
   const auto t2 = std::chrono::steady_clock::now();
-  const internal::Indexed_mesh& ma = r.basis_a.indexed_mesh();
-  const internal::Indexed_mesh& mb = r.basis_b.indexed_mesh();
-  Periodic_fields z_a = encode_periodic(ma, r.harmonic_a.forms, r.basis_a.base_vertex_index());
-  r.field_mean = internal::periodic_mean(ma, z_a);
-  if(internal::parameter_or(np, internal_np::center_fields, true)) z_a.rowwise() -= r.field_mean;
-  const Periodic_fields z_b = map.transfer(z_a);
-  if(z_b.rows() != mb.num_vertices() || z_b.cols() != z_a.cols()) {
-    std::ostringstream s;
-    s << "the map transferred " << z_b.cols() << " fields onto " << z_b.rows() << " vertices; expected "
-      << z_a.cols() << " fields on the target's " << mb.num_vertices() << " vertices";
-    throw Invalid_input(s.str());
-  }
-  const Decoded_cocycles mapped = decode_periodic(mb, z_b);
-  r.unreliable_edges = mapped.unreliable_edges;
+  Sample_path_periods paths;
+  const bool by_paths = internal::use_sample_paths(
+      r, map, internal::parameter_or(np, internal_np::period_transfer, Period_transfer::fields), paths);
+  Eigen::MatrixXd mapped;
+  if(by_paths)
+    r.period_transfer = "sample_paths";
+  else
+    mapped = internal::transferred_cocycles(r, map, internal::parameter_or(np, internal_np::center_fields, true));
   r.transfer_time_s = seconds_since(t2);
 
   const auto t3 = std::chrono::steady_clock::now();
   const Symplectic_matching_problem problem =
-      r.objective_kind == Homology_objective::field_alignment
-          ? field_alignment_problem(r.harmonic_b.forms, mapped.forms, internal::one_form_mass(mb))
-          : integral_matching_problem(internal::loop_integrals(r.basis_b, mapped.forms));
+      by_paths ? paths.problem()
+      : r.objective_kind == Homology_objective::field_alignment
+          ? field_alignment_problem(r.harmonic_b.forms, mapped, internal::one_form_mass(r.basis_b.indexed_mesh()))
+          : integral_matching_problem(internal::loop_integrals(r.basis_b, mapped));
   Symplectic_matching_parameters solver;
   solver.time_limit_s = internal::parameter_or(np, internal_np::time_limit, 60.0);
   solver.verbosity = internal::parameter_or(np, internal_np::progress, false) ? 1 : 0;
-  const Symplectic_matching_result s = solve_symplectic_matching(problem, r.omega_a, r.omega_b, solver);
+  Sample_path_solution robust;
+  if(by_paths) robust = solve_sample_path_periods(paths, r.omega_a, r.omega_b, solver);
+  const Symplectic_matching_result s = by_paths ? robust.result : solve_symplectic_matching(problem, r.omega_a, r.omega_b, solver);
   r.solve_time_s = seconds_since(t3);
 
   r.unconstrained = problem.target;
@@ -295,6 +372,7 @@ Homology_inference_result<SourceMesh, TargetMesh> infer_homology_map(const Sourc
     r.cohomology_matrix = s.Mbar;
     r.homology_matrix = exact_inverse_unimodular(s.Mbar).transpose();
     r.symplectic = is_symplectic(r.homology_matrix, r.omega_a, r.omega_b);
+    if(by_paths) r.consistent_cycles = robust.consistent_cycles, r.sample_pairs_dropped = robust.dropped_pairs;
   }
   r.total_time_s = seconds_since(t0);
   return r;
@@ -325,7 +403,8 @@ inline std::string json_real_matrix(const Eigen::MatrixXd& m) {
 /// One JSON object with the result of `infer_homology_map()`: genus, homology_matrix,
 /// cohomology_matrix, omega_a, omega_b, objective_kind, objective, lower_bound, gap, status,
 /// symplectic (the exact check), solver_nodes, unconstrained, rounded_is_symplectic,
-/// unreliable_edges, source_vertices, target_vertices and the timings (time_s is the total).
+/// unreliable_edges, period_transfer, sample_cycles, sample_path_rank, consistent_cycles, sample_pairs_dropped,
+/// source_vertices, target_vertices and the timings (time_s is the total).
 /// \param r a result
 /// \return the JSON text (one object, no trailing newline)
 /// \tparam SourceMesh the mesh type of A
@@ -343,7 +422,9 @@ std::string to_json(const Homology_inference_result<SourceMesh, TargetMesh>& r) 
     << (r.symplectic ? "true" : "false") << ",\"solver_nodes\":" << r.solver_nodes
     << ",\"unconstrained\":" << internal::json_real_matrix(r.unconstrained)
     << ",\"rounded_is_symplectic\":" << (r.rounded_is_symplectic ? "true" : "false")
-    << ",\"unreliable_edges\":" << r.unreliable_edges
+    << ",\"unreliable_edges\":" << r.unreliable_edges << ",\"period_transfer\":\"" << r.period_transfer
+    << "\",\"sample_cycles\":" << r.sample_cycles << ",\"sample_path_rank\":" << r.sample_path_rank
+    << ",\"consistent_cycles\":" << r.consistent_cycles << ",\"sample_pairs_dropped\":" << r.sample_pairs_dropped
     << ",\"source_vertices\":" << r.basis_a.indexed_mesh().num_used_vertices()
     << ",\"target_vertices\":" << r.basis_b.indexed_mesh().num_used_vertices()
     << ",\"basis_time_s\":" << json_number(r.basis_time_s) << ",\"harmonic_time_s\":" << json_number(r.harmonic_time_s)

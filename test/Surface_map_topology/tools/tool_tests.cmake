@@ -440,3 +440,10 @@ if(EXISTS ${_ccg_data}/double_torus_round_iso_on_blocky_full_twist.vtpm)
                 --vtpm ${_ccg_data}/double_torus_round_iso_on_blocky_full_twist.vtpm
                 --output-vtpm @WORK@/map.vtpm --output-inverse-vtpm @WORK@/inverse.vtpm --json --quiet)
 endif()
+# --- infer_homology_map --transfer: geodesic triangles between the samples (issue 3, sparsity) --
+smt_tool_case(ihm_transfer_bad_value    infer_homology_map 1 "--transfer expects 'fields', 'paths' or 'automatic', found 'bogus'"                    "" ${IT} --project --transfer bogus)
+smt_tool_case(ihm_transfer_paths_ok     infer_homology_map 0 "stdout:\"homology_matrix\":[[1,0],[0,1]]"                                              "" ${IT} --vtpm ${TORUS_MAP} --transfer paths --json)
+smt_tool_case(ihm_transfer_paths_used   infer_homology_map 0 "stdout:\"period_transfer\":\"sample_paths\""                                          "" ${IT} --vtpm ${TORUS_MAP} --transfer paths --json)
+smt_tool_case(ihm_transfer_paths_rank   infer_homology_map 1 "between the 3 samples span a rank-1 part of H_1 of the target, rank 2 is needed"     "" ${IT} --landmarks ${MAPS}/three.pinned ${MAPS}/three.pinned --transfer paths)
+smt_tool_case(ihm_transfer_paths_fmap   infer_homology_map 1 "sample-path transfer: the map has no sample correspondences"                           "" ${IT} --fmap ${TD}/identity_2x2.mat ${PHI} --transfer paths)
+smt_tool_case(ihm_transfer_automatic_fallback infer_homology_map 0 "stdout:\"period_transfer\":\"fields\""                                           "" ${IT} --landmarks ${MAPS}/three.pinned ${MAPS}/three.pinned --transfer automatic --json)
