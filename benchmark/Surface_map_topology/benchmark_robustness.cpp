@@ -6,6 +6,7 @@
 // finally the first level at which it changes.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "smt_synthetic.h"
+#include "smt_homology_options.h"
 #include "smt_tool.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -94,14 +95,7 @@ int run(int argc, char** argv) {
   reference.set_options(interpolation);
   const bool details = args.flag("--details");
   const bool center = args.integer("--center", 1) != 0;
-  const std::string transfer_name = args.value("--transfer", "fields");
-  SMT::Period_transfer transfer = SMT::Period_transfer::fields;
-  if(transfer_name == "paths")
-    transfer = SMT::Period_transfer::sample_paths;
-  else if(transfer_name == "automatic")
-    transfer = SMT::Period_transfer::automatic;
-  else if(transfer_name != "fields")
-    throw smt_tool::Usage_error("unknown --transfer '" + transfer_name + "' (fields, paths or automatic)");
+  const SMT::Period_transfer transfer = smt_tool::period_transfer_option(args);
   // The undegraded map is dense: it is always inferred by its fields.
   const auto undegraded = SMT::infer_homology_map(a, b, reference, SMT::parameters::time_limit(time_limit).center_fields(center));
   const auto np = SMT::parameters::time_limit(time_limit).center_fields(center).period_transfer(transfer);

@@ -2,6 +2,7 @@
 // of equal genus (thesis chapter 5) and prints it with the intersection forms, the solver's
 // status and an exact symplectic check.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "smt_homology_options.h"
 #include "smt_tool.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -113,14 +114,7 @@ int run(int argc, char** argv) {
     bases.first = static_cast<int>(std::strtol(v[0].c_str(), &end, 10));
     bases.second = static_cast<int>(std::strtol(v[1].c_str(), &end, 10));
   }
-  SMT::Period_transfer transfer = SMT::Period_transfer::fields;
-  const std::string t = args.value("--transfer", "fields");
-  if(t == "paths")
-    transfer = SMT::Period_transfer::sample_paths;
-  else if(t == "automatic")
-    transfer = SMT::Period_transfer::automatic;
-  else if(t != "fields")
-    throw smt_tool::Usage_error("--transfer expects 'fields', 'paths' or 'automatic', found '" + t + "'");
+  const SMT::Period_transfer transfer = smt_tool::period_transfer_option(args);
   const double time_limit = args.number("--time-limit", 60.0);
   if(time_limit <= 0) throw smt_tool::Usage_error("--time-limit must be positive");
 
