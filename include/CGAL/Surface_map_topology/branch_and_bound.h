@@ -883,6 +883,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     });
     R.recomputed_candidates += c.size();
     tree.set_candidates(id, std::move(c));
+  };
+
   // Primal heuristic (`improve_incumbents`): replays of the incumbent's sequence, as it is and
   // with one edge moved to the front, each path a fresh shortest path; a replay stops once it
   // costs as much as the incumbent. Results are merged in trial order (ties: first trial), so
