@@ -437,19 +437,15 @@ smt_tool_case(el_json_kraevoy_run       embed_layout 0 "stdout:{\"method\":\"kra
 smt_tool_case(ccg_inverse_ok          compatible_cut_graph 0 "stdout:\"check_inverse_equal\":true"                                         "+@WORK@/map.vtpm|+@WORK@/inverse.vtpm" ${CCA} --output-vtpm @WORK@/map.vtpm --output-inverse-vtpm @WORK@/inverse.vtpm --json)
 smt_tool_case(ccg_inverse_unwritable  compatible_cut_graph 1 "blocker/inverse.vtpm: cannot create a temporary file in its folder"          "@WORK@/map.vtpm" ${CCA} --output-vtpm @WORK@/map.vtpm --output-inverse-vtpm @WORK@/blocker/inverse.vtpm --quiet)
 set(_ccg_data ${SMT_SHARED_DATA_DIR}/homology_inference)
-if(EXISTS ${_ccg_data}/double_torus_round_iso_on_blocky_full_twist.vtpm)
-  smt_tool_case(ccg_double_torus_full_twist compatible_cut_graph 0 "stdout:\"check_inverse_equal\":true" "+@WORK@/map.vtpm|+@WORK@/inverse.vtpm"
-                --source ${_ccg_data}/double_torus_round_iso.obj --target ${_ccg_data}/double_torus_blocky.obj
-                --vtpm ${_ccg_data}/double_torus_round_iso_on_blocky_full_twist.vtpm
-                --output-vtpm @WORK@/map.vtpm --output-inverse-vtpm @WORK@/inverse.vtpm --json --quiet)
-endif()
-# --- compatible_cut_graph: the half twist (needs the simple-loop search) -------------------------
-if(EXISTS ${_ccg_data}/double_torus_round_iso_on_blocky_half_twist.vtpm)
-  smt_tool_case(ccg_double_torus_half_twist compatible_cut_graph 0 "stdout:\"check_inverse_equal\":true" "+@WORK@/map.vtpm|+@WORK@/inverse.vtpm"
-                --source ${_ccg_data}/double_torus_round_iso.obj --target ${_ccg_data}/double_torus_blocky.obj
-                --vtpm ${_ccg_data}/double_torus_round_iso_on_blocky_half_twist.vtpm
-                --output-vtpm @WORK@/map.vtpm --output-inverse-vtpm @WORK@/inverse.vtpm --json --quiet)
-endif()
+# The half twist needs the simple-loop search (its shortest walk of loop 1 touches itself).
+foreach(_twist full half)
+  set(_ccg_map ${_ccg_data}/double_torus_round_iso_on_blocky_${_twist}_twist.vtpm)
+  if(EXISTS ${_ccg_map})
+    smt_tool_case(ccg_double_torus_${_twist}_twist compatible_cut_graph 0 "stdout:\"check_inverse_equal\":true" "+@WORK@/map.vtpm|+@WORK@/inverse.vtpm"
+                  --source ${_ccg_data}/double_torus_round_iso.obj --target ${_ccg_data}/double_torus_blocky.obj
+                  --vtpm ${_ccg_map} --output-vtpm @WORK@/map.vtpm --output-inverse-vtpm @WORK@/inverse.vtpm --json --quiet)
+  endif()
+endforeach()
 # --- infer_homology_map --transfer: geodesic triangles between the samples (issue 3, sparsity) --
 smt_tool_case(ihm_transfer_bad_value    infer_homology_map 1 "--transfer expects 'fields', 'paths' or 'automatic', found 'bogus'"                    "" ${IT} --project --transfer bogus)
 smt_tool_case(ihm_transfer_paths_ok     infer_homology_map 0 "stdout:\"homology_matrix\":[[1,0],[0,1]]"                                              "" ${IT} --vtpm ${TORUS_MAP} --transfer paths --json)
