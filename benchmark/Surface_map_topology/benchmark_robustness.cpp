@@ -29,7 +29,7 @@ const char* const usage =
     "usage: benchmark_robustness [--map-case double_torus_id|bob_tri_on_donut] [--defect noise|outliers|sparsity]\n"
     "                            [--seeds N] [--levels L1,L2,...] [--time-limit S] [--smoothness W]\n"
     "                            [--decades K] [--robust-iterations R] [--center 0|1]\n"
-    "                            [--transfer fields|paths|automatic] [--details]\n"
+    "                            [--transfer fields|paths|combined|automatic] [--details]\n"
     "Prints one JSON line per level (level, measured, fraction_equal, the seeds that kept the map,\n"
     "mean_time_s) and a summary line with the first level at which the inferred map changed and the\n"
     "last level before it. --smoothness, --decades and --robust-iterations set the map's\n"
@@ -37,8 +37,10 @@ const char* const usage =
     "the weight) and robust_iterations; --center 0 turns off the named parameter center_fields of\n"
     "infer_homology_map (default 1, as in the library). --transfer sets its named parameter\n"
     "period_transfer: fields (default, as in the library), paths (geodesic cycles between the\n"
-    "samples; levels above 32 samples fail) or automatic (paths for at most 32 samples whose\n"
-    "cycles span H_1, else fields). --details adds one line per seed with the inferred result\n"
+    "samples; levels above 32 samples fail), combined (cycles and fields in one objective; levels\n"
+    "above 32 samples fail) or automatic (combined for at most 32 samples, else fields);\n"
+    "seeds_by_paths counts the seeds on which the cycles were used. --details adds one line per\n"
+    "seed with the inferred result\n"
     "(matrices, unconstrained solution, objective).";
 
 std::string reference_path(const std::string& name) { return std::string(SMT_SHARED_DATA_DIR) + "/homology_inference/" + name; }
@@ -128,7 +130,7 @@ int run(int argc, char** argv) {
       try {
         const auto r = SMT::infer_homology_map(a, b, degraded, np);
         same = r.symplectic && r.homology_matrix == expected;
-        paths_used += r.period_transfer == "sample_paths";
+        paths_used += r.period_transfer != "fields";
         if(details) { // the inferred matrices of each degraded map, to see how it went wrong
           smt_tool::Json_object seed_json;
           seed_json.add("level", level).add("seed", seed).add("same", same).merge(SMT::to_json(r));

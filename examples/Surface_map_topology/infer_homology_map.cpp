@@ -38,11 +38,12 @@ const char* const usage =
     "  --base-vertices VA VB     base vertices of the homology bases (default 0 0)\n"
     "  --time-limit S            time limit of the integer program in seconds (default 60)\n"
     "  --smoothness W            weight of the Laplacian term of the interpolation\n"
-    "  --transfer fields|paths|automatic\n"
+    "  --transfer fields|paths|combined|automatic\n"
     "                            how A's cohomology basis reaches B: periodic fields (default),\n"
     "                            geodesic cycles between the samples of a sparse map (3 to 32\n"
     "                            landmarks or mapped vertices whose cycles span H_1; else exit 1),\n"
-    "                            or paths when they apply and fields otherwise\n"
+    "                            the cycles and the fields in one objective (3 to 32 samples;\n"
+    "                            else exit 1), or combined when it applies and fields otherwise\n"
     "  --progress                solver progress on stderr\n"
     "  --json                    print one JSON object\n"
     "  --quiet                   print nothing but errors (and the JSON object with --json)\n"
@@ -70,7 +71,7 @@ int infer_and_report(const Mesh& a, const Mesh& b, const Map& map, const Params&
     std::cout << json.str() << std::endl;
   } else if(!args.flag("--quiet")) {
     std::cout << "genus " << r.genus << "; map: " << map_kind << "; transfer: " << r.period_transfer;
-    if(r.period_transfer == "sample_paths")
+    if(r.period_transfer != "fields")
       std::cout << " (" << r.consistent_cycles << " of " << r.sample_cycles << " geodesic cycles consistent)";
     std::cout << "\n";
     print_matrix("homology matrix M (f_*[B_A h] = [B_B M h])", r.homology_matrix);

@@ -12,15 +12,16 @@
 
 namespace smt_tool {
 
-/// `--transfer fields|paths|automatic` (default `fields`): how the periods reach the target
+/// `--transfer fields|paths|combined|automatic` (default `fields`): how the periods reach the target
 /// (`CGAL::Surface_map_topology::Period_transfer`). Throws `Usage_error` naming the value found.
 inline CGAL::Surface_map_topology::Period_transfer period_transfer_option(const Arguments& args) {
   using CGAL::Surface_map_topology::Period_transfer;
   const std::string t = args.value("--transfer", "fields");
   if(t == "fields") return Period_transfer::fields;
   if(t == "paths") return Period_transfer::sample_paths;
+  if(t == "combined") return Period_transfer::combined;
   if(t == "automatic") return Period_transfer::automatic;
-  throw Usage_error("--transfer expects 'fields', 'paths' or 'automatic', found '" + t + "'");
+  throw Usage_error("--transfer expects 'fields', 'paths', 'combined' or 'automatic', found '" + t + "'");
 }
 
 } // namespace smt_tool

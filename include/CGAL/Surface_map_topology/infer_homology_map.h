@@ -9,7 +9,7 @@
 //     mean over A (robust to outliers and noise, 5.5.2);
 //  5. decoding of the transferred fields to cocycles on B (5.4.4);
 //     (4-5 alternatively, for sparse maps: the classes of geodesic triangles and bigons between
-//     the samples on both surfaces, sample_path_periods.h);
+//     the samples on both surfaces, alone or with the fields in one objective, sample_path_periods.h);
 //  6. symplectic cohomology matching (5.4.6): the integer matrix Mbar with
 //     Mbar Omega_A Mbar^T = Omega_B that best explains the transferred cocycles, solved to
 //     proven optimality by the package's own solver (symplectic_matching.h);
@@ -110,19 +110,21 @@ struct Homology_inference_result {
   Eigen::RowVectorXcd field_mean;
   /// Edges of B where a transferred field had a modulus near 0 (5.4.5); their values are 0.
   std::size_t unreliable_edges = 0;
-  /// How the cohomology basis was carried over: "fields" (5.4.4-5.4.5) or "sample_paths"
+  /// How the cohomology basis was carried over: "fields" (5.4.4-5.4.5), "sample_paths"
   /// (`sample_path_periods()`; the objective is then the cycle least squares of
-  /// `Sample_path_periods::problem()`, whatever `objective_kind`).
+  /// `Sample_path_periods::problem()`, whatever `objective_kind`) or "combined" (the cycles and
+  /// the fields of `objective_kind` in one objective, `solve_combined_periods()`).
   std::string period_transfer = "fields";
   /// Geodesic cycles (triangles and bigons) between the samples, when they were built (named
   /// parameter `period_transfer` not `fields`), 0 otherwise.
   std::size_t sample_cycles = 0;
   /// Exact rank of the cycle classes on B (2g when they span H_1), when built.
   int sample_path_rank = 0;
-  /// With "sample_paths": cycles whose equation h_B^T Mbar = h_A holds exactly for the returned
-  /// cohomology matrix.
+  /// With "sample_paths" or "combined": cycles whose equation h_B^T Mbar = h_A holds exactly for
+  /// the returned cohomology matrix.
   std::size_t consistent_cycles = 0;
-  /// With "sample_paths": pairs of samples left out by `solve_sample_path_periods()`.
+  /// With "sample_paths" or "combined": pairs of samples left out by `solve_sample_path_periods()`
+  /// or `solve_combined_periods()`.
   std::size_t sample_pairs_dropped = 0;
   /// \var harmonic_time_s
   /// Seconds spent on the harmonic bases.
@@ -211,15 +213,16 @@ Eigen::MatrixXd transferred_cocycles(Homology_inference_result<SourceMesh, Targe
   return std::move(mapped.forms);
 }
 
-/// Whether the geodesic cycles between the samples of `map` are used (thesis 5.5.2, sparsity):
-/// with `Period_transfer::sample_paths` they must be (else `Invalid_input` says why), with
-/// `Period_transfer::automatic` they are when the map has correspondences, at most
-/// `sample_path_max_samples` of them, and their cycles span H_1 of B. Fills `paths`.
+/// The transfer used for the named parameter `period_transfer` (thesis 5.5.2, sparsity):
+/// `Period_transfer::fields`, `sample_paths` or `combined`. `sample_paths` needs sample
+/// correspondences, 3 to `sample_path_max_samples` of them, whose cycles span H_1 of B;
+/// `combined` needs the samples only; `automatic` is `combined` when they apply and `fields`
+/// otherwise. A required transfer that does not apply throws `Invalid_input` saying why. Fills
+/// `paths` when the cycles are used.
 template <class SourceMesh, class TargetMesh, class SurfaceMap>
-bool use_sample_paths(Homology_inference_result<SourceMesh, TargetMesh>& r, const SurfaceMap& map, Period_transfer mode,
-                      Sample_path_periods& paths) {
-  if(mode == Period_transfer::fields) return false;
-  const bool required = mode == Period_transfer::sample_paths;
+Period_transfer transfer_in_use(Homology_inference_result<SourceMesh, TargetMesh>& r, const SurfaceMap& map,
+                                Period_transfer mode, Sample_path_periods& paths) {
+  if(mode == Period_transfer::fields) return mode;
   bool available = false;
   const std::vector<Sample_correspondence> samples = correspondences_if_any(map, available);
   std::ostringstream why;
@@ -232,13 +235,38 @@ bool use_sample_paths(Homology_inference_result<SourceMesh, TargetMesh>& r, cons
     paths = sample_path_periods(r.basis_a, r.harmonic_a, r.basis_b, r.harmonic_b, samples);
     r.sample_cycles = paths.cycles();
     r.sample_path_rank = paths.rank;
-    if(paths.spans) return true;
+    if(mode != Period_transfer::sample_paths) return Period_transfer::combined;
+    if(paths.spans) return mode;
     why << "sample-path transfer: the " << paths.cycles() << " geodesic cycles (" << paths.triangles << " triangles, "
         << paths.bigons << " bigons) between the " << samples.size() << " samples span a rank-" << paths.rank
         << " part of H_1 of the target, rank " << 2 * r.genus << " is needed (too few samples, or none near some handle)";
   }
-  if(required) throw Invalid_input(why.str());
-  return false;
+  if(mode != Period_transfer::automatic) throw Invalid_input(why.str());
+  return Period_transfer::fields;
+}
+
+/// Step 6 for the transfer in use: the problem (whose target is reported as the unconstrained
+/// solution) and the solver's result; with the cycles, their score goes to `r`.
+template <class SourceMesh, class TargetMesh>
+Symplectic_matching_result solve_transferred(Homology_inference_result<SourceMesh, TargetMesh>& r, Period_transfer used,
+                                             const Sample_path_periods& paths, const Symplectic_matching_problem& fields,
+                                             const Symplectic_matching_parameters& solver,
+                                             Symplectic_matching_problem& problem) {
+  if(used == Period_transfer::fields) {
+    problem = fields;
+    return solve_symplectic_matching(problem, r.omega_a, r.omega_b, solver);
+  }
+  Sample_path_solution robust;
+  if(used == Period_transfer::sample_paths) {
+    problem = paths.problem();
+    robust = solve_sample_path_periods(paths, r.omega_a, r.omega_b, solver);
+  } else {
+    problem = paths.combined_problem(std::vector<char>(paths.cycles(), 1), fields, combined_field_weight(paths.samples));
+    robust = solve_combined_periods(paths, fields, r.omega_a, r.omega_b, solver);
+  }
+  if(robust.result.symplectic_verified)
+    r.consistent_cycles = robust.consistent_cycles, r.sample_pairs_dropped = robust.dropped_pairs;
+  return robust.result;
 }
 
 } // namespace internal
@@ -279,8 +307,10 @@ bool use_sample_paths(Homology_inference_result<SourceMesh, TargetMesh>& r, cons
 ///       (5.4.4-5.4.5), or, for sparse maps (landmark and vertex-to-point maps with at most
 ///       `sample_path_max_samples` samples), by the exact classes of the geodesic triangles and
 ///       bigons between the samples (`sample_path_periods()`), which keep the handles that the
-///       interpolated fields lose when few samples surround them; `Period_transfer::automatic`
-///       uses the cycles when they apply and span H_1. See the manual page on robustness.}
+///       interpolated fields lose when few samples surround them; `Period_transfer::combined` uses
+///       the cycles and the fields in one objective (the cycles need not span H_1: the fields
+///       decide what they leave open); `Period_transfer::automatic` is `combined` when the map has
+///       3 to `sample_path_max_samples` samples, `fields` otherwise. See the manual page on robustness.}
 ///     \cgalParamType{`Period_transfer`}
 ///     \cgalParamDefault{`Period_transfer::fields`}
 ///   \cgalParamNEnd
@@ -296,8 +326,9 @@ bool use_sample_paths(Homology_inference_result<SourceMesh, TargetMesh>& r, cons
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \throws Invalid_mesh if a mesh is not a closed triangle surface, Invalid_input if the genera
-///   differ or the map does not fit the meshes, or with `Period_transfer::sample_paths` if the
-///   map has no samples, too many, or cycles that do not span H_1.
+///   differ or the map does not fit the meshes, with `Period_transfer::sample_paths` or `combined`
+///   if the map has no samples or too many or too few, and with `sample_paths` if the cycles do
+///   not span H_1.
 /// Complexity: two sparse factorizations, the transfer, and the integer program.
 /// \return the inferred maps, the bases, the certificate of the solver and the timings
 /// \tparam NamedParameters a sequence of named parameters
@@ -337,27 +368,24 @@ Homology_inference_result<SourceMesh, TargetMesh> infer_homology_map(const Sourc
 
   const auto t2 = std::chrono::steady_clock::now();
   Sample_path_periods paths;
-  const bool by_paths = internal::use_sample_paths(
+  const Period_transfer used = internal::transfer_in_use(
       r, map, internal::parameter_or(np, internal_np::period_transfer, Period_transfer::fields), paths);
+  r.period_transfer = to_string(used);
   Eigen::MatrixXd mapped;
-  if(by_paths)
-    r.period_transfer = "sample_paths";
-  else
+  if(used != Period_transfer::sample_paths)
     mapped = internal::transferred_cocycles(r, map, internal::parameter_or(np, internal_np::center_fields, true));
   r.transfer_time_s = seconds_since(t2);
 
   const auto t3 = std::chrono::steady_clock::now();
-  const Symplectic_matching_problem problem =
-      by_paths ? paths.problem()
-      : r.objective_kind == Homology_objective::field_alignment
-          ? field_alignment_problem(r.harmonic_b.forms, mapped, internal::one_form_mass(r.basis_b.indexed_mesh()))
-          : integral_matching_problem(internal::loop_integrals(r.basis_b, mapped));
+  Symplectic_matching_problem fields, problem;
+  if(used != Period_transfer::sample_paths)
+    fields = r.objective_kind == Homology_objective::field_alignment
+                 ? field_alignment_problem(r.harmonic_b.forms, mapped, internal::one_form_mass(r.basis_b.indexed_mesh()))
+                 : integral_matching_problem(internal::loop_integrals(r.basis_b, mapped));
   Symplectic_matching_parameters solver;
   solver.time_limit_s = internal::parameter_or(np, internal_np::time_limit, 60.0);
   solver.verbosity = internal::parameter_or(np, internal_np::progress, false) ? 1 : 0;
-  Sample_path_solution robust;
-  if(by_paths) robust = solve_sample_path_periods(paths, r.omega_a, r.omega_b, solver);
-  const Symplectic_matching_result s = by_paths ? robust.result : solve_symplectic_matching(problem, r.omega_a, r.omega_b, solver);
+  const Symplectic_matching_result s = internal::solve_transferred(r, used, paths, fields, solver, problem);
   r.solve_time_s = seconds_since(t3);
 
   r.unconstrained = problem.target;
@@ -372,7 +400,6 @@ Homology_inference_result<SourceMesh, TargetMesh> infer_homology_map(const Sourc
     r.cohomology_matrix = s.Mbar;
     r.homology_matrix = exact_inverse_unimodular(s.Mbar).transpose();
     r.symplectic = is_symplectic(r.homology_matrix, r.omega_a, r.omega_b);
-    if(by_paths) r.consistent_cycles = robust.consistent_cycles, r.sample_pairs_dropped = robust.dropped_pairs;
   }
   r.total_time_s = seconds_since(t0);
   return r;

@@ -53,17 +53,28 @@ enum class Period_transfer {
   /// maps with `sample_correspondences()` and at most `sample_path_max_samples` samples whose
   /// triangles span H_1 of B; otherwise `infer_homology_map()` throws `Invalid_input`.
   sample_paths,
-  /// `sample_paths` when the map has sample correspondences, at most `sample_path_max_samples`
-  /// of them, and their triangles span H_1 of B; `fields` otherwise.
-  automatic
+  /// `combined` when the map has 3 to `sample_path_max_samples` sample correspondences, `fields`
+  /// otherwise.
+  automatic,
+  /// The geodesic cycles and the transferred fields in one objective (`solve_combined_periods()`):
+  /// the cycles decide the directions of H_1 they span, the fields the others (a handle near
+  /// which no cycle winds) and the ties between the cycles' candidates. Only for maps with 3 to
+  /// `sample_path_max_samples` sample correspondences (else `Invalid_input`); the cycles need not
+  /// span H_1.
+  combined
 };
 
 /// Name of a period transfer, as used by the tools and in JSON output.
 /// \param t a period transfer
-/// \return "fields", "sample_paths" or "automatic"
+/// \return "fields", "sample_paths", "automatic" or "combined"
 /// Complexity: constant.
 inline std::string to_string(Period_transfer t) {
-  return t == Period_transfer::fields ? "fields" : t == Period_transfer::sample_paths ? "sample_paths" : "automatic";
+  switch(t) {
+  case Period_transfer::fields: return "fields";
+  case Period_transfer::sample_paths: return "sample_paths";
+  case Period_transfer::automatic: return "automatic";
+  default: return "combined";
+  }
 }
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -178,17 +189,31 @@ struct Sample_path_periods {
   /// \return the problem (defined when `rank == 2g`)
   /// Complexity: O(C g^2).
   Symplectic_matching_problem problem(const std::vector<char>& active, int& rank) const {
-    const Eigen::Index n = target_classes.cols();
-    Integer_matrix g = Integer_matrix::Zero(n, n), m = Integer_matrix::Zero(n, n);
-    std::size_t count = 0;
-    for(Eigen::Index c = 0; c < target_classes.rows(); ++c)
-      if(active[static_cast<std::size_t>(c)]) {
-        g += target_classes.row(c).transpose() * target_classes.row(c);
-        m += target_classes.row(c).transpose() * source_classes.row(c);
-        ++count;
-      }
+    Integer_matrix g, m;
+    const std::size_t count = active_sums(active, g, m);
     rank = internal_rank(g);
     return problem_of(g, m, count);
+  }
+
+  /// The active cycles and a field problem in one objective: sum_c sum_j (h_B(c) . m_j -
+  /// h_A(c)_j)^2 + w sum_j (m_j - f_j)^T F (m_j - f_j) (F, f_j: `fields`), i.e. Gram matrix
+  /// H_B^T H_B + w F and target its inverse times H_B^T H_A + w F f. The cycle part is left
+  /// unscaled: its value is an integer, so a matrix that violates one more cycle costs at least 1
+  /// more (see `solve_combined_periods()` for the weight).
+  /// \param active one flag per cycle
+  /// \param fields the problem of the transferred fields (`field_alignment_problem()` or
+  ///   `integral_matching_problem()`), positive definite
+  /// \param weight the weight w > 0 of the fields
+  /// \return the problem, positive definite whatever the rank of the cycles
+  /// Complexity: O(C g^2 + g^3).
+  Symplectic_matching_problem combined_problem(const std::vector<char>& active, const Symplectic_matching_problem& fields,
+                                               double weight) const {
+    Integer_matrix g, m;
+    active_sums(active, g, m);
+    Symplectic_matching_problem p;
+    p.gram = g.cast<double>() + weight * fields.gram;
+    p.target = p.gram.ldlt().solve(m.cast<double>() + weight * fields.gram * fields.target);
+    return p;
   }
 
   /// Cycles whose equation h_B(c)^T Mbar = h_A(c) holds exactly for `Mbar`.
@@ -211,6 +236,19 @@ struct Sample_path_periods {
   }
 
 private:
+  // H_B^T H_B and H_B^T H_A over the active cycles; returns their number.
+  std::size_t active_sums(const std::vector<char>& active, Integer_matrix& g, Integer_matrix& m) const {
+    const Eigen::Index n = target_classes.cols();
+    g = Integer_matrix::Zero(n, n), m = Integer_matrix::Zero(n, n);
+    std::size_t count = 0;
+    for(Eigen::Index c = 0; c < target_classes.rows(); ++c)
+      if(active[static_cast<std::size_t>(c)]) {
+        g += target_classes.row(c).transpose() * target_classes.row(c);
+        m += target_classes.row(c).transpose() * source_classes.row(c);
+        ++count;
+      }
+    return count;
+  }
   static int internal_rank(const Integer_matrix& g);
   static Symplectic_matching_problem problem_of(const Integer_matrix& g, const Integer_matrix& m, std::size_t count) {
     Symplectic_matching_problem p;
@@ -493,6 +531,58 @@ struct Sample_path_solution {
   std::size_t solves = 0;
 };
 
+namespace internal {
+
+/// The pair of samples used by the most active cycles that `Mbar` violates (the smallest index on
+/// ties), or -1 when `Mbar` satisfies every active cycle.
+inline int most_violated_pair(const Sample_path_periods& periods, const std::vector<char>& active, const Integer_matrix& Mbar) {
+  std::vector<std::size_t> violated(periods.samples * periods.samples, 0);
+  for(std::size_t c = 0; c < periods.cycles(); ++c)
+    if(active[c] && !periods.is_consistent(static_cast<Eigen::Index>(c), Mbar))
+      for(int pair : periods.cycle_pairs[c])
+        if(pair >= 0) ++violated[static_cast<std::size_t>(pair)];
+  if(violated.empty()) return -1;
+  const auto worst = std::max_element(violated.begin(), violated.end());
+  return *worst == 0 ? -1 : static_cast<int>(worst - violated.begin());
+}
+
+/// The rounds of `solve_sample_path_periods()` and `solve_combined_periods()`: `problem_of(active,
+/// p)` sets the problem of the active cycles and says whether it is defined; among the solutions
+/// of the rounds, the most consistent cycles win, then the smallest `tie_value(Mbar)`, then the
+/// earliest.
+template <class Problem_of, class Tie_value>
+Sample_path_solution solve_in_rounds(const Sample_path_periods& periods, const Integer_matrix& omega_a,
+                                     const Integer_matrix& omega_b, const Symplectic_matching_parameters& params,
+                                     const Problem_of& problem_of, const Tie_value& tie_value) {
+  std::vector<char> active(periods.cycles(), 1);
+  Sample_path_solution best;
+  double best_tie = 0;
+  for(std::size_t dropped = 0;; ++dropped) {
+    Symplectic_matching_problem problem;
+    if(!problem_of(active, problem)) break;
+    Symplectic_matching_result r = solve_symplectic_matching(problem, omega_a, omega_b, params);
+    ++best.solves;
+    if(!r.symplectic_verified) break;
+    const Integer_matrix current = r.Mbar;
+    const std::size_t score = periods.consistent_cycles(current);
+    const double tie = tie_value(current);
+    if(best.solves == 1 || score > best.consistent_cycles || (score == best.consistent_cycles && tie < best_tie)) {
+      best.result = std::move(r);
+      best.consistent_cycles = score;
+      best.dropped_pairs = dropped;
+      best_tie = tie;
+    }
+    const int worst = most_violated_pair(periods, active, current);
+    if(worst < 0) break;
+    for(std::size_t c = 0; c < periods.cycles(); ++c)
+      for(int pair : periods.cycle_pairs[c])
+        if(pair == worst) active[c] = 0;
+  }
+  return best;
+}
+
+} // namespace internal
+
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Solves the cycle equations of `periods` robustly: a pair of samples whose shortest paths the
 /// map does not send onto each other (the two surfaces route it around different sides of a
@@ -515,35 +605,61 @@ inline Sample_path_solution solve_sample_path_periods(const Sample_path_periods&
                                                       const Symplectic_matching_parameters& params =
                                                           Symplectic_matching_parameters()) {
   if(!periods.spans) throw Invalid_input("sample-path transfer: the cycles do not span H_1 of the target");
-  const std::size_t cycles = periods.cycles(), pairs = periods.samples * periods.samples;
-  std::vector<char> active(cycles, 1);
-  Sample_path_solution best;
-  for(std::size_t dropped = 0;; ++dropped) {
-    int rank = 0;
-    const Symplectic_matching_problem problem = periods.problem(active, rank);
-    if(rank < static_cast<int>(periods.gram.rows())) break;
-    Symplectic_matching_result r = solve_symplectic_matching(problem, omega_a, omega_b, params);
-    ++best.solves;
-    if(!r.symplectic_verified) break;
-    const Integer_matrix current = r.Mbar;
-    const std::size_t score = periods.consistent_cycles(current);
-    if(best.solves == 1 || score > best.consistent_cycles) {
-      best.result = std::move(r);
-      best.consistent_cycles = score;
-      best.dropped_pairs = dropped;
-    }
-    std::vector<std::size_t> violated(pairs, 0);
-    for(std::size_t c = 0; c < cycles; ++c)
-      if(active[c] && !periods.is_consistent(static_cast<Eigen::Index>(c), current))
-        for(int pair : periods.cycle_pairs[c])
-          if(pair >= 0) ++violated[static_cast<std::size_t>(pair)];
-    const std::size_t worst = static_cast<std::size_t>(std::max_element(violated.begin(), violated.end()) - violated.begin());
-    if(violated[worst] == 0) break;
-    for(std::size_t c = 0; c < cycles; ++c)
-      for(int pair : periods.cycle_pairs[c])
-        if(pair == static_cast<int>(worst)) active[c] = 0;
-  }
-  return best;
+  const int full = static_cast<int>(periods.gram.rows());
+  return internal::solve_in_rounds(
+      periods, omega_a, omega_b, params,
+      [&](const std::vector<char>& active, Symplectic_matching_problem& p) {
+        int rank = 0;
+        p = periods.problem(active, rank);
+        return rank == full;
+      },
+      [](const Integer_matrix&) { return 0.0; });
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Weight of the fields in the combined objective of N samples (`solve_combined_periods()`): N - 1,
+/// the number of cycles through one pair of samples (N - 2 triangles and one bigon). A unit error
+/// of a field column costs about 1 (the field Gram matrix is the L2 Gram matrix of B's harmonic
+/// basis, of order 1 and invariant under scaling), so the fields weigh as much as one pair of
+/// samples: they outvote no consistent set of cycles that pins a direction, and they decide the
+/// directions that no cycle pins.
+/// \param samples the number N of samples
+/// \return N - 1 (1 for fewer than 2 samples)
+/// Complexity: constant.
+inline double combined_field_weight(std::size_t samples) { return samples > 1 ? static_cast<double>(samples - 1) : 1.0; }
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Solves the cycle equations of `periods` and the transferred fields together (thesis 5.5.2,
+/// sparsity): the combined objective of `Sample_path_periods::combined_problem()` with the weight
+/// `combined_field_weight()`, in the rounds of `solve_sample_path_periods()` (leave out the pair
+/// of samples used by the most violated active cycles, keep the solution satisfying the most
+/// cycles). The cycles need not span H_1: the fields make every round's problem positive definite,
+/// so a handle without a cycle gets the fields' answer, and when two rounds' solutions satisfy
+/// as many cycles, the one closer to the fields wins (smaller field objective; the earliest on
+/// ties). Deterministic.
+/// \param periods the cycle classes (any rank)
+/// \param fields the problem of the transferred fields on B (positive definite)
+/// \param omega_a the intersection form of A's basis
+/// \param omega_b the intersection form of B's basis
+/// \param params limits of each solve
+/// \return the chosen solution with its score (its objective is the combined one)
+/// \throws Invalid_input if the sizes of `fields` do not match the cycle classes.
+/// Complexity: at most one solve per pair of samples, each followed by O(C g^2) exact checks.
+inline Sample_path_solution solve_combined_periods(const Sample_path_periods& periods,
+                                                   const Symplectic_matching_problem& fields,
+                                                   const Integer_matrix& omega_a, const Integer_matrix& omega_b,
+                                                   const Symplectic_matching_parameters& params =
+                                                       Symplectic_matching_parameters()) {
+  if(fields.gram.rows() != periods.gram.rows() || fields.target.rows() != periods.gram.rows())
+    throw Invalid_input("combined transfer: the field problem and the cycle classes have different sizes");
+  const double weight = combined_field_weight(periods.samples);
+  return internal::solve_in_rounds(
+      periods, omega_a, omega_b, params,
+      [&](const std::vector<char>& active, Symplectic_matching_problem& p) {
+        p = periods.combined_problem(active, fields, weight);
+        return true;
+      },
+      [&](const Integer_matrix& Mbar) { return symplectic_matching_objective(fields.gram, fields.target, Mbar); });
 }
 
 namespace internal {
