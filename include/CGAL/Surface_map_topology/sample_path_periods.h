@@ -17,7 +17,9 @@
 // cycle of A to a loop homotopic to the corresponding cycle of B (a near-isometric map, whose
 // shortest paths correspond), the cohomology map Mbar satisfies h_B^T Mbar = h_A for every
 // cycle: exact integer equations, one per cycle, solved in the least-squares sense over
-// symplectic integer matrices by the package's solver.
+// symplectic integer matrices by the package's solver. With few samples a handle may have no
+// cycle around it; the combined transfer then adds the field objective of 5.4.6 to the cycle
+// equations (solve_combined_periods()), so that the fields decide what the cycles leave open.
 #ifndef CGAL_SURFACE_MAP_TOPOLOGY_SAMPLE_PATH_PERIODS_H
 #define CGAL_SURFACE_MAP_TOPOLOGY_SAMPLE_PATH_PERIODS_H
 
