@@ -18,7 +18,8 @@
 // of the landmark distances), bnb_nocomplete (no completion of dead ends), bnb_nocap (candidate
 // searches not capped at the pruning threshold), bnb_nocachecap / bnb_cachecap0 (candidate path
 // cache without cap / with cap 0), bnb_bbN (every N-th pop by smallest bound, N = 0: never),
-// bnb_improve (`improve_incumbents`), and the ablation configurations of Fig. 4.13,
+// bnb_improve (`improve_incumbents`), bnb_lagN (N evaluations of the Lagrangian bound at the
+// root, `lagrangian_root_iterations`; bnb_lag0: off), and the ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
 // abl_nomixed, abl_nobounds, abl_nocache. A suffix ":original" or ":refined" selects the path
 // model (SMT::Path_model) of any method; without it each method uses its library default.
@@ -62,7 +63,8 @@ const char* usage =
     "  --gap G           relative gap tolerance of bnb (default 0.01)\n"
     "  --methods LIST    comma-separated (default bnb,greedy,praun,kraevoy,schreiner);\n"
     "                    also bnb_t1, bnb_t2, bnb_euclid, bnb_nocomplete, bnb_nocap, bnb_nocachecap, bnb_cachecap0, bnb_bbN\n"
-    "                    (N: best_bound_interval), bnb_improve (reordered replays of incumbents)\n"
+    "                    (N: best_bound_interval), bnb_improve (reordered replays of incumbents),\n"
+    "                    bnb_lagN (N: lagrangian_root_iterations, 0: off)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
     "                    METHOD:original or METHOD:refined selects the path model\n"
     "  --shard K/N       run the instances with index i % N == K (0-based)\n"
@@ -184,6 +186,9 @@ struct Row {
   std::size_t states = 0, generated = 0, dead_ends = 0, bound_decreases = 0;
   std::string path_model;
   double greedy_time = 0;  // bnb: seconds of the greedy initialization
+  // bnb: root bounds (candidate sum, Lagrangian), Lagrangian searches and seconds
+  double root_candidate_bound = NAN, root_lagrangian_bound = NAN, lagrangian_time = 0;
+  std::size_t lagrangian_searches = 0;
   std::string profile;  // bnb: seconds in rebuild/insert/candidates/conflicts/closure
 };
 
@@ -246,6 +251,8 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     else if(method.rfind("bnb_bb", 0) == 0 && method.size() > 6 && method.find_first_not_of("0123456789", 6) == std::string::npos)
       s.best_bound_interval = static_cast<std::size_t>(std::stoul(method.substr(6)));
     else if(method == "bnb_improve") s.improve_incumbents = true;
+    else if(method.rfind("bnb_lag", 0) == 0 && method.size() > 7 && method.find_first_not_of("0123456789", 7) == std::string::npos)
+      s.lagrangian_root_iterations = std::stoi(method.substr(7));
     else if(method.rfind("abl_", 0) == 0) {
       s.greedy_initialization = false;  // as in the thesis' ablation study
       if(method == "abl_nohash") s.use_hashing = false;
@@ -267,12 +274,18 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     row.greedy_time = r.greedy_time_s;
     row.dead_ends = r.dead_ends;
     row.bound_decreases = r.bound_decreases;
+    row.root_candidate_bound = r.root_candidate_bound;
+    row.root_lagrangian_bound = r.root_lagrangian_bound;
+    row.lagrangian_searches = r.lagrangian_searches;
+    row.lagrangian_time = r.lagrangian_time_s;
     row.memory = r.peak_memory_mb;
     std::ostringstream prof;
     prof << std::setprecision(3) << "rebuild " << r.time_rebuild_s << " insert " << r.time_insert_s << " cand " << r.time_candidates_s
          << " conf " << r.time_conflicts_s << " close " << r.time_closure_s << " greedy " << r.greedy_time_s << " searches " << r.path_searches << " settled " << r.settled_nodes
          << " reused " << r.reused_candidates << " capped " << r.capped_searches << " completions " << r.dead_end_completions << " improvements " << r.improvements << " unrealizable " << r.unrealizable << " late_greedy " << r.late_greedy
-         << " dropped_caches " << r.dropped_caches << " recomputed " << r.recomputed_candidates << " peak_queue " << r.peak_queue;
+         << " dropped_caches " << r.dropped_caches << " recomputed " << r.recomputed_candidates << " peak_queue " << r.peak_queue
+         << std::setprecision(10) << " root_cand " << r.root_candidate_bound << " root_lag " << r.root_lagrangian_bound << std::setprecision(3)
+         << " lag_searches " << r.lagrangian_searches << " lag_time " << r.lagrangian_time_s;
     row.profile = prof.str();
     result = r.embedding;
   } else {
@@ -348,7 +361,8 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     std::ofstream tsv;
     const char* header = "instance\tfamily\tmethod\ttarget_vertices\tlayout_edges\tcost\tlower_bound\tgap\tproven\ttime_to_best_s\ttime_s\tstates\tpeak_memory_mb\tpeak_rss_mb\tvalid\tstatus\t"
-                         "path_model\tstates_generated\tdead_ends\tbound_decreases\n";
+                         "path_model\tstates_generated\tdead_ends\tbound_decreases\troot_candidate_bound\troot_lagrangian_bound\tlagrangian_searches\t"
+                         "lagrangian_time_s\n";
     if(!output.empty()) {
       tsv.open(output + ".part");
       if(!tsv) throw SMT::File_error("cannot write " + output);
@@ -381,7 +395,8 @@ int main(int argc, char** argv) {
               << num(r.cost, 10) << '\t' << num(r.lower_bound, 10) << '\t' << num(r.gap, 6) << '\t' << (r.proven ? 1 : 0) << '\t'
               << num(r.time_to_best, 4) << '\t' << num(r.time, 4) << '\t' << r.states << '\t' << num(r.memory, 4) << '\t' << num(r.rss, 4)
               << '\t' << (r.valid ? 1 : 0) << '\t' << r.status << '\t' << r.path_model << '\t' << r.generated << '\t' << r.dead_ends
-              << '\t' << r.bound_decreases << '\n';
+              << '\t' << r.bound_decreases << '\t' << num(r.root_candidate_bound, 10) << '\t' << num(r.root_lagrangian_bound, 10) << '\t'
+              << r.lagrangian_searches << '\t' << num(r.lagrangian_time, 4) << '\n';
           tsv.flush();
         }
         rows.push_back(r);

@@ -64,7 +64,9 @@ static const char* usage =
     "  --json            print a JSON summary on stdout: cost, lower_bound, gap, proven,\n"
     "                    time_s, time_to_best_s, states, peak_memory_mb, the greedy runs\n"
     "                    (greedy: method, success, completed, cost, time_s, status), late_greedy,\n"
-    "                    best_greedy_cost, greedy_incomplete, path searches, the embedding\n"
+    "                    best_greedy_cost, greedy_incomplete, path searches, the root's\n"
+    "                    candidate and Lagrangian bounds (root_candidate_bound,\n"
+    "                    root_lagrangian_bound, lagrangian_searches, lagrangian_time_s), the embedding\n"
     "  --quiet           no progress on stderr (errors are still printed)\n"
     "  --help            this text\n"
     "The layout is a closed surface; the target a triangle mesh of the same genus once its\n"
@@ -271,6 +273,10 @@ static int run(int argc, char** argv) {
         .add("greedy_incomplete", bnb ? b.greedy_incomplete : std::size_t(r.interrupted ? 1 : 0))
         .raw("greedy", greedy_runs_json(greedy_runs))
         .add("path_searches", bnb ? b.path_searches : r.path_searches)
+        .add("root_candidate_bound", bnb ? b.root_candidate_bound : nan)
+        .add("root_lagrangian_bound", bnb ? b.root_lagrangian_bound : nan)
+        .add("lagrangian_searches", bnb ? b.lagrangian_searches : std::size_t(0))
+        .add("lagrangian_time_s", bnb ? b.lagrangian_time_s : 0.0)
         .add("settled_nodes", bnb ? b.settled_nodes : r.settled_nodes)
         .add("threads", bnb ? b.threads : 1)
         .add("path_model", SMT::path_model_name(path_model))

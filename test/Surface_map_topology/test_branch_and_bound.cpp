@@ -90,6 +90,26 @@ Soup random_layout(int extra_edges, unsigned seed) {
 
 using smt_tool::random_landmarks;
 
+// LB(lambda) of the Lagrangian node-capacity bound recomputed here from its definition (the
+// library's formula is not used): c(M) + the penalized shortest path costs, minus the sum of
+// all prices when `subtract` (every priced node counted, free or not: a weaker bound than the
+// library's, which counts the free nodes only). Without the subtraction the value is no bound.
+double lagrangian_lb_here(const SMT::Layout_embedding& M, const SMT::Node_prices& prices, bool subtract, SMT::Embedding_path_search& search) {
+  const int n = M.original_target().number_of_vertices() + M.original_target().number_of_edges();
+  std::vector<double> dense(n, 0.0);
+  double sum_prices = 0;
+  for(const auto& p : prices) { dense[p.first] = p.second; sum_prices += p.second; }
+  search.set_node_penalties(&dense);
+  double lb = M.cost();
+  for(int e = 0; e < M.number_of_layout_edges() && std::isfinite(lb); ++e) {
+    if(M.is_embedded(e)) continue;
+    const SMT::Traced_path p = search.find_graph_path(M, e);
+    lb = p.found ? lb + p.cost : std::numeric_limits<double>::infinity();
+  }
+  search.set_node_penalties(nullptr);
+  return subtract ? lb - sum_prices : lb;
+}
+
 // Brute force over all insertion orders with the same path search (depth-first, prefixes
 // shared). With `check_bounds`, it also verifies at every prefix that the candidate lower bound
 // of 4.4.3 does not exceed the cheapest completion below it (soundness, refinement included),
@@ -97,13 +117,22 @@ using smt_tool::random_landmarks;
 // with Path_model::original_midpoints; with the thesis model (refined_midpoints) refinement
 // opens shortcuts and the checks find violations, which the counters report.
 struct Brute_force {
-  explicit Brute_force(SMT::Path_model m) : search(m), unchecked(m) {}
+  static bool close_to(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
+  explicit Brute_force(SMT::Path_model m) : search(m), unchecked(m), lagrangian(m), here(m) {}
   double best = std::numeric_limits<double>::infinity();
   long leaves = 0, dead = 0, bound_checks = 0, bound_violations = 0, monotone_checks = 0, decreases = 0;
   double worst_violation = 0, worst_decrease = 0, required_slack = 0;
-  SMT::Embedding_path_search search, unchecked;
+  SMT::Embedding_path_search search, unchecked, lagrangian, here;
   std::uint64_t closed_goals = 0;  // searches failed at the goal test
   bool check_bounds = false;
+  // Lagrangian checks (sound model): at every prefix, LB(lambda) for the ascent's prices (a few
+  // steps toward `upper_bound`), for `root_prices` and for `random_prices` (drawn once per
+  // instance on the root candidates' nodes) never exceeds the cheapest completion; without the
+  // subtraction of the prices the same values exceed it at some prefixes (`unsubtracted_above`).
+  bool check_lagrangian = false;
+  double upper_bound = std::numeric_limits<double>::infinity();
+  SMT::Node_prices root_prices, random_prices;
+  long lagrangian_checks = 0, lagrangian_violations = 0, unsubtracted_checks = 0, unsubtracted_above = 0, lagrangian_tighter = 0;
 
   double run(const SMT::Layout_embedding& M, double parent_lb = -1) {
     if(M.is_complete()) {
@@ -124,6 +153,25 @@ struct Brute_force {
         }
       }
     }
+    std::vector<double> lagrangian_lbs, unsubtracted;
+    double candidate_lb = -1;
+    if(check_lagrangian) {
+      const SMT::Lagrangian_node_bound L = SMT::lagrangian_node_bound(M, upper_bound, 4, lagrangian);
+      // The ascent's first evaluation (no prices) is the candidate bound of 4.4.3.
+      const SMT::Candidate_paths C = SMT::compute_candidate_paths(M, search, SMT::Path_metric(), false);
+      candidate_lb = C.lower_bound;
+      SMT_CHECK_EQ(L.blocked, C.dead_end);
+      if(!C.dead_end) SMT_CHECK(close_to(L.start_bound, C.lower_bound));
+      lagrangian_lbs.push_back(L.bound);
+      const SMT::Node_prices* price_sets[] = {&L.prices, &root_prices, &random_prices};
+      for(const SMT::Node_prices* P : price_sets) {
+        const double with = lagrangian_lb_here(M, *P, true, here);
+        // The library counts only the free nodes' prices: at least the bound recomputed here.
+        if(P == &L.prices && std::isfinite(L.bound)) SMT_CHECK(with <= L.bound + 1e-9 * std::abs(L.bound));
+        lagrangian_lbs.push_back(with);
+        unsubtracted.push_back(lagrangian_lb_here(M, *P, false, here));
+      }
+    }
     double sub = std::numeric_limits<double>::infinity();
     for(int e = 0; e < M.number_of_layout_edges(); ++e) {
       if(M.is_embedded(e)) continue;
@@ -140,6 +188,17 @@ struct Brute_force {
       SMT::Layout_embedding child = M;
       child.insert_path(e, p.nodes);
       sub = std::min(sub, run(child, lb));
+    }
+    if(check_lagrangian && std::isfinite(sub)) {
+      for(double lb_lambda : lagrangian_lbs) {
+        ++lagrangian_checks;
+        if(lb_lambda > sub * (1 + 1e-10)) ++lagrangian_violations;
+      }
+      if(lagrangian_lbs.front() > candidate_lb * (1 + 1e-10)) ++lagrangian_tighter;
+      for(double value : unsubtracted) {
+        ++unsubtracted_checks;
+        if(value > sub * (1 + 1e-10)) ++unsubtracted_above;
+      }
     }
     if(check_bounds && std::isfinite(sub)) {
       ++bound_checks;
@@ -194,6 +253,8 @@ const Config configs[] = {
        s.candidate_cache_mb = 0;
      }},
     {"best-bound interval 1 (bound order only)", [](SMT::Branch_and_bound_settings& s) { s.best_bound_interval = 1; }},
+    {"no Lagrangian bound", [](SMT::Branch_and_bound_settings& s) { s.lagrangian_root_iterations = 0; }},
+    {"Lagrangian bound, 2 threads", [](SMT::Branch_and_bound_settings& s) { s.threads = 2; }},
 };
 
 // The candidate cache cap changes nothing but memory: the same search, state by state.
@@ -222,7 +283,40 @@ bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, 
 // landmark table (arc lengths read from it) the costs equal those of the plain straight-line
 // search; a cap below the cost stops the search with a bound in [cap, cost], a cap above it
 // changes nothing.
-long capped_checks = 0, reference_capped = 0, total_closed_goals = 0;
+long capped_checks = 0, reference_capped = 0, total_closed_goals = 0, penalty_checks = 0, penalty_detours = 0;
+
+// Node penalties (the Lagrangian bound's searches): a searcher whose penalties were set and
+// cleared again finds exactly (bit for bit) what a searcher never given any finds; zero
+// penalties give the same path; a penalty p on an interior node x of the path gives a path of
+// penalized cost in [cost, cost + p] that avoids x or pays p, and `find_graph_path` returns the
+// first search of `find` (its `graph_cost`).
+void check_penalties(const SMT::Layout_embedding& M, int e, const SMT::Traced_path& ref, std::shared_ptr<const SMT::Landmark_distances> table) {
+  SMT::Embedding_path_search s(SMT::Path_model::original_midpoints);
+  s.set_landmark_distances(table);
+  const int n0 = M.original_target().number_of_vertices();
+  std::vector<double> pen(static_cast<std::size_t>(n0 + M.original_target().number_of_edges()), 0.0);
+  s.set_node_penalties(&pen);
+  const SMT::Traced_path zero = s.find(M, e);
+  SMT_CHECK(zero.found && zero.nodes == ref.nodes && std::abs(zero.cost - ref.cost) <= 1e-12 * ref.cost);
+  const int x_node = ref.nodes[ref.nodes.size() / 2];
+  const bool interior = ref.nodes.size() > 2;
+  const int x = SMT::Path_node::is_midpoint(x_node) ? n0 + SMT::Path_node::edge_of(x_node) : x_node;
+  const double p = 0.5 * ref.length;
+  if(interior) pen[x] = p;
+  const SMT::Traced_path g = s.find_graph_path(M, e);
+  s.set_node_penalties(nullptr);
+  const SMT::Traced_path again = s.find(M, e), graph = s.find_graph_path(M, e);
+  SMT_CHECK(again.found && again.nodes == ref.nodes && again.cost == ref.cost && again.graph_cost == ref.graph_cost &&
+            again.length == ref.length);
+  SMT_CHECK(graph.found && graph.graph_cost == ref.graph_cost);
+  ++penalty_checks;
+  if(!interior) return;
+  SMT_CHECK(g.found && g.cost >= ref.graph_cost * (1 - 1e-12) && g.cost <= (ref.graph_cost + p) * (1 + 1e-12));
+  const bool uses_x = std::find(g.nodes.begin(), g.nodes.end(), x_node) != g.nodes.end();
+  SMT_CHECK(!uses_x || std::abs(g.cost - (g.length + p)) <= 1e-9 * g.cost);
+  SMT_CHECK(uses_x || std::abs(g.cost - g.length) <= 1e-9 * g.cost);
+  if(!uses_x) ++penalty_detours;
+}
 void check_searches(const SMT::Layout_embedding& M0, const std::string& label) {
   std::vector<char> all(M0.number_of_layout_vertices(), 1);
   auto table = std::make_shared<const SMT::Landmark_distances>(M0, all);
@@ -237,6 +331,7 @@ void check_searches(const SMT::Layout_embedding& M0, const std::string& label) {
       const SMT::Traced_path a = plain.find(M, e), b = fast.find(M, e);
       SMT_CHECK_EQ(a.found, b.found);
       if(!a.found || !b.found) continue;
+      check_penalties(M, e, b, table);
       SMT_CHECK(close(a.cost, b.cost) && close(a.graph_cost, b.graph_cost));
       if(!close(a.cost, b.cost)) std::cerr << label << ": edge " << e << " cost " << b.cost << " with the table, " << a.cost << " without" << std::endl;
       const SMT::Traced_path below = fast.find(M, e, SMT::Path_metric(), 0.999 * b.graph_cost);
@@ -253,6 +348,46 @@ void check_searches(const SMT::Layout_embedding& M0, const std::string& label) {
 }
 
 long total_bound_decreases = 0, instances = 0, total_improvements = 0;
+long lagrangian_checks = 0, lagrangian_violations = 0, unsubtracted_checks = 0, unsubtracted_above = 0, lagrangian_tighter = 0;
+long lagrangian_prefixes = 0, root_lagrangian_tighter = 0, root_lagrangian_runs = 0, root_lagrangian_raised = 0;
+
+// Soundness of the Lagrangian bound at every prefix of the enumeration (see Brute_force).
+void check_lagrangian_prefixes(const SMT::Layout_embedding& M0, double optimum, const std::string& label) {
+  Brute_force bl(SMT::Path_model::original_midpoints);
+  bl.check_lagrangian = true;
+  bl.upper_bound = 1.02 * optimum;  // the steps aim a little above the optimum, like an incumbent's
+  SMT::Embedding_path_search s(SMT::Path_model::original_midpoints);
+  const SMT::Lagrangian_node_bound root = SMT::lagrangian_node_bound(M0, bl.upper_bound, 40, s);
+  SMT_CHECK(root.bound <= optimum * (1 + 1e-12));
+  SMT_CHECK(root.bound >= root.start_bound);
+  if(root.bound > root.start_bound * (1 + 1e-10)) ++root_lagrangian_tighter;
+  bl.root_prices = root.prices;
+  // Random prices on the root candidates' interior nodes, up to half a mean arc length.
+  std::mt19937 rng(7);
+  const SMT::Candidate_paths C = SMT::compute_candidate_paths(M0, s, SMT::Path_metric(), false);
+  const int n0 = M0.original_target().number_of_vertices();
+  std::vector<int> nodes;
+  double length = 0;
+  for(const auto& p : C.paths) {
+    for(std::size_t k = 1; k + 1 < p.nodes.size(); ++k)
+      nodes.push_back(SMT::Path_node::is_midpoint(p.nodes[k]) ? n0 + SMT::Path_node::edge_of(p.nodes[k]) : p.nodes[k]);
+    length += p.length;
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  const double scale = 0.5 * length / std::max<std::size_t>(1, nodes.size());
+  for(int x : nodes) bl.random_prices.push_back({x, scale * std::uniform_real_distribution<double>(0, 1)(rng)});
+  bl.run(M0);
+  lagrangian_checks += bl.lagrangian_checks;
+  lagrangian_violations += bl.lagrangian_violations;
+  unsubtracted_checks += bl.unsubtracted_checks;
+  unsubtracted_above += bl.unsubtracted_above;
+  lagrangian_tighter += bl.lagrangian_tighter;
+  ++lagrangian_prefixes;
+  SMT_CHECK(bl.lagrangian_checks > 0);
+  SMT_CHECK_EQ(bl.lagrangian_violations, 0L);
+  if(bl.lagrangian_violations) std::cerr << label << ": " << bl.lagrangian_violations << " Lagrangian bounds above the best completion" << std::endl;
+}
 long refined_violations = 0, refined_decreases = 0, refined_checks = 0;
 double max_required_slack = 0;
 double total_bnb_s = 0;
@@ -274,6 +409,7 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     if(bf.bound_violations || bf.decreases)
       std::cerr << label << " [original]: " << bf.bound_violations << " of " << bf.bound_checks << " prefix bounds above the best completion (worst "
                 << bf.worst_violation << "), " << bf.decreases << " of " << bf.monotone_checks << " children below their parent" << std::endl;
+    if(M0.number_of_layout_edges() <= 6) check_lagrangian_prefixes(M0, bf.best, label);  // 6 edges: 1957 prefixes
     // Thesis model, same checks: refinement shortcuts make both fail (reported, and required
     // to happen on some instance below, which shows that the checks can fail).
     Brute_force br(SMT::Path_model::refined_midpoints);
@@ -317,6 +453,15 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     if(!same) std::cerr << label << " [" << c.name << "]: bnb cost " << r.cost << " vs brute force " << bf.best << " (" << r.status << ")" << std::endl;
     SMT_CHECK(r.proven);
     SMT_CHECK(r.status == "optimal" || r.status == "gap");
+    // The root's Lagrangian bound (default on; with the candidate bounds only) is a bound.
+    const bool with_lagrangian = s.lagrangian_root_iterations > 0 && s.use_candidate_path_bounds;
+    if(!with_lagrangian) SMT_CHECK(!std::isfinite(r.root_lagrangian_bound) && r.lagrangian_searches == 0);
+    SMT_CHECK(!std::isfinite(r.root_lagrangian_bound) || r.root_lagrangian_bound <= bf.best * (1 + 1e-12));
+    SMT_CHECK_EQ(r.lagrangian_searches > 0, std::isfinite(r.root_lagrangian_bound));
+    if(std::isfinite(r.root_lagrangian_bound)) {
+      ++root_lagrangian_runs;
+      if(r.root_lagrangian_bound > r.root_candidate_bound * (1 + 1e-10)) ++root_lagrangian_raised;
+    }
     SMT_CHECK(r.lower_bound <= bf.best * (1 + 1e-12));  // sound global lower bound
     SMT_CHECK(r.gap <= 1e-12);
     SMT_CHECK_NEAR(r.embedding.cost(), r.cost, 1e-9);
@@ -347,6 +492,7 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     // Determinism: same embedding as the full configuration when nothing but threads differs.
     if(first) { reference = r; first = false; }
     else if(std::string(c.name) == "2 threads" || std::string(c.name) == "4-bit hash (collisions)" ||
+            std::string(c.name) == "Lagrangian bound, 2 threads" ||
             std::string(c.name) == "uncapped searches") {
       // Capped searches prune the same children; the embedding can be reached by another
       // insertion order when a pruned child would have completed it again with a cost a
@@ -552,6 +698,18 @@ int main() {
   std::cout << cache_comparisons << " runs with cache cap 0 identical to the uncapped ones: " << total_dropped_caches
             << " caches dropped, " << total_recomputed << " candidate paths traced again" << std::endl;
   SMT_CHECK(total_improvements > 0);  // the improvement of incumbents is exercised
+  // The Lagrangian bound: never above the cheapest completion at any prefix; the same values
+  // without the subtraction of the prices are above it at some prefixes (the check can fail);
+  // the ascent raises the bound above the candidate bound somewhere.
+  SMT_CHECK(lagrangian_checks > 0 && lagrangian_violations == 0);
+  SMT_CHECK(unsubtracted_above > 0);
+  SMT_CHECK(lagrangian_tighter > 0 && root_lagrangian_runs > 0);
+  SMT_CHECK(penalty_checks > 0 && penalty_detours > 0);
+  std::cout << "Lagrangian bound: " << lagrangian_checks << " prefix checks on " << lagrangian_prefixes << " instances, " << lagrangian_violations
+            << " above the best completion; without subtracting the prices " << unsubtracted_above << " of " << unsubtracted_checks
+            << " above it; ascent above the candidate bound at " << lagrangian_tighter << " prefixes, at the root of " << root_lagrangian_tighter
+            << " instances; bnb root bound raised in " << root_lagrangian_raised << " of " << root_lagrangian_runs << " runs; " << penalty_checks
+            << " penalty search checks (" << penalty_detours << " detours)" << std::endl;
   std::cout << capped_checks << " capped/table search comparisons; " << reference_capped << " capped searches in the full configuration; "
             << total_closed_goals << " brute-force searches failed at the goal test" << std::endl;
   std::cout << "thesis model: " << refined_violations << " prefix bounds above the best completion, " << refined_decreases << " of "

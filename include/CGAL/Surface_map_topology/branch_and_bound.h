@@ -170,6 +170,12 @@ struct Branch_and_bound_settings {
   bool improve_incumbents = false;
   /// Cap of the improvement's path searches relative to all other path searches.
   double improvement_share = 0.2;
+  /// With `Path_model::original_midpoints` and the candidate bounds: evaluations of the
+  /// Lagrangian node-capacity bound at the root (`lagrangian_node_bound()`, subgradient
+  /// ascent toward the incumbent). The root's bound is the larger of the candidate bound and
+  /// the best Lagrangian bound; every state inherits it (its completions are completions of
+  /// the root). 0: off, the search without it exactly.
+  int lagrangian_root_iterations = 100;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -238,6 +244,13 @@ struct Branch_and_bound_result {
   /// Lowest cost of the greedy runs that succeeded (infinite if none). Guarantee: with greedy
   /// initialization, `cost <= best_greedy_cost` (every completed greedy result is offered).
   double best_greedy_cost = std::numeric_limits<double>::infinity();
+  /// Bound of 4.4.3 at the root (c(M) + candidate path costs); 0 when not computed.
+  double root_candidate_bound = 0;
+  /// Best Lagrangian node-capacity bound at the root (`lagrangian_root_iterations`); minus
+  /// infinity when not computed.
+  double root_lagrangian_bound = -std::numeric_limits<double>::infinity();
+  std::size_t lagrangian_searches = 0;  ///< path searches of the Lagrangian bounds (not in `path_searches`)
+  double lagrangian_time_s = 0;         ///< wall-clock seconds of the Lagrangian bounds
   /// Greedy methods that did not run to their end (`Greedy_summary::completed` false): not
   /// started or stopped by the time limit; the guarantee above does not cover them.
   std::size_t greedy_incomplete = 0;
@@ -491,6 +504,168 @@ private:
 } // namespace internal
 
 /// \ingroup PkgSurfaceMapTopologyRef
+/// Sparse node prices of the Lagrangian bound (`lagrangian_node_bound()`): pairs (node, price),
+/// prices > 0, sorted by node; nodes are indexed as the rows of `Landmark_distances` (x < V:
+/// original vertex x, V + e: midpoint of original edge e).
+using Node_prices = std::vector<std::pair<int, double>>;
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Outcome of `lagrangian_node_bound()`.
+struct Lagrangian_node_bound {
+  /// Best LB(lambda) evaluated: a lower bound of the cost of every completion of the state in
+  /// `Path_model::original_midpoints` (infinite when `blocked`; minus infinity when no
+  /// evaluation ran).
+  double bound = -std::numeric_limits<double>::infinity();
+  /// LB at the start prices (with no start prices: c(M) + the sum of the candidates'
+  /// `graph_cost`, the bound of 4.4.3).
+  double start_bound = -std::numeric_limits<double>::infinity();
+  Node_prices prices;        ///< the prices of `bound`
+  int evaluations = 0;       ///< evaluations of LB(lambda), each one search per unembedded edge
+  std::size_t searches = 0;  ///< path searches run
+  bool blocked = false;      ///< some unembedded edge has no path in the search graph: no completion
+  /// The ascent stopped at a zero projected subgradient: at `prices` the paths share no free
+  /// node and every priced node is used, so LB(lambda) is the relaxation's optimum.
+  bool stationary = false;
+};
+
+namespace internal {
+namespace layout {
+
+// Index of a path node among the original nodes (the rows of Landmark_distances).
+inline int lagrangian_node_key(int n, int n0) { return Path_node::is_midpoint(n) ? n0 + Path_node::edge_of(n) : n; }
+
+// Whether original node x is in the search graph of M in the sound model (the nodes the
+// searches may enter; see Embedding_path_search): only those can be used by a completion.
+inline bool lagrangian_node_free(const Layout_embedding& M, int x, int n0) {
+  if(x < n0) return !M.is_vertex_blocked(x);
+  const auto& mesh = M.mesh();
+  const int ed = x - n0;
+  return !M.is_edge_embedded(ed) && !mesh.is_boundary_edge(ed) && mesh.to[2 * ed] < n0 && mesh.to[2 * ed + 1] < n0;
+}
+
+/// Projected subgradient ascent of the Lagrangian node-capacity bound (see
+/// `lagrangian_node_bound()`). `run(n, f)` calls f(i, t) for i in [0, n) (t: the worker, whose
+/// searcher `searcher(t)` is used); results are summed in edge order, so the outcome does not
+/// depend on the workers. `stop()` is polled between evaluations; the ascent also ends once the
+/// bound reaches `enough`.
+template <class Run, class Searcher, class Stop>
+Lagrangian_node_bound lagrangian_ascent(const Layout_embedding& M, double upper_bound, int iterations, const Node_prices& start,
+                                        double enough, Run&& run, Searcher&& searcher, Stop&& stop) {
+  Lagrangian_node_bound R;
+  const int n0 = M.original_target().number_of_vertices();
+  const int N = n0 + M.original_target().number_of_edges();
+  std::vector<int> edges;
+  for(int e = 0; e < M.number_of_layout_edges(); ++e)
+    if(!M.is_embedded(e)) edges.push_back(e);
+  if(edges.empty() || iterations <= 0) return R;
+  // Dense prices for the searches; `support`: the nodes ever priced or used (sparse updates).
+  std::vector<double> lambda(N, 0.0);
+  std::vector<int> usage(N, 0);
+  std::vector<char> in_support(N, 0);
+  std::vector<int> support;
+  auto add_support = [&](int x) {
+    if(!in_support[x]) { in_support[x] = 1; support.push_back(x); }
+  };
+  for(const auto& p : start) { lambda[p.first] = p.second; add_support(p.first); }
+  std::vector<Traced_path> paths(edges.size());
+  std::vector<std::pair<int, double>> g, best_g;  // projected subgradient (node, g), nonzero entries
+  double theta = 1.0;
+  int fails = 0;
+  for(int it = 0; it < iterations && !stop(); ++it) {
+    run(static_cast<int>(edges.size()), [&](int i, int t) {
+      Embedding_path_search& s = searcher(t);
+      s.set_node_penalties(&lambda);
+      paths[i] = s.find_graph_path(M, edges[i]);
+      s.set_node_penalties(nullptr);
+    });
+    ++R.evaluations;
+    R.searches += edges.size();
+    // LB(lambda) = c(M) + sum_e d^lambda(e) - sum of the prices of the free nodes.
+    double lb = M.cost();
+    for(const Traced_path& p : paths) {
+      if(!p.found) { R.blocked = true; R.bound = std::numeric_limits<double>::infinity(); return R; }
+      lb += p.cost;
+      for(std::size_t k = 1; k + 1 < p.nodes.size(); ++k) {
+        const int x = lagrangian_node_key(p.nodes[k], n0);
+        ++usage[x];
+        add_support(x);
+      }
+    }
+    for(int x : support)
+      if(lambda[x] > 0 && lagrangian_node_free(M, x, n0)) lb -= lambda[x];
+    g.clear();
+    for(int x : support) {
+      const int gx = usage[x] - 1;
+      usage[x] = 0;
+      if(gx > 0 || (gx < 0 && lambda[x] > 0)) g.push_back({x, static_cast<double>(gx)});
+    }
+    if(it == 0) R.start_bound = lb;
+    if(lb > R.bound) {
+      R.bound = lb;
+      R.prices.clear();
+      for(int x : support)
+        if(lambda[x] > 0) R.prices.push_back({x, lambda[x]});
+      best_g = g;
+      fails = 0;
+    } else if(++fails >= 3) {
+      // Back to the best prices with half the step (the Polyak steps overshoot).
+      theta *= 0.5;
+      fails = 0;
+      for(int x : support) lambda[x] = 0;
+      for(const auto& p : R.prices) lambda[p.first] = p.second;
+      g = best_g;
+      lb = R.bound;
+    }
+    if(R.bound >= enough) break;
+    double norm2 = 0;
+    for(const auto& gx : g) norm2 += gx.second * gx.second;
+    if(norm2 == 0) { R.stationary = true; break; }
+    // Polyak step toward the incumbent (a target 1% above the bound without one).
+    const double target = std::isfinite(upper_bound) ? upper_bound : lb + 0.01 * std::abs(lb);
+    if(!(target > lb)) break;
+    const double step = theta * (target - lb) / norm2;
+    for(const auto& gx : g) lambda[gx.first] = std::max(0.0, lambda[gx.first] + step * gx.second);
+  }
+  std::sort(R.prices.begin(), R.prices.end());
+  return R;
+}
+
+} // namespace layout
+} // namespace internal
+
+/// \ingroup PkgSurfaceMapTopologyRef
+/// Lagrangian node-capacity lower bound of the completions of a state (issue 7). In
+/// `Path_model::original_midpoints` every node of the search graph other than a landmark
+/// (original vertices, midpoints of unsplit original edges) is used by at most one path of any
+/// completion, and a completion's path of edge e is a path of the state's graph. For prices
+/// lambda >= 0 on these nodes,
+///   LB(lambda) = c(M) + sum over unembedded e of d^lambda(e) - sum over free nodes x of lambda_x,
+/// where d^lambda(e) is the cost of the shortest path of e in the state's graph with lambda_x
+/// added for entering node x, is a lower bound of every completion (proof in the
+/// branch-and-bound manual page); lambda = 0 gives the bound of 4.4.3. The prices are raised by
+/// projected subgradient ascent: g_x = (paths using x) - 1, lambda <- max(0, lambda + t g) with
+/// the Polyak step t = theta (UB - LB(lambda)) / |g|^2, theta halved and the best prices restored
+/// after 3 evaluations without improvement. Deterministic.
+/// \param M the embedding state
+/// \param upper_bound the cost the steps aim at (the incumbent; infinite: 1% above the bound)
+/// \param iterations the most evaluations of LB(lambda)
+/// \param search the searcher (its path model must be `Path_model::original_midpoints`; a
+/// `Landmark_distances` table set on it speeds it up and changes no cost)
+/// \param start the prices of the first evaluation (warm start; empty: lambda = 0)
+/// \return the best bound, its prices and counts
+/// \pre `search.path_model() == Path_model::original_midpoints`
+/// Complexity: `iterations` times one search per unembedded edge.
+inline Lagrangian_node_bound lagrangian_node_bound(const Layout_embedding& M, double upper_bound, int iterations,
+                                                   Embedding_path_search& search, const Node_prices& start = Node_prices()) {
+  if(search.path_model() != Path_model::original_midpoints)
+    throw Invalid_input("lagrangian_node_bound: the bound holds in Path_model::original_midpoints only");
+  return internal::layout::lagrangian_ascent(
+      M, upper_bound, iterations, start, std::numeric_limits<double>::infinity(),
+      [](int n, const auto& f) { for(int i = 0; i < n; ++i) f(i, 0); }, [&](int) -> Embedding_path_search& { return search; },
+      [] { return false; });
+}
+
+/// \ingroup PkgSurfaceMapTopologyRef
 /// Branch-and-bound search (thesis 4.4) for the insertion sequence whose shortest-path
 /// embedding (4.3.2) has minimum total length, starting from the (usually empty) embedding
 /// `start`. Paths are traced by `Embedding_path_search` in the geodesic metric.
@@ -547,6 +722,10 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   // that steer the completions of dead ends, so the search does not depend on the cache cap).
   std::vector<Embedding_path_search> recompute_searches(T, Embedding_path_search(settings.path_model));
   for(auto& s : recompute_searches) s.set_landmark_distances(heuristic_table);
+  // Searchers of the Lagrangian bounds (their counts stay out of those that steer the search).
+  const bool lagrangian = sound_model && settings.use_candidate_path_bounds && settings.bound_slack == 0;
+  std::vector<Embedding_path_search> lagrangian_searchers(lagrangian ? T : 0, Embedding_path_search(settings.path_model));
+  for(auto& s : lagrangian_searchers) s.set_landmark_distances(heuristic_table);
   std::atomic<bool> out_of_time{false};
   auto time_up = [&] {
     if(out_of_time.load(std::memory_order_relaxed)) return true;
@@ -686,14 +865,21 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     return static_cast<double>(tree.bytes() + queue.bytes() + queue_bounds.size() * 64 + known.bytes() +
                                (heuristic_table ? heuristic_table->bytes() : 0));
   };
+  // The root's Lagrangian bound (`lagrangian_root_iterations`): a lower bound of every state,
+  // whose completions are completions of the root. States keep their own bounds (candidate
+  // bounds along the branch: priorities, order of expansions and bound statistics are those of
+  // the search without it); pruning and the global bound use max(own bound, floor), and
+  // min over states of max(bound, floor) = max(min over states, floor).
+  double lagrangian_floor = -inf;
   auto global_lb = [&] {
-    double lb = std::min(std::min(UB, pruned_tolerance_min), dropped_min);
+    double lb = std::min(pruned_tolerance_min, dropped_min);
     if(!queue_bounds.empty()) lb = std::min(lb, queue_bounds.begin()->first);
-    return lb;
+    return std::min(UB, std::max(lb, lagrangian_floor));
   };
-  auto prunable = [&](double lb) { return std::isfinite(UB) && lb >= (1.0 - alpha) * UB; };
+  auto prunable = [&](double lb) { return std::isfinite(UB) && std::max(lb, lagrangian_floor) >= (1.0 - alpha) * UB; };
   auto note_pruned = [&](double lb) {
     ++R.pruned;
+    lb = std::max(lb, lagrangian_floor);
     if(lb < UB) pruned_tolerance_min = std::min(pruned_tolerance_min, lb);
   };
   auto priority_of = [&](double lb, int nconf, int unembedded) {
@@ -885,6 +1071,17 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     tree.set_candidates(id, std::move(c));
   };
 
+  // Lagrangian node-capacity bound of state M (its completions' lower bound), warm-started
+  // from `start`; ends once the bound reaches the pruning threshold.
+  auto lagrangian_bound = [&](const Layout_embedding& M, int iterations, const Node_prices& start) {
+    Bnb_timer timer(R.lagrangian_time_s);
+    Lagrangian_node_bound L = lagrangian_ascent(
+        M, UB, iterations, start, std::isfinite(UB) ? (1.0 - alpha) * UB : inf, [&](int n, const auto& f) { pool.run(n, f); },
+        [&](int t) -> Embedding_path_search& { return lagrangian_searchers[t]; }, time_up);
+    R.lagrangian_searches += L.searches;
+    return L;
+  };
+
   // Primal heuristic (`improve_incumbents`): replays of the incumbent's sequence, as it is and
   // with one edge moved to the front, each path a fresh shortest path; a replay stops once it
   // costs as much as the incumbent. Results are merged in trial order (ties: first trial), so
@@ -951,7 +1148,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     R.status = status;
     R.message = message;
     R.lower_bound = R.found ? global_lb() : (queue_bounds.empty() ? inf : queue_bounds.begin()->first);
-    if(status == "optimal") R.lower_bound = std::min(std::min(UB, pruned_tolerance_min), dropped_min);
+    if(status == "optimal") R.lower_bound = std::min(UB, std::max(std::min(pruned_tolerance_min, dropped_min), lagrangian_floor));
     R.gap = R.found && UB > 0 ? std::max(0.0, (UB - R.lower_bound) / UB) : (R.found ? 0.0 : inf);
     R.gap_reached = R.found && R.gap <= alpha + 1e-12;
     R.proven = R.gap_reached && settings.path_model == Path_model::original_midpoints;
@@ -991,6 +1188,13 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     evaluate(root, nullptr, nullptr, searches[0]);
     if(rescue && root.dead && !root.unrealizable && root.blocked >= 0 && !root.aborted) complete_dead_end(root, rescue_searches[0]);
     if(root.rescued) { ++R.dead_end_completions; offer(root.completed, "bnb-completion"); }
+    R.root_candidate_bound = root.raw_lb;
+    if(lagrangian && settings.lagrangian_root_iterations > 0 && !root.dead && !root.solution && !root.aborted && !root.pruned_early) {
+      // A valid bound of every completion of the root, hence of every state (issue 7).
+      const Lagrangian_node_bound L = lagrangian_bound(start, settings.lagrangian_root_iterations, Node_prices());
+      R.root_lagrangian_bound = L.bound;
+      lagrangian_floor = L.bound;
+    }
     const int id = tree.add_root(std::move(root.fresh));
     if(root.aborted) return finish("time_limit", "time limit reached while evaluating the root state");
     ++R.states_generated;

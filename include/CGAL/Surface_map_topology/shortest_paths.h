@@ -430,6 +430,16 @@ public:
   /// for embeddings of another target): same paths' costs, fewer settled nodes.
   /// \param table the table (null to use the straight-line heuristic)
   void set_landmark_distances(std::shared_ptr<const Landmark_distances> table) { table_ = std::move(table); }
+  /// Additive costs for entering the nodes of `Path_model::original_midpoints` (ignored by the
+  /// other model), for the Lagrangian bound of the branch-and-bound (`lagrangian_node_bound()`):
+  /// a search that enters node x adds `(*penalties)[x]`, indexed as the rows of
+  /// `Landmark_distances` (x < V: original vertex x, V + e: midpoint of original edge e, V and E
+  /// the counts of the original target). Penalties are >= 0, so the A* heuristics stay
+  /// admissible and consistent; `cost` and `graph_cost` of the results include them, `length`
+  /// does not. Null (the default): no penalties, the searches are exactly those without this call.
+  /// \param penalties the penalties (owned by the caller, alive while set), or null
+  /// \pre every entry is >= 0 and the vector has V + E entries for the target of the searched states
+  void set_node_penalties(const std::vector<double>* penalties) { penalties_ = penalties; }
 
   /// p(M, e) of thesis 4.3.2: the shortest valid extension of `M` by layout edge `e` under
   /// `metric`, by A* over the search graph described above, repeated (at most 8 times) with the
@@ -467,6 +477,25 @@ public:
     none.graph_cost = graph_cost;
     none.unrealizable = true;
     return none;
+  }
+
+  /// The shortest path of `e` in the search graph of `M`: one A* search without the face
+  /// test of `find()` (the path may use a target face twice and then cannot be inserted). Its
+  /// cost, also in `graph_cost`, is the lower bound that `find()` reports as `graph_cost`;
+  /// `found` is false only when the graph does not connect the landmarks (the edge is blocked).
+  /// Used by `lagrangian_node_bound()`, which needs costs and node sets only.
+  /// \param M the embedding state
+  /// \param e an unembedded layout edge
+  /// \param metric the path metric
+  /// \return the path of the search graph
+  /// \pre `!M.is_embedded(e)`
+  /// Complexity: one A* search, O((V + E) log(V + E)) of the refined target.
+  Traced_path find_graph_path(const Layout_embedding& M, int e, const Path_metric& metric = Path_metric()) {
+    ++stats_.searches;
+    ++banned_stamp_;  // no face banned by an earlier `find()`
+    Traced_path p = search(M, e, metric, std::numeric_limits<double>::infinity());
+    p.graph_cost = p.cost;
+    return p;
   }
 
   /// Records the nodes that later searches settle: while `log` is not null, each search appends
@@ -606,10 +635,14 @@ private:
     // length and its nodes' heuristic are read from the table (identical values).
     const Landmark_distances::Arc_lengths* arcs = H && original_only && !weighted ? &table_->arcs() : nullptr;
     auto table_heuristic = [&](int node) { return node < nv ? (*H)[node] : (*H)[n0 + Mesh::edge(node - nv)]; };
+    // Node penalties (sound model only; every node entered there is original): added only when
+    // set, so that the searches without them are unchanged to the bit.
+    const double* pen = penalties_ && original_only ? penalties_->data() : nullptr;
+    auto penalty = [&](int node) { return node < nv ? pen[node] : pen[n0 + Mesh::edge(node - nv)]; };
     // `known`: the arc's length from the table (read only when `arcs`).
     auto relax = [&](int from, int to, const internal::layout::Vec3& pf, double df, double known) {
       if(arcs) {
-        const double d = df + known;
+        const double d = pen ? df + known + penalty(to) : df + known;
         if(seen_[to] != stamp_ || d < dist_[to]) {
           seen_[to] = stamp_;
           dist_[to] = d;
@@ -620,7 +653,8 @@ private:
       }
       const internal::layout::Vec3 pt = pos(to);
       const double len = internal::layout::vdist(pf, pt);
-      const double d = df + (weighted ? len * 0.5 * (wt(from) + wt(to)) : len);
+      double d = df + (weighted ? len * 0.5 * (wt(from) + wt(to)) : len);
+      if(pen) d += penalty(to);
       if(seen_[to] != stamp_ || d < dist_[to]) {
         seen_[to] = stamp_;
         dist_[to] = d;
@@ -713,7 +747,7 @@ private:
     result.length = 0;
     for(std::size_t k = 0; k + 1 < result.nodes.size(); ++k)
       result.length += internal::layout::vdist(node_point(mesh, result.nodes[k]), node_point(mesh, result.nodes[k + 1]));
-    if(!weighted) result.cost = result.length;  // same sum, summed in path order
+    if(!weighted && !pen) result.cost = result.length;  // same sum, summed in path order
     return result;
   }
 
@@ -735,6 +769,7 @@ private:
   Path_model model_ = Path_model::refined_midpoints;
   std::shared_ptr<const Landmark_distances> table_;
   std::vector<int>* settled_log_ = nullptr;
+  const std::vector<double>* penalties_ = nullptr;
   internal::layout::Search_heap heap_;
   bool goal_check_ = true;
 };
