@@ -19,7 +19,8 @@
 // searches not capped at the pruning threshold), bnb_nocachecap / bnb_cachecap0 (candidate path
 // cache without cap / with cap 0), bnb_bbN (every N-th pop by smallest bound, N = 0: never),
 // bnb_improve (`improve_incumbents`), bnb_lagN (N evaluations of the Lagrangian bound at the
-// root, `lagrangian_root_iterations`; bnb_lag0: off), and the ablation configurations of Fig. 4.13,
+// root, `lagrangian_root_iterations`; bnb_lag0: off), bnb_lagsN (N evaluations at popped states
+// near the pruning threshold, `lagrangian_state_iterations`), and the ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
 // abl_nomixed, abl_nobounds, abl_nocache. A suffix ":original" or ":refined" selects the path
 // model (SMT::Path_model) of any method; without it each method uses its library default.
@@ -64,7 +65,8 @@ const char* usage =
     "  --methods LIST    comma-separated (default bnb,greedy,praun,kraevoy,schreiner);\n"
     "                    also bnb_t1, bnb_t2, bnb_euclid, bnb_nocomplete, bnb_nocap, bnb_nocachecap, bnb_cachecap0, bnb_bbN\n"
     "                    (N: best_bound_interval), bnb_improve (reordered replays of incumbents),\n"
-    "                    bnb_lagN (N: lagrangian_root_iterations, 0: off)\n"
+    "                    bnb_lagN (N: lagrangian_root_iterations, 0: off), bnb_lagsN (N:\n"
+    "                    lagrangian_state_iterations)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
     "                    METHOD:original or METHOD:refined selects the path model\n"
     "  --shard K/N       run the instances with index i % N == K (0-based)\n"
@@ -253,6 +255,8 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     else if(method == "bnb_improve") s.improve_incumbents = true;
     else if(method.rfind("bnb_lag", 0) == 0 && method.size() > 7 && method.find_first_not_of("0123456789", 7) == std::string::npos)
       s.lagrangian_root_iterations = std::stoi(method.substr(7));
+    else if(method.rfind("bnb_lags", 0) == 0 && method.size() > 8 && method.find_first_not_of("0123456789", 8) == std::string::npos)
+      s.lagrangian_state_iterations = std::stoi(method.substr(8));
     else if(method.rfind("abl_", 0) == 0) {
       s.greedy_initialization = false;  // as in the thesis' ablation study
       if(method == "abl_nohash") s.use_hashing = false;
@@ -285,7 +289,8 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
          << " reused " << r.reused_candidates << " capped " << r.capped_searches << " completions " << r.dead_end_completions << " improvements " << r.improvements << " unrealizable " << r.unrealizable << " late_greedy " << r.late_greedy
          << " dropped_caches " << r.dropped_caches << " recomputed " << r.recomputed_candidates << " peak_queue " << r.peak_queue
          << std::setprecision(10) << " root_cand " << r.root_candidate_bound << " root_lag " << r.root_lagrangian_bound << std::setprecision(3)
-         << " lag_searches " << r.lagrangian_searches << " lag_time " << r.lagrangian_time_s;
+         << " lag_searches " << r.lagrangian_searches << " lag_time " << r.lagrangian_time_s << " lag_states " << r.lagrangian_states
+         << " lag_pruned " << r.lagrangian_pruned;
     row.profile = prof.str();
     result = r.embedding;
   } else {

@@ -255,6 +255,10 @@ const Config configs[] = {
     {"best-bound interval 1 (bound order only)", [](SMT::Branch_and_bound_settings& s) { s.best_bound_interval = 1; }},
     {"no Lagrangian bound", [](SMT::Branch_and_bound_settings& s) { s.lagrangian_root_iterations = 0; }},
     {"Lagrangian bound, 2 threads", [](SMT::Branch_and_bound_settings& s) { s.threads = 2; }},
+    {"Lagrangian bound at every popped state", [](SMT::Branch_and_bound_settings& s) {
+       s.lagrangian_state_iterations = 5;
+       s.lagrangian_state_window = 1.0;
+     }},
 };
 
 // The candidate cache cap changes nothing but memory: the same search, state by state.
@@ -349,6 +353,7 @@ void check_searches(const SMT::Layout_embedding& M0, const std::string& label) {
 
 long total_bound_decreases = 0, instances = 0, total_improvements = 0;
 long lagrangian_checks = 0, lagrangian_violations = 0, unsubtracted_checks = 0, unsubtracted_above = 0, lagrangian_tighter = 0;
+long state_lagrangian_runs = 0, state_lagrangian_pruned = 0;
 long lagrangian_prefixes = 0, root_lagrangian_tighter = 0, root_lagrangian_runs = 0, root_lagrangian_raised = 0;
 
 // Soundness of the Lagrangian bound at every prefix of the enumeration (see Brute_force).
@@ -458,6 +463,12 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     if(!with_lagrangian) SMT_CHECK(!std::isfinite(r.root_lagrangian_bound) && r.lagrangian_searches == 0);
     SMT_CHECK(!std::isfinite(r.root_lagrangian_bound) || r.root_lagrangian_bound <= bf.best * (1 + 1e-12));
     SMT_CHECK_EQ(r.lagrangian_searches > 0, std::isfinite(r.root_lagrangian_bound));
+    if(s.lagrangian_state_iterations > 0) {
+      state_lagrangian_runs += static_cast<long>(r.lagrangian_states);
+      state_lagrangian_pruned += static_cast<long>(r.lagrangian_pruned);
+    } else {
+      SMT_CHECK_EQ(r.lagrangian_states, std::size_t(0));
+    }
     if(std::isfinite(r.root_lagrangian_bound)) {
       ++root_lagrangian_runs;
       if(r.root_lagrangian_bound > r.root_candidate_bound * (1 + 1e-10)) ++root_lagrangian_raised;
@@ -704,12 +715,14 @@ int main() {
   SMT_CHECK(lagrangian_checks > 0 && lagrangian_violations == 0);
   SMT_CHECK(unsubtracted_above > 0);
   SMT_CHECK(lagrangian_tighter > 0 && root_lagrangian_runs > 0);
+  SMT_CHECK(state_lagrangian_runs > 0);
   SMT_CHECK(penalty_checks > 0 && penalty_detours > 0);
   std::cout << "Lagrangian bound: " << lagrangian_checks << " prefix checks on " << lagrangian_prefixes << " instances, " << lagrangian_violations
             << " above the best completion; without subtracting the prices " << unsubtracted_above << " of " << unsubtracted_checks
             << " above it; ascent above the candidate bound at " << lagrangian_tighter << " prefixes, at the root of " << root_lagrangian_tighter
             << " instances; bnb root bound raised in " << root_lagrangian_raised << " of " << root_lagrangian_runs << " runs; " << penalty_checks
-            << " penalty search checks (" << penalty_detours << " detours)" << std::endl;
+            << " penalty search checks (" << penalty_detours << " detours); state Lagrangian at " << state_lagrangian_runs
+            << " popped states, " << state_lagrangian_pruned << " pruned by it" << std::endl;
   std::cout << capped_checks << " capped/table search comparisons; " << reference_capped << " capped searches in the full configuration; "
             << total_closed_goals << " brute-force searches failed at the goal test" << std::endl;
   std::cout << "thesis model: " << refined_violations << " prefix bounds above the best completion, " << refined_decreases << " of "

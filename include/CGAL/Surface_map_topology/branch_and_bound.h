@@ -176,6 +176,15 @@ struct Branch_and_bound_settings {
   /// the best Lagrangian bound; every state inherits it (its completions are completions of
   /// the root). 0: off, the search without it exactly.
   int lagrangian_root_iterations = 100;
+  /// Evaluations of the Lagrangian bound at each popped state whose bound is within
+  /// `lagrangian_state_window` of the pruning threshold, on the state's own search graph,
+  /// warm-started from the root's best prices (needs the root's: `lagrangian_root_iterations`
+  /// > 0). The state is pruned when the bound reaches the threshold; otherwise its children
+  /// inherit the bound. 0: off.
+  int lagrangian_state_iterations = 0;
+  /// Relative window of `lagrangian_state_iterations`: popped states whose bound is at least
+  /// (1 - relative_gap - window) UB get the state Lagrangian.
+  double lagrangian_state_window = 0.01;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -250,6 +259,8 @@ struct Branch_and_bound_result {
   /// infinity when not computed.
   double root_lagrangian_bound = -std::numeric_limits<double>::infinity();
   std::size_t lagrangian_searches = 0;  ///< path searches of the Lagrangian bounds (not in `path_searches`)
+  std::size_t lagrangian_states = 0;    ///< popped states that got the state Lagrangian (`lagrangian_state_iterations`)
+  std::size_t lagrangian_pruned = 0;    ///< of those, pruned by it
   double lagrangian_time_s = 0;         ///< wall-clock seconds of the Lagrangian bounds
   /// Greedy methods that did not run to their end (`Greedy_summary::completed` false): not
   /// started or stopped by the time limit; the guarantee above does not cover them.
@@ -871,6 +882,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   // the search without it); pruning and the global bound use max(own bound, floor), and
   // min over states of max(bound, floor) = max(min over states, floor).
   double lagrangian_floor = -inf;
+  Node_prices root_prices;  // its best prices (warm start of the states' ascents)
   auto global_lb = [&] {
     double lb = std::min(pruned_tolerance_min, dropped_min);
     if(!queue_bounds.empty()) lb = std::min(lb, queue_bounds.begin()->first);
@@ -1194,6 +1206,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       const Lagrangian_node_bound L = lagrangian_bound(start, settings.lagrangian_root_iterations, Node_prices());
       R.root_lagrangian_bound = L.bound;
       lagrangian_floor = L.bound;
+      root_prices = L.prices;
     }
     const int id = tree.add_root(std::move(root.fresh));
     if(root.aborted) return finish("time_limit", "time limit reached while evaluating the root state");
@@ -1247,7 +1260,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
 
     // Late greedy runs keep their cores: the search uses the others (at least one thread).
     if(greedy_runs) pool.set_active(T - greedy_runs->running());
-    const Entry top = dequeue();
+    Entry top = dequeue();
     const int sid = top.id;
     if(prunable(top.lb)) {
       note_pruned(top.lb);
@@ -1263,6 +1276,20 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       Ms = tree.rebuild(start, sid);
       if(tree.node(sid).paths_dropped) restore_candidate_paths(sid, Ms);
       cand = tree.candidates(sid, Ms, &own);
+    }
+    // The state's own Lagrangian bound where it can decide the state's fate (near the pruning
+    // threshold): a valid bound of its subtree, inherited by its children through top.lb.
+    if(lagrangian && settings.lagrangian_state_iterations > 0 && std::isfinite(lagrangian_floor) && std::isfinite(UB) &&
+       std::max(top.lb, lagrangian_floor) >= (1.0 - alpha - settings.lagrangian_state_window) * UB) {
+      const Lagrangian_node_bound L = lagrangian_bound(Ms, settings.lagrangian_state_iterations, root_prices);
+      ++R.lagrangian_states;
+      top.lb = std::max(top.lb, L.bound);
+      if(prunable(top.lb)) {
+        ++R.lagrangian_pruned;
+        note_pruned(top.lb);
+        tree.release(sid);
+        continue;
+      }
     }
     std::vector<int> children;
     std::vector<std::vector<int>> conf;
@@ -1374,6 +1401,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     }
     ++R.states_explored;
     const double ub_before = UB;
+    const double parent_own = tree.node(sid).lb;
     for(int k : live) {
       Eval& ev = evals[k];
       const int cid = child_id[k];
@@ -1398,15 +1426,17 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         continue;
       }
       if(ev.pruned_early) { note_pruned(std::max(top.lb, ev.raw_lb)); tree.release(cid); continue; }
-      if(ev.raw_lb < top.lb * (1 - 1e-12)) {  // beyond rounding (sums in another order)
+      // Decreases are counted against the parent's candidate bound along the branch (the tree's
+      // `lb`), not against a state Lagrangian bound in top.lb.
+      if(ev.raw_lb < parent_own * (1 - 1e-12)) {  // beyond rounding (sums in another order)
         ++R.bound_decreases;
-        if(top.lb > 0) R.max_bound_decrease = std::max(R.max_bound_decrease, (top.lb - ev.raw_lb) / top.lb);
+        if(parent_own > 0) R.max_bound_decrease = std::max(R.max_bound_decrease, (parent_own - ev.raw_lb) / parent_own);
       }
       // Bounds are kept monotone along the branch (the parent's bound covers its subtree).
       const double lb = std::max(top.lb, ev.raw_lb);
       if(prunable(lb)) { note_pruned(lb); tree.release(cid); continue; }
       tree.set_candidates(cid, std::move(ev.fresh));
-      tree.node(cid).lb = lb;
+      tree.node(cid).lb = std::max(parent_own, ev.raw_lb);
       enqueue({priority_of(lb, ev.nconf, ne - ev.embedded), lb, cid});
     }
     tree.expanded(sid);
