@@ -184,7 +184,7 @@ struct Branch_and_bound_settings {
   int lagrangian_state_iterations = 0;
   /// Relative window of `lagrangian_state_iterations`: popped states whose bound is at least
   /// (1 - relative_gap - window) UB get the state Lagrangian.
-  double lagrangian_state_window = 0.01;
+  double lagrangian_state_window = 0.03;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
