@@ -225,6 +225,7 @@ SMT::Branch_and_bound_settings exact_settings(SMT::Path_model model = SMT::Path_
   s.time_limit = 30;
   s.greedy_initialization = false;
   s.progress = false;
+  s.lagrangian_root_iterations = 20;  // on (fewer evaluations than the default: test time)
   return s;
 }
 
@@ -256,7 +257,7 @@ const Config configs[] = {
     {"no Lagrangian bound", [](SMT::Branch_and_bound_settings& s) { s.lagrangian_root_iterations = 0; }},
     {"Lagrangian bound, 2 threads", [](SMT::Branch_and_bound_settings& s) { s.threads = 2; }},
     {"Lagrangian bound at every popped state", [](SMT::Branch_and_bound_settings& s) {
-       s.lagrangian_state_iterations = 5;
+       s.lagrangian_state_iterations = 3;
        s.lagrangian_state_window = 1.0;
      }},
 };
