@@ -20,7 +20,8 @@
 // cache without cap / with cap 0), bnb_bbN (every N-th pop by smallest bound, N = 0: never),
 // bnb_improve (`improve_incumbents`), bnb_lagN (N evaluations of the Lagrangian bound at the
 // root, `lagrangian_root_iterations`; bnb_lag0: off), bnb_lagsN (N evaluations at popped states
-// near the pruning threshold, `lagrangian_state_iterations`), and the ablation configurations of Fig. 4.13,
+// near the pruning threshold, `lagrangian_state_iterations`), variants joined by "+" (bnb_lags5+bb2:
+// both settings), and the ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
 // abl_nomixed, abl_nobounds, abl_nocache. A suffix ":original" or ":refined" selects the path
 // model (SMT::Path_model) of any method; without it each method uses its library default.
@@ -66,7 +67,7 @@ const char* usage =
     "                    also bnb_t1, bnb_t2, bnb_euclid, bnb_nocomplete, bnb_nocap, bnb_nocachecap, bnb_cachecap0, bnb_bbN\n"
     "                    (N: best_bound_interval), bnb_improve (reordered replays of incumbents),\n"
     "                    bnb_lagN (N: lagrangian_root_iterations, 0: off), bnb_lagsN (N:\n"
-    "                    lagrangian_state_iterations)\n"
+    "                    lagrangian_state_iterations); variants join with '+' (bnb_lags5+bb2)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
     "                    METHOD:original or METHOD:refined selects the path model\n"
     "  --shard K/N       run the instances with index i % N == K (0-based)\n"
@@ -243,29 +244,37 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     s.max_states = max_states;
     if(model_given) s.path_model = model;
     row.path_model = SMT::path_model_name(s.path_model);
-    if(method == "bnb_t1") s.threads = 1;
-    else if(method == "bnb_t2") s.threads = 2;
-    else if(method == "bnb_euclid") s.use_landmark_heuristic = false;
-    else if(method == "bnb_nocomplete") s.complete_dead_ends = false;
-    else if(method == "bnb_nocap") s.capped_searches = false;
-    else if(method == "bnb_nocachecap") s.candidate_cache_mb = std::numeric_limits<double>::infinity();
-    else if(method == "bnb_cachecap0") s.candidate_cache_mb = 0;
-    else if(method.rfind("bnb_bb", 0) == 0 && method.size() > 6 && method.find_first_not_of("0123456789", 6) == std::string::npos)
-      s.best_bound_interval = static_cast<std::size_t>(std::stoul(method.substr(6)));
-    else if(method == "bnb_improve") s.improve_incumbents = true;
-    else if(method.rfind("bnb_lag", 0) == 0 && method.size() > 7 && method.find_first_not_of("0123456789", 7) == std::string::npos)
-      s.lagrangian_root_iterations = std::stoi(method.substr(7));
-    else if(method.rfind("bnb_lags", 0) == 0 && method.size() > 8 && method.find_first_not_of("0123456789", 8) == std::string::npos)
-      s.lagrangian_state_iterations = std::stoi(method.substr(8));
-    else if(method.rfind("abl_", 0) == 0) {
-      s.greedy_initialization = false;  // as in the thesis' ablation study
-      if(method == "abl_nohash") s.use_hashing = false;
-      else if(method == "abl_nodelay") s.use_delayed_insertions = false;
-      else if(method == "abl_nomixed") s.use_mixed_priority = false;
-      else if(method == "abl_nobounds") s.use_candidate_path_bounds = false;
-      else if(method == "abl_nocache") s.cache_candidate_paths = false;
-      else if(method != "abl_full") throw SMT::Invalid_input("unknown method " + method);
-    } else if(method != "bnb") throw SMT::Invalid_input("unknown method " + method);
+    // Variants combine with "+": bnb_lags5+bb2 is bnb_lags5 with the setting of bnb_bb2.
+    std::stringstream parts(method);
+    std::string part;
+    bool first_part = true;
+    while(std::getline(parts, part, '+')) {
+      if(!first_part) part = "bnb_" + part;
+      first_part = false;
+      if(part == "bnb_t1") s.threads = 1;
+      else if(part == "bnb_t2") s.threads = 2;
+      else if(part == "bnb_euclid") s.use_landmark_heuristic = false;
+      else if(part == "bnb_nocomplete") s.complete_dead_ends = false;
+      else if(part == "bnb_nocap") s.capped_searches = false;
+      else if(part == "bnb_nocachecap") s.candidate_cache_mb = std::numeric_limits<double>::infinity();
+      else if(part == "bnb_cachecap0") s.candidate_cache_mb = 0;
+      else if(part.rfind("bnb_bb", 0) == 0 && part.size() > 6 && part.find_first_not_of("0123456789", 6) == std::string::npos)
+        s.best_bound_interval = static_cast<std::size_t>(std::stoul(part.substr(6)));
+      else if(part == "bnb_improve") s.improve_incumbents = true;
+      else if(part.rfind("bnb_lag", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos)
+        s.lagrangian_root_iterations = std::stoi(part.substr(7));
+      else if(part.rfind("bnb_lags", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos)
+        s.lagrangian_state_iterations = std::stoi(part.substr(8));
+      else if(part.rfind("abl_", 0) == 0) {
+        s.greedy_initialization = false;  // as in the thesis' ablation study
+        if(part == "abl_nohash") s.use_hashing = false;
+        else if(part == "abl_nodelay") s.use_delayed_insertions = false;
+        else if(part == "abl_nomixed") s.use_mixed_priority = false;
+        else if(part == "abl_nobounds") s.use_candidate_path_bounds = false;
+        else if(part == "abl_nocache") s.cache_candidate_paths = false;
+        else if(part != "abl_full") throw SMT::Invalid_input("unknown method " + method_arg);
+      } else if(part != "bnb") throw SMT::Invalid_input("unknown method " + method_arg);
+    }
     const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
     row.status = r.status;
     row.cost = r.found ? r.cost : NAN;

@@ -430,6 +430,7 @@ smt_tool_case(el_json_bnb_greedy_fields embed_layout 0 "stdout:\"late_greedy\":0
 smt_tool_case(el_json_bnb_greedy_runs   embed_layout 0 "stdout:{\"method\":\"praun\",\"success\":true,\"completed\":true,"         "" ${ELJ})
 smt_tool_case(el_json_bnb_incomplete    embed_layout 0 "stdout:\"greedy_incomplete\":0,\"greedy\":"                                "" ${ELJ})
 smt_tool_case(el_json_kraevoy_run       embed_layout 0 "stdout:{\"method\":\"kraevoy\",\"success\":true,\"completed\":true,"       "" ${ELJ} --method kraevoy)
+smt_tool_case(el_json_bnb_lagrangian    embed_layout 0 "stdout:\"root_lagrangian_bound\":"                                         "" ${ELJ})
 # --- compatible_cut_graph: the inverse map and the double-torus twists -------------------------
 # The tool checks that the homology map of the written map is M and that of the inverse M^-1
 # (exit 2 otherwise); the full twist of the reference data runs here as well as in
