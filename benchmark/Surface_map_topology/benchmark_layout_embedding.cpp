@@ -18,7 +18,10 @@
 // of the landmark distances), bnb_nocomplete (no completion of dead ends), bnb_nocap (candidate
 // searches not capped at the pruning threshold), bnb_nocachecap / bnb_cachecap0 (candidate path
 // cache without cap / with cap 0), bnb_bbN (every N-th pop by smallest bound, N = 0: never),
-// bnb_improve (`improve_incumbents`), and the ablation configurations of Fig. 4.13,
+// bnb_improve (`improve_incumbents`), bnb_lagN (N evaluations of the Lagrangian bound at the
+// root, `lagrangian_root_iterations`; bnb_lag0: off), bnb_lagsN (N evaluations at popped states
+// near the pruning threshold, `lagrangian_state_iterations`), variants joined by "+" (bnb_lags5+bb2:
+// both settings), and the ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
 // abl_nomixed, abl_nobounds, abl_nocache. A suffix ":original" or ":refined" selects the path
 // model (SMT::Path_model) of any method; without it each method uses its library default.
@@ -62,7 +65,9 @@ const char* usage =
     "  --gap G           relative gap tolerance of bnb (default 0.01)\n"
     "  --methods LIST    comma-separated (default bnb,greedy,praun,kraevoy,schreiner);\n"
     "                    also bnb_t1, bnb_t2, bnb_euclid, bnb_nocomplete, bnb_nocap, bnb_nocachecap, bnb_cachecap0, bnb_bbN\n"
-    "                    (N: best_bound_interval), bnb_improve (reordered replays of incumbents)\n"
+    "                    (N: best_bound_interval), bnb_improve (reordered replays of incumbents),\n"
+    "                    bnb_lagN (N: lagrangian_root_iterations, 0: off), bnb_lagsN (N:\n"
+    "                    lagrangian_state_iterations); variants join with '+' (bnb_lags5+bb2)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
     "                    METHOD:original or METHOD:refined selects the path model\n"
     "  --shard K/N       run the instances with index i % N == K (0-based)\n"
@@ -184,6 +189,9 @@ struct Row {
   std::size_t states = 0, generated = 0, dead_ends = 0, bound_decreases = 0;
   std::string path_model;
   double greedy_time = 0;  // bnb: seconds of the greedy initialization
+  // bnb: root bounds (candidate sum, Lagrangian), Lagrangian searches and seconds
+  double root_candidate_bound = NAN, root_lagrangian_bound = NAN, lagrangian_time = 0;
+  std::size_t lagrangian_searches = 0;
   std::string profile;  // bnb: seconds in rebuild/insert/candidates/conflicts/closure
 };
 
@@ -236,25 +244,37 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     s.max_states = max_states;
     if(model_given) s.path_model = model;
     row.path_model = SMT::path_model_name(s.path_model);
-    if(method == "bnb_t1") s.threads = 1;
-    else if(method == "bnb_t2") s.threads = 2;
-    else if(method == "bnb_euclid") s.use_landmark_heuristic = false;
-    else if(method == "bnb_nocomplete") s.complete_dead_ends = false;
-    else if(method == "bnb_nocap") s.capped_searches = false;
-    else if(method == "bnb_nocachecap") s.candidate_cache_mb = std::numeric_limits<double>::infinity();
-    else if(method == "bnb_cachecap0") s.candidate_cache_mb = 0;
-    else if(method.rfind("bnb_bb", 0) == 0 && method.size() > 6 && method.find_first_not_of("0123456789", 6) == std::string::npos)
-      s.best_bound_interval = static_cast<std::size_t>(std::stoul(method.substr(6)));
-    else if(method == "bnb_improve") s.improve_incumbents = true;
-    else if(method.rfind("abl_", 0) == 0) {
-      s.greedy_initialization = false;  // as in the thesis' ablation study
-      if(method == "abl_nohash") s.use_hashing = false;
-      else if(method == "abl_nodelay") s.use_delayed_insertions = false;
-      else if(method == "abl_nomixed") s.use_mixed_priority = false;
-      else if(method == "abl_nobounds") s.use_candidate_path_bounds = false;
-      else if(method == "abl_nocache") s.cache_candidate_paths = false;
-      else if(method != "abl_full") throw SMT::Invalid_input("unknown method " + method);
-    } else if(method != "bnb") throw SMT::Invalid_input("unknown method " + method);
+    // Variants combine with "+": bnb_lags5+bb2 is bnb_lags5 with the setting of bnb_bb2.
+    std::stringstream parts(method);
+    std::string part;
+    bool first_part = true;
+    while(std::getline(parts, part, '+')) {
+      if(!first_part) part = "bnb_" + part;
+      first_part = false;
+      if(part == "bnb_t1") s.threads = 1;
+      else if(part == "bnb_t2") s.threads = 2;
+      else if(part == "bnb_euclid") s.use_landmark_heuristic = false;
+      else if(part == "bnb_nocomplete") s.complete_dead_ends = false;
+      else if(part == "bnb_nocap") s.capped_searches = false;
+      else if(part == "bnb_nocachecap") s.candidate_cache_mb = std::numeric_limits<double>::infinity();
+      else if(part == "bnb_cachecap0") s.candidate_cache_mb = 0;
+      else if(part.rfind("bnb_bb", 0) == 0 && part.size() > 6 && part.find_first_not_of("0123456789", 6) == std::string::npos)
+        s.best_bound_interval = static_cast<std::size_t>(std::stoul(part.substr(6)));
+      else if(part == "bnb_improve") s.improve_incumbents = true;
+      else if(part.rfind("bnb_lag", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos)
+        s.lagrangian_root_iterations = std::stoi(part.substr(7));
+      else if(part.rfind("bnb_lags", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos)
+        s.lagrangian_state_iterations = std::stoi(part.substr(8));
+      else if(part.rfind("abl_", 0) == 0) {
+        s.greedy_initialization = false;  // as in the thesis' ablation study
+        if(part == "abl_nohash") s.use_hashing = false;
+        else if(part == "abl_nodelay") s.use_delayed_insertions = false;
+        else if(part == "abl_nomixed") s.use_mixed_priority = false;
+        else if(part == "abl_nobounds") s.use_candidate_path_bounds = false;
+        else if(part == "abl_nocache") s.cache_candidate_paths = false;
+        else if(part != "abl_full") throw SMT::Invalid_input("unknown method " + method_arg);
+      } else if(part != "bnb") throw SMT::Invalid_input("unknown method " + method_arg);
+    }
     const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
     row.status = r.status;
     row.cost = r.found ? r.cost : NAN;
@@ -267,12 +287,19 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     row.greedy_time = r.greedy_time_s;
     row.dead_ends = r.dead_ends;
     row.bound_decreases = r.bound_decreases;
+    row.root_candidate_bound = r.root_candidate_bound;
+    row.root_lagrangian_bound = r.root_lagrangian_bound;
+    row.lagrangian_searches = r.lagrangian_searches;
+    row.lagrangian_time = r.lagrangian_time_s;
     row.memory = r.peak_memory_mb;
     std::ostringstream prof;
     prof << std::setprecision(3) << "rebuild " << r.time_rebuild_s << " insert " << r.time_insert_s << " cand " << r.time_candidates_s
          << " conf " << r.time_conflicts_s << " close " << r.time_closure_s << " greedy " << r.greedy_time_s << " searches " << r.path_searches << " settled " << r.settled_nodes
          << " reused " << r.reused_candidates << " capped " << r.capped_searches << " completions " << r.dead_end_completions << " improvements " << r.improvements << " unrealizable " << r.unrealizable << " late_greedy " << r.late_greedy
-         << " dropped_caches " << r.dropped_caches << " recomputed " << r.recomputed_candidates << " peak_queue " << r.peak_queue;
+         << " dropped_caches " << r.dropped_caches << " recomputed " << r.recomputed_candidates << " peak_queue " << r.peak_queue
+         << std::setprecision(10) << " root_cand " << r.root_candidate_bound << " root_lag " << r.root_lagrangian_bound << std::setprecision(3)
+         << " lag_searches " << r.lagrangian_searches << " lag_time " << r.lagrangian_time_s << " lag_states " << r.lagrangian_states
+         << " lag_pruned " << r.lagrangian_pruned;
     row.profile = prof.str();
     result = r.embedding;
   } else {
@@ -348,7 +375,8 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     std::ofstream tsv;
     const char* header = "instance\tfamily\tmethod\ttarget_vertices\tlayout_edges\tcost\tlower_bound\tgap\tproven\ttime_to_best_s\ttime_s\tstates\tpeak_memory_mb\tpeak_rss_mb\tvalid\tstatus\t"
-                         "path_model\tstates_generated\tdead_ends\tbound_decreases\n";
+                         "path_model\tstates_generated\tdead_ends\tbound_decreases\troot_candidate_bound\troot_lagrangian_bound\tlagrangian_searches\t"
+                         "lagrangian_time_s\n";
     if(!output.empty()) {
       tsv.open(output + ".part");
       if(!tsv) throw SMT::File_error("cannot write " + output);
@@ -381,7 +409,8 @@ int main(int argc, char** argv) {
               << num(r.cost, 10) << '\t' << num(r.lower_bound, 10) << '\t' << num(r.gap, 6) << '\t' << (r.proven ? 1 : 0) << '\t'
               << num(r.time_to_best, 4) << '\t' << num(r.time, 4) << '\t' << r.states << '\t' << num(r.memory, 4) << '\t' << num(r.rss, 4)
               << '\t' << (r.valid ? 1 : 0) << '\t' << r.status << '\t' << r.path_model << '\t' << r.generated << '\t' << r.dead_ends
-              << '\t' << r.bound_decreases << '\n';
+              << '\t' << r.bound_decreases << '\t' << num(r.root_candidate_bound, 10) << '\t' << num(r.root_lagrangian_bound, 10) << '\t'
+              << r.lagrangian_searches << '\t' << num(r.lagrangian_time, 4) << '\n';
           tsv.flush();
         }
         rows.push_back(r);
