@@ -12,6 +12,7 @@
 #include <CGAL/Surface_map_topology/greedy_embedding.h>
 #include <CGAL/Surface_map_topology/shortest_paths.h>
 #include <CGAL/Surface_map_topology/internal/layout/Bnb_tree.h>
+#include <CGAL/Surface_map_topology/internal/layout/Crossing_relaxation.h>
 
 #include <algorithm>
 #include <atomic>
@@ -170,6 +171,12 @@ struct Branch_and_bound_settings {
   bool improve_incumbents = false;
   /// Cap of the improvement's path searches relative to all other path searches.
   double improvement_share = 0.2;
+  /// With `Path_model::original_midpoints` and candidate bounds: evaluations of the Lagrangian
+  /// relaxation of the face capacities at the root (issue 7; every intact original triangle is
+  /// used at most once by the paths of a completion, which the independently traced candidates
+  /// ignore). The root's bound becomes max(candidate bound, best relaxation bound) and every
+  /// state inherits it (bounds are monotone along branches). 0: off, the search is unchanged.
+  int crossing_lagrangian_iterations = 0;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -280,6 +287,14 @@ struct Branch_and_bound_result {
   /// Seconds spent in the parts of the search (profile): rebuilding states, inserting child
   /// paths, tracing candidate paths, conflicts, completing conflict-free states.
   double time_rebuild_s = 0, time_insert_s = 0, time_candidates_s = 0, time_conflicts_s = 0, time_closure_s = 0;
+  /// Root bound of the face-capacity relaxation (`crossing_lagrangian_iterations`; 0 when off).
+  double root_crossing_bound = 0;
+  /// The root's candidate bound c(M) + sum of candidates, for comparison with `root_crossing_bound`.
+  double root_candidate_bound = 0;
+  /// Penalized path searches of the relaxation (not counted in `path_searches`).
+  std::size_t crossing_searches = 0;
+  /// Wall-clock seconds of the relaxation.
+  double crossing_time_s = 0;
 };
 
 namespace internal {
@@ -993,6 +1008,28 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     if(root.rescued) { ++R.dead_end_completions; offer(root.completed, "bnb-completion"); }
     const int id = tree.add_root(std::move(root.fresh));
     if(root.aborted) return finish("time_limit", "time limit reached while evaluating the root state");
+    R.root_candidate_bound = root.raw_lb;
+    if(sound_model && settings.use_candidate_path_bounds && settings.crossing_lagrangian_iterations > 0 && !root.dead &&
+       !root.solution && !root.pruned_early) {
+      // Face-capacity relaxation (manual, "Crossing relaxation"): a lower bound of every
+      // completion of the root, so of every state; inherited through the monotone bounds.
+      Bnb_timer timer(R.crossing_time_s);
+      std::vector<Embedding_path_search> cs(T, Embedding_path_search(Path_model::original_midpoints));
+      for(auto& s : cs) s.set_landmark_distances(heuristic_table);
+      const Crossing_bound cb = Crossing_relaxation(settings.crossing_lagrangian_iterations)
+                                    .run(start, UB, cs, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up);
+      R.crossing_searches = cb.searches;
+      R.root_crossing_bound = cb.bound;
+      if(!cb.blocked) root.raw_lb = std::max(root.raw_lb, cb.bound);
+      if(settings.progress) {
+        const Candidate_contacts& c = cb.contacts;
+        log << "[bnb] root candidates meet in " << c.overused_faces << " faces: " << c.crossing_segment_pairs << " crossing segment pairs, "
+            << c.shared_midpoint_pairs << " sharing a midpoint, " << c.disjoint_face_pairs << " disjoint in one face; " << c.shared_vertex_pairs
+            << " path pairs share a vertex" << std::endl
+            << "[bnb] face-capacity relaxation: bound " << std::setprecision(8) << cb.bound << " (zero prices " << cb.zero_price_bound << ") after "
+            << cb.evaluations << " evaluations, " << cb.priced_faces << " priced faces" << std::defaultfloat << std::endl;
+      }
+    }
     ++R.states_generated;
     if(settings.use_hashing) is_redundant(start, start.hash(), id);
     if(root.dead && root.unrealizable) {

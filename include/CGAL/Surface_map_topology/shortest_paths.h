@@ -430,6 +430,16 @@ public:
   /// for embeddings of another target): same paths' costs, fewer settled nodes.
   /// \param table the table (null to use the straight-line heuristic)
   void set_landmark_distances(std::shared_ptr<const Landmark_distances> table) { table_ = std::move(table); }
+  /// Additive face penalties (Lagrangian prices of the face capacities, issue 7; see
+  /// `internal::layout::Crossing_relaxation`): every arc inside target face f (corner to opposite
+  /// midpoint, midpoint to midpoint, midpoint to corner) costs `(*mu)[f]` on top of its metric
+  /// cost; steps along mesh edges and faces with no entry cost nothing extra. Penalties are
+  /// non-negative, so the A* heuristics stay admissible and consistent. Meant for
+  /// `Path_model::original_midpoints`, whose arcs lie in intact original triangles (they keep
+  /// their face indices). While set, `Traced_path::cost` and `graph_cost` include the
+  /// penalties (`length` does not). Null (default): no penalties, the searches are unchanged.
+  /// \param mu per face index, a non-negative price, or null; not owned, must outlive the searches
+  void set_face_penalties(const std::vector<double>* mu) { face_penalties_ = mu; }
 
   /// p(M, e) of thesis 4.3.2: the shortest valid extension of `M` by layout edge `e` under
   /// `metric`, by A* over the search graph described above, repeated (at most 8 times) with the
@@ -593,6 +603,8 @@ private:
       return 0.5 * (weight_[mesh.to[h]] + weight_[mesh.to[h ^ 1]]);
     };
     auto face_ok = [&](int f) { return f >= 0 && banned_[f] != banned_stamp_; };
+    const std::vector<double>* mu = face_penalties_;
+    auto penalty = [&](int f) { return mu && f < static_cast<int>(mu->size()) ? (*mu)[f] : 0.0; };
 
     using Item = internal::layout::Search_heap::Item;
     internal::layout::Search_heap& queue = heap_;
@@ -607,9 +619,10 @@ private:
     const Landmark_distances::Arc_lengths* arcs = H && original_only && !weighted ? &table_->arcs() : nullptr;
     auto table_heuristic = [&](int node) { return node < nv ? (*H)[node] : (*H)[n0 + Mesh::edge(node - nv)]; };
     // `known`: the arc's length from the table (read only when `arcs`).
-    auto relax = [&](int from, int to, const internal::layout::Vec3& pf, double df, double known) {
+    // `extra`: the face penalty of the arc (`set_face_penalties`), 0 without penalties.
+    auto relax = [&](int from, int to, const internal::layout::Vec3& pf, double df, double known, double extra = 0.0) {
       if(arcs) {
-        const double d = df + known;
+        const double d = df + known + extra;
         if(seen_[to] != stamp_ || d < dist_[to]) {
           seen_[to] = stamp_;
           dist_[to] = d;
@@ -620,7 +633,7 @@ private:
       }
       const internal::layout::Vec3 pt = pos(to);
       const double len = internal::layout::vdist(pf, pt);
-      const double d = df + (weighted ? len * 0.5 * (wt(from) + wt(to)) : len);
+      const double d = df + (weighted ? len * 0.5 * (wt(from) + wt(to)) : len) + extra;
       if(seen_[to] != stamp_ || d < dist_[to]) {
         seen_[to] = stamp_;
         dist_[to] = d;
@@ -688,7 +701,7 @@ private:
           // Step across face(h) to the midpoint of the opposite edge.
           if(face_ok(mesh.face[h]) && (!at_source || face_dir_[h] == stamp_)) {
             const int o = mesh.next[h];
-            if(midpoint_free(o)) relax(u, nv + o, pu, du, arcs ? arcs->face[h] : 0.0);
+            if(midpoint_free(o)) relax(u, nv + o, pu, du, arcs ? arcs->face[h] : 0.0, penalty(mesh.face[h]));
           }
           h = mesh.ccw(h);
         } while(h != h0);
@@ -697,10 +710,11 @@ private:
         if(!face_ok(mesh.face[k])) continue;
         const int kn = mesh.next[k], kp = mesh.next[kn];
         const int c = mesh.to[kn];
+        const double pen = penalty(mesh.face[k]);
         // Table: c to the midpoint of k is the face arc of kp (next[kp] == k).
-        if(c == t ? face_dir_[kp] == stamp_ : vertex_free(c)) relax(u, c, pu, du, arcs ? arcs->face[kp] : 0.0);
-        if(midpoint_free(kn)) relax(u, nv + kn, pu, du, arcs ? arcs->mid[k] : 0.0);
-        if(midpoint_free(kp)) relax(u, nv + kp, pu, du, arcs ? arcs->mid[kp] : 0.0);
+        if(c == t ? face_dir_[kp] == stamp_ : vertex_free(c)) relax(u, c, pu, du, arcs ? arcs->face[kp] : 0.0, pen);
+        if(midpoint_free(kn)) relax(u, nv + kn, pu, du, arcs ? arcs->mid[k] : 0.0, pen);
+        if(midpoint_free(kp)) relax(u, nv + kp, pu, du, arcs ? arcs->mid[kp] : 0.0, pen);
       }
     }
     Traced_path result;
@@ -713,7 +727,7 @@ private:
     result.length = 0;
     for(std::size_t k = 0; k + 1 < result.nodes.size(); ++k)
       result.length += internal::layout::vdist(node_point(mesh, result.nodes[k]), node_point(mesh, result.nodes[k + 1]));
-    if(!weighted) result.cost = result.length;  // same sum, summed in path order
+    if(!weighted && !mu) result.cost = result.length;  // same sum, summed in path order
     return result;
   }
 
@@ -737,6 +751,7 @@ private:
   std::vector<int>* settled_log_ = nullptr;
   internal::layout::Search_heap heap_;
   bool goal_check_ = true;
+  const std::vector<double>* face_penalties_ = nullptr;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef

@@ -1,0 +1,256 @@
+// Copyright (c) 2026 Surface_map_topology contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of the face-capacity (crossing) Lagrangian relaxation of the branch-and-bound bound
+// (issue 7): segment classification in a triangle against exact integer geometry, face
+// penalties of the path search (none: identical searches; positive: costs add up), soundness of
+// LB(mu) at every prefix of a brute-force enumeration (and violations without the subtracted
+// prices, so the check can fail), branch-and-bound optimum with the relaxation equal to the
+// brute-force minimum, and equal bounds on Surface_mesh, Polyhedron_3 and OpenMesh targets.
+#include "smt_meshes.h"  // mesh types: Surface_mesh, Polyhedron, Open_mesh
+#include "smt_soup.h"
+#include "smt_random_landmarks.h"
+
+#include <CGAL/Surface_map_topology/Layout_embedding.h>
+#include <CGAL/Surface_map_topology/branch_and_bound.h>
+#include <CGAL/Surface_map_topology/internal/layout/Crossing_relaxation.h>
+#include <CGAL/Surface_map_topology/shortest_paths.h>
+
+#include <smt_test.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace SMT = CGAL::Surface_map_topology;
+namespace SL = CGAL::Surface_map_topology::internal::layout;
+using smt_test::Polyhedron;
+using smt_test::Soup;
+using smt_test::Surface_mesh;
+using smt_test::read_soup;
+using smt_test::to_cgal_mesh;
+
+namespace {
+
+// Every pair of the 6 arcs of the search graph inside one triangle (3 corner-to-opposite-
+// midpoint, 3 midpoint-to-midpoint) against an exact integer segment intersection test on the
+// triangle (0,0), (4,0), (0,4) (midpoints on even coordinates).
+void test_triangle_classification() {
+  const SL::Halfedge_mesh m = SL::build_halfedge_mesh(3, {{0, 1, 2}}, "triangle");
+  const std::array<std::array<long, 2>, 3> P{{{{0, 0}}, {{4, 0}}, {{0, 4}}}};
+  auto coords = [&](int node) -> std::array<long, 2> {
+    if(!SMT::Path_node::is_midpoint(node)) return P[node];
+    const int e = SMT::Path_node::edge_of(node);
+    const int a = m.to[2 * e], b = m.to[2 * e + 1];
+    return {{(P[a][0] + P[b][0]) / 2, (P[a][1] + P[b][1]) / 2}};
+  };
+  auto orient = [](const std::array<long, 2>& a, const std::array<long, 2>& b, const std::array<long, 2>& c) {
+    const long d = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    return (d > 0) - (d < 0);
+  };
+  std::vector<std::pair<int, int>> segs;
+  int h = m.face_he[0];
+  for(int k = 0; k < 3; ++k, h = m.next[h]) {
+    const int g = m.next[h];
+    segs.push_back({m.from(h), SMT::Path_node::midpoint(SL::Halfedge_mesh::edge(g))});                        // corner to opposite midpoint
+    segs.push_back({SMT::Path_node::midpoint(SL::Halfedge_mesh::edge(h)), SMT::Path_node::midpoint(SL::Halfedge_mesh::edge(g))});  // midline
+  }
+  int crossing = 0, shared = 0;
+  for(std::size_t i = 0; i < segs.size(); ++i)
+    for(std::size_t j = i + 1; j < segs.size(); ++j) {
+      const auto r = SL::segment_relation(m, 0, segs[i].first, segs[i].second, segs[j].first, segs[j].second);
+      const auto a = coords(segs[i].first), b = coords(segs[i].second), c = coords(segs[j].first), d = coords(segs[j].second);
+      const bool share = segs[i].first == segs[j].first || segs[i].first == segs[j].second || segs[i].second == segs[j].first ||
+                         segs[i].second == segs[j].second;
+      const bool proper = orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0;
+      SMT_CHECK(r == (share ? SL::Segment_relation::shared_node : proper ? SL::Segment_relation::crossing : SL::Segment_relation::disjoint));
+      // Two arcs of one triangle always touch or cross: the face capacity covers every pair.
+      SMT_CHECK(share || proper);
+      crossing += r == SL::Segment_relation::crossing;
+      shared += r == SL::Segment_relation::shared_node;
+    }
+  SMT_CHECK_EQ(crossing, 6);  // the 3 median pairs, and each median with the midline it cuts
+  SMT_CHECK_EQ(shared, 9);
+}
+
+// Face penalties: none (null, or after a reset) gives bit-identical searches; zero prices give
+// the same paths; positive prices give graph costs at least the unpenalized ones, and each
+// returned path costs its length plus the prices of the faces it runs through.
+long penalty_checks = 0;
+void check_penalties(const SMT::Layout_embedding& M, const std::shared_ptr<const SMT::Landmark_distances>& table) {
+  SMT::Embedding_path_search plain(SMT::Path_model::original_midpoints), priced(SMT::Path_model::original_midpoints);
+  plain.set_landmark_distances(table);
+  priced.set_landmark_distances(table);
+  const int nf = M.mesh().number_of_faces();
+  std::vector<double> zero(nf, 0.0), mu(nf);
+  for(int f = 0; f < nf; ++f) mu[f] = 1e-3 * ((f * 7919) % 13);
+  for(int e = 0; e < M.number_of_layout_edges(); ++e) {
+    if(M.is_embedded(e)) continue;
+    const SMT::Traced_path ref = plain.find(M, e);
+    priced.set_face_penalties(&zero);
+    const SMT::Traced_path z = priced.find(M, e);
+    priced.set_face_penalties(&mu);
+    const SMT::Traced_path p = priced.find(M, e);
+    priced.set_face_penalties(nullptr);
+    const SMT::Traced_path back = priced.find(M, e);
+    SMT_CHECK(back.found == ref.found && back.nodes == ref.nodes && back.cost == ref.cost && back.graph_cost == ref.graph_cost);
+    SMT_CHECK(z.nodes == ref.nodes);
+    if(!ref.found) continue;
+    SMT_CHECK_NEAR(z.cost, ref.cost, 1e-12 * ref.cost);
+    SMT_CHECK(p.graph_cost >= ref.graph_cost * (1 - 1e-12));
+    if(p.found) {
+      double priced_cost = p.length;
+      for(const SL::Face_segment& s : SL::face_segments(M, p.nodes)) priced_cost += mu[s.face];
+      SMT_CHECK_NEAR(p.cost, priced_cost, 1e-9 * priced_cost);
+    }
+    ++penalty_checks;
+  }
+}
+
+// Brute force over all insertion orders (prefixes shared) with the branch-and-bound's path
+// search; at every prefix with a completion, the relaxation's bound LB(mu) must not exceed the
+// cheapest completion below it. The same prices without the subtracted sum (c(M) + sum of
+// penalized distances) are not a bound: counted, and required to fail somewhere.
+struct Brute_force {
+  SMT::Embedding_path_search search{SMT::Path_model::original_midpoints};
+  std::vector<SMT::Embedding_path_search> relax{1, SMT::Embedding_path_search(SMT::Path_model::original_midpoints)};
+  double best = std::numeric_limits<double>::infinity();
+  long checks = 0, violations = 0, unsubtracted_violations = 0, raised = 0, over_candidates = 0;
+
+  double run(const SMT::Layout_embedding& M) {
+    if(M.is_complete()) { best = std::min(best, M.cost()); return M.cost(); }
+    double sub = std::numeric_limits<double>::infinity();
+    for(int e = 0; e < M.number_of_layout_edges(); ++e) {
+      if(M.is_embedded(e)) continue;
+      const SMT::Traced_path p = search.find(M, e);
+      if(!p.found) continue;
+      SMT::Layout_embedding child = M;
+      child.insert_path(e, p.nodes);
+      sub = std::min(sub, run(child));
+    }
+    if(!std::isfinite(sub)) return sub;
+    // Polyak target: the cheapest completion itself (the strongest steps toward it).
+    const SL::Crossing_bound cb = SL::Crossing_relaxation(8).run(M, sub, relax);
+    ++checks;
+    if(cb.bound > sub * (1 + 1e-10)) ++violations;
+    if(cb.bound > cb.zero_price_bound * (1 + 1e-12)) ++raised;
+    if(cb.bound < cb.zero_price_bound * (1 - 1e-12)) ++over_candidates;  // the best is at least LB(0)
+    std::vector<double> mu(M.mesh().number_of_faces(), 0.0);
+    for(const auto& fp : cb.prices) mu[fp.first] = fp.second;
+    relax[0].set_face_penalties(&mu);
+    double unsubtracted = M.cost();
+    for(int e = 0; e < M.number_of_layout_edges(); ++e)
+      if(!M.is_embedded(e)) unsubtracted += relax[0].find(M, e).graph_cost;
+    relax[0].set_face_penalties(nullptr);
+    if(unsubtracted > sub * (1 + 1e-10)) ++unsubtracted_violations;
+    return sub;
+  }
+};
+
+SMT::Branch_and_bound_settings exact_settings(int iterations) {
+  SMT::Branch_and_bound_settings s;
+  s.relative_gap = 0;
+  s.complete_dead_ends = false;
+  s.time_limit = 30;
+  s.greedy_initialization = false;
+  s.crossing_lagrangian_iterations = iterations;
+  return s;
+}
+
+long relaxed_roots = 0, total_checks = 0, total_violations = 0, total_unsubtracted = 0, total_raised = 0, bnb_runs = 0;
+
+void check_instance(const SMT::Layout_embedding& M0, const std::string& label) {
+  auto table = std::make_shared<const SMT::Landmark_distances>(M0, std::vector<char>());
+  check_penalties(M0, table);
+  Brute_force bf;
+  bf.relax[0].set_landmark_distances(table);
+  bf.run(M0);
+  SMT_CHECK(std::isfinite(bf.best));
+  SMT_CHECK_EQ(bf.violations, 0L);
+  SMT_CHECK_EQ(bf.over_candidates, 0L);
+  total_checks += bf.checks;
+  total_violations += bf.violations;
+  total_unsubtracted += bf.unsubtracted_violations;
+  total_raised += bf.raised;
+  // The branch-and-bound with the relaxation at the root finds the brute-force optimum, with a
+  // root bound between the candidate bound and the optimum; off, the search is the old one.
+  const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, exact_settings(20));
+  const SMT::Branch_and_bound_result off = SMT::branch_and_bound_embedding(M0, exact_settings(0));
+  ++bnb_runs;
+  SMT_CHECK(r.found && r.proven);
+  SMT_CHECK_NEAR(r.cost, bf.best, 1e-9 * bf.best);
+  SMT_CHECK(r.lower_bound <= bf.best * (1 + 1e-12));
+  // The relaxation runs unless the root is closed at once (conflict-free candidates, 4.4.5).
+  if(r.crossing_searches > 0) {
+    ++relaxed_roots;
+    SMT_CHECK(r.root_crossing_bound >= r.root_candidate_bound * (1 - 1e-12));
+    SMT_CHECK(r.root_crossing_bound <= bf.best * (1 + 1e-12));
+  }
+  SMT_CHECK_EQ(off.crossing_searches, std::size_t(0));
+  SMT_CHECK_EQ(off.root_crossing_bound, 0.0);
+  SMT_CHECK_EQ(off.root_candidate_bound, r.root_candidate_bound);
+  std::cout << label << ": optimum " << bf.best << ", root candidate bound " << r.root_candidate_bound << ", relaxation "
+            << r.root_crossing_bound << "; " << bf.checks << " prefixes checked, " << bf.raised << " raised by the prices, "
+            << bf.unsubtracted_violations << " violated without the subtracted prices" << std::endl;
+}
+
+template <class Mesh>
+SL::Crossing_bound root_bound(const Mesh& target, const Surface_mesh& layout, const std::vector<std::size_t>& lm) {
+  SMT::Layout_embedding_options opt;
+  opt.check_orientation = false;
+  const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, layout, lm, opt);
+  std::vector<SMT::Embedding_path_search> s(1, SMT::Embedding_path_search(SMT::Path_model::original_midpoints));
+  return SL::Crossing_relaxation(40).run(M0, std::numeric_limits<double>::infinity(), s);
+}
+
+} // namespace
+
+int main() {
+  test_triangle_classification();
+  const std::string sphere = smt_test::cgal_mesh("sphere.off");
+  if(sphere.empty()) {
+    smt_test::skip("CGAL mesh sphere.off not found: relaxation tests need it");
+    return smt_test::summary();
+  }
+  const Soup ts = read_soup(sphere);
+  const Surface_mesh target = to_cgal_mesh<Surface_mesh>(ts);
+  SMT::Layout_embedding_options opt;
+  opt.check_orientation = false;  // random landmarks
+  const Surface_mesh tet = to_cgal_mesh<Surface_mesh>(read_soup(smt_test::test_data("layouts/tetrahedron.off")));
+  for(unsigned seed = 0; seed < 4; ++seed) {
+    const auto lm = smt_tool::random_landmarks(num_vertices(target), 4, 31u + 7u * seed);
+    check_instance(SMT::make_layout_embedding(target, tet, lm, opt), "tetrahedron seed " + std::to_string(seed));
+  }
+  SMT_CHECK(total_checks > 0);
+  SMT_CHECK_EQ(total_violations, 0L);
+  SMT_CHECK(total_raised > 0);       // the prices do raise the bound somewhere
+  SMT_CHECK(total_unsubtracted > 0); // and the check fails without the subtracted prices
+  SMT_CHECK(penalty_checks > 0);
+  SMT_CHECK(relaxed_roots > 0);
+  // Same bound on every mesh type (the relaxation runs on the package's own halfedge copy).
+  {
+    const Surface_mesh cube = to_cgal_mesh<Surface_mesh>(read_soup(smt_test::test_data("layouts/cube.off")));
+    const auto lm = smt_tool::random_landmarks(num_vertices(target), 8, 4242u);
+    const SL::Crossing_bound ref = root_bound(target, cube, lm);
+    Polyhedron poly = to_cgal_mesh<Polyhedron>(ts);
+    CGAL::set_halfedgeds_items_id(poly);
+    const SL::Crossing_bound p = root_bound(poly, cube, lm);
+    SMT_CHECK(ref.priced_faces > 0);  // the comparison covers positive prices
+    SMT_CHECK(p.bound == ref.bound && p.prices == ref.prices);
+#ifdef SMT_HAS_OPENMESH
+    const SL::Crossing_bound o = root_bound(smt_test::to_open_mesh(ts), cube, lm);
+    SMT_CHECK(o.bound == ref.bound && o.prices == ref.prices);
+#else
+    smt_test::skip("OpenMesh not available");
+#endif
+    std::cout << "cube root: candidate bound " << ref.zero_price_bound << ", relaxation " << ref.bound << " (" << ref.priced_faces
+              << " priced faces, " << ref.contacts.overused_faces << " faces shared by candidates)" << std::endl;
+  }
+  std::cout << total_checks << " prefix bounds checked, " << total_raised << " raised by the prices, " << total_unsubtracted
+            << " violated without the subtracted prices; " << penalty_checks << " penalty checks; " << bnb_runs << " bnb runs" << std::endl;
+  return smt_test::summary();
+}
