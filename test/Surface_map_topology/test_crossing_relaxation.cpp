@@ -9,6 +9,7 @@
 // brute-force minimum, and equal bounds on Surface_mesh, Polyhedron_3 and OpenMesh targets.
 #include "smt_meshes.h"  // mesh types: Surface_mesh, Polyhedron, Open_mesh
 #include "smt_soup.h"
+#include "smt_insertion_orders.h"
 #include "smt_random_landmarks.h"
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
@@ -119,20 +120,12 @@ struct Brute_force {
   SMT::Embedding_path_search search{SMT::Path_model::original_midpoints};
   std::vector<SMT::Embedding_path_search> relax{1, SMT::Embedding_path_search(SMT::Path_model::original_midpoints)};
   double best = std::numeric_limits<double>::infinity();
-  long checks = 0, violations = 0, unsubtracted_violations = 0, raised = 0, over_candidates = 0;
+  long leaves = 0, checks = 0, violations = 0, unsubtracted_violations = 0, raised = 0, over_candidates = 0;
 
-  double run(const SMT::Layout_embedding& M) {
-    if(M.is_complete()) { best = std::min(best, M.cost()); return M.cost(); }
-    double sub = std::numeric_limits<double>::infinity();
-    for(int e = 0; e < M.number_of_layout_edges(); ++e) {
-      if(M.is_embedded(e)) continue;
-      const SMT::Traced_path p = search.find(M, e);
-      if(!p.found) continue;
-      SMT::Layout_embedding child = M;
-      child.insert_path(e, p.nodes);
-      sub = std::min(sub, run(child));
-    }
-    if(!std::isfinite(sub)) return sub;
+  void run(const SMT::Layout_embedding& M0) {
+    best = smt_test::cheapest_completion(M0, search, leaves, [&](const SMT::Layout_embedding& M, double sub) { check(M, sub); });
+  }
+  void check(const SMT::Layout_embedding& M, double sub) {
     // Polyak target: the cheapest completion itself (the strongest steps toward it).
     const SL::Crossing_bound cb = SL::Crossing_relaxation(8).run(M, sub, relax);
     ++checks;
@@ -147,7 +140,6 @@ struct Brute_force {
       if(!M.is_embedded(e)) unsubtracted += relax[0].find(M, e).graph_cost;
     relax[0].set_face_penalties(nullptr);
     if(unsubtracted > sub * (1 + 1e-10)) ++unsubtracted_violations;
-    return sub;
   }
 };
 

@@ -9,6 +9,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/IO/polygon_soup_io.h>
 
+#include "smt_insertion_orders.h"
 #include "smt_meshes.h" // mesh types: Surface_mesh, Polyhedron, Open_mesh
 #include "smt_soup.h"
 #include "smt_random_landmarks.h"
@@ -421,17 +422,7 @@ void test_validator_on_disks() {
 // ------------------------------------------------------------------------------------------
 // Brute force over all insertion orders (sound path model) against bnb with gap 0.
 double brute_force(const SMT::Layout_embedding& M, SMT::Embedding_path_search& search, long& leaves) {
-  if(M.is_complete()) { ++leaves; return M.cost(); }
-  double best = std::numeric_limits<double>::infinity();
-  for(int e = 0; e < M.number_of_layout_edges(); ++e) {
-    if(M.is_embedded(e)) continue;
-    const SMT::Traced_path p = search.find(M, e);
-    if(!p.found) continue;
-    SMT::Layout_embedding child = M;
-    child.insert_path(e, p.nodes);
-    best = std::min(best, brute_force(child, search, leaves));
-  }
-  return best;
+  return smt_test::cheapest_completion(M, search, leaves, [](const SMT::Layout_embedding&, double) {});
 }
 
 void test_bnb_brute_force() {
