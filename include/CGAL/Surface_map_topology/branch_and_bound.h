@@ -1025,7 +1025,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         const Candidate_contacts& c = cb.contacts;
         log << "[bnb] root candidates meet in " << c.overused_faces << " faces: " << c.crossing_segment_pairs << " crossing segment pairs, "
             << c.shared_midpoint_pairs << " sharing a midpoint, " << c.disjoint_face_pairs << " disjoint in one face; " << c.shared_vertex_pairs
-            << " path pairs share a vertex" << std::endl
+            << " path pairs share a vertex; " << c.ordering_pairs << " pairs leave a landmark out of the layout's order" << std::endl
             << "[bnb] face-capacity relaxation: bound " << std::setprecision(8) << cb.bound << " (zero prices " << cb.zero_price_bound << ") after "
             << cb.evaluations << " evaluations, " << cb.priced_faces << " priced faces" << std::defaultfloat << std::endl;
       }

@@ -80,6 +80,9 @@ struct Candidate_contacts {
   std::size_t disjoint_face_pairs = 0;     ///< segments of two paths in one face, not touching
   std::size_t shared_vertex_pairs = 0;     ///< two paths through one non-landmark vertex (per vertex)
   std::size_t overused_faces = 0;          ///< faces holding segments of two or more paths
+  /// Distinct pairs of paths in an ordering conflict at a landmark (they leave it in an order
+  /// other than the layout's rotation, thesis 4.4.5, Fig. 4.10b-c; every pair of a misordered triple).
+  std::size_t ordering_pairs = 0;
 };
 
 /// Classifies every pair of segments of different paths in one face, and counts vertex sharing.
@@ -199,6 +202,14 @@ public:
         std::vector<std::vector<int>> nodes;
         for(const Traced_path& p : paths) nodes.push_back(p.nodes);
         out.contacts = candidate_contacts(M, nodes);
+        std::vector<Traced_path> by_edge(ne);
+        for(std::size_t i = 0; i < edges.size(); ++i) by_edge[edges[i]] = paths[i];
+        std::vector<std::pair<int, int>> order;
+        ordering_conflicts(M, by_edge, order);
+        for(auto& pr : order)
+          if(pr.first > pr.second) std::swap(pr.first, pr.second);
+        std::sort(order.begin(), order.end());
+        out.contacts.ordering_pairs = static_cast<std::size_t>(std::unique(order.begin(), order.end()) - order.begin());
         if(!std::isfinite(target)) target = 1.1 * lb;
       }
       if(lb > out.bound) {
