@@ -19,7 +19,8 @@
 // searches not capped at the pruning threshold), bnb_nocachecap / bnb_cachecap0 (candidate path
 // cache without cap / with cap 0), bnb_bbN (every N-th pop by smallest bound, N = 0: never),
 // bnb_improve (`improve_incumbents`), bnb_crossN (N evaluations of the face-capacity Lagrangian
-// relaxation at the root, `crossing_lagrangian_iterations`), and the ablation configurations of Fig. 4.13,
+// relaxation at the root, `crossing_lagrangian_iterations`), bnb_rot (rotation bound at the root,
+// `use_rotation_bound`), and the ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
 // abl_nomixed, abl_nobounds, abl_nocache. A suffix ":original" or ":refined" selects the path
 // model (SMT::Path_model) of any method; without it each method uses its library default.
@@ -64,7 +65,8 @@ const char* usage =
     "  --methods LIST    comma-separated (default bnb,greedy,praun,kraevoy,schreiner);\n"
     "                    also bnb_t1, bnb_t2, bnb_euclid, bnb_nocomplete, bnb_nocap, bnb_nocachecap, bnb_cachecap0, bnb_bbN\n"
     "                    (N: best_bound_interval), bnb_improve (reordered replays of incumbents),\n"
-    "                    bnb_crossN (N evaluations of the face-capacity relaxation at the root)\n"
+    "                    bnb_crossN (N evaluations of the face-capacity relaxation at the root),\n"
+    "                    bnb_rot (rotation bound at the root)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
     "                    METHOD:original or METHOD:refined selects the path model\n"
     "  --shard K/N       run the instances with index i % N == K (0-based)\n"
@@ -248,6 +250,7 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     else if(method.rfind("bnb_bb", 0) == 0 && method.size() > 6 && method.find_first_not_of("0123456789", 6) == std::string::npos)
       s.best_bound_interval = static_cast<std::size_t>(std::stoul(method.substr(6)));
     else if(method == "bnb_improve") s.improve_incumbents = true;
+    else if(method == "bnb_rot") s.use_rotation_bound = true;
     else if(method.rfind("bnb_cross", 0) == 0 && method.size() > 9 && method.find_first_not_of("0123456789", 9) == std::string::npos)
       s.crossing_lagrangian_iterations = std::stoi(method.substr(9));
     else if(method.rfind("abl_", 0) == 0) {
@@ -277,7 +280,7 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
          << " conf " << r.time_conflicts_s << " close " << r.time_closure_s << " greedy " << r.greedy_time_s << " searches " << r.path_searches << " settled " << r.settled_nodes
          << " reused " << r.reused_candidates << " capped " << r.capped_searches << " completions " << r.dead_end_completions << " improvements " << r.improvements << " unrealizable " << r.unrealizable << " late_greedy " << r.late_greedy
          << " dropped_caches " << r.dropped_caches << " recomputed " << r.recomputed_candidates << " peak_queue " << r.peak_queue
-         << std::setprecision(8) << " root_bound " << r.root_candidate_bound << " root_crossing_bound " << r.root_crossing_bound
+         << std::setprecision(8) << " root_bound " << r.root_candidate_bound << " root_crossing_bound " << r.root_crossing_bound << " root_rotation_bound " << r.root_rotation_bound
          << std::setprecision(3) << " crossing_searches " << r.crossing_searches << " crossing_time " << r.crossing_time_s;
     row.profile = prof.str();
     result = r.embedding;

@@ -15,6 +15,7 @@
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/branch_and_bound.h>
 #include <CGAL/Surface_map_topology/internal/layout/Crossing_relaxation.h>
+#include <CGAL/Surface_map_topology/internal/layout/Rotation_bound.h>
 #include <CGAL/Surface_map_topology/shortest_paths.h>
 
 #include <smt_test.h>
@@ -24,6 +25,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -78,6 +80,38 @@ void test_triangle_classification() {
   SMT_CHECK_EQ(shared, 9);
 }
 
+// The cyclic assignment of the rotation bound against enumeration of all slot choices
+// (distinct, cyclically increasing from the first item's slot) on random cost matrices.
+void test_cyclic_assignment() {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::mt19937 rng(7);
+  int compared = 0;
+  for(int trial = 0; trial < 300; ++trial) {
+    const int m = 1 + static_cast<int>(rng() % 4), S = 1 + static_cast<int>(rng() % 6);
+    std::vector<std::vector<double>> c(m, std::vector<double>(S));
+    for(auto& row : c)
+      for(double& x : row) x = rng() % 5 == 0 ? inf : static_cast<double>(rng() % 100);
+    double best = inf;
+    std::vector<int> slot(m, 0);
+    while(true) {
+      // Cyclically increasing: the offsets from the first slot strictly increase.
+      bool ok = true;
+      for(int i = 1; i < m && ok; ++i) ok = (slot[i] - slot[0] + S) % S > (slot[i - 1] - slot[0] + S) % S;
+      if(ok) {
+        double sum = 0;
+        for(int i = 0; i < m; ++i) sum += c[i][slot[i]];
+        best = std::min(best, sum);
+      }
+      int i = 0;
+      while(i < m && ++slot[i] == S) slot[i++] = 0;
+      if(i == m) break;
+    }
+    SMT_CHECK_EQ(SL::cheapest_cyclic_assignment(c), best);
+    compared += best < inf;
+  }
+  SMT_CHECK(compared > 50);
+}
+
 // Face penalties: none (null, or after a reset) gives bit-identical searches; zero prices give
 // the same paths; positive prices give graph costs at least the unpenalized ones, and each
 // returned path costs its length plus the prices of the faces it runs through.
@@ -121,6 +155,7 @@ struct Brute_force {
   std::vector<SMT::Embedding_path_search> relax{1, SMT::Embedding_path_search(SMT::Path_model::original_midpoints)};
   double best = std::numeric_limits<double>::infinity();
   long leaves = 0, checks = 0, violations = 0, unsubtracted_violations = 0, raised = 0, over_candidates = 0;
+  long rotation_violations = 0, rotation_raised = 0, mirrored_violations = 0;
 
   void run(const SMT::Layout_embedding& M0) {
     best = smt_test::cheapest_completion(M0, search, leaves, [&](const SMT::Layout_embedding& M, double sub) { check(M, sub); });
@@ -140,6 +175,22 @@ struct Brute_force {
       if(!M.is_embedded(e)) unsubtracted += relax[0].find(M, e).graph_cost;
     relax[0].set_face_penalties(nullptr);
     if(unsubtracted > sub * (1 + 1e-10)) ++unsubtracted_violations;
+    check_rotation(M, sub);
+  }
+  // The rotation bound never exceeds the cheapest completion; the same computation with each
+  // landmark's rotation reversed (a wrong order) does at some prefixes: the order matters.
+  void check_rotation(const SMT::Layout_embedding& M, double sub) {
+    const SL::Rotation_bound rb = SL::rotation_bound(M, relax);
+    if(rb.bound > sub * (1 + 1e-10)) ++rotation_violations;
+    if(rb.bound > rb.candidate_bound * (1 + 1e-12)) ++rotation_raised;
+    SL::Rotation_costs C = SL::rotation_costs(M, relax);
+    double half = 0;
+    for(std::size_t v = 0; v < C.cost.size(); ++v) {
+      std::reverse(C.cost[v].begin(), C.cost[v].end());
+      half += std::max(C.candidate_sum[v], SL::cheapest_cyclic_assignment(C.cost[v]));
+    }
+    for(double x : C.loops) half += 2 * x;
+    if(M.cost() + 0.5 * half > sub * (1 + 1e-10)) ++mirrored_violations;
   }
 };
 
@@ -153,6 +204,7 @@ SMT::Branch_and_bound_settings exact_settings(int iterations) {
   return s;
 }
 
+long total_rotation_raised = 0, total_mirrored = 0, rotation_roots = 0;
 long relaxed_roots = 0, total_checks = 0, total_violations = 0, total_unsubtracted = 0, total_raised = 0, bnb_runs = 0;
 
 void check_instance(const SMT::Layout_embedding& M0, const std::string& label) {
@@ -168,6 +220,9 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label) {
   total_violations += bf.violations;
   total_unsubtracted += bf.unsubtracted_violations;
   total_raised += bf.raised;
+  SMT_CHECK_EQ(bf.rotation_violations, 0L);
+  total_rotation_raised += bf.rotation_raised;
+  total_mirrored += bf.mirrored_violations;
   // The branch-and-bound with the relaxation at the root finds the brute-force optimum, with a
   // root bound between the candidate bound and the optimum; off, the search is the old one.
   const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, exact_settings(20));
@@ -185,9 +240,31 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label) {
   SMT_CHECK_EQ(off.crossing_searches, std::size_t(0));
   SMT_CHECK_EQ(off.root_crossing_bound, 0.0);
   SMT_CHECK_EQ(off.root_candidate_bound, r.root_candidate_bound);
+ // The same with the rotation bound at the root.
+  SMT::Branch_and_bound_settings rs = exact_settings(0);
+  rs.use_rotation_bound = true;
+  const SMT::Branch_and_bound_result rr = SMT::branch_and_bound_embedding(M0, rs);
+  SMT_CHECK(rr.found && rr.proven);
+  SMT_CHECK_NEAR(rr.cost, bf.best, 1e-9 * bf.best);
+  SMT_CHECK(rr.lower_bound <= bf.best * (1 + 1e-12));
+  if(rr.crossing_searches > 0) {
+    ++rotation_roots;
+    SMT_CHECK(rr.root_rotation_bound >= rr.root_candidate_bound * (1 - 1e-12));
+    SMT_CHECK(rr.root_rotation_bound <= bf.best * (1 + 1e-12));
+  }
   std::cout << label << ": optimum " << bf.best << ", root candidate bound " << r.root_candidate_bound << ", relaxation "
             << r.root_crossing_bound << "; " << bf.checks << " prefixes checked, " << bf.raised << " raised by the prices, "
-            << bf.unsubtracted_violations << " violated without the subtracted prices" << std::endl;
+            << bf.unsubtracted_violations << " violated without the subtracted prices; rotation bound at the root "
+            << rr.root_rotation_bound << ", " << bf.rotation_raised << " prefixes raised, " << bf.mirrored_violations
+            << " violated with reversed rotations" << std::endl;
+}
+
+template <class Mesh>
+SL::Rotation_bound root_rotation(const Mesh& target, const Surface_mesh& layout, const std::vector<std::size_t>& lm) {
+  SMT::Layout_embedding_options opt;
+  opt.check_orientation = false;
+  std::vector<SMT::Embedding_path_search> s(1, SMT::Embedding_path_search(SMT::Path_model::original_midpoints));
+  return SL::rotation_bound(SMT::make_layout_embedding(target, layout, lm, opt), s);
 }
 
 template <class Mesh>
@@ -203,6 +280,7 @@ SL::Crossing_bound root_bound(const Mesh& target, const Surface_mesh& layout, co
 
 int main() {
   test_triangle_classification();
+  test_cyclic_assignment();
   const std::string sphere = smt_test::cgal_mesh("sphere.off");
   if(sphere.empty()) {
     smt_test::skip("CGAL mesh sphere.off not found: relaxation tests need it");
@@ -223,6 +301,9 @@ int main() {
   SMT_CHECK(total_unsubtracted > 0); // and the check fails without the subtracted prices
   SMT_CHECK(penalty_checks > 0);
   SMT_CHECK(relaxed_roots > 0);
+  SMT_CHECK(rotation_roots > 0);
+  SMT_CHECK(total_rotation_raised > 0);  // the rotation bound is above the candidates somewhere
+  SMT_CHECK(total_mirrored > 0);         // and the prefix check fails for a wrong rotation
   // Same bound on every mesh type (the relaxation runs on the package's own halfedge copy).
   {
     const Surface_mesh cube = to_cgal_mesh<Surface_mesh>(read_soup(smt_test::test_data("layouts/cube.off")));
@@ -233,16 +314,21 @@ int main() {
     const SL::Crossing_bound p = root_bound(poly, cube, lm);
     SMT_CHECK(ref.priced_faces > 0);  // the comparison covers positive prices
     SMT_CHECK(p.bound == ref.bound && p.prices == ref.prices);
+    const SL::Rotation_bound rref = root_rotation(target, cube, lm);
+    SMT_CHECK(rref.bound > rref.candidate_bound);
+    SMT_CHECK_EQ(root_rotation(poly, cube, lm).bound, rref.bound);
 #ifdef SMT_HAS_OPENMESH
     const SL::Crossing_bound o = root_bound(smt_test::to_open_mesh(ts), cube, lm);
     SMT_CHECK(o.bound == ref.bound && o.prices == ref.prices);
+    SMT_CHECK_EQ(root_rotation(smt_test::to_open_mesh(ts), cube, lm).bound, rref.bound);
 #else
     smt_test::skip("OpenMesh not available");
 #endif
     std::cout << "cube root: candidate bound " << ref.zero_price_bound << ", relaxation " << ref.bound << " (" << ref.priced_faces
-              << " priced faces, " << ref.contacts.overused_faces << " faces shared by candidates)" << std::endl;
+              << " priced faces, " << ref.contacts.overused_faces << " faces shared by candidates), rotation bound " << rref.bound << std::endl;
   }
   std::cout << total_checks << " prefix bounds checked, " << total_raised << " raised by the prices, " << total_unsubtracted
-            << " violated without the subtracted prices; " << penalty_checks << " penalty checks; " << bnb_runs << " bnb runs" << std::endl;
+            << " violated without the subtracted prices; rotation bound: " << total_rotation_raised << " prefixes raised, "
+            << total_mirrored << " violated with reversed rotations; " << penalty_checks << " penalty checks; " << bnb_runs << " bnb runs" << std::endl;
   return smt_test::summary();
 }

@@ -13,6 +13,7 @@
 #include <CGAL/Surface_map_topology/shortest_paths.h>
 #include <CGAL/Surface_map_topology/internal/layout/Bnb_tree.h>
 #include <CGAL/Surface_map_topology/internal/layout/Crossing_relaxation.h>
+#include <CGAL/Surface_map_topology/internal/layout/Rotation_bound.h>
 
 #include <algorithm>
 #include <atomic>
@@ -177,6 +178,12 @@ struct Branch_and_bound_settings {
   /// ignore). The root's bound becomes max(candidate bound, best relaxation bound) and every
   /// state inherits it (bounds are monotone along branches). 0: off, the search is unchanged.
   int crossing_lagrangian_iterations = 0;
+  /// With `Path_model::original_midpoints` and candidate bounds: the rotation bound at the root
+  /// (issue 7): the paths of a completion leave each landmark through distinct first steps in
+  /// the layout's cyclic order, which the candidates ignore; per landmark the cheapest ordered
+  /// choice of first steps bounds half of its edges' costs. Taken into the root's bound like
+  /// the relaxation above. False: the search is unchanged.
+  bool use_rotation_bound = false;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -291,6 +298,8 @@ struct Branch_and_bound_result {
   double root_crossing_bound = 0;
   /// The root's candidate bound c(M) + sum of candidates, for comparison with `root_crossing_bound`.
   double root_candidate_bound = 0;
+  /// Root bound of `use_rotation_bound` (0 when off).
+  double root_rotation_bound = 0;
   /// Penalized path searches of the relaxation (not counted in `path_searches`).
   std::size_t crossing_searches = 0;
   /// Wall-clock seconds of the relaxation.
@@ -1009,8 +1018,21 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     const int id = tree.add_root(std::move(root.fresh));
     if(root.aborted) return finish("time_limit", "time limit reached while evaluating the root state");
     R.root_candidate_bound = root.raw_lb;
-    if(sound_model && settings.use_candidate_path_bounds && settings.crossing_lagrangian_iterations > 0 && !root.dead &&
-       !root.solution && !root.pruned_early) {
+    const bool root_open = sound_model && settings.use_candidate_path_bounds && !root.dead && !root.solution && !root.pruned_early;
+    if(root_open && settings.use_rotation_bound) {
+      // Rotation bound (manual, "Rotation bound"): a lower bound of every completion of the root.
+      Bnb_timer timer(R.crossing_time_s);
+      std::vector<Embedding_path_search> rs(T, Embedding_path_search(Path_model::original_midpoints));
+      for(auto& s : rs) s.set_landmark_distances(heuristic_table);
+      const Rotation_bound rb = rotation_bound(start, rs, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); });
+      R.crossing_searches += rb.searches;
+      R.root_rotation_bound = rb.bound;
+      if(!rb.blocked) root.raw_lb = std::max(root.raw_lb, rb.bound);
+      if(settings.progress)
+        log << "[bnb] rotation bound " << std::setprecision(8) << rb.bound << " (candidates " << rb.candidate_bound << "), raised at "
+            << rb.raised_landmarks << " landmarks, " << rb.searches << " searches" << std::defaultfloat << std::endl;
+    }
+    if(root_open && settings.crossing_lagrangian_iterations > 0) {
       // Face-capacity relaxation (manual, "Crossing relaxation"): a lower bound of every
       // completion of the root, so of every state; inherited through the monotone bounds.
       Bnb_timer timer(R.crossing_time_s);
@@ -1018,7 +1040,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       for(auto& s : cs) s.set_landmark_distances(heuristic_table);
       const Crossing_bound cb = Crossing_relaxation(settings.crossing_lagrangian_iterations)
                                     .run(start, UB, cs, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up);
-      R.crossing_searches = cb.searches;
+      R.crossing_searches += cb.searches;
       R.root_crossing_bound = cb.bound;
       if(!cb.blocked) root.raw_lb = std::max(root.raw_lb, cb.bound);
       if(settings.progress) {

@@ -440,6 +440,21 @@ public:
   /// penalties (`length` does not). Null (default): no penalties, the searches are unchanged.
   /// \param mu per face index, a non-negative price, or null; not owned, must outlive the searches
   void set_face_penalties(const std::vector<double>* mu) { face_penalties_ = mu; }
+  /// Restricts later searches to paths whose step at one end landmark is a given one (the
+  /// rotation bound of issue 7, see `internal::layout::rotation_bound`): `end` 0 is the source
+  /// of the traced edge, 1 its target; the step is the one of outgoing target halfedge `h` of
+  /// that landmark, along `h` to its end or, with `across_face`, across `face[h]` to the
+  /// midpoint of `next[h]` (the directions of `Layout_embedding::sector()`), and is allowed only
+  /// if the sector allows it. `end` -1 (default) lifts the restriction. Ignored for an edge whose
+  /// two ends are one landmark.
+  /// \param end 0 (source), 1 (target) or -1 (no restriction)
+  /// \param h an outgoing halfedge of that end's landmark in the current mesh
+  /// \param across_face whether the step crosses `face[h]` (else it runs along `h`)
+  void restrict_end_step(int end, int h = -1, bool across_face = false) {
+    end_ = end;
+    end_h_ = h;
+    end_face_ = across_face;
+  }
 
   /// p(M, e) of thesis 4.3.2: the shortest valid extension of `M` by layout edge `e` under
   /// `metric`, by A* over the search graph described above, repeated (at most 8 times) with the
@@ -579,6 +594,17 @@ private:
     const int t = M.landmark(M.layout().edge_target(e));
     mark_sector(M, 2 * e, s);
     mark_sector(M, 2 * e + 1, t);
+    if(end_ >= 0 && s != t) {
+      // `restrict_end_step`: of that landmark's sector, only the given direction stays.
+      const int v = end_ == 0 ? s : t;
+      const int h0 = mesh.vertex_out[v];
+      int h = h0;
+      do {
+        if(h != end_h_ || end_face_) edge_dir_[h] = 0;
+        if(h != end_h_ || !end_face_) face_dir_[h] = 0;
+        h = mesh.ccw(h);
+      } while(h != h0);
+    }
     const bool weighted = !metric.is_geodesic();
     if(weighted) metric.weights(M, e, weight_);
     const auto& P = mesh.point;
@@ -752,6 +778,8 @@ private:
   internal::layout::Search_heap heap_;
   bool goal_check_ = true;
   const std::vector<double>* face_penalties_ = nullptr;
+  int end_ = -1, end_h_ = -1;
+  bool end_face_ = false;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
