@@ -207,6 +207,24 @@ SMT::Branch_and_bound_settings exact_settings(int iterations) {
 long total_rotation_raised = 0, total_mirrored = 0, rotation_roots = 0;
 long relaxed_roots = 0, total_checks = 0, total_violations = 0, total_unsubtracted = 0, total_raised = 0, bnb_runs = 0;
 
+// One branch-and-bound run with a root bound (`root`: its result field): the brute-force
+// optimum, proven; the root bound, when computed (not when the root is closed at once by 4.4.5),
+// between the candidate bound and the optimum.
+SMT::Branch_and_bound_result check_bnb(const SMT::Layout_embedding& M0, const SMT::Branch_and_bound_settings& s, double best,
+                                       long& computed, double SMT::Branch_and_bound_result::*root) {
+  const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+  ++bnb_runs;
+  SMT_CHECK(r.found && r.proven);
+  SMT_CHECK_NEAR(r.cost, best, 1e-9 * best);
+  SMT_CHECK(r.lower_bound <= best * (1 + 1e-12));
+  if(r.crossing_searches > 0) {
+    ++computed;
+    SMT_CHECK(r.*root >= r.root_candidate_bound * (1 - 1e-12));
+    SMT_CHECK(r.*root <= best * (1 + 1e-12));
+  }
+  return r;
+}
+
 void check_instance(const SMT::Layout_embedding& M0, const std::string& label) {
   auto table = std::make_shared<const SMT::Landmark_distances>(M0, std::vector<char>());
   check_penalties(M0, table);
@@ -223,35 +241,17 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label) {
   SMT_CHECK_EQ(bf.rotation_violations, 0L);
   total_rotation_raised += bf.rotation_raised;
   total_mirrored += bf.mirrored_violations;
-  // The branch-and-bound with the relaxation at the root finds the brute-force optimum, with a
-  // root bound between the candidate bound and the optimum; off, the search is the old one.
-  const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, exact_settings(20));
-  const SMT::Branch_and_bound_result off = SMT::branch_and_bound_embedding(M0, exact_settings(0));
-  ++bnb_runs;
-  SMT_CHECK(r.found && r.proven);
-  SMT_CHECK_NEAR(r.cost, bf.best, 1e-9 * bf.best);
-  SMT_CHECK(r.lower_bound <= bf.best * (1 + 1e-12));
-  // The relaxation runs unless the root is closed at once (conflict-free candidates, 4.4.5).
-  if(r.crossing_searches > 0) {
-    ++relaxed_roots;
-    SMT_CHECK(r.root_crossing_bound >= r.root_candidate_bound * (1 - 1e-12));
-    SMT_CHECK(r.root_crossing_bound <= bf.best * (1 + 1e-12));
-  }
-  SMT_CHECK_EQ(off.crossing_searches, std::size_t(0));
-  SMT_CHECK_EQ(off.root_crossing_bound, 0.0);
-  SMT_CHECK_EQ(off.root_candidate_bound, r.root_candidate_bound);
- // The same with the rotation bound at the root.
+  // The branch-and-bound with each root bound finds the brute-force optimum, with a root bound
+  // between the candidate bound and the optimum; off, the search is the old one.
+  const SMT::Branch_and_bound_result r = check_bnb(M0, exact_settings(20), bf.best, relaxed_roots, &SMT::Branch_and_bound_result::root_crossing_bound);
   SMT::Branch_and_bound_settings rs = exact_settings(0);
   rs.use_rotation_bound = true;
-  const SMT::Branch_and_bound_result rr = SMT::branch_and_bound_embedding(M0, rs);
-  SMT_CHECK(rr.found && rr.proven);
-  SMT_CHECK_NEAR(rr.cost, bf.best, 1e-9 * bf.best);
-  SMT_CHECK(rr.lower_bound <= bf.best * (1 + 1e-12));
-  if(rr.crossing_searches > 0) {
-    ++rotation_roots;
-    SMT_CHECK(rr.root_rotation_bound >= rr.root_candidate_bound * (1 - 1e-12));
-    SMT_CHECK(rr.root_rotation_bound <= bf.best * (1 + 1e-12));
-  }
+  const SMT::Branch_and_bound_result rr = check_bnb(M0, rs, bf.best, rotation_roots, &SMT::Branch_and_bound_result::root_rotation_bound);
+  const SMT::Branch_and_bound_result off = SMT::branch_and_bound_embedding(M0, exact_settings(0));
+  SMT_CHECK_EQ(off.crossing_searches, std::size_t(0));
+  SMT_CHECK_EQ(off.root_crossing_bound, 0.0);
+  SMT_CHECK_EQ(off.root_rotation_bound, 0.0);
+  SMT_CHECK_EQ(off.root_candidate_bound, r.root_candidate_bound);
   std::cout << label << ": optimum " << bf.best << ", root candidate bound " << r.root_candidate_bound << ", relaxation "
             << r.root_crossing_bound << "; " << bf.checks << " prefixes checked, " << bf.raised << " raised by the prices, "
             << bf.unsubtracted_violations << " violated without the subtracted prices; rotation bound at the root "
