@@ -178,12 +178,14 @@ struct Branch_and_bound_settings {
   /// ignore). The root's bound becomes max(candidate bound, best relaxation bound) and every
   /// state inherits it (bounds are monotone along branches). 0: off, the search is unchanged.
   int crossing_lagrangian_iterations = 0;
-  /// With `Path_model::original_midpoints` and candidate bounds: the rotation bound at the root
+  /// With `Path_model::original_midpoints` and candidate bounds, 1 or more: the rotation bound at the root
   /// (issue 7): the paths of a completion leave each landmark through distinct first steps in
   /// the layout's cyclic order, which the candidates ignore; per landmark the cheapest ordered
   /// choice of first steps bounds half of its edges' costs. Taken into the root's bound like
-  /// the relaxation above. False: the search is unchanged.
-  bool use_rotation_bound = false;
+  /// the relaxation above. With r >= 2, also the first exits from disks of up to r rings of
+  /// target vertices around each landmark (stronger on fine meshes). 0: off, the search is
+  /// unchanged.
+  int rotation_bound_rings = 0;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -298,7 +300,7 @@ struct Branch_and_bound_result {
   double root_crossing_bound = 0;
   /// The root's candidate bound c(M) + sum of candidates, for comparison with `root_crossing_bound`.
   double root_candidate_bound = 0;
-  /// Root bound of `use_rotation_bound` (0 when off).
+  /// Root bound of `rotation_bound_rings` (0 when off).
   double root_rotation_bound = 0;
   /// Penalized path searches of the relaxation (not counted in `path_searches`).
   std::size_t crossing_searches = 0;
@@ -1019,12 +1021,13 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     if(root.aborted) return finish("time_limit", "time limit reached while evaluating the root state");
     R.root_candidate_bound = root.raw_lb;
     const bool root_open = sound_model && settings.use_candidate_path_bounds && !root.dead && !root.solution && !root.pruned_early;
-    if(root_open && settings.use_rotation_bound) {
+    if(root_open && settings.rotation_bound_rings > 0) {
       // Rotation bound (manual, "Rotation bound"): a lower bound of every completion of the root.
       Bnb_timer timer(R.crossing_time_s);
       std::vector<Embedding_path_search> rs(T, Embedding_path_search(Path_model::original_midpoints));
       for(auto& s : rs) s.set_landmark_distances(heuristic_table);
-      const Rotation_bound rb = rotation_bound(start, rs, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); });
+      const Rotation_bound rb =
+          rotation_bound(start, rs, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, settings.rotation_bound_rings);
       R.crossing_searches += rb.searches;
       R.root_rotation_bound = rb.bound;
       if(!rb.blocked) root.raw_lb = std::max(root.raw_lb, rb.bound);

@@ -17,6 +17,8 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <queue>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -151,18 +153,160 @@ inline Rotation_costs rotation_costs(const Layout_embedding& M, std::vector<Embe
   return out;
 }
 
+/// The exit nodes of the disk of `rings` rings around target vertex `w` in the original target
+/// `T` (the faces incident to vertices at most `rings` - 1 edges from `w`), in counterclockwise
+/// order along its boundary (vertex, midpoint of the boundary edge after it, ...), and which
+/// faces are inside; false if that region is not a closed disk of interior faces whose closure
+/// holds no landmark but `w` (`landmark[x]` >= 0 for landmark vertices x).
+inline bool ring_disk(const Halfedge_mesh& T, int w, int rings, const std::vector<int>& landmark, std::vector<int>& exits,
+                      std::vector<char>& inside) {
+  const int n0 = T.number_of_vertices();
+  std::vector<int> hop(n0, -1), queue{w};
+  hop[w] = 0;
+  inside.assign(T.number_of_faces(), 0);
+  std::vector<int> faces;
+  for(std::size_t q = 0; q < queue.size(); ++q) {
+    const int u = queue[q];
+    for(int h = T.vertex_out[u], h0 = h;;) {
+      if(T.face[h] < 0) return false;  // touches the target's boundary
+      if(!inside[T.face[h]]) { inside[T.face[h]] = 1; faces.push_back(T.face[h]); }
+      const int x = T.to[h];
+      if(hop[x] < 0 && hop[u] + 1 < rings) { hop[x] = hop[u] + 1; queue.push_back(x); }
+      h = T.ccw(h);
+      if(h == h0) break;
+    }
+  }
+  // Boundary halfedges (inside face on their left), one outgoing per boundary vertex.
+  std::vector<int> out(n0, -1);
+  int nb = 0, start = -1;
+  std::vector<char> seen_vertex(n0, 0);
+  int nv = 0, ne2 = 0;
+  for(int f : faces) {
+    int h = T.face_he[f];
+    for(int k = 0; k < 3; ++k, h = T.next[h]) {
+      const int x = T.from(h);
+      if(x != w && landmark[x] >= 0) return false;
+      if(!seen_vertex[x]) { seen_vertex[x] = 1; ++nv; }
+      if(inside[T.face[h ^ 1]]) { ++ne2; continue; }  // interior edge, seen from both sides
+      if(out[x] >= 0) return false;  // the boundary touches itself
+      out[x] = h;
+      ++nb;
+      start = h;
+    }
+  }
+  const int edges = ne2 / 2 + nb;
+  if(nb == 0 || nv - edges + static_cast<int>(faces.size()) != 1) return false;  // not a disk
+  exits.clear();
+  int h = start, count = 0;
+  do {
+    exits.push_back(T.from(h));
+    exits.push_back(n0 + Halfedge_mesh::edge(h));
+    h = out[T.to[h]];
+    if(h < 0 || ++count > nb) return false;
+  } while(h != start);
+  return count == nb;
+}
+
+/// Distances in the empty embedding's graph (`Path_model::original_midpoints`) from `w` to the
+/// nodes of the disk `inside` (node index as in `Landmark_distances`), using only arcs in inside
+/// faces and along their edges.
+inline std::vector<double> disk_distances(const Halfedge_mesh& T, int w, const std::vector<char>& inside) {
+  const int n0 = T.number_of_vertices();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> d(static_cast<std::size_t>(n0 + T.number_of_edges()), inf);
+  auto pos = [&](int n) { return n < n0 ? T.point[n] : T.midpoint(n - n0); };
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+  d[w] = 0;
+  q.emplace(0.0, w);
+  auto relax = [&](double du, const Vec3& pu, int v) {
+    const double dv = du + vdist(pu, pos(v));
+    if(dv < d[v]) { d[v] = dv; q.emplace(dv, v); }
+  };
+  while(!q.empty()) {
+    const Item it = q.top();
+    q.pop();
+    const int u = it.second;
+    if(it.first > d[u]) continue;
+    const Vec3 pu = pos(u);
+    if(u < n0) {
+      for(int h = T.vertex_out[u], h0 = h;;) {
+        if(inside[T.face[h]] || inside[T.face[h ^ 1]]) relax(it.first, pu, T.to[h]);
+        if(inside[T.face[h]]) relax(it.first, pu, n0 + Halfedge_mesh::edge(T.next[h]));
+        h = T.ccw(h);
+        if(h == h0) break;
+      }
+    } else {
+      const int e = u - n0;
+      for(int side = 0; side < 2; ++side) {
+        const int k = 2 * e + side;
+        if(T.face[k] < 0 || !inside[T.face[k]]) continue;
+        const int kn = T.next[k], kp = T.next[kn];
+        relax(it.first, pu, T.to[kn]);
+        relax(it.first, pu, n0 + Halfedge_mesh::edge(kn));
+        relax(it.first, pu, n0 + Halfedge_mesh::edge(kp));
+      }
+    }
+  }
+  return d;
+}
+
+/// The disk part of the rotation bound at layout vertex `v`: for the largest number of rings
+/// r <= `rings` (r >= 2) whose disk around v's landmark is valid (`ring_disk`), the cheapest
+/// cyclically ordered choice of distinct exit nodes for v's unembedded non-loop halfedges, each
+/// costing the distance inside the disk to the exit plus the distance from the exit to the
+/// edge's other landmark (both in the empty embedding's graph, lower bounds in every state).
+/// 0 if no disk is valid. `table` holds a row for every layout vertex.
+inline double disk_rotation_value(const Layout_embedding& M, int v, int rings, const Landmark_distances& table) {
+  const Halfedge_mesh& T = M.original_target();
+  const Halfedge_mesh& L = M.layout().mesh;
+  std::vector<int> landmark(T.number_of_vertices(), -1);
+  for(int l = 0; l < M.number_of_layout_vertices(); ++l) landmark[M.landmark(l)] = l;
+  std::vector<int> exits;
+  std::vector<char> inside;
+  for(int r = rings; r >= 2; --r) {
+    if(!ring_disk(T, M.landmark(v), r, landmark, exits, inside)) continue;
+    const std::vector<double> din = disk_distances(T, M.landmark(v), inside);
+    std::vector<std::vector<double>> cost;
+    for(int lh = L.vertex_out[v], l0 = lh;;) {
+      const int e = lh >> 1;
+      const int other = (lh & 1) ? M.layout().edge_source(e) : M.layout().edge_target(e);
+      if(!M.is_embedded(e) && other != v) {
+        const std::vector<double>* row = table.row(other);
+        if(!row) return 0;
+        std::vector<double> c(exits.size());
+        for(std::size_t j = 0; j < exits.size(); ++j) c[j] = din[exits[j]] + (*row)[exits[j]];
+        cost.push_back(std::move(c));
+      }
+      lh = L.ccw(lh);
+      if(lh == l0) break;
+    }
+    const double a = cheapest_cyclic_assignment(cost);
+    return a < std::numeric_limits<double>::infinity() ? a : 0;
+  }
+  return 0;
+}
+
 /// The rotation bound of state `M` (sound path model): c(M) + (1/2) sum over landmarks v of
 /// max(A_v, C_v) (+ the loop edges' candidates), where C_v is the sum of the candidates of the
 /// unembedded layout halfedges at v and A_v the cheapest assignment of distinct first steps to
 /// them, cyclically ordered as in the layout's rotation (`cheapest_cyclic_assignment` of
-/// `rotation_costs`). Each non-loop edge has one halfedge at each of its two landmarks.
+/// `rotation_costs`), or, with `rings` >= 2, the larger `disk_rotation_value` (first exits from a
+/// disk of up to `rings` rings instead of first steps). Each non-loop edge has one halfedge at
+/// each of its two landmarks.
 /// \param M the state
 /// \param searches one searcher per worker of `runner` (sound model; restrictions are reset)
 /// \param runner parallel loop; null: sequential
+/// \param rings 1: first steps only; r >= 2: also disks of up to r rings
 /// \return the bound and statistics
 inline Rotation_bound rotation_bound(const Layout_embedding& M, std::vector<Embedding_path_search>& searches,
-                                     const Rotation_runner& runner = Rotation_runner()) {
+                                     const Rotation_runner& runner = Rotation_runner(), int rings = 1) {
   const Rotation_costs C = rotation_costs(M, searches, runner);
+  std::vector<double> disk(C.cost.size(), 0.0);
+  if(rings >= 2 && !C.blocked) {
+    const Landmark_distances table(M, std::vector<char>());
+    for(std::size_t v = 0; v < C.cost.size(); ++v) disk[v] = disk_rotation_value(M, static_cast<int>(v), rings, table);
+  }
   Rotation_bound out;
   out.candidate_bound = out.bound = C.candidate_bound;
   out.searches = C.searches;
@@ -170,9 +314,10 @@ inline Rotation_bound rotation_bound(const Layout_embedding& M, std::vector<Embe
   if(C.blocked) return out;
   double half_sum = 0;
   for(std::size_t v = 0; v < C.cost.size(); ++v) {
-    const double a = cheapest_cyclic_assignment(C.cost[v]);
-    // An infeasible assignment would prove a dead end; the candidates are kept (weaker, safe).
-    if(a < std::numeric_limits<double>::infinity() && a > C.candidate_sum[v]) { half_sum += a; ++out.raised_landmarks; }
+    // An infeasible assignment would prove a dead end; it is ignored (weaker, safe).
+    const double step = cheapest_cyclic_assignment(C.cost[v]);
+    const double a = std::max(step < std::numeric_limits<double>::infinity() ? step : 0.0, disk[v]);
+    if(a > C.candidate_sum[v]) { half_sum += a; ++out.raised_landmarks; }
     else half_sum += C.candidate_sum[v];
   }
   for(double x : C.loops) half_sum += 2 * x;
