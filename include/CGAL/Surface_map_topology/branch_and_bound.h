@@ -1011,6 +1011,10 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   if(ne == 0) { offer(start, "bnb"); return finish("optimal", "the layout has no edges"); }
 
   // ---- root ---------------------------------------------------------------------------------
+  // Whether the root's bound was raised by a root-only bound (rotation, face relaxation): every
+  // state inherits it for pruning and the global bound, but priorities (4.4.6) keep the states'
+  // own candidate bounds (monotone in the sound model), so the order of the search is unchanged.
+  bool root_lifted = false;
   {
     Eval root;
     root.M = start;
@@ -1030,7 +1034,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
           rotation_bound(start, rs, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, settings.rotation_bound_rings);
       R.crossing_searches += rb.searches;
       R.root_rotation_bound = rb.bound;
-      if(!rb.blocked) root.raw_lb = std::max(root.raw_lb, rb.bound);
+      if(!rb.blocked && rb.bound > root.raw_lb) { root.raw_lb = rb.bound; root_lifted = true; }
       if(settings.progress)
         log << "[bnb] rotation bound " << std::setprecision(8) << rb.bound << " (candidates " << rb.candidate_bound << "), raised at "
             << rb.raised_landmarks << " landmarks, " << rb.searches << " searches" << std::defaultfloat << std::endl;
@@ -1045,7 +1049,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
                                     .run(start, UB, cs, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up);
       R.crossing_searches += cb.searches;
       R.root_crossing_bound = cb.bound;
-      if(!cb.blocked) root.raw_lb = std::max(root.raw_lb, cb.bound);
+      if(!cb.blocked && cb.bound > root.raw_lb) { root.raw_lb = cb.bound; root_lifted = true; }
       if(settings.progress) {
         const Candidate_contacts& c = cb.contacts;
         log << "[bnb] root candidates meet in " << c.overused_faces << " faces: " << c.crossing_segment_pairs << " crossing segment pairs, "
@@ -1265,7 +1269,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       if(prunable(lb)) { note_pruned(lb); tree.release(cid); continue; }
       tree.set_candidates(cid, std::move(ev.fresh));
       tree.node(cid).lb = lb;
-      enqueue({priority_of(lb, ev.nconf, ne - ev.embedded), lb, cid});
+      enqueue({priority_of(root_lifted ? ev.raw_lb : lb, ev.nconf, ne - ev.embedded), lb, cid});
     }
     tree.expanded(sid);
     trim_caches();

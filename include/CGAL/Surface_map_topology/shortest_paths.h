@@ -168,6 +168,67 @@ private:
   std::shared_ptr<const std::vector<std::vector<double>>> fields_;
 };
 
+namespace internal {
+namespace layout {
+
+/// Dijkstra distances from target vertex `source` in the search graph of the empty embedding
+/// under `Path_model::original_midpoints` (index v < V: vertex, V + e: midpoint of edge e),
+/// restricted to the arcs inside faces f with `face_ok(f)` and along edges with such a face
+/// (`face_ok` is also asked for -1, the outside of a boundary edge).
+/// \tparam Face_ok a predicate on face indices
+/// \param T the original target
+/// \param source a vertex of `T`
+/// \param face_ok which faces the arcs may use
+/// \return the distances (infinite where unreachable)
+template <class Face_ok>
+std::vector<double> original_graph_distances(const Halfedge_mesh& T, int source, const Face_ok& face_ok) {
+  using Mesh = Halfedge_mesh;
+  const int n0 = T.number_of_vertices(), e0 = T.number_of_edges();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> d(static_cast<std::size_t>(n0 + e0), inf);
+  auto pos = [&](int n) { return n < n0 ? T.point[n] : T.midpoint(n - n0); };
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+  d[source] = 0;
+  q.emplace(0.0, source);
+  auto relax = [&](int u, double du, const internal::layout::Vec3& pu, int v) {
+    const double dv = du + internal::layout::vdist(pu, pos(v));
+    if(dv < d[v]) { d[v] = dv; q.emplace(dv, v); }
+  };
+  while(!q.empty()) {
+    const Item it = q.top();
+    q.pop();
+    const int u = it.second;
+    if(it.first > d[u]) continue;
+    const internal::layout::Vec3 pu = pos(u);
+    if(u < n0) {
+      // Along edges, and across each incident face to the opposite midpoint.
+      const int h0 = T.vertex_out[u];
+      int h = h0;
+      do {
+        if(face_ok(T.face[h]) || face_ok(T.face[h ^ 1])) relax(u, it.first, pu, T.to[h]);
+        if(T.face[h] >= 0 && face_ok(T.face[h]) && !T.is_boundary_edge(Mesh::edge(T.next[h]))) relax(u, it.first, pu, n0 + Mesh::edge(T.next[h]));
+        h = T.ccw(h);
+      } while(h != h0);
+    } else {
+      // Into both faces of the edge: the apex and the two other midpoints.
+      const int e = u - n0;
+      for(int side = 0; side < 2; ++side) {
+        const int k = 2 * e + side;
+        if(T.face[k] < 0 || !face_ok(T.face[k])) continue;
+        const int kn = T.next[k], kp = T.next[kn];
+        relax(u, it.first, pu, T.to[kn]);
+        if(!T.is_boundary_edge(Mesh::edge(kn))) relax(u, it.first, pu, n0 + Mesh::edge(kn));
+        if(!T.is_boundary_edge(Mesh::edge(kp))) relax(u, it.first, pu, n0 + Mesh::edge(kp));
+      }
+    }
+  }
+  return d;
+}
+
+} // namespace layout
+} // namespace internal
+
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Distances to the landmarks in the search graph of the empty embedding under
 /// `Path_model::original_midpoints` (all original vertices and edge midpoints, no blocking), an
@@ -187,10 +248,9 @@ public:
   /// \param which per layout vertex, whether to compute its row (empty: all)
   Landmark_distances(const Layout_embedding& M, const std::vector<char>& which) : target_(M.original_target_ptr()) {
     const auto& T = *target_;
-    const int n0 = T.number_of_vertices(), e0 = T.number_of_edges();
     rows_.resize(M.number_of_layout_vertices());
     for(int l = 0; l < M.number_of_layout_vertices(); ++l)
-      if(which.empty() || which[l]) rows_[l] = dijkstra(T, M.landmark(l), n0, e0);
+      if(which.empty() || which[l]) rows_[l] = dijkstra(T, M.landmark(l));
     arc_lengths(T);
   }
 
@@ -243,46 +303,8 @@ private:
     }
   }
 
-  static std::vector<double> dijkstra(const Mesh& T, int source, int n0, int e0) {
-    const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> d(static_cast<std::size_t>(n0 + e0), inf);
-    auto pos = [&](int n) { return n < n0 ? T.point[n] : T.midpoint(n - n0); };
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
-    d[source] = 0;
-    q.emplace(0.0, source);
-    auto relax = [&](int u, double du, const internal::layout::Vec3& pu, int v) {
-      const double dv = du + internal::layout::vdist(pu, pos(v));
-      if(dv < d[v]) { d[v] = dv; q.emplace(dv, v); }
-    };
-    while(!q.empty()) {
-      const Item it = q.top();
-      q.pop();
-      const int u = it.second;
-      if(it.first > d[u]) continue;
-      const internal::layout::Vec3 pu = pos(u);
-      if(u < n0) {
-        // Along edges, and across each incident face to the opposite midpoint.
-        const int h0 = T.vertex_out[u];
-        int h = h0;
-        do {
-          relax(u, it.first, pu, T.to[h]);
-          if(T.face[h] >= 0 && !T.is_boundary_edge(Mesh::edge(T.next[h]))) relax(u, it.first, pu, n0 + Mesh::edge(T.next[h]));
-          h = T.ccw(h);
-        } while(h != h0);
-      } else {
-        // Into both faces of the edge: the apex and the two other midpoints.
-        const int e = u - n0;
-        for(int side = 0; side < 2; ++side) {
-          const int k = 2 * e + side;
-          if(T.face[k] < 0) continue;
-          const int kn = T.next[k], kp = T.next[kn];
-          relax(u, it.first, pu, T.to[kn]);
-          if(!T.is_boundary_edge(Mesh::edge(kn))) relax(u, it.first, pu, n0 + Mesh::edge(kn));
-          if(!T.is_boundary_edge(Mesh::edge(kp))) relax(u, it.first, pu, n0 + Mesh::edge(kp));
-        }
-      }
-    }
+  static std::vector<double> dijkstra(const Mesh& T, int source) {
+    std::vector<double> d = internal::layout::original_graph_distances(T, source, [](int) { return true; });
     // A margin far above the rounding of these sums keeps the heuristic strictly consistent.
     for(double& x : d) x *= 1.0 - 1e-9;
     return d;

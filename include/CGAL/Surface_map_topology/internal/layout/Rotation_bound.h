@@ -211,44 +211,7 @@ inline bool ring_disk(const Halfedge_mesh& T, int w, int rings, const std::vecto
 /// nodes of the disk `inside` (node index as in `Landmark_distances`), using only arcs in inside
 /// faces and along their edges.
 inline std::vector<double> disk_distances(const Halfedge_mesh& T, int w, const std::vector<char>& inside) {
-  const int n0 = T.number_of_vertices();
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> d(static_cast<std::size_t>(n0 + T.number_of_edges()), inf);
-  auto pos = [&](int n) { return n < n0 ? T.point[n] : T.midpoint(n - n0); };
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
-  d[w] = 0;
-  q.emplace(0.0, w);
-  auto relax = [&](double du, const Vec3& pu, int v) {
-    const double dv = du + vdist(pu, pos(v));
-    if(dv < d[v]) { d[v] = dv; q.emplace(dv, v); }
-  };
-  while(!q.empty()) {
-    const Item it = q.top();
-    q.pop();
-    const int u = it.second;
-    if(it.first > d[u]) continue;
-    const Vec3 pu = pos(u);
-    if(u < n0) {
-      for(int h = T.vertex_out[u], h0 = h;;) {
-        if(inside[T.face[h]] || inside[T.face[h ^ 1]]) relax(it.first, pu, T.to[h]);
-        if(inside[T.face[h]]) relax(it.first, pu, n0 + Halfedge_mesh::edge(T.next[h]));
-        h = T.ccw(h);
-        if(h == h0) break;
-      }
-    } else {
-      const int e = u - n0;
-      for(int side = 0; side < 2; ++side) {
-        const int k = 2 * e + side;
-        if(T.face[k] < 0 || !inside[T.face[k]]) continue;
-        const int kn = T.next[k], kp = T.next[kn];
-        relax(it.first, pu, T.to[kn]);
-        relax(it.first, pu, n0 + Halfedge_mesh::edge(kn));
-        relax(it.first, pu, n0 + Halfedge_mesh::edge(kp));
-      }
-    }
-  }
-  return d;
+  return original_graph_distances(T, w, [&](int f) { return f >= 0 && inside[f]; });
 }
 
 /// The disk part of the rotation bound at layout vertex `v`: for the largest number of rings
