@@ -302,9 +302,10 @@ struct Branch_and_bound_result {
   double root_candidate_bound = 0;
   /// Root bound of `rotation_bound_rings` (0 when off).
   double root_rotation_bound = 0;
-  /// Penalized path searches of the relaxation (not counted in `path_searches`).
+  /// Path searches of the root-only bounds (face relaxation and rotation bound; not counted in
+  /// `path_searches`).
   std::size_t crossing_searches = 0;
-  /// Wall-clock seconds of the relaxation.
+  /// Wall-clock seconds of the root-only bounds.
   double crossing_time_s = 0;
 };
 

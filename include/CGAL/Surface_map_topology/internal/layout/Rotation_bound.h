@@ -126,7 +126,7 @@ inline Rotation_costs rotation_costs(const Layout_embedding& M, std::vector<Embe
       h = mesh.ccw(h);
       if(h == h0) break;
     }
-    for(int lh = L.vertex_out[v], l0 = lh;;) {
+    for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
       const int e = lh >> 1;
       if(!M.is_embedded(e) && !is_loop(e)) {
         const int row = static_cast<int>(out.cost[v].size());
@@ -231,7 +231,7 @@ inline double disk_rotation_value(const Layout_embedding& M, int v, int rings, c
     if(!ring_disk(T, M.landmark(v), r, landmark, exits, inside)) continue;
     const std::vector<double> din = disk_distances(T, M.landmark(v), inside);
     std::vector<std::vector<double>> cost;
-    for(int lh = L.vertex_out[v], l0 = lh;;) {
+    for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
       const int e = lh >> 1;
       const int other = (lh & 1) ? M.layout().edge_source(e) : M.layout().edge_target(e);
       if(!M.is_embedded(e) && other != v) {
