@@ -20,7 +20,8 @@
 // cache without cap / with cap 0), bnb_bbN (every N-th pop by smallest bound, N = 0: never),
 // bnb_improve (`improve_incumbents`), bnb_crossN (N evaluations of the face-capacity Lagrangian
 // relaxation at the root, `crossing_lagrangian_iterations`), bnb_rot / bnb_rotN (rotation bound at the root with first steps /
-// with disks of up to N rings, `rotation_bound_rings`), and the ablation configurations of Fig. 4.13,
+// with disks of up to N rings, `rotation_bound_rings`), bnb_rotsN (the disk part in every state
+// too, `rotation_bound_every_state`), and the ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
 // abl_nomixed, abl_nobounds, abl_nocache. A suffix ":original" or ":refined" selects the path
 // model (SMT::Path_model) of any method; without it each method uses its library default.
@@ -66,7 +67,8 @@ const char* usage =
     "                    also bnb_t1, bnb_t2, bnb_euclid, bnb_nocomplete, bnb_nocap, bnb_nocachecap, bnb_cachecap0, bnb_bbN\n"
     "                    (N: best_bound_interval), bnb_improve (reordered replays of incumbents),\n"
     "                    bnb_crossN (N evaluations of the face-capacity relaxation at the root),\n"
-    "                    bnb_rot / bnb_rotN (rotation bound at the root, first steps / disks of N rings)\n"
+    "                    bnb_rot / bnb_rotN (rotation bound at the root, first steps / disks of N rings),\n"
+    "                    bnb_rotsN (as bnb_rotN, and the disk part in every state)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
     "                    METHOD:original or METHOD:refined selects the path model\n"
     "  --shard K/N       run the instances with index i % N == K (0-based)\n"
@@ -250,6 +252,10 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     else if(method.rfind("bnb_bb", 0) == 0 && method.size() > 6 && method.find_first_not_of("0123456789", 6) == std::string::npos)
       s.best_bound_interval = static_cast<std::size_t>(std::stoul(method.substr(6)));
     else if(method == "bnb_improve") s.improve_incumbents = true;
+    else if(method.rfind("bnb_rots", 0) == 0 && method.size() > 8 && method.find_first_not_of("0123456789", 8) == std::string::npos) {
+      s.rotation_bound_rings = std::stoi(method.substr(8));
+      s.rotation_bound_every_state = true;
+    }
     else if(method == "bnb_rot") s.rotation_bound_rings = 1;
     else if(method.rfind("bnb_rot", 0) == 0 && method.size() > 7 && method.find_first_not_of("0123456789", 7) == std::string::npos)
       s.rotation_bound_rings = std::stoi(method.substr(7));

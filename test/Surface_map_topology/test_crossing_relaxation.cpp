@@ -25,6 +25,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -155,7 +156,8 @@ struct Brute_force {
   std::vector<SMT::Embedding_path_search> relax{1, SMT::Embedding_path_search(SMT::Path_model::original_midpoints)};
   double best = std::numeric_limits<double>::infinity();
   long leaves = 0, checks = 0, violations = 0, unsubtracted_violations = 0, raised = 0, over_candidates = 0;
-  long rotation_violations = 0, rotation_raised = 0, mirrored_violations = 0, disk_raised = 0;
+  long rotation_violations = 0, rotation_raised = 0, mirrored_violations = 0, disk_raised = 0, state_raised = 0;
+  std::unique_ptr<SL::Disk_rotation_table> disk;
 
   void run(const SMT::Layout_embedding& M0) {
     best = smt_test::cheapest_completion(M0, search, leaves, [&](const SMT::Layout_embedding& M, double sub) { check(M, sub); });
@@ -188,6 +190,14 @@ struct Brute_force {
     if(rd.bound > sub * (1 + 1e-10)) ++rotation_violations;
     if(rd.bound < rb.bound) ++rotation_violations;
     if(rd.bound > rb.bound * (1 + 1e-12)) ++disk_raised;
+    // The per-state form (candidates and the state-independent disk table, 3 rings).
+    if(!disk) disk.reset(new SL::Disk_rotation_table(SL::disk_rotation_table(M, 3, SMT::Landmark_distances(M, std::vector<char>()))));
+    std::vector<double> b(M.number_of_layout_edges(), 0.0);
+    for(int e = 0; e < M.number_of_layout_edges(); ++e)
+      if(!M.is_embedded(e)) b[e] = relax[0].find(M, e).graph_cost;
+    const double state_bound = SL::disk_rotation_state_bound(*disk, M, b);
+    if(state_bound > sub * (1 + 1e-10)) ++rotation_violations;
+    if(state_bound > rb.candidate_bound * (1 + 1e-12)) ++state_raised;
     SL::Rotation_costs C = SL::rotation_costs(M, relax);
     double half = 0;
     for(std::size_t v = 0; v < C.cost.size(); ++v) {
@@ -209,7 +219,7 @@ SMT::Branch_and_bound_settings exact_settings(int iterations) {
   return s;
 }
 
-long total_disk_raised = 0, total_rotation_raised = 0, total_mirrored = 0, rotation_roots = 0;
+long total_state_raised = 0, total_disk_raised = 0, total_rotation_raised = 0, total_mirrored = 0, rotation_roots = 0;
 long relaxed_roots = 0, total_checks = 0, total_violations = 0, total_unsubtracted = 0, total_raised = 0, bnb_runs = 0;
 
 // One branch-and-bound run with a root bound (`root`: its result field): the brute-force
@@ -246,6 +256,7 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label) {
   SMT_CHECK_EQ(bf.rotation_violations, 0L);
   total_rotation_raised += bf.rotation_raised;
   total_disk_raised += bf.disk_raised;
+  total_state_raised += bf.state_raised;
   total_mirrored += bf.mirrored_violations;
   // The branch-and-bound with each root bound finds the brute-force optimum, with a root bound
   // between the candidate bound and the optimum; off, the search is the old one.
@@ -253,6 +264,8 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label) {
   SMT::Branch_and_bound_settings rs = exact_settings(0);
   rs.rotation_bound_rings = 4;
   const SMT::Branch_and_bound_result rr = check_bnb(M0, rs, bf.best, rotation_roots, &SMT::Branch_and_bound_result::root_rotation_bound);
+  rs.rotation_bound_every_state = true;
+  check_bnb(M0, rs, bf.best, rotation_roots, &SMT::Branch_and_bound_result::root_rotation_bound);
   const SMT::Branch_and_bound_result off = SMT::branch_and_bound_embedding(M0, exact_settings(0));
   SMT_CHECK_EQ(off.crossing_searches, std::size_t(0));
   SMT_CHECK_EQ(off.root_crossing_bound, 0.0);
@@ -311,6 +324,7 @@ int main() {
   SMT_CHECK(total_rotation_raised > 0);  // the rotation bound is above the candidates somewhere
   SMT_CHECK(total_mirrored > 0);         // and the prefix check fails for a wrong rotation
   SMT_CHECK(total_disk_raised > 0);      // the disks raise it further somewhere
+  SMT_CHECK(total_state_raised > 0);     // and so does the per-state form
   // Same bound on every mesh type (the relaxation runs on the package's own halfedge copy).
   {
     const Surface_mesh cube = to_cgal_mesh<Surface_mesh>(read_soup(smt_test::test_data("layouts/cube.off")));
@@ -336,6 +350,7 @@ int main() {
   }
   std::cout << total_checks << " prefix bounds checked, " << total_raised << " raised by the prices, " << total_unsubtracted
             << " violated without the subtracted prices; rotation bound: " << total_rotation_raised << " prefixes raised, "
-            << total_mirrored << " violated with reversed rotations, " << total_disk_raised << " raised by 3-ring disks; " << penalty_checks << " penalty checks; " << bnb_runs << " bnb runs" << std::endl;
+            << total_mirrored << " violated with reversed rotations, " << total_disk_raised << " raised by 3-ring disks, " << total_state_raised
+            << " by the per-state form; " << penalty_checks << " penalty checks; " << bnb_runs << " bnb runs" << std::endl;
   return smt_test::summary();
 }

@@ -186,6 +186,10 @@ struct Branch_and_bound_settings {
   /// target vertices around each landmark (stronger on fine meshes). 0: off, the search is
   /// unchanged.
   int rotation_bound_rings = 0;
+  /// With `rotation_bound_rings` >= 2: the disk part of the rotation bound in every state too,
+  /// from the state's candidates and distances computed once (no further searches). False: at
+  /// the root only.
+  bool rotation_bound_every_state = false;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -574,6 +578,11 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   // that steer the completions of dead ends, so the search does not depend on the cache cap).
   std::vector<Embedding_path_search> recompute_searches(T, Embedding_path_search(settings.path_model));
   for(auto& s : recompute_searches) s.set_landmark_distances(heuristic_table);
+  // Disk part of the rotation bound for every state (`rotation_bound_every_state`).
+  std::shared_ptr<const Disk_rotation_table> disk_table;
+  if(sound_model && settings.use_candidate_path_bounds && settings.rotation_bound_every_state && settings.rotation_bound_rings >= 2 && ne > 0)
+    disk_table = std::make_shared<const Disk_rotation_table>(
+        disk_rotation_table(start, settings.rotation_bound_rings, Landmark_distances(start, std::vector<char>())));
   std::atomic<bool> out_of_time{false};
   auto time_up = [&] {
     if(out_of_time.load(std::memory_order_relaxed)) return true;
@@ -860,6 +869,13 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       for(int f = 0; f < ne; ++f)
         if(ev.all[f]) cand_sum += ev.all[f]->bound;
       ev.raw_lb = settings.use_candidate_path_bounds ? M.cost() + (1.0 - settings.bound_slack) * cand_sum : M.cost();
+      if(disk_table) {
+        // The state's rotation bound from its candidates (manual, "Rotation bound").
+        std::vector<double> b(ne, 0.0);
+        for(int f = 0; f < ne; ++f)
+          if(ev.all[f]) b[f] = ev.all[f]->bound;
+        ev.raw_lb = std::max(ev.raw_lb, disk_rotation_state_bound(*disk_table, M, b));
+      }
     } else {
       ev.raw_lb = M.cost();
     }

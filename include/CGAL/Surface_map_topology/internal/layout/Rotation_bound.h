@@ -214,40 +214,95 @@ inline std::vector<double> disk_distances(const Halfedge_mesh& T, int w, const s
   return original_graph_distances(T, w, [&](int f) { return f >= 0 && inside[f]; });
 }
 
-/// The disk part of the rotation bound at layout vertex `v`: for the largest number of rings
-/// r <= `rings` (r >= 2) whose disk around v's landmark is valid (`ring_disk`), the cheapest
-/// cyclically ordered choice of distinct exit nodes for v's unembedded non-loop halfedges, each
-/// costing the distance inside the disk to the exit plus the distance from the exit to the
-/// edge's other landmark (both in the empty embedding's graph, lower bounds in every state).
-/// 0 if no disk is valid. `table` holds a row for every layout vertex.
-inline double disk_rotation_value(const Layout_embedding& M, int v, int rings, const Landmark_distances& table) {
+/// The disk costs of the rotation bound, independent of the state (empty embedding's graph):
+/// per layout vertex v, for the largest number of rings r <= `rings` (r >= 2) whose disk around
+/// v's landmark is valid (`ring_disk`), one row per non-loop layout halfedge at v (in the
+/// layout's counterclockwise rotation) over the disk's exits, each entry the distance inside the
+/// disk to the exit plus the distance from the exit to the edge's other landmark. No rows for a
+/// layout vertex without a valid disk.
+struct Disk_rotation_table {
+  std::vector<std::vector<int>> halfedges;             ///< per layout vertex, its rows' halfedges
+  std::vector<std::vector<std::vector<double>>> rows;  ///< per layout vertex, per row, per exit
+};
+
+/// Builds the `Disk_rotation_table` of the layout of `M` (its embedded paths are ignored).
+/// \param M an embedding (its target, layout and landmarks are used)
+/// \param rings the largest number of rings (>= 2)
+/// \param table distances from every layout vertex in the empty embedding's graph
+/// \return the table
+inline Disk_rotation_table disk_rotation_table(const Layout_embedding& M, int rings, const Landmark_distances& table) {
   const Halfedge_mesh& T = M.original_target();
   const Halfedge_mesh& L = M.layout().mesh;
+  const int nl = M.number_of_layout_vertices();
+  Disk_rotation_table D;
+  D.halfedges.resize(nl);
+  D.rows.resize(nl);
   std::vector<int> landmark(T.number_of_vertices(), -1);
-  for(int l = 0; l < M.number_of_layout_vertices(); ++l) landmark[M.landmark(l)] = l;
-  std::vector<int> exits;
-  std::vector<char> inside;
-  for(int r = rings; r >= 2; --r) {
-    if(!ring_disk(T, M.landmark(v), r, landmark, exits, inside)) continue;
+  for(int l = 0; l < nl; ++l) landmark[M.landmark(l)] = l;
+  for(int v = 0; v < nl; ++v) {
+    std::vector<int> exits;
+    std::vector<char> inside;
+    int r = rings;
+    while(r >= 2 && !ring_disk(T, M.landmark(v), r, landmark, exits, inside)) --r;
+    if(r < 2) continue;
     const std::vector<double> din = disk_distances(T, M.landmark(v), inside);
-    std::vector<std::vector<double>> cost;
     for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
       const int e = lh >> 1;
       const int other = (lh & 1) ? M.layout().edge_source(e) : M.layout().edge_target(e);
-      if(!M.is_embedded(e) && other != v) {
-        const std::vector<double>* row = table.row(other);
-        if(!row) return 0;
+      const std::vector<double>* row = table.row(other);
+      if(other != v && row) {
         std::vector<double> c(exits.size());
         for(std::size_t j = 0; j < exits.size(); ++j) c[j] = din[exits[j]] + (*row)[exits[j]];
-        cost.push_back(std::move(c));
+        D.halfedges[v].push_back(lh);
+        D.rows[v].push_back(std::move(c));
+      } else if(other != v) {
+        D.halfedges[v].clear();  // no distances to that landmark: no disk part at v
+        D.rows[v].clear();
+        break;
       }
       lh = L.ccw(lh);
       if(lh == l0) break;
     }
-    const double a = cheapest_cyclic_assignment(cost);
-    return a < std::numeric_limits<double>::infinity() ? a : 0;
   }
-  return 0;
+  return D;
+}
+
+/// The disk part A_v of the rotation bound at layout vertex `v` in state `M`: the cheapest
+/// cyclically ordered choice of distinct exits for v's unembedded halfedges (rows of `D`); 0 if
+/// v has no disk or no such choice exists.
+/// \param D the table
+/// \param M the state
+/// \param v a layout vertex
+/// \return A_v or 0
+inline double disk_rotation_value(const Disk_rotation_table& D, const Layout_embedding& M, int v) {
+  std::vector<std::vector<double>> cost;
+  for(std::size_t i = 0; i < D.halfedges[v].size(); ++i)
+    if(!M.is_embedded(D.halfedges[v][i] >> 1)) cost.push_back(D.rows[v][i]);
+  const double a = cheapest_cyclic_assignment(cost);
+  return a < std::numeric_limits<double>::infinity() ? a : 0;
+}
+
+/// The rotation bound of a state from its candidates and the disks only (no further searches):
+/// c(M) + (1/2) sum_v max(C_v, A_v) + the loops' candidates, `bound[e]` the candidate bound of
+/// each unembedded edge e. Cheap enough for every state of the branch-and-bound.
+/// \param D the table
+/// \param M the state
+/// \param bound per layout edge, its candidate's graph cost (read for unembedded edges)
+/// \return the bound
+inline double disk_rotation_state_bound(const Disk_rotation_table& D, const Layout_embedding& M, const std::vector<double>& bound) {
+  const Halfedge_mesh& L = M.layout().mesh;
+  double half = 0;
+  for(int v = 0; v < M.number_of_layout_vertices(); ++v) {
+    double c = 0, loops = 0;  // a loop has both of its halfedges at v: counted twice, as in C_v
+    for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
+      const int e = lh >> 1;
+      if(!M.is_embedded(e)) (M.layout().edge_source(e) == M.layout().edge_target(e) ? loops : c) += bound[e];
+      lh = L.ccw(lh);
+      if(lh == l0) break;
+    }
+    half += std::max(c, disk_rotation_value(D, M, v)) + loops;
+  }
+  return M.cost() + 0.5 * half;
 }
 
 /// The rotation bound of state `M` (sound path model): c(M) + (1/2) sum over landmarks v of
@@ -267,8 +322,8 @@ inline Rotation_bound rotation_bound(const Layout_embedding& M, std::vector<Embe
   const Rotation_costs C = rotation_costs(M, searches, runner);
   std::vector<double> disk(C.cost.size(), 0.0);
   if(rings >= 2 && !C.blocked) {
-    const Landmark_distances table(M, std::vector<char>());
-    for(std::size_t v = 0; v < C.cost.size(); ++v) disk[v] = disk_rotation_value(M, static_cast<int>(v), rings, table);
+    const Disk_rotation_table D = disk_rotation_table(M, rings, Landmark_distances(M, std::vector<char>()));
+    for(std::size_t v = 0; v < C.cost.size(); ++v) disk[v] = disk_rotation_value(D, M, static_cast<int>(v));
   }
   Rotation_bound out;
   out.candidate_bound = out.bound = C.candidate_bound;
