@@ -20,8 +20,12 @@
 // cache without cap / with cap 0), bnb_bbN (every N-th pop by smallest bound, N = 0: never),
 // bnb_improve (`improve_incumbents`), bnb_lagN (N evaluations of the Lagrangian bound at the
 // root, `lagrangian_root_iterations`; bnb_lag0: off), bnb_lagsN (N evaluations at popped states
-// near the pruning threshold, `lagrangian_state_iterations`), variants joined by "+" (bnb_lags5+bb2:
-// both settings), and the ablation configurations of Fig. 4.13,
+// near the pruning threshold, `lagrangian_state_iterations`), bnb_crossN (N evaluations of the
+// face-capacity Lagrangian relaxation at the root, `crossing_lagrangian_iterations`), bnb_rot /
+// bnb_rotN (rotation bound at the root with first steps / with disks of up to N rings,
+// `rotation_bound_rings`; bnb_rot0: off), bnb_rotsN (the disk part in every state too,
+// `rotation_bound_every_state`), variants joined by "+" (bnb_lags5+bb2: both settings), and the
+// ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
 // abl_nomixed, abl_nobounds, abl_nocache. A suffix ":original" or ":refined" selects the path
 // model (SMT::Path_model) of any method; without it each method uses its library default.
@@ -66,6 +70,9 @@ const char* usage =
     "  --methods LIST    comma-separated (default bnb,greedy,praun,kraevoy,schreiner);\n"
     "                    also bnb_t1, bnb_t2, bnb_euclid, bnb_nocomplete, bnb_nocap, bnb_nocachecap, bnb_cachecap0, bnb_bbN\n"
     "                    (N: best_bound_interval), bnb_improve (reordered replays of incumbents),\n"
+    "                    bnb_crossN (N evaluations of the face-capacity relaxation at the root),\n"
+    "                    bnb_rot / bnb_rotN (rotation bound at the root, first steps / disks of N rings),\n"
+    "                    bnb_rotsN (as bnb_rotN, and the disk part in every state),\n"
     "                    bnb_lagN (N: lagrangian_root_iterations, 0: off), bnb_lagsN (N:\n"
     "                    lagrangian_state_iterations); variants join with '+' (bnb_lags5+bb2)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
@@ -265,6 +272,15 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
         s.lagrangian_root_iterations = std::stoi(part.substr(7));
       else if(part.rfind("bnb_lags", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos)
         s.lagrangian_state_iterations = std::stoi(part.substr(8));
+      else if(part.rfind("bnb_rots", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos) {
+        s.rotation_bound_rings = std::stoi(part.substr(8));
+        s.rotation_bound_every_state = true;
+      }
+      else if(part == "bnb_rot") s.rotation_bound_rings = 1;
+      else if(part.rfind("bnb_rot", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos)
+        s.rotation_bound_rings = std::stoi(part.substr(7));
+      else if(part.rfind("bnb_cross", 0) == 0 && part.size() > 9 && part.find_first_not_of("0123456789", 9) == std::string::npos)
+        s.crossing_lagrangian_iterations = std::stoi(part.substr(9));
       else if(part.rfind("abl_", 0) == 0) {
         s.greedy_initialization = false;  // as in the thesis' ablation study
         if(part == "abl_nohash") s.use_hashing = false;
@@ -299,7 +315,9 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
          << " dropped_caches " << r.dropped_caches << " recomputed " << r.recomputed_candidates << " peak_queue " << r.peak_queue
          << std::setprecision(10) << " root_cand " << r.root_candidate_bound << " root_lag " << r.root_lagrangian_bound << std::setprecision(3)
          << " lag_searches " << r.lagrangian_searches << " lag_time " << r.lagrangian_time_s << " lag_states " << r.lagrangian_states
-         << " lag_pruned " << r.lagrangian_pruned;
+         << " lag_pruned " << r.lagrangian_pruned
+         << std::setprecision(8) << " root_crossing_bound " << r.root_crossing_bound << " root_rotation_bound " << r.root_rotation_bound
+         << std::setprecision(3) << " crossing_searches " << r.crossing_searches << " crossing_time " << r.crossing_time_s;
     row.profile = prof.str();
     result = r.embedding;
   } else {

@@ -12,6 +12,8 @@
 #include <CGAL/Surface_map_topology/greedy_embedding.h>
 #include <CGAL/Surface_map_topology/shortest_paths.h>
 #include <CGAL/Surface_map_topology/internal/layout/Bnb_tree.h>
+#include <CGAL/Surface_map_topology/internal/layout/Crossing_relaxation.h>
+#include <CGAL/Surface_map_topology/internal/layout/Rotation_bound.h>
 
 #include <algorithm>
 #include <atomic>
@@ -185,6 +187,26 @@ struct Branch_and_bound_settings {
   /// Relative window of `lagrangian_state_iterations`: popped states whose bound is at least
   /// (1 - relative_gap - window) UB get the state Lagrangian.
   double lagrangian_state_window = 0.03;
+  /// With `Path_model::original_midpoints` and candidate bounds: evaluations of the Lagrangian
+  /// relaxation of the face capacities at the root (issue 7; every intact original triangle is
+  /// used at most once by the paths of a completion, which the independently traced candidates
+  /// ignore). The root's bound becomes max(candidate bound, best relaxation bound) and every
+  /// state inherits it (bounds are monotone along branches). 0: off, the search is unchanged.
+  int crossing_lagrangian_iterations = 0;
+  /// With `Path_model::original_midpoints` and candidate bounds, 1 or more: the rotation bound at the root
+  /// (issue 7): the paths of a completion leave each landmark through distinct first steps in
+  /// the layout's cyclic order, which the candidates ignore; per landmark the cheapest ordered
+  /// choice of first steps bounds half of its edges' costs. Taken into the root's bound like
+  /// the relaxation above. With r >= 2, also the first exits from disks of up to r rings of
+  /// target vertices around each landmark (stronger on fine meshes; the disks stop before the
+  /// next landmark, so 30 rings are never reached on the benchmark meshes). Default 30: sound,
+  /// 0.04-0.7 s at the root, F2 instances proven with one expansion 8 -> 18 of 24 (manual).
+  /// 0: off, the search is unchanged.
+  int rotation_bound_rings = 30;
+  /// With `rotation_bound_rings` >= 2: the disk part of the rotation bound in every state too,
+  /// from the state's candidates and distances computed once (no further searches). False: at
+  /// the root only.
+  bool rotation_bound_every_state = false;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -304,6 +326,15 @@ struct Branch_and_bound_result {
   /// Seconds spent in the parts of the search (profile): rebuilding states, inserting child
   /// paths, tracing candidate paths, conflicts, completing conflict-free states.
   double time_rebuild_s = 0, time_insert_s = 0, time_candidates_s = 0, time_conflicts_s = 0, time_closure_s = 0;
+  /// Root bound of the face-capacity relaxation (`crossing_lagrangian_iterations`; 0 when off).
+  double root_crossing_bound = 0;
+  /// Root bound of `rotation_bound_rings` (0 when off).
+  double root_rotation_bound = 0;
+  /// Path searches of the root-only bounds (face relaxation and rotation bound; not counted in
+  /// `path_searches`).
+  std::size_t crossing_searches = 0;
+  /// Wall-clock seconds of the root-only bounds.
+  double crossing_time_s = 0;
 };
 
 namespace internal {
@@ -737,6 +768,11 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   const bool lagrangian = sound_model && settings.use_candidate_path_bounds && settings.bound_slack == 0;
   std::vector<Embedding_path_search> lagrangian_searchers(lagrangian ? T : 0, Embedding_path_search(settings.path_model));
   for(auto& s : lagrangian_searchers) s.set_landmark_distances(heuristic_table);
+  // Disk part of the rotation bound for every state (`rotation_bound_every_state`).
+  std::shared_ptr<const Disk_rotation_table> disk_table;
+  if(sound_model && settings.use_candidate_path_bounds && settings.rotation_bound_every_state && settings.rotation_bound_rings >= 2 && ne > 0)
+    disk_table = std::make_shared<const Disk_rotation_table>(
+        disk_rotation_table(start, settings.rotation_bound_rings, Landmark_distances(start, std::vector<char>())));
   std::atomic<bool> out_of_time{false};
   auto time_up = [&] {
     if(out_of_time.load(std::memory_order_relaxed)) return true;
@@ -876,22 +912,23 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     return static_cast<double>(tree.bytes() + queue.bytes() + queue_bounds.size() * 64 + known.bytes() +
                                (heuristic_table ? heuristic_table->bytes() : 0));
   };
-  // The root's Lagrangian bound (`lagrangian_root_iterations`): a lower bound of every state,
-  // whose completions are completions of the root. States keep their own bounds (candidate
+  // The root-only bounds (Lagrangian node-capacity bound, rotation bound, face-capacity
+  // relaxation; the largest of them): a lower bound of every state, whose completions are
+  // completions of the root. States keep their own bounds (candidate
   // bounds along the branch: priorities, order of expansions and bound statistics are those of
   // the search without it); pruning and the global bound use max(own bound, floor), and
   // min over states of max(bound, floor) = max(min over states, floor).
-  double lagrangian_floor = -inf;
+  double root_floor = -inf;
   Node_prices root_prices;  // its best prices (warm start of the states' ascents)
   auto global_lb = [&] {
     double lb = std::min(pruned_tolerance_min, dropped_min);
     if(!queue_bounds.empty()) lb = std::min(lb, queue_bounds.begin()->first);
-    return std::min(UB, std::max(lb, lagrangian_floor));
+    return std::min(UB, std::max(lb, root_floor));
   };
-  auto prunable = [&](double lb) { return std::isfinite(UB) && std::max(lb, lagrangian_floor) >= (1.0 - alpha) * UB; };
+  auto prunable = [&](double lb) { return std::isfinite(UB) && std::max(lb, root_floor) >= (1.0 - alpha) * UB; };
   auto note_pruned = [&](double lb) {
     ++R.pruned;
-    lb = std::max(lb, lagrangian_floor);
+    lb = std::max(lb, root_floor);
     if(lb < UB) pruned_tolerance_min = std::min(pruned_tolerance_min, lb);
   };
   auto priority_of = [&](double lb, int nconf, int unembedded) {
@@ -1031,6 +1068,13 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       for(int f = 0; f < ne; ++f)
         if(ev.all[f]) cand_sum += ev.all[f]->bound;
       ev.raw_lb = settings.use_candidate_path_bounds ? M.cost() + (1.0 - settings.bound_slack) * cand_sum : M.cost();
+      if(disk_table) {
+        // The state's rotation bound from its candidates (manual, "Rotation bound").
+        std::vector<double> b(ne, 0.0);
+        for(int f = 0; f < ne; ++f)
+          if(ev.all[f]) b[f] = ev.all[f]->bound;
+        ev.raw_lb = std::max(ev.raw_lb, disk_rotation_state_bound(*disk_table, M, b));
+      }
     } else {
       ev.raw_lb = M.cost();
     }
@@ -1160,7 +1204,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     R.status = status;
     R.message = message;
     R.lower_bound = R.found ? global_lb() : (queue_bounds.empty() ? inf : queue_bounds.begin()->first);
-    if(status == "optimal") R.lower_bound = std::min(UB, std::max(std::min(pruned_tolerance_min, dropped_min), lagrangian_floor));
+    if(status == "optimal") R.lower_bound = std::min(UB, std::max(std::min(pruned_tolerance_min, dropped_min), root_floor));
     R.gap = R.found && UB > 0 ? std::max(0.0, (UB - R.lower_bound) / UB) : (R.found ? 0.0 : inf);
     R.gap_reached = R.found && R.gap <= alpha + 1e-12;
     R.proven = R.gap_reached && settings.path_model == Path_model::original_midpoints;
@@ -1205,11 +1249,46 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       // A valid bound of every completion of the root, hence of every state (issue 7).
       const Lagrangian_node_bound L = lagrangian_bound(start, settings.lagrangian_root_iterations, Node_prices());
       R.root_lagrangian_bound = L.bound;
-      lagrangian_floor = L.bound;
+      root_floor = L.bound;
       root_prices = L.prices;
     }
     const int id = tree.add_root(std::move(root.fresh));
     if(root.aborted) return finish("time_limit", "time limit reached while evaluating the root state");
+    const bool root_open = sound_model && settings.use_candidate_path_bounds && !root.dead && !root.solution && !root.pruned_early;
+    if(root_open && settings.rotation_bound_rings > 0) {
+      // Rotation bound (manual, "Rotation bound"): a lower bound of every completion of the root.
+      Bnb_timer timer(R.crossing_time_s);
+      std::vector<Embedding_path_search> rs(T, Embedding_path_search(Path_model::original_midpoints));
+      for(auto& s : rs) s.set_landmark_distances(heuristic_table);
+      const Rotation_bound rb =
+          rotation_bound(start, rs, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, settings.rotation_bound_rings);
+      R.crossing_searches += rb.searches;
+      R.root_rotation_bound = rb.bound;
+      if(!rb.blocked) root_floor = std::max(root_floor, rb.bound);
+      if(settings.progress)
+        log << "[bnb] rotation bound " << std::setprecision(8) << rb.bound << " (candidates " << rb.candidate_bound << "), raised at "
+            << rb.raised_landmarks << " landmarks, " << rb.searches << " searches" << std::defaultfloat << std::endl;
+    }
+    if(root_open && settings.crossing_lagrangian_iterations > 0) {
+      // Face-capacity relaxation (manual, "Crossing relaxation"): a lower bound of every
+      // completion of the root, so of every state; inherited through the monotone bounds.
+      Bnb_timer timer(R.crossing_time_s);
+      std::vector<Embedding_path_search> cs(T, Embedding_path_search(Path_model::original_midpoints));
+      for(auto& s : cs) s.set_landmark_distances(heuristic_table);
+      const Crossing_bound cb = Crossing_relaxation(settings.crossing_lagrangian_iterations)
+                                    .run(start, UB, cs, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up);
+      R.crossing_searches += cb.searches;
+      R.root_crossing_bound = cb.bound;
+      if(!cb.blocked) root_floor = std::max(root_floor, cb.bound);
+      if(settings.progress) {
+        const Candidate_contacts& c = cb.contacts;
+        log << "[bnb] root candidates meet in " << c.overused_faces << " faces: " << c.crossing_segment_pairs << " crossing segment pairs, "
+            << c.shared_midpoint_pairs << " sharing a midpoint, " << c.disjoint_face_pairs << " disjoint in one face; " << c.shared_vertex_pairs
+            << " path pairs share a vertex; " << c.ordering_pairs << " pairs leave a landmark out of the layout's order" << std::endl
+            << "[bnb] face-capacity relaxation: bound " << std::setprecision(8) << cb.bound << " (zero prices " << cb.zero_price_bound << ") after "
+            << cb.evaluations << " evaluations, " << cb.priced_faces << " priced faces" << std::defaultfloat << std::endl;
+      }
+    }
     ++R.states_generated;
     if(settings.use_hashing) is_redundant(start, start.hash(), id);
     if(root.dead && root.unrealizable) {
@@ -1279,8 +1358,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     }
     // The state's own Lagrangian bound where it can decide the state's fate (near the pruning
     // threshold): a valid bound of its subtree, inherited by its children through top.lb.
-    if(lagrangian && settings.lagrangian_state_iterations > 0 && std::isfinite(lagrangian_floor) && std::isfinite(UB) &&
-       std::max(top.lb, lagrangian_floor) >= (1.0 - alpha - settings.lagrangian_state_window) * UB) {
+    if(lagrangian && settings.lagrangian_state_iterations > 0 && std::isfinite(R.root_lagrangian_bound) && std::isfinite(UB) &&
+       std::max(top.lb, root_floor) >= (1.0 - alpha - settings.lagrangian_state_window) * UB) {
       const Lagrangian_node_bound L = lagrangian_bound(Ms, settings.lagrangian_state_iterations, root_prices);
       ++R.lagrangian_states;
       top.lb = std::max(top.lb, L.bound);

@@ -168,6 +168,67 @@ private:
   std::shared_ptr<const std::vector<std::vector<double>>> fields_;
 };
 
+namespace internal {
+namespace layout {
+
+/// Dijkstra distances from target vertex `source` in the search graph of the empty embedding
+/// under `Path_model::original_midpoints` (index v < V: vertex, V + e: midpoint of edge e),
+/// restricted to the arcs inside faces f with `face_ok(f)` and along edges with such a face
+/// (`face_ok` is also asked for -1, the outside of a boundary edge).
+/// \tparam Face_ok a predicate on face indices
+/// \param T the original target
+/// \param source a vertex of `T`
+/// \param face_ok which faces the arcs may use
+/// \return the distances (infinite where unreachable)
+template <class Face_ok>
+std::vector<double> original_graph_distances(const Halfedge_mesh& T, int source, const Face_ok& face_ok) {
+  using Mesh = Halfedge_mesh;
+  const int n0 = T.number_of_vertices(), e0 = T.number_of_edges();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> d(static_cast<std::size_t>(n0 + e0), inf);
+  auto pos = [&](int n) { return n < n0 ? T.point[n] : T.midpoint(n - n0); };
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+  d[source] = 0;
+  q.emplace(0.0, source);
+  auto relax = [&](int u, double du, const internal::layout::Vec3& pu, int v) {
+    const double dv = du + internal::layout::vdist(pu, pos(v));
+    if(dv < d[v]) { d[v] = dv; q.emplace(dv, v); }
+  };
+  while(!q.empty()) {
+    const Item it = q.top();
+    q.pop();
+    const int u = it.second;
+    if(it.first > d[u]) continue;
+    const internal::layout::Vec3 pu = pos(u);
+    if(u < n0) {
+      // Along edges, and across each incident face to the opposite midpoint.
+      const int h0 = T.vertex_out[u];
+      int h = h0;
+      do {
+        if(face_ok(T.face[h]) || face_ok(T.face[h ^ 1])) relax(u, it.first, pu, T.to[h]);
+        if(T.face[h] >= 0 && face_ok(T.face[h]) && !T.is_boundary_edge(Mesh::edge(T.next[h]))) relax(u, it.first, pu, n0 + Mesh::edge(T.next[h]));
+        h = T.ccw(h);
+      } while(h != h0);
+    } else {
+      // Into both faces of the edge: the apex and the two other midpoints.
+      const int e = u - n0;
+      for(int side = 0; side < 2; ++side) {
+        const int k = 2 * e + side;
+        if(T.face[k] < 0 || !face_ok(T.face[k])) continue;
+        const int kn = T.next[k], kp = T.next[kn];
+        relax(u, it.first, pu, T.to[kn]);
+        if(!T.is_boundary_edge(Mesh::edge(kn))) relax(u, it.first, pu, n0 + Mesh::edge(kn));
+        if(!T.is_boundary_edge(Mesh::edge(kp))) relax(u, it.first, pu, n0 + Mesh::edge(kp));
+      }
+    }
+  }
+  return d;
+}
+
+} // namespace layout
+} // namespace internal
+
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Distances to the landmarks in the search graph of the empty embedding under
 /// `Path_model::original_midpoints` (all original vertices and edge midpoints, no blocking), an
@@ -187,10 +248,9 @@ public:
   /// \param which per layout vertex, whether to compute its row (empty: all)
   Landmark_distances(const Layout_embedding& M, const std::vector<char>& which) : target_(M.original_target_ptr()) {
     const auto& T = *target_;
-    const int n0 = T.number_of_vertices(), e0 = T.number_of_edges();
     rows_.resize(M.number_of_layout_vertices());
     for(int l = 0; l < M.number_of_layout_vertices(); ++l)
-      if(which.empty() || which[l]) rows_[l] = dijkstra(T, M.landmark(l), n0, e0);
+      if(which.empty() || which[l]) rows_[l] = dijkstra(T, M.landmark(l));
     arc_lengths(T);
   }
 
@@ -243,46 +303,8 @@ private:
     }
   }
 
-  static std::vector<double> dijkstra(const Mesh& T, int source, int n0, int e0) {
-    const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> d(static_cast<std::size_t>(n0 + e0), inf);
-    auto pos = [&](int n) { return n < n0 ? T.point[n] : T.midpoint(n - n0); };
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
-    d[source] = 0;
-    q.emplace(0.0, source);
-    auto relax = [&](int u, double du, const internal::layout::Vec3& pu, int v) {
-      const double dv = du + internal::layout::vdist(pu, pos(v));
-      if(dv < d[v]) { d[v] = dv; q.emplace(dv, v); }
-    };
-    while(!q.empty()) {
-      const Item it = q.top();
-      q.pop();
-      const int u = it.second;
-      if(it.first > d[u]) continue;
-      const internal::layout::Vec3 pu = pos(u);
-      if(u < n0) {
-        // Along edges, and across each incident face to the opposite midpoint.
-        const int h0 = T.vertex_out[u];
-        int h = h0;
-        do {
-          relax(u, it.first, pu, T.to[h]);
-          if(T.face[h] >= 0 && !T.is_boundary_edge(Mesh::edge(T.next[h]))) relax(u, it.first, pu, n0 + Mesh::edge(T.next[h]));
-          h = T.ccw(h);
-        } while(h != h0);
-      } else {
-        // Into both faces of the edge: the apex and the two other midpoints.
-        const int e = u - n0;
-        for(int side = 0; side < 2; ++side) {
-          const int k = 2 * e + side;
-          if(T.face[k] < 0) continue;
-          const int kn = T.next[k], kp = T.next[kn];
-          relax(u, it.first, pu, T.to[kn]);
-          if(!T.is_boundary_edge(Mesh::edge(kn))) relax(u, it.first, pu, n0 + Mesh::edge(kn));
-          if(!T.is_boundary_edge(Mesh::edge(kp))) relax(u, it.first, pu, n0 + Mesh::edge(kp));
-        }
-      }
-    }
+  static std::vector<double> dijkstra(const Mesh& T, int source) {
+    std::vector<double> d = internal::layout::original_graph_distances(T, source, [](int) { return true; });
     // A margin far above the rounding of these sums keeps the heuristic strictly consistent.
     for(double& x : d) x *= 1.0 - 1e-9;
     return d;
@@ -440,6 +462,31 @@ public:
   /// \param penalties the penalties (owned by the caller, alive while set), or null
   /// \pre every entry is >= 0 and the vector has V + E entries for the target of the searched states
   void set_node_penalties(const std::vector<double>* penalties) { penalties_ = penalties; }
+  /// Additive face penalties (Lagrangian prices of the face capacities, issue 7; see
+  /// `internal::layout::Crossing_relaxation`): every arc inside target face f (corner to opposite
+  /// midpoint, midpoint to midpoint, midpoint to corner) costs `(*mu)[f]` on top of its metric
+  /// cost; steps along mesh edges and faces with no entry cost nothing extra. Penalties are
+  /// non-negative, so the A* heuristics stay admissible and consistent. Meant for
+  /// `Path_model::original_midpoints`, whose arcs lie in intact original triangles (they keep
+  /// their face indices). While set, `Traced_path::cost` and `graph_cost` include the
+  /// penalties (`length` does not). Null (default): no penalties, the searches are unchanged.
+  /// \param mu per face index, a non-negative price, or null; not owned, must outlive the searches
+  void set_face_penalties(const std::vector<double>* mu) { face_penalties_ = mu; }
+  /// Restricts later searches to paths whose step at one end landmark is a given one (the
+  /// rotation bound of issue 7, see `internal::layout::rotation_bound`): `end` 0 is the source
+  /// of the traced edge, 1 its target; the step is the one of outgoing target halfedge `h` of
+  /// that landmark, along `h` to its end or, with `across_face`, across `face[h]` to the
+  /// midpoint of `next[h]` (the directions of `Layout_embedding::sector()`), and is allowed only
+  /// if the sector allows it. `end` -1 (default) lifts the restriction. Ignored for an edge whose
+  /// two ends are one landmark.
+  /// \param end 0 (source), 1 (target) or -1 (no restriction)
+  /// \param h an outgoing halfedge of that end's landmark in the current mesh
+  /// \param across_face whether the step crosses `face[h]` (else it runs along `h`)
+  void restrict_end_step(int end, int h = -1, bool across_face = false) {
+    end_ = end;
+    end_h_ = h;
+    end_face_ = across_face;
+  }
 
   /// p(M, e) of thesis 4.3.2: the shortest valid extension of `M` by layout edge `e` under
   /// `metric`, by A* over the search graph described above, repeated (at most 8 times) with the
@@ -598,6 +645,17 @@ private:
     const int t = M.landmark(M.layout().edge_target(e));
     mark_sector(M, 2 * e, s);
     mark_sector(M, 2 * e + 1, t);
+    if(end_ >= 0 && s != t) {
+      // `restrict_end_step`: of that landmark's sector, only the given direction stays.
+      const int v = end_ == 0 ? s : t;
+      const int h0 = mesh.vertex_out[v];
+      int h = h0;
+      do {
+        if(h != end_h_ || end_face_) edge_dir_[h] = 0;
+        if(h != end_h_ || !end_face_) face_dir_[h] = 0;
+        h = mesh.ccw(h);
+      } while(h != h0);
+    }
     const bool weighted = !metric.is_geodesic();
     if(weighted) metric.weights(M, e, weight_);
     const auto& P = mesh.point;
@@ -622,6 +680,8 @@ private:
       return 0.5 * (weight_[mesh.to[h]] + weight_[mesh.to[h ^ 1]]);
     };
     auto face_ok = [&](int f) { return f >= 0 && banned_[f] != banned_stamp_; };
+    const std::vector<double>* mu = face_penalties_;
+    auto face_penalty = [&](int f) { return mu && f < static_cast<int>(mu->size()) ? (*mu)[f] : 0.0; };
 
     using Item = internal::layout::Search_heap::Item;
     internal::layout::Search_heap& queue = heap_;
@@ -638,11 +698,12 @@ private:
     // Node penalties (sound model only; every node entered there is original): added only when
     // set, so that the searches without them are unchanged to the bit.
     const double* pen = penalties_ && original_only ? penalties_->data() : nullptr;
-    auto penalty = [&](int node) { return node < nv ? pen[node] : pen[n0 + Mesh::edge(node - nv)]; };
+    auto node_penalty = [&](int node) { return node < nv ? pen[node] : pen[n0 + Mesh::edge(node - nv)]; };
     // `known`: the arc's length from the table (read only when `arcs`).
-    auto relax = [&](int from, int to, const internal::layout::Vec3& pf, double df, double known) {
+    // `extra`: the face penalty of the arc (`set_face_penalties`), 0 without penalties.
+    auto relax = [&](int from, int to, const internal::layout::Vec3& pf, double df, double known, double extra = 0.0) {
       if(arcs) {
-        const double d = pen ? df + known + penalty(to) : df + known;
+        const double d = pen ? df + known + extra + node_penalty(to) : df + known + extra;
         if(seen_[to] != stamp_ || d < dist_[to]) {
           seen_[to] = stamp_;
           dist_[to] = d;
@@ -653,8 +714,8 @@ private:
       }
       const internal::layout::Vec3 pt = pos(to);
       const double len = internal::layout::vdist(pf, pt);
-      double d = df + (weighted ? len * 0.5 * (wt(from) + wt(to)) : len);
-      if(pen) d += penalty(to);
+      double d = df + (weighted ? len * 0.5 * (wt(from) + wt(to)) : len) + extra;
+      if(pen) d += node_penalty(to);
       if(seen_[to] != stamp_ || d < dist_[to]) {
         seen_[to] = stamp_;
         dist_[to] = d;
@@ -722,7 +783,7 @@ private:
           // Step across face(h) to the midpoint of the opposite edge.
           if(face_ok(mesh.face[h]) && (!at_source || face_dir_[h] == stamp_)) {
             const int o = mesh.next[h];
-            if(midpoint_free(o)) relax(u, nv + o, pu, du, arcs ? arcs->face[h] : 0.0);
+            if(midpoint_free(o)) relax(u, nv + o, pu, du, arcs ? arcs->face[h] : 0.0, face_penalty(mesh.face[h]));
           }
           h = mesh.ccw(h);
         } while(h != h0);
@@ -731,10 +792,11 @@ private:
         if(!face_ok(mesh.face[k])) continue;
         const int kn = mesh.next[k], kp = mesh.next[kn];
         const int c = mesh.to[kn];
+        const double fpen = face_penalty(mesh.face[k]);
         // Table: c to the midpoint of k is the face arc of kp (next[kp] == k).
-        if(c == t ? face_dir_[kp] == stamp_ : vertex_free(c)) relax(u, c, pu, du, arcs ? arcs->face[kp] : 0.0);
-        if(midpoint_free(kn)) relax(u, nv + kn, pu, du, arcs ? arcs->mid[k] : 0.0);
-        if(midpoint_free(kp)) relax(u, nv + kp, pu, du, arcs ? arcs->mid[kp] : 0.0);
+        if(c == t ? face_dir_[kp] == stamp_ : vertex_free(c)) relax(u, c, pu, du, arcs ? arcs->face[kp] : 0.0, fpen);
+        if(midpoint_free(kn)) relax(u, nv + kn, pu, du, arcs ? arcs->mid[k] : 0.0, fpen);
+        if(midpoint_free(kp)) relax(u, nv + kp, pu, du, arcs ? arcs->mid[kp] : 0.0, fpen);
       }
     }
     Traced_path result;
@@ -747,7 +809,7 @@ private:
     result.length = 0;
     for(std::size_t k = 0; k + 1 < result.nodes.size(); ++k)
       result.length += internal::layout::vdist(node_point(mesh, result.nodes[k]), node_point(mesh, result.nodes[k + 1]));
-    if(!weighted && !pen) result.cost = result.length;  // same sum, summed in path order
+    if(!weighted && !pen && !mu) result.cost = result.length;  // same sum, summed in path order
     return result;
   }
 
@@ -772,6 +834,9 @@ private:
   const std::vector<double>* penalties_ = nullptr;
   internal::layout::Search_heap heap_;
   bool goal_check_ = true;
+  const std::vector<double>* face_penalties_ = nullptr;
+  int end_ = -1, end_h_ = -1;
+  bool end_face_ = false;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
