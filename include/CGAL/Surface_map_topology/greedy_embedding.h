@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <limits>
 #include <iterator>
 #include <numeric>
@@ -258,9 +259,29 @@ struct Greedy_candidate {
   bool reusable = false;
   /// The sectors the search used at the source and target landmark (`Layout_embedding::sector`).
   std::pair<int, int> sector_source{-1, -1}, sector_target{-1, -1};
-  /// The nodes the search settled (`Path_node` encoding), sorted.
-  std::vector<int> settled;
+  /// The nodes the search settled, as a bitmap over `settled_bit()` indices (a node created
+  /// after the search lies beyond it: not settled). A bitmap instead of a sorted list: built
+  /// in time linear in the settled nodes (sorting them took 13% of a greedy run on the 26k
+  /// vertex armadillo, issue 7) and queried in constant time per footprint node.
+  std::vector<std::uint64_t> settled;
 };
+
+/// Bit of a path node (`Path_node` encoding) in `Greedy_candidate::settled`: vertices and edge
+/// midpoints interleaved, so the range grows with the refined mesh.
+inline std::size_t settled_bit(int n) {
+  return Path_node::is_midpoint(n) ? 2 * static_cast<std::size_t>(Path_node::edge_of(n)) + 1 : 2 * static_cast<std::size_t>(n);
+}
+
+/// Turns the settled log of a search (`Embedding_path_search::set_settled_log`, repeats
+/// allowed) into the bitmap of `Greedy_candidate::settled`, sized for the nodes of `m`.
+inline void settled_bitmap(const Halfedge_mesh& m, const std::vector<int>& log, std::vector<std::uint64_t>& bits) {
+  const std::size_t range = 2 * static_cast<std::size_t>(std::max(m.number_of_vertices(), m.number_of_edges())) + 2;
+  bits.assign((range + 63) / 64, 0);
+  for(int n : log) {
+    const std::size_t b = settled_bit(n);
+    bits[b >> 6] |= std::uint64_t(1) << (b & 63);
+  }
+}
 
 /// The nodes an insertion can affect, as seen by a later search: the corners and edge
 /// midpoints (`Path_node` encoding, sorted) of every target face whose connectivity or whose
@@ -299,10 +320,10 @@ inline std::vector<int> insertion_footprint(const Layout_embedding& M, const std
 
 /// Whether the search of candidate `c` settled a node of an insertion's footprint.
 inline bool footprint_meets(const Greedy_candidate& c, const std::vector<int>& footprint) {
-  const std::vector<int>& a = footprint.size() <= c.settled.size() ? footprint : c.settled;
-  const std::vector<int>& b = footprint.size() <= c.settled.size() ? c.settled : footprint;
-  for(int n : a)
-    if(std::binary_search(b.begin(), b.end(), n)) return true;
+  for(int n : footprint) {
+    const std::size_t b = settled_bit(n);
+    if((b >> 6) < c.settled.size() && ((c.settled[b >> 6] >> (b & 63)) & 1)) return true;
+  }
   return false;
 }
 
@@ -347,7 +368,7 @@ inline int count_swirls(const Layout_embedding& M) {
 /// \return the result (a failure is reported, not thrown). Complexity: without reuse, one
 /// candidate search per unembedded edge per round, with as many rounds as layout edges; with
 /// reuse, one per round for each candidate the last insertion may change, plus
-/// O(|P| log S) lookups per kept candidate (S settled nodes), and memory for the settled nodes.
+/// O(|P|) lookups per kept candidate and a bitmap over the refined mesh's nodes per candidate.
 inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_method method,
                                       const Greedy_settings& settings = Greedy_settings()) {
   using namespace internal::layout;
@@ -378,6 +399,7 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
     if(M.is_embedded(e)) comps.unite(M.layout().edge_source(e), M.layout().edge_target(e));
   Embedding_path_search search(settings.path_model);
   std::vector<Greedy_candidate> cand(ne);
+  std::vector<int> settled_log;  // of the current search, turned into a candidate's bitmap
   auto stopped = [&] { return settings.stop && settings.stop->load(std::memory_order_relaxed); };
   auto finish = [&](const std::string& status) {
     R.status = status;
@@ -394,7 +416,7 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
     }
     M.insert_path(e, cand[e].path.nodes);
     cand[e].reusable = false;
-    cand[e].settled = std::vector<int>();
+    cand[e].settled = std::vector<std::uint64_t>();
   };
   while(!M.is_complete()) {
     if(elapsed() > settings.time_limit || stopped()) {
@@ -410,8 +432,8 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
         ++R.reused_candidates;
         continue;
       }
-      c.settled.clear();
-      if(settings.reuse_candidates) search.set_settled_log(&c.settled);
+      settled_log.clear();
+      if(settings.reuse_candidates) search.set_settled_log(&settled_log);
       c.path = search.find(M, e, metric);
       search.set_settled_log(nullptr);
       if(!c.path.found) {
@@ -422,8 +444,7 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
       c.reusable = settings.reuse_candidates;
       c.sector_source = M.sector(2 * e);
       c.sector_target = M.sector(2 * e + 1);
-      std::sort(c.settled.begin(), c.settled.end());
-      c.settled.erase(std::unique(c.settled.begin(), c.settled.end()), c.settled.end());
+      if(settings.reuse_candidates) settled_bitmap(M.mesh(), settled_log, c.settled);
     }
     if(stopped()) continue;  // candidates incomplete: the check at the loop head reports it
     // Candidates ordered by the method's key.
