@@ -301,6 +301,15 @@ private:
 namespace internal {
 namespace layout {
 
+/// Hint to load the cache line of `p` (a no-op where the compiler has no builtin for it).
+inline void prefetch(const void* p) {
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+
 /// Min-heap of (key, node) pairs, ordered lexicographically, 4-ary (half the depth of a binary
 /// heap: the searches spend most of their time popping). Any exact min-heap pops the same
 /// sequence when the pairs are distinct, which they are in the searches (a node is pushed again
@@ -668,6 +677,9 @@ private:
       }
       const int u = it.id;
       queue.pop();
+      // The next node's flags are read right after this one's neighbours: fetch them now (a
+      // cache miss per pop otherwise, issue 7 profile). No effect on the result.
+      if(!queue.empty()) internal::layout::prefetch(&done_[queue.top().id]);
       if(done_[u] == stamp_) continue;
       done_[u] = stamp_;
       ++stats_.settled;
