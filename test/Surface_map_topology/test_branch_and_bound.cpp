@@ -433,9 +433,21 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
   }
 }
 
+// Start order of the greedy initialization (issue 7): list order on one thread; with more,
+// Praun's method first, the others in list order (results are offered in list order).
+void check_greedy_start_order() {
+  using G = SMT::Greedy_method;
+  const std::vector<G> methods = SMT::Branch_and_bound_settings().greedy_methods;
+  SMT_CHECK(SMT::internal::layout::bnb_greedy_start_order(methods, 1) == std::vector<int>({0, 1, 2, 3}));
+  SMT_CHECK(SMT::internal::layout::bnb_greedy_start_order(methods, 2) == std::vector<int>({3, 0, 1, 2}));
+  SMT_CHECK(SMT::internal::layout::bnb_greedy_start_order({G::praun, G::kraevoy, G::praun}, 2) == std::vector<int>({0, 2, 1}));
+  SMT_CHECK(SMT::internal::layout::bnb_greedy_start_order({G::kraevoy, G::schreiner}, 3) == std::vector<int>({0, 1}));
+}
+
 } // namespace
 
 int main() {
+  check_greedy_start_order();
   const std::string sphere = smt_test::cgal_mesh("sphere.off");
   if(sphere.empty()) {
     smt_test::skip("CGAL mesh sphere.off not found: branch-and-bound tests need it");

@@ -61,14 +61,18 @@ struct Branch_and_bound_settings {
   bool greedy_initialization = true;
   /// The greedy methods run for the initialization (in parallel when `threads > 1`).
   /// Default order: the fast methods first, Praun's (slowest, often failing on large targets)
-  /// last, so that the initialization's budget is not spent on it first.
+  /// last, so that with one thread the initialization's budget is not spent on it first. With
+  /// two or more threads Praun's method is started first, next to the others run one after
+  /// another (it takes about as long as they do together on 26k vertex targets); results are
+  /// offered in list order either way.
   std::vector<Greedy_method> greedy_methods = {Greedy_method::shortest_first, Greedy_method::kraevoy,
                                                Greedy_method::schreiner, Greedy_method::praun};
   /// Path model of the greedy initialization. Any complete embedding is a valid incumbent, so
   /// the default runs the greedy baselines exactly as they run alone (thesis model).
   Path_model greedy_path_model = Path_model::refined_midpoints;
   /// Share of `time_limit` after which the search starts even if greedy methods are still
-  /// running (wall clock). Methods are started in list order on up to `threads` threads of
+  /// running (wall clock). Methods are started in the order of `greedy_methods` (Praun's first
+  /// with two or more threads) on up to `threads` threads of
   /// their own, also after the search has started (as threads free up), and run until they
   /// end, the time limit or the end of the search (see `finish_greedy`); a result finished
   /// after the start of the search is offered as incumbent at its end (it does not influence
@@ -382,17 +386,18 @@ private:
 };
 
 /// The greedy initialization's runs (4.4.1): each method on a thread of its own, at most
-/// `slots` at a time, started in list order. `wait_until()` returns when all are done or the
+/// `slots` at a time, started in the given order. `wait_until()` returns when all are done or the
 /// initialization budget is spent; the threads go on starting methods next to the search until
 /// every method has run or `stop` is set (results finished after `wait_until()` are taken when
 /// the search ends, so they never influence the search itself, which stays deterministic).
 /// Exceptions of a method end that method only (reported in its status).
 class Bnb_greedy_runs {
 public:
-  /// Starts the runs; `stop` is the flag the jobs watch (set by the destructor, so an exception
-  /// leaving the search does not wait for the greedy runs' time limit).
-  Bnb_greedy_runs(int m, int slots, std::atomic<bool>& stop, std::function<void(int)> job)
-      : job_(std::move(job)), stop_(stop), done_(m, 0), started_(m, 0), error_(m) {
+  /// Starts the runs, methods `order[0]`, `order[1]`, ... (a permutation of 0..m-1); `stop` is
+  /// the flag the jobs watch (set by the destructor, so an exception leaving the search does
+  /// not wait for the greedy runs' time limit).
+  Bnb_greedy_runs(int m, int slots, std::atomic<bool>& stop, std::function<void(int)> job, std::vector<int> order)
+      : job_(std::move(job)), stop_(stop), done_(m, 0), started_(m, 0), error_(m), order_(std::move(order)) {
     for(int t = 0; t < std::max(1, std::min(slots, m)); ++t) threads_.emplace_back([this, m] { work(m); });
   }
   ~Bnb_greedy_runs() {
@@ -439,7 +444,7 @@ private:
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if(stop_ || next_ >= m) return;
-        i = next_++;
+        i = order_[next_++];
         started_[i] = 1;
       }
       std::string err;
@@ -464,11 +469,28 @@ private:
   std::atomic<bool>& stop_;
   std::vector<char> done_, started_;
   std::vector<std::string> error_;
+  std::vector<int> order_;
   std::vector<std::thread> threads_;
   std::mutex mutex_;
   std::condition_variable cv_;
   int next_ = 0, finished_ = 0;
 };
+
+/// Order in which the greedy initialization starts its methods on `slots` threads: the list
+/// order with one thread; with more, Praun's method first (it took about as long as the three
+/// others together on the 26k vertex armadillo, issue 7: started last, it ran after a fast
+/// method and the initialization took both times), then the others in list order. Results are
+/// offered in list order whatever the start order, so it changes only when they are ready.
+inline std::vector<int> bnb_greedy_start_order(const std::vector<Greedy_method>& methods, int slots) {
+  std::vector<int> order;
+  const int m = static_cast<int>(methods.size());
+  if(slots >= 2)
+    for(int i = 0; i < m; ++i)
+      if(methods[i] == Greedy_method::praun) order.push_back(i);
+  for(int i = 0; i < m; ++i)
+    if(slots < 2 || methods[i] != Greedy_method::praun) order.push_back(i);
+  return order;
+}
 
 /// Children of an expansion evaluated together (bounds the number of state copies alive; a
 /// constant, so that results do not depend on the thread count).
@@ -569,7 +591,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     return true;
   };
 
-  // Bounded cost: the methods run in list order on up to `threads` threads of their own; the
+  // Bounded cost: the methods run in start order on up to `threads` threads of their own; the
   // search starts when all are done or `greedy_time_fraction` of the limit has elapsed (fixed
   // equal shares let every method time out on 6k-26k vertex targets where one of them alone
   // would have finished). A method still running then continues until the time limit or the
@@ -586,7 +608,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       gs.path_model = settings.greedy_path_model;
       gs.stop = &stop_greedy;
       gr[i] = greedy_embedding(start, settings.greedy_methods[i], gs);
-    }));
+    }, bnb_greedy_start_order(settings.greedy_methods, T)));
     const double greedy_end = std::isfinite(deadline) ? settings.greedy_time_fraction * deadline : inf;
     greedy_runs->wait_until(std::isfinite(greedy_end)
                                 ? t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(greedy_end))
