@@ -260,10 +260,13 @@ struct Greedy_candidate {
   /// The sectors the search used at the source and target landmark (`Layout_embedding::sector`).
   std::pair<int, int> sector_source{-1, -1}, sector_target{-1, -1};
   /// The nodes the search settled, as a bitmap over `settled_bit()` indices (a node created
-  /// after the search lies beyond it: not settled). A bitmap instead of a sorted list: built
-  /// in time linear in the settled nodes (sorting them took 13% of a greedy run on the 26k
-  /// vertex armadillo, issue 7) and queried in constant time per footprint node.
+  /// after the search lies beyond it: not settled), or, for a search that settled few nodes
+  /// of a large mesh, as the sorted list `settled_list` (the bitmap is then empty). The bitmap
+  /// is built in time linear in the settled nodes (sorting them took 13% of a greedy run on
+  /// the 26k vertex armadillo, issue 7); the list keeps memory at most that of the list.
   std::vector<std::uint64_t> settled;
+  /// The settled nodes (`Path_node` encoding), sorted, when `settled` is empty.
+  std::vector<int> settled_list;
 };
 
 /// Bit of a path node (`Path_node` encoding) in `Greedy_candidate::settled`: vertices and edge
@@ -272,14 +275,23 @@ inline std::size_t settled_bit(int n) {
   return Path_node::is_midpoint(n) ? 2 * static_cast<std::size_t>(Path_node::edge_of(n)) + 1 : 2 * static_cast<std::size_t>(n);
 }
 
-/// Turns the settled log of a search (`Embedding_path_search::set_settled_log`, repeats
-/// allowed) into the bitmap of `Greedy_candidate::settled`, sized for the nodes of `m`.
-inline void settled_bitmap(const Halfedge_mesh& m, const std::vector<int>& log, std::vector<std::uint64_t>& bits) {
+/// Stores the settled log of a search (`Embedding_path_search::set_settled_log`, repeats
+/// allowed) in `c`: a bitmap sized for the nodes of `m` when it takes no more memory than the
+/// log (32 bits a node), else the sorted, deduplicated log.
+inline void store_settled(const Halfedge_mesh& m, std::vector<int>& log, Greedy_candidate& c) {
   const std::size_t range = 2 * static_cast<std::size_t>(std::max(m.number_of_vertices(), m.number_of_edges())) + 2;
-  bits.assign((range + 63) / 64, 0);
+  c.settled.clear();
+  c.settled_list.clear();
+  if(range > 32 * log.size()) {
+    std::sort(log.begin(), log.end());
+    log.erase(std::unique(log.begin(), log.end()), log.end());
+    c.settled_list = log;
+    return;
+  }
+  c.settled.assign((range + 63) / 64, 0);
   for(int n : log) {
     const std::size_t b = settled_bit(n);
-    bits[b >> 6] |= std::uint64_t(1) << (b & 63);
+    c.settled[b >> 6] |= std::uint64_t(1) << (b & 63);
   }
 }
 
@@ -321,6 +333,10 @@ inline std::vector<int> insertion_footprint(const Layout_embedding& M, const std
 /// Whether the search of candidate `c` settled a node of an insertion's footprint.
 inline bool footprint_meets(const Greedy_candidate& c, const std::vector<int>& footprint) {
   for(int n : footprint) {
+    if(c.settled.empty()) {
+      if(std::binary_search(c.settled_list.begin(), c.settled_list.end(), n)) return true;
+      continue;
+    }
     const std::size_t b = settled_bit(n);
     if((b >> 6) < c.settled.size() && ((c.settled[b >> 6] >> (b & 63)) & 1)) return true;
   }
@@ -368,7 +384,8 @@ inline int count_swirls(const Layout_embedding& M) {
 /// \return the result (a failure is reported, not thrown). Complexity: without reuse, one
 /// candidate search per unembedded edge per round, with as many rounds as layout edges; with
 /// reuse, one per round for each candidate the last insertion may change, plus
-/// O(|P|) lookups per kept candidate and a bitmap over the refined mesh's nodes per candidate.
+/// O(|P|) lookups per kept candidate (O(|P| log S) for a search that settled S < 1/32 of the
+/// nodes), and per candidate a bitmap over the refined mesh's nodes or the list of its S nodes.
 inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_method method,
                                       const Greedy_settings& settings = Greedy_settings()) {
   using namespace internal::layout;
@@ -399,7 +416,7 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
     if(M.is_embedded(e)) comps.unite(M.layout().edge_source(e), M.layout().edge_target(e));
   Embedding_path_search search(settings.path_model);
   std::vector<Greedy_candidate> cand(ne);
-  std::vector<int> settled_log;  // of the current search, turned into a candidate's bitmap
+  std::vector<int> settled_log;  // of the current search, stored in its candidate
   auto stopped = [&] { return settings.stop && settings.stop->load(std::memory_order_relaxed); };
   auto finish = [&](const std::string& status) {
     R.status = status;
@@ -417,6 +434,7 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
     M.insert_path(e, cand[e].path.nodes);
     cand[e].reusable = false;
     cand[e].settled = std::vector<std::uint64_t>();
+    cand[e].settled_list = std::vector<int>();
   };
   while(!M.is_complete()) {
     if(elapsed() > settings.time_limit || stopped()) {
@@ -444,7 +462,7 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
       c.reusable = settings.reuse_candidates;
       c.sector_source = M.sector(2 * e);
       c.sector_target = M.sector(2 * e + 1);
-      if(settings.reuse_candidates) settled_bitmap(M.mesh(), settled_log, c.settled);
+      if(settings.reuse_candidates) store_settled(M.mesh(), settled_log, c);
     }
     if(stopped()) continue;  // candidates incomplete: the check at the loop head reports it
     // Candidates ordered by the method's key.
