@@ -1041,6 +1041,10 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
 
   // ---- main loop (4.4.1) --------------------------------------------------------------------
   std::vector<Eval> evals;
+  // One kept embedding per child of a chunk: a child's copy of M(s) is assigned into it, which
+  // reuses its arrays (fresh copies allocated and faulted in ~4 MB of pages per child at 26k
+  // vertices, issue 7 profile), and it is swapped into the child's `Eval` and back.
+  std::vector<Layout_embedding> child_buffers(bnb_child_chunk);
   while(true) {
     R.peak_queue = std::max(R.peak_queue, queue_bounds.size());
     progress(false);
@@ -1131,8 +1135,10 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
             if(!p.found) { child_dead[i] = p.unrealizable ? 2 : 1; return; }
             child_path[i] = std::move(p.nodes);
           }
-          evals[k].M = Ms;
-          evals[k].M.insert_path(e, child_path[i]);
+          Layout_embedding& C = child_buffers[i];
+          C = Ms;
+          C.insert_path(e, child_path[i]);
+          std::swap(evals[k].M, C);
         });
       }
       // Phase 2 (sequential, child order): deduplicate by hash (4.4.4).
@@ -1150,7 +1156,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
           ++R.redundant;
           tree.release(cid);
           child_id[k] = -1;
-          ev.M = Layout_embedding();
+          std::swap(ev.M, child_buffers[i]);
           continue;
         }
         live.push_back(static_cast<int>(k));
@@ -1169,7 +1175,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         aborted = aborted || ev.aborted;
         ev.complete_state = ev.M.is_complete();
         ev.embedded = ev.M.number_of_embedded_edges();
-        ev.M = Layout_embedding();
+        std::swap(ev.M, child_buffers[static_cast<std::size_t>(live[i]) - c0]);
         ev.all.clear();
         ev.all.shrink_to_fit();
         ev.has_completed = (ev.solution || ev.rescued) && ev.completed.is_complete() && ev.completed.cost() < best_completion;
