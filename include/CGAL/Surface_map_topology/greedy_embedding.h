@@ -417,6 +417,7 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
   Embedding_path_search search(settings.path_model);
   std::vector<Greedy_candidate> cand(ne);
   std::vector<int> settled_log;  // of the current search, stored in its candidate
+  Layout_embedding trial;        // Kraevoy's tentative insertions
   auto stopped = [&] { return settings.stop && settings.stop->load(std::memory_order_relaxed); };
   auto finish = [&](const std::string& status) {
     R.status = status;
@@ -490,7 +491,7 @@ inline Greedy_result greedy_embedding(const Layout_embedding& start, Greedy_meth
     int chosen = -1;
     if(method == Greedy_method::kraevoy) {
       for(const Key& k : keys) {
-        Layout_embedding trial = M;
+        trial = M;  // into the kept copy: reuses its arrays
         trial.insert_path(k.e, cand[k.e].path.nodes);
         if(blocked_edges(trial).empty()) {
           chosen = k.e;
