@@ -63,14 +63,18 @@ struct Branch_and_bound_settings {
   bool greedy_initialization = true;
   /// The greedy methods run for the initialization (in parallel when `threads > 1`).
   /// Default order: the fast methods first, Praun's (slowest, often failing on large targets)
-  /// last, so that the initialization's budget is not spent on it first.
+  /// last, so that with one thread the initialization's budget is not spent on it first. With
+  /// two or more threads Praun's method is started first, next to the others run one after
+  /// another (it takes about as long as they do together on 26k vertex targets); results are
+  /// offered in list order either way.
   std::vector<Greedy_method> greedy_methods = {Greedy_method::shortest_first, Greedy_method::kraevoy,
                                                Greedy_method::schreiner, Greedy_method::praun};
   /// Path model of the greedy initialization. Any complete embedding is a valid incumbent, so
   /// the default runs the greedy baselines exactly as they run alone (thesis model).
   Path_model greedy_path_model = Path_model::refined_midpoints;
   /// Share of `time_limit` after which the search starts even if greedy methods are still
-  /// running (wall clock). Methods are started in list order on up to `threads` threads of
+  /// running (wall clock). Methods are started in the order of `greedy_methods` (Praun's first
+  /// with two or more threads) on up to `threads` threads of
   /// their own, also after the search has started (as threads free up), and run until they
   /// end, the time limit or the end of the search (see `finish_greedy`); a result finished
   /// after the start of the search is offered as incumbent at its end (it does not influence
@@ -437,17 +441,18 @@ private:
 };
 
 /// The greedy initialization's runs (4.4.1): each method on a thread of its own, at most
-/// `slots` at a time, started in list order. `wait_until()` returns when all are done or the
+/// `slots` at a time, started in the given order. `wait_until()` returns when all are done or the
 /// initialization budget is spent; the threads go on starting methods next to the search until
 /// every method has run or `stop` is set (results finished after `wait_until()` are taken when
 /// the search ends, so they never influence the search itself, which stays deterministic).
 /// Exceptions of a method end that method only (reported in its status).
 class Bnb_greedy_runs {
 public:
-  /// Starts the runs; `stop` is the flag the jobs watch (set by the destructor, so an exception
-  /// leaving the search does not wait for the greedy runs' time limit).
-  Bnb_greedy_runs(int m, int slots, std::atomic<bool>& stop, std::function<void(int)> job)
-      : job_(std::move(job)), stop_(stop), done_(m, 0), started_(m, 0), error_(m) {
+  /// Starts the runs, methods `order[0]`, `order[1]`, ... (a permutation of 0..m-1); `stop` is
+  /// the flag the jobs watch (set by the destructor, so an exception leaving the search does
+  /// not wait for the greedy runs' time limit).
+  Bnb_greedy_runs(int m, int slots, std::atomic<bool>& stop, std::function<void(int)> job, std::vector<int> order)
+      : job_(std::move(job)), stop_(stop), done_(m, 0), started_(m, 0), error_(m), order_(std::move(order)) {
     for(int t = 0; t < std::max(1, std::min(slots, m)); ++t) threads_.emplace_back([this, m] { work(m); });
   }
   ~Bnb_greedy_runs() {
@@ -494,7 +499,7 @@ private:
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if(stop_ || next_ >= m) return;
-        i = next_++;
+        i = order_[next_++];
         started_[i] = 1;
       }
       std::string err;
@@ -519,11 +524,28 @@ private:
   std::atomic<bool>& stop_;
   std::vector<char> done_, started_;
   std::vector<std::string> error_;
+  std::vector<int> order_;
   std::vector<std::thread> threads_;
   std::mutex mutex_;
   std::condition_variable cv_;
   int next_ = 0, finished_ = 0;
 };
+
+/// Order in which the greedy initialization starts its methods on `slots` threads: the list
+/// order with one thread; with more, Praun's method first (it took about as long as the three
+/// others together on the 26k vertex armadillo, issue 7: started last, it ran after a fast
+/// method and the initialization took both times), then the others in list order. Results are
+/// offered in list order whatever the start order, so it changes only when they are ready.
+inline std::vector<int> bnb_greedy_start_order(const std::vector<Greedy_method>& methods, int slots) {
+  std::vector<int> order;
+  const int m = static_cast<int>(methods.size());
+  if(slots >= 2)
+    for(int i = 0; i < m; ++i)
+      if(methods[i] == Greedy_method::praun) order.push_back(i);
+  for(int i = 0; i < m; ++i)
+    if(slots < 2 || methods[i] != Greedy_method::praun) order.push_back(i);
+  return order;
+}
 
 /// Children of an expansion evaluated together (bounds the number of state copies alive; a
 /// constant, so that results do not depend on the thread count).
@@ -795,7 +817,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     return true;
   };
 
-  // Bounded cost: the methods run in list order on up to `threads` threads of their own; the
+  // Bounded cost: the methods run in start order on up to `threads` threads of their own; the
   // search starts when all are done or `greedy_time_fraction` of the limit has elapsed (fixed
   // equal shares let every method time out on 6k-26k vertex targets where one of them alone
   // would have finished). A method still running then continues until the time limit or the
@@ -812,7 +834,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       gs.path_model = settings.greedy_path_model;
       gs.stop = &stop_greedy;
       gr[i] = greedy_embedding(start, settings.greedy_methods[i], gs);
-    }));
+    }, bnb_greedy_start_order(settings.greedy_methods, T)));
     const double greedy_end = std::isfinite(deadline) ? settings.greedy_time_fraction * deadline : inf;
     greedy_runs->wait_until(std::isfinite(greedy_end)
                                 ? t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(greedy_end))
@@ -1315,6 +1337,10 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
 
   // ---- main loop (4.4.1) --------------------------------------------------------------------
   std::vector<Eval> evals;
+  // One kept embedding per child of a chunk: a child's copy of M(s) is assigned into it, which
+  // reuses its arrays (fresh copies allocated and faulted in ~4 MB of pages per child at 26k
+  // vertices, issue 7 profile), and it is swapped into the child's `Eval` and back.
+  std::vector<Layout_embedding> child_buffers(bnb_child_chunk);
   while(true) {
     R.peak_queue = std::max(R.peak_queue, queue_bounds.size());
     progress(false);
@@ -1419,8 +1445,10 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
             if(!p.found) { child_dead[i] = p.unrealizable ? 2 : 1; return; }
             child_path[i] = std::move(p.nodes);
           }
-          evals[k].M = Ms;
-          evals[k].M.insert_path(e, child_path[i]);
+          Layout_embedding& C = child_buffers[i];
+          C = Ms;
+          C.insert_path(e, child_path[i]);
+          std::swap(evals[k].M, C);
         });
       }
       // Phase 2 (sequential, child order): deduplicate by hash (4.4.4).
@@ -1438,7 +1466,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
           ++R.redundant;
           tree.release(cid);
           child_id[k] = -1;
-          ev.M = Layout_embedding();
+          std::swap(ev.M, child_buffers[i]);
           continue;
         }
         live.push_back(static_cast<int>(k));
@@ -1457,7 +1485,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         aborted = aborted || ev.aborted;
         ev.complete_state = ev.M.is_complete();
         ev.embedded = ev.M.number_of_embedded_edges();
-        ev.M = Layout_embedding();
+        std::swap(ev.M, child_buffers[static_cast<std::size_t>(live[i]) - c0]);
         ev.all.clear();
         ev.all.shrink_to_fit();
         ev.has_completed = (ev.solution || ev.rescued) && ev.completed.is_complete() && ev.completed.cost() < best_completion;
