@@ -14,6 +14,7 @@
 #include <CGAL/Surface_map_topology/internal/layout/Bnb_tree.h>
 #include <CGAL/Surface_map_topology/internal/layout/Crossing_relaxation.h>
 #include <CGAL/Surface_map_topology/internal/layout/Rotation_bound.h>
+#include <CGAL/Surface_map_topology/internal/layout/Subgradient_ascent.h>
 
 #include <algorithm>
 #include <atomic>
@@ -633,8 +634,7 @@ Lagrangian_node_bound lagrangian_ascent(const Layout_embedding& M, double upper_
   for(const auto& p : start) { lambda[p.first] = p.second; add_support(p.first); }
   std::vector<Traced_path> paths(edges.size());
   std::vector<std::pair<int, double>> g, best_g;  // projected subgradient (node, g), nonzero entries
-  double theta = 1.0;
-  int fails = 0;
+  Subgradient_step_control control;
   for(int it = 0; it < iterations && !stop(); ++it) {
     run(static_cast<int>(edges.size()), [&](int i, int t) {
       Embedding_path_search& s = searcher(t);
@@ -664,19 +664,9 @@ Lagrangian_node_bound lagrangian_ascent(const Layout_embedding& M, double upper_
       if(gx > 0 || (gx < 0 && lambda[x] > 0)) g.push_back({x, static_cast<double>(gx)});
     }
     if(it == 0) R.start_bound = lb;
-    if(lb > R.bound) {
-      R.bound = lb;
-      R.prices.clear();
-      for(int x : support)
-        if(lambda[x] > 0) R.prices.push_back({x, lambda[x]});
-      best_g = g;
-      fails = 0;
-    } else if(++fails >= 3) {
-      // Back to the best prices with half the step (the Polyak steps overshoot).
-      theta *= 0.5;
-      fails = 0;
-      for(int x : support) lambda[x] = 0;
-      for(const auto& p : R.prices) lambda[p.first] = p.second;
+    const auto outcome = control.update(lb, support, lambda, R.bound, R.prices);
+    if(outcome == Subgradient_step_control::improved) best_g = g;
+    else if(outcome == Subgradient_step_control::restored) {
       g = best_g;
       lb = R.bound;
     }
@@ -687,7 +677,7 @@ Lagrangian_node_bound lagrangian_ascent(const Layout_embedding& M, double upper_
     // Polyak step toward the incumbent (a target 1% above the bound without one).
     const double target = std::isfinite(upper_bound) ? upper_bound : lb + 0.01 * std::abs(lb);
     if(!(target > lb)) break;
-    const double step = theta * (target - lb) / norm2;
+    const double step = control.theta() * (target - lb) / norm2;
     for(const auto& gx : g) lambda[gx.first] = std::max(0.0, lambda[gx.first] + step * gx.second);
   }
   std::sort(R.prices.begin(), R.prices.end());

@@ -12,6 +12,7 @@
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/shortest_paths.h>
+#include <CGAL/Surface_map_topology/internal/layout/Subgradient_ascent.h>
 
 #include <algorithm>
 #include <cmath>
@@ -177,8 +178,7 @@ public:
     std::vector<char> is_active(mu.size(), 0);
     std::vector<int> usage(mu.size(), 0);
     std::vector<Traced_path> paths(edges.size()), best_paths;
-    double theta = theta0_;
-    int since_best = 0;
+    Subgradient_step_control control(theta0_);
     out.bound = -std::numeric_limits<double>::infinity();
     auto loop = [&](int n, const std::function<void(int, int)>& f) {
       if(runner) runner(n, f);
@@ -212,21 +212,13 @@ public:
         out.contacts.ordering_pairs = static_cast<std::size_t>(std::unique(order.begin(), order.end()) - order.begin());
         if(!std::isfinite(target)) target = 1.1 * lb;
       }
-      if(lb > out.bound) {
-        out.bound = lb;
-        since_best = 0;
-        out.prices.clear();
-        for(int f : active)
-          if(mu[f] > 0) out.prices.push_back({f, mu[f]});
+      // Steps too long are halved, from the best prices (a long step can leave the prices far
+      // beyond the region where the dual function rises).
+      const auto outcome = control.update(lb, active, mu, out.bound, out.prices);
+      if(outcome == Subgradient_step_control::improved) {
         out.priced_faces = out.prices.size();
         best_paths = paths;
-      } else if(++since_best >= 3) {
-        // Steps too long: halve them, from the best prices (a long step can leave the prices
-        // far beyond the region where the dual function rises).
-        theta *= 0.5;
-        since_best = 0;
-        for(int f : active) mu[f] = 0;
-        for(const auto& fp : out.prices) mu[fp.first] = fp.second;
+      } else if(outcome == Subgradient_step_control::restored) {
         paths = best_paths;
         lb = out.bound;
       }
@@ -244,7 +236,7 @@ public:
         if(mu[f] > 0 || g > 0) norm2 += g * g;
       }
       if(norm2 == 0 || !(target > lb)) { for(int f : touched) usage[f] = 0; break; }  // optimal prices, or at the target
-      const double step = theta * (target - lb) / norm2;
+      const double step = control.theta() * (target - lb) / norm2;
       for(int f : active) mu[f] = std::max(0.0, mu[f] + step * (usage[f] - 1.0));
       for(int f : touched) usage[f] = 0;
     }
