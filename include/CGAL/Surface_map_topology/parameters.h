@@ -33,7 +33,7 @@ namespace internal_np {
   X(smoothness_weight_t, smoothness_weight) /* weight of a regularizing Laplacian term */            \
   X(smoothness_energy_t, smoothness_energy) /* which regularizing term (Smoothness_energy) */         \
   X(center_fields_t, center_fields)         /* homology inference: transfer z - mean(z) (bool) */  \
-  X(period_transfer_t, period_transfer)     /* homology inference: Period_transfer (fields, paths) */ \
+  X(period_transfer_t, period_transfer)     /* homology inference: Period_transfer (fields, sample_paths, combined, automatic) */ \
   X(seed_t, seed)                           /* seed of a pseudo-random generator */                  \
   X(metric_t, metric)                       /* path metric of the layout embedding */                \
   X(memory_limit_mb_t, memory_limit_mb)     /* cap on the memory of a search */                      \
