@@ -776,10 +776,13 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   // that steer the completions of dead ends, so the search does not depend on the cache cap).
   std::vector<Embedding_path_search> recompute_searches(T, Embedding_path_search(settings.path_model));
   for(auto& s : recompute_searches) s.set_landmark_distances(heuristic_table);
-  // Searchers of the Lagrangian bounds (their counts stay out of those that steer the search).
-  const bool lagrangian = sound_model && settings.use_candidate_path_bounds && settings.bound_slack == 0;
-  std::vector<Embedding_path_search> lagrangian_searchers(lagrangian ? T : 0, Embedding_path_search(settings.path_model));
-  for(auto& s : lagrangian_searchers) s.set_landmark_distances(heuristic_table);
+  // Searchers of the bounds beyond the candidate sum (Lagrangian, rotation, face relaxation; all
+  // in the sound model). Their counts stay out of those that steer the search; each bound resets
+  // the penalties and restrictions it sets.
+  const bool extra_bounds = sound_model && settings.use_candidate_path_bounds;
+  const bool lagrangian = extra_bounds && settings.bound_slack == 0;
+  std::vector<Embedding_path_search> bound_searchers(extra_bounds ? T : 0, Embedding_path_search(Path_model::original_midpoints));
+  for(auto& s : bound_searchers) s.set_landmark_distances(heuristic_table);
   // Disk part of the rotation bound for every state (`rotation_bound_every_state`).
   std::shared_ptr<const Disk_rotation_table> disk_table;
   if(sound_model && settings.use_candidate_path_bounds && settings.rotation_bound_every_state && settings.rotation_bound_rings >= 2 && ne > 0)
@@ -1145,7 +1148,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     Bnb_timer timer(R.lagrangian_time_s);
     Lagrangian_node_bound L = lagrangian_ascent(
         M, UB, iterations, start, std::isfinite(UB) ? (1.0 - alpha) * UB : inf, [&](int n, const auto& f) { pool.run(n, f); },
-        [&](int t) -> Embedding_path_search& { return lagrangian_searchers[t]; }, time_up);
+        [&](int t) -> Embedding_path_search& { return bound_searchers[t]; }, time_up);
     R.lagrangian_searches += L.searches;
     return L;
   };
@@ -1266,14 +1269,12 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     }
     const int id = tree.add_root(std::move(root.fresh));
     if(root.aborted) return finish("time_limit", "time limit reached while evaluating the root state");
-    const bool root_open = sound_model && settings.use_candidate_path_bounds && !root.dead && !root.solution && !root.pruned_early;
+    const bool root_open = extra_bounds && !root.dead && !root.solution && !root.pruned_early;
     if(root_open && settings.rotation_bound_rings > 0) {
       // Rotation bound (manual, "Rotation bound"): a lower bound of every completion of the root.
       Bnb_timer timer(R.crossing_time_s);
-      std::vector<Embedding_path_search> rs(T, Embedding_path_search(Path_model::original_midpoints));
-      for(auto& s : rs) s.set_landmark_distances(heuristic_table);
       const Rotation_bound rb =
-          rotation_bound(start, rs, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, settings.rotation_bound_rings);
+          rotation_bound(start, bound_searchers, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, settings.rotation_bound_rings);
       R.crossing_searches += rb.searches;
       R.root_rotation_bound = rb.bound;
       if(!rb.blocked) root_floor = std::max(root_floor, rb.bound);
@@ -1285,10 +1286,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       // Face-capacity relaxation (manual, "Crossing relaxation"): a lower bound of every
       // completion of the root, so of every state; inherited through the monotone bounds.
       Bnb_timer timer(R.crossing_time_s);
-      std::vector<Embedding_path_search> cs(T, Embedding_path_search(Path_model::original_midpoints));
-      for(auto& s : cs) s.set_landmark_distances(heuristic_table);
       const Crossing_bound cb = Crossing_relaxation(settings.crossing_lagrangian_iterations)
-                                    .run(start, UB, cs, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up);
+                                    .run(start, UB, bound_searchers, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up);
       R.crossing_searches += cb.searches;
       R.root_crossing_bound = cb.bound;
       if(!cb.blocked) root_floor = std::max(root_floor, cb.bound);
