@@ -951,19 +951,18 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     return static_cast<double>(want_conflicts ? nconf : unembedded) * lb;
   };
 
-  // Returns true when `M` (a new state) has an embedding already known; registers it otherwise.
-  auto is_redundant = [&](const Layout_embedding& M, std::uint64_t h, int id) {
-    const std::uint64_t key = h & hash_mask;
-    const bool found = known.find_if(key, [&](int other) {
+  // Whether `M` (a new state) has an embedding already known (4.4.4).
+  auto is_redundant = [&](const Layout_embedding& M, std::uint64_t h) {
+    return known.find_if(h & hash_mask, [&](int other) {
       if(tree.same_embedding(other, M)) return true;
       ++R.hash_collisions;
       return false;
     });
-    if(!found) {
-      known.insert(key, id);
-      tree.register_points(id, M);
-    }
-    return found;
+  };
+  // Registers node `id`, whose embedding `M` has hash `h`, for the comparisons above.
+  auto register_state = [&](const Layout_embedding& M, std::uint64_t h, int id) {
+    known.insert(h & hash_mask, id);
+    tree.register_points(id, M);
   };
 
   double last_progress = -inf;
@@ -1241,7 +1240,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     if(settings.progress) {
       log << "[bnb] " << status << ": " << message << std::endl;
       const double mb = 1024.0 * 1024.0;
-      log << std::fixed << std::setprecision(2) << "[bnb] memory at the end: " << memory_bytes() / mb << " MB: " << tree.size() << " tree nodes " << tree.node_bytes() / mb
+      log << std::fixed << std::setprecision(2) << "[bnb] memory at the end: " << memory_bytes() / mb << " MB: " << tree.size() << " tree nodes (" << tree.live_size() << " in play) " << tree.node_bytes() / mb
           << " MB, their paths and candidates " << (tree.bytes() - tree.node_bytes() - tree.point_bytes()) / mb << " MB (queued states' cached paths "
           << queued_cache_bytes / mb << " MB), positions for the hash " << tree.point_bytes() / mb << " MB, queue " << queue.size() << " states "
           << (queue.bytes() + queue_bounds.size() * 64) / mb << " MB, hash table " << known.bytes() / mb << " MB; peak " << R.peak_memory_mb
@@ -1301,7 +1300,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       }
     }
     ++R.states_generated;
-    if(settings.use_hashing) is_redundant(start, start.hash(), id);
+    if(settings.use_hashing) register_state(start, start.hash(), id);
     if(root.dead && root.unrealizable) {
       ++R.unrealizable;
       dropped_min = std::min(dropped_min, start.cost());
@@ -1449,15 +1448,17 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         if(child_dead[i] == 2) { ++R.unrealizable; dropped_min = std::min(dropped_min, top.lb); continue; }
         if(child_dead[i]) { ++R.dead_ends; continue; }
         ++R.states_generated;
-        const int cid = tree.add_child(sid, e, std::move(child_path[i]));
-        child_id[k] = cid;
-        if(settings.use_hashing && is_redundant(ev.M, ev.M.hash(), cid)) {
+        // A redundant child gets no tree node (nothing ever refers to it); the others keep
+        // their creation order, which breaks ties in the queue.
+        const std::uint64_t h = settings.use_hashing ? ev.M.hash() : 0;
+        if(settings.use_hashing && is_redundant(ev.M, h)) {
           ++R.redundant;
-          tree.release(cid);
-          child_id[k] = -1;
           std::swap(ev.M, child_buffers[i]);
           continue;
         }
+        const int cid = tree.add_child(sid, e, std::move(child_path[i]));
+        child_id[k] = cid;
+        if(settings.use_hashing) register_state(ev.M, h, cid);
         live.push_back(static_cast<int>(k));
       }
       // Phase 3 (parallel): candidates, bounds, conflicts, completion of conflict-free states.

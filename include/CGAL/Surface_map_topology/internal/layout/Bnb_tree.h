@@ -17,6 +17,8 @@
 #include <cstring>
 #include <deque>
 #include <functional>
+#include <limits>
+#include <stdexcept>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -70,134 +72,195 @@ private:
   std::vector<Vec3> points_;
 };
 
-/// Registered states by embedding hash (4.4.4): open addressing with linear probing over
-/// (hash, node) slots, about 24 bytes per state at the maximum load of one half (a map of
-/// vectors costs about 100). Entries are never removed.
+/// Registered states by embedding hash (4.4.4): open addressing with linear probing, the
+/// hashes and the nodes in two arrays (12 bytes a slot; a struct of both pads to 16) at a
+/// load of at most three quarters, about 16-32 bytes per state (a map of vectors costs about
+/// 100). Entries are never removed.
 class Bnb_state_hash {
 public:
   /// Calls `f(node)` for the states registered under hash `h` until it returns true.
   template <class F>
   bool find_if(std::uint64_t h, F&& f) const {
-    if(slots_.empty()) return false;
-    for(std::size_t i = home(h);; i = (i + 1) & (slots_.size() - 1)) {
-      const Slot& s = slots_[i];
-      if(s.node < 0) return false;
-      if(s.hash == h && f(s.node)) return true;
+    if(nodes_.empty()) return false;
+    for(std::size_t i = home(h);; i = (i + 1) & (nodes_.size() - 1)) {
+      if(nodes_[i] < 0) return false;
+      if(hashes_[i] == h && f(nodes_[i])) return true;
     }
   }
   void insert(std::uint64_t h, int node) {
-    if(2 * (count_ + 1) > slots_.size()) grow();
+    if(4 * (count_ + 1) > 3 * nodes_.size()) grow();
     place(h, node);
     ++count_;
   }
   std::size_t size() const { return count_; }
-  std::size_t bytes() const { return slots_.capacity() * sizeof(Slot); }
+  std::size_t bytes() const { return hashes_.capacity() * sizeof(std::uint64_t) + nodes_.capacity() * sizeof(std::int32_t); }
 
 private:
-  struct Slot {
-    std::uint64_t hash = 0;
-    int node = -1;
-  };
   std::size_t home(std::uint64_t h) const {
     h ^= h >> 33;
     h *= 0xff51afd7ed558ccdull;
     h ^= h >> 33;
-    return static_cast<std::size_t>(h) & (slots_.size() - 1);
+    return static_cast<std::size_t>(h) & (nodes_.size() - 1);
   }
   void place(std::uint64_t h, int node) {
     std::size_t i = home(h);
-    while(slots_[i].node >= 0) i = (i + 1) & (slots_.size() - 1);
-    slots_[i] = {h, node};
+    while(nodes_[i] >= 0) i = (i + 1) & (nodes_.size() - 1);
+    hashes_[i] = h;
+    nodes_[i] = node;
   }
   void grow() {
-    std::vector<Slot> old;
-    old.swap(slots_);
-    slots_.assign(old.empty() ? 64 : 2 * old.size(), Slot());
-    for(const Slot& s : old)
-      if(s.node >= 0) place(s.hash, s.node);
+    std::vector<std::uint64_t> old_hashes;
+    std::vector<std::int32_t> old_nodes;
+    old_hashes.swap(hashes_);
+    old_nodes.swap(nodes_);
+    const std::size_t n = old_nodes.empty() ? 64 : 2 * old_nodes.size();
+    hashes_.assign(n, 0);
+    nodes_.assign(n, -1);
+    for(std::size_t i = 0; i < old_nodes.size(); ++i)
+      if(old_nodes[i] >= 0) place(old_hashes[i], old_nodes[i]);
   }
-  std::vector<Slot> slots_;
+  std::vector<std::uint64_t> hashes_;
+  std::vector<std::int32_t> nodes_;
   std::size_t count_ = 0;
 };
 
+/// Sequences of `Bnb_point_table` ids, appended and never removed, in a compact code: the
+/// length, then each id as the zigzag varint of its difference to the previous one (the ids
+/// of a path's vertices are mostly consecutive: they are numbered as first seen, along paths),
+/// about 1.3 bytes an id instead of 4. Exact: decoding gives the ids back.
+class Bnb_id_arena {
+public:
+  /// Appends `ids`; returns the offset to read them from.
+  std::size_t append(const std::vector<int>& ids) {
+    const std::size_t at = bytes_.size();
+    put(ids.size());
+    long long prev = 0;
+    for(int id : ids) {
+      const long long d = id - prev;
+      put(d < 0 ? ((static_cast<std::uint64_t>(-d) << 1) - 1) : (static_cast<std::uint64_t>(d) << 1));
+      prev = id;
+    }
+    return at;
+  }
+  /// Reads the sequence at `at` through `f(count)` once, then `f_id(id)` for each id until one
+  /// returns false; returns whether all were accepted.
+  template <class Count, class Id>
+  bool read(std::size_t at, Count&& f, Id&& f_id) const {
+    const std::size_t n = static_cast<std::size_t>(get(at));
+    if(!f(n)) return false;
+    long long prev = 0;
+    for(std::size_t i = 0; i < n; ++i) {
+      const std::uint64_t z = get(at);
+      prev += (z & 1) ? -static_cast<long long>((z + 1) >> 1) : static_cast<long long>(z >> 1);
+      if(!f_id(static_cast<int>(prev))) return false;
+    }
+    return true;
+  }
+  std::size_t bytes() const { return bytes_.size(); }
+
+private:
+  void put(std::uint64_t x) {
+    while(x >= 0x80) {
+      bytes_.push_back(static_cast<std::uint8_t>(x | 0x80));
+      x >>= 7;
+    }
+    bytes_.push_back(static_cast<std::uint8_t>(x));
+  }
+  std::uint64_t get(std::size_t& at) const {
+    std::uint64_t x = 0;
+    for(int shift = 0;; shift += 7) {
+      const std::uint8_t b = bytes_[at++];
+      x |= static_cast<std::uint64_t>(b & 0x7f) << shift;
+      if(!(b & 0x80)) return x;
+    }
+  }
+  // A deque: no capacity slack and no copy when it grows.
+  std::deque<std::uint8_t> bytes_;
+};
+
+/// The decision tree. Every state created (generated, not redundant) has a 16-byte record
+/// (parent, inserted edge, offset of its positions) that stays for the whole search, as the
+/// hash comparison of 4.4.4 walks the branches of registered states; what only the states
+/// still in play need (bounds, the path replayed by `rebuild()`, candidates) lives in a pool
+/// of `Node`s whose slots are reused once a state is released. The search keeps a few hundred
+/// such states against 10^6 records (issue 7: 92 bytes for every generated state before).
 class Bnb_tree {
 public:
+  /// Data of a state still in play: queued, being expanded, or expanded with children not
+  /// released yet.
   struct Node {
     double lb = 0;
     double priority = 0;        // queue priority while queued (4.4.6)
-    int parent = -1;
-    int edge = -1;              // layout edge inserted from the parent
     int live_children = 0;      // children not yet released
-    // Positions of the inserted path after insertion (4.4.4), as `Bnb_point_table` ids:
-    // `points` ids from `points_at` in the tree's id arena (registered nodes only).
-    int points = 0;
-    std::size_t points_at = 0;
-    bool expanded = false, released = false, registered = false;
+    bool expanded = false;
     // The paths of `candidates` were dropped to respect the cache cap; their edges, costs and
     // bounds are kept and the paths are traced again when the state is expanded.
     bool paths_dropped = false;
-    std::vector<int> path;       // inserted path (Path_node encoding of the parent's mesh), until released
+    std::vector<int> path;       // inserted path (Path_node encoding of the parent's mesh)
     std::vector<Bnb_candidate> candidates;  // candidates recomputed in this state
   };
 
   explicit Bnb_tree(int layout_edges) : ne_(layout_edges) {}
 
   int add_root(std::vector<Bnb_candidate> cand) {
-    nodes_.emplace_back();
-    nodes_.back().candidates = std::move(cand);
-    nodes_.back().registered = true;
-    account(nodes_.back(), +1);
-    return 0;
+    const int id = add_record(-1, -1);
+    Node& n = node(id);
+    n.candidates = std::move(cand);
+    account(n, +1);
+    return id;
   }
 
   /// Adds the child of `parent` obtained by inserting `path` for layout edge `e`.
   int add_child(int parent, int e, std::vector<int> path) {
-    Node n;
-    n.parent = parent;
-    n.edge = e;
+    const int id = add_record(parent, e);
+    Node& n = node(id);
     n.path = std::move(path);
     account(n, +1);
-    nodes_.push_back(std::move(n));
-    ++nodes_[parent].live_children;
-    return static_cast<int>(nodes_.size()) - 1;
+    ++node(parent).live_children;
+    return id;
   }
 
   /// Keeps the positions of the path inserted into node `id` (not the root), whose embedding
   /// is `M`, for `same_embedding()`: the node enters the hash table (4.4.4). Registered nodes
-  /// stay there for good, so their ids go to an arena (a deque: no capacity slack, no copy
-  /// when it grows) and are never removed.
+  /// stay there for good, so their positions stay too (also once the node is released).
   void register_points(int id, const Layout_embedding& M) {
-    Node& n = nodes_[id];
-    n.registered = true;
     if(id == 0) return;  // the root's paths are those of the start state
-    const std::vector<int>& verts = M.path(n.edge);
-    n.points = static_cast<int>(verts.size());
-    n.points_at = point_ids_.size();
-    for(int v : verts) point_ids_.push_back(points_.id(M.mesh().point[v]));
+    const std::vector<int>& verts = M.path(records_[id].edge);
+    std::vector<int> ids;
+    ids.reserve(verts.size());
+    for(int v : verts) ids.push_back(points_.id(M.mesh().point[v]));
+    if(ids_.bytes() > std::numeric_limits<std::uint32_t>::max()) throw std::length_error("Bnb_tree: more than 4 GB of positions");
+    records_[id].points_at = static_cast<std::uint32_t>(ids_.append(ids));
   }
 
-  Node& node(int id) { return nodes_[id]; }
-  std::size_t size() const { return nodes_.size(); }
+  /// The data of node `id`. \pre `id` is not released.
+  Node& node(int id) { return live_[records_[id].live]; }
+  const Node& node(int id) const { return live_[records_[id].live]; }
+  /// Nodes created (the records kept).
+  std::size_t size() const { return records_.size(); }
+  /// Nodes not released (the pool slots in use).
+  std::size_t live_size() const { return live_.size() - free_.size(); }
 
   void set_candidates(int id, std::vector<Bnb_candidate> cand) {
-    account(nodes_[id], -1);
-    nodes_[id].candidates = std::move(cand);
-    nodes_[id].paths_dropped = false;
-    account(nodes_[id], +1);
+    Node& n = node(id);
+    account(n, -1);
+    n.candidates = std::move(cand);
+    n.paths_dropped = false;
+    account(n, +1);
   }
 
   /// Bytes of the candidate paths held by node `id` (what `drop_candidate_paths()` frees).
   std::size_t candidate_path_bytes(int id) const {
     std::size_t b = 0;
-    for(const Bnb_candidate& c : nodes_[id].candidates) b += c.nodes.capacity() * sizeof(int);
+    for(const Bnb_candidate& c : node(id).candidates) b += c.nodes.capacity() * sizeof(int);
     return b;
   }
   /// Whether node `id` holds candidate paths that `drop_candidate_paths()` could free.
-  bool holds_candidate_paths(int id) const { return !nodes_[id].paths_dropped && !nodes_[id].candidates.empty(); }
+  bool holds_candidate_paths(int id) const { return !node(id).paths_dropped && !node(id).candidates.empty(); }
   /// Frees the paths of the candidates of node `id` (a queued state: no descendant uses
   /// them), keeping edge, cost and bound; returns the bytes freed.
   std::size_t drop_candidate_paths(int id) {
-    Node& n = nodes_[id];
+    Node& n = node(id);
     const std::size_t b = candidate_path_bytes(id);
     for(Bnb_candidate& c : n.candidates) std::vector<int>().swap(c.nodes);
     n.paths_dropped = true;
@@ -206,20 +269,20 @@ public:
   }
 
   /// The state is discarded (pruned, redundant, dead end, solution, or its subtree is done):
-  /// its candidates and the path replayed by `rebuild()` go (no live descendant needs them);
-  /// the positions stay (registered nodes), as the hash table may compare against them.
+  /// its `Node` goes back to the pool (no live descendant needs its candidates or path); the
+  /// record and the positions stay, as the hash table may compare against them.
   void release(int id) {
     while(id >= 0) {
-      Node& n = nodes_[id];
-      if(n.released) return;
-      n.released = true;
+      Record& r = records_[id];
+      if(r.live < 0) return;
+      Node& n = live_[r.live];
       account(n, -1);
-      std::vector<Bnb_candidate>().swap(n.candidates);
-      std::vector<int>().swap(n.path);
-      account(n, +1);
-      const int p = n.parent;
+      n = Node();
+      free_.push_back(r.live);
+      r.live = -1;
+      const int p = r.parent;
       if(p < 0) return;
-      Node& pn = nodes_[p];
+      Node& pn = node(p);
       --pn.live_children;
       if(!(pn.expanded && pn.live_children == 0)) return;
       id = p;
@@ -228,29 +291,31 @@ public:
 
   /// All children of `id` have been created.
   void expanded(int id) {
-    nodes_[id].expanded = true;
-    if(nodes_[id].live_children == 0) release(id);
+    node(id).expanded = true;
+    if(node(id).live_children == 0) release(id);
   }
 
   /// Rebuilds M(s) by replaying the cached paths of the branch from `start` (4.4.7).
+  /// \pre `id` is not released (nor, then, are its ancestors).
   Layout_embedding rebuild(const Layout_embedding& start, int id) const {
     std::vector<int> chain;
-    for(int k = id; k > 0; k = nodes_[k].parent) chain.push_back(k);
+    for(int k = id; k > 0; k = records_[k].parent) chain.push_back(k);
     Layout_embedding M = start;
-    for(auto it = chain.rbegin(); it != chain.rend(); ++it) M.insert_path(nodes_[*it].edge, nodes_[*it].path);
+    for(auto it = chain.rbegin(); it != chain.rend(); ++it) M.insert_path(records_[*it].edge, node(*it).path);
     return M;
   }
 
   /// Candidate of every unembedded edge of M(s): the nearest cached one on the branch.
   /// `own[e]` tells whether the candidate of `e` was computed in this very state.
+  /// \pre `id` is not released.
   std::vector<const Bnb_candidate*> candidates(int id, const Layout_embedding& M, std::vector<char>* own = nullptr) const {
     std::vector<const Bnb_candidate*> c(ne_, nullptr);
     if(own) own->assign(ne_, 0);
     int missing = 0;
     for(int e = 0; e < ne_; ++e)
       if(!M.is_embedded(e)) ++missing;
-    for(int k = id; k >= 0 && missing > 0; k = nodes_[k].parent)
-      for(const Bnb_candidate& b : nodes_[k].candidates)
+    for(int k = id; k >= 0 && missing > 0; k = records_[k].parent)
+      for(const Bnb_candidate& b : node(k).candidates)
         if(!M.is_embedded(b.edge) && !c[b.edge]) {
           c[b.edge] = &b;
           --missing;
@@ -263,14 +328,16 @@ public:
   /// equal hashes): same embedded edges, and equal positions along every path.
   bool same_embedding(int id, const Layout_embedding& M) const {
     int count = 0;
-    for(int k = id; k > 0; k = nodes_[k].parent) {
-      const Node& n = nodes_[k];
+    for(int k = id; k > 0; k = records_[k].parent) {
+      const Record& r = records_[k];
       ++count;
-      if(!M.is_embedded(n.edge)) return false;
-      const std::vector<int>& p = M.path(n.edge);
-      if(p.size() != static_cast<std::size_t>(n.points)) return false;
-      for(std::size_t i = 0; i < p.size(); ++i)
-        if(M.mesh().point[p[i]] != points_.point(point_ids_[n.points_at + i])) return false;
+      if(!M.is_embedded(r.edge)) return false;
+      const std::vector<int>& p = M.path(r.edge);
+      std::size_t i = 0;
+      const bool equal = ids_.read(
+          r.points_at, [&](std::size_t n) { return n == p.size(); },
+          [&](int pid) { return M.mesh().point[p[i++]] == points_.point(pid); });
+      if(!equal) return false;
     }
     return count == M.number_of_embedded_edges() - base_embedded_;
   }
@@ -278,14 +345,41 @@ public:
   /// Edges embedded in the start state (their paths are shared by all nodes).
   void set_base_embedded(int k) { base_embedded_ = k; }
 
-  /// Bytes held by the tree (nodes, their vectors, the point table), kept up to date
-  /// incrementally. Counted from the data, so the same for every run of the same input.
+  /// Bytes held by the tree (records, pool, the vectors of the nodes in play, the positions),
+  /// kept up to date incrementally. Counted from the data, so the same for every run of the
+  /// same input.
   std::size_t bytes() const { return bytes_ + node_bytes() + point_bytes(); }
-  /// Parts of `bytes()`: the node records, and the positions kept for the hash comparisons.
-  std::size_t node_bytes() const { return nodes_.size() * sizeof(Node); }
-  std::size_t point_bytes() const { return point_ids_.size() * sizeof(int) + points_.bytes(); }
+  /// Parts of `bytes()`: the records and the pool, and the positions kept for the hash
+  /// comparisons.
+  std::size_t node_bytes() const { return records_.size() * sizeof(Record) + live_.size() * sizeof(Node) + free_.capacity() * sizeof(int); }
+  std::size_t point_bytes() const { return ids_.bytes() + points_.bytes(); }
 
 private:
+  // What every created state keeps (16 bytes): its place in the tree and its positions.
+  struct Record {
+    std::int32_t parent = -1;
+    std::int32_t edge = -1;       // layout edge inserted from the parent
+    std::int32_t live = -1;       // slot of its `Node` in the pool, -1 once released
+    std::uint32_t points_at = 0;  // offset of its positions in `ids_` (registered nodes)
+  };
+
+  int add_record(int parent, int e) {
+    if(records_.size() >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+      throw std::length_error("Bnb_tree: more than 2^31 nodes");
+    Record r;
+    r.parent = parent;
+    r.edge = e;
+    if(free_.empty()) {
+      r.live = static_cast<std::int32_t>(live_.size());
+      live_.emplace_back();
+    } else {
+      r.live = free_.back();
+      free_.pop_back();
+    }
+    records_.push_back(r);
+    return static_cast<int>(records_.size()) - 1;
+  }
+
   void account(const Node& n, int sign) {
     std::size_t b = n.path.capacity() * sizeof(int) + n.candidates.capacity() * sizeof(Bnb_candidate);
     for(const Bnb_candidate& c : n.candidates) b += c.nodes.capacity() * sizeof(int);
@@ -294,10 +388,12 @@ private:
 
   int ne_;
   int base_embedded_ = 0;
-  // A deque: node references stay valid as nodes are added, and growing it never holds two
-  // copies of the array (a vector's reallocation did, at up to 10^6 nodes).
-  std::deque<Node> nodes_;
-  std::deque<int> point_ids_;
+  // Deques: references stay valid as elements are added, and growing never holds two copies
+  // of the array (a vector's reallocation did, at up to 10^6 nodes).
+  std::deque<Record> records_;
+  std::deque<Node> live_;
+  std::vector<int> free_;  // released pool slots
+  Bnb_id_arena ids_;
   Bnb_point_table points_;
   std::size_t bytes_ = 0;
 };
@@ -328,7 +424,6 @@ public:
     return heap_.front();
   }
   void push(Bnb_entry e) {
-    if(static_cast<std::size_t>(e.id) >= queued_.size()) queued_.resize(std::max<std::size_t>(2 * queued_.size(), e.id + 1), 0);
     e.seq = ++seq_;
     queued_[e.id] = e.seq;
     ++live_;
@@ -337,14 +432,14 @@ public:
   }
   void pop() {
     skip_removed();
-    queued_[heap_.front().id] = 0;
+    queued_.erase(heap_.front().id);
     --live_;
     std::pop_heap(heap_.begin(), heap_.end(), std::greater<Bnb_entry>());
     heap_.pop_back();
   }
   /// Removes the queued state `id` (not the top one necessarily).
   void remove(int id) {
-    queued_[id] = 0;
+    queued_.erase(id);
     --live_;
     if(heap_.size() > 2 * live_ + 64) {
       heap_.erase(std::remove_if(heap_.begin(), heap_.end(), [&](const Bnb_entry& e) { return !live(e); }), heap_.end());
@@ -357,10 +452,16 @@ public:
     for(const Bnb_entry& e : heap_)
       if(live(e)) f(e);
   }
-  std::size_t bytes() const { return heap_.capacity() * sizeof(Bnb_entry) + queued_.capacity() * sizeof(std::uint32_t); }
+  /// Approximate bytes (the heap, the map's entries with their node overhead and buckets).
+  std::size_t bytes() const {
+    return heap_.capacity() * sizeof(Bnb_entry) + queued_.size() * (2 * sizeof(int) + 2 * sizeof(void*)) + queued_.bucket_count() * sizeof(void*);
+  }
 
 private:
-  bool live(const Bnb_entry& e) const { return queued_[e.id] == e.seq; }
+  bool live(const Bnb_entry& e) const {
+    const auto it = queued_.find(e.id);
+    return it != queued_.end() && it->second == e.seq;
+  }
   void skip_removed() {
     while(!live(heap_.front())) {
       std::pop_heap(heap_.begin(), heap_.end(), std::greater<Bnb_entry>());
@@ -368,7 +469,9 @@ private:
     }
   }
   std::vector<Bnb_entry> heap_;
-  std::vector<std::uint32_t> queued_;  // per tree node: `seq` of its live entry, 0 if none
+  // Queued tree node -> `seq` of its live entry: a map, as the queue holds few of the 10^6
+  // tree nodes (an array over all of them cost 4-8 MB, issue 7).
+  std::unordered_map<int, std::uint32_t> queued_;
   std::uint32_t seq_ = 0;
   std::size_t live_ = 0;
 };
