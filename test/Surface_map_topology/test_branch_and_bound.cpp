@@ -354,7 +354,7 @@ void check_searches(const SMT::Layout_embedding& M0, const std::string& label) {
 
 long total_bound_decreases = 0, instances = 0, total_improvements = 0;
 long lagrangian_checks = 0, lagrangian_violations = 0, unsubtracted_checks = 0, unsubtracted_above = 0, lagrangian_tighter = 0;
-long state_lagrangian_runs = 0, state_lagrangian_pruned = 0;
+long state_lagrangian_runs = 0, state_lagrangian_pruned = 0, released_trees = 0;
 long lagrangian_prefixes = 0, root_lagrangian_tighter = 0, root_lagrangian_runs = 0, root_lagrangian_raised = 0;
 
 // Soundness of the Lagrangian bound at every prefix of the enumeration (see Brute_force).
@@ -487,6 +487,12 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     for(std::size_t k = 1; k < r.lower_bound_events.size(); ++k)
       SMT_CHECK(r.lower_bound_events[k].value >= r.lower_bound_events[k - 1].value);
     if(std::string(c.name) == "4-bit hash (collisions)") SMT_CHECK(r.hash_collisions > 0 || r.redundant == 0);
+    // Memory (session 7): a tree node for the root and each generated child that is not
+    // redundant; released states leave the pool, so none is in play once the queue is empty.
+    SMT_CHECK_EQ(r.tree_nodes, r.states_generated - r.redundant);
+    SMT_CHECK_LE(r.tree_nodes_in_play, r.tree_nodes);
+    if(r.status == "optimal") SMT_CHECK_EQ(r.tree_nodes_in_play, std::size_t(0));
+    if(r.status == "optimal" && r.tree_nodes > 1) ++released_trees;
     if(std::string(c.name) == "candidate cache cap 0") check_same_search(r, reference, label + " [cache cap 0]");
     if(std::string(c.name) == "best-bound interval 2") bound_pops = r;
     if(std::string(c.name) == "best-bound interval 2, cache cap 0") check_same_search(r, bound_pops, label + " [best bound, cache cap 0]");
@@ -593,6 +599,69 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
 
 // Start order of the greedy initialization (issue 7): list order on one thread; with more,
 // Praun's method first, the others in list order (results are offered in list order).
+// The decision tree's storage (issue 7, session 7): every state of a three-level tree of
+// insertion orders is registered; `same_embedding()` against every state must agree with
+// `Layout_embedding::same_embedding()` (the varint-coded positions decode exactly), also after
+// the states are released (the positions stay for the hash); releasing frees the states'
+// pool slots and bytes, and new states reuse the slots.
+void check_tree_storage(const SMT::Layout_embedding& M0) {
+  using SMT::internal::layout::Bnb_tree;
+  const int ne = M0.number_of_layout_edges();
+  SMT::Embedding_path_search search(SMT::Path_model::original_midpoints);
+  Bnb_tree tree(ne);
+  tree.set_base_embedded(M0.number_of_embedded_edges());
+  std::vector<SMT::Layout_embedding> state{M0};
+  std::vector<int> level{tree.add_root({})};
+  std::vector<int> leaves;
+  for(int depth = 0; depth < 3; ++depth) {
+    std::vector<int> next;
+    for(int id : level) {
+      for(int e = 0; e < ne; ++e) {
+        if(state[id].is_embedded(e)) continue;
+        const SMT::Traced_path p = search.find(state[id], e);
+        if(!p.found) continue;
+        const int c = tree.add_child(id, e, p.nodes);
+        SMT_CHECK_EQ(c, static_cast<int>(state.size()));
+        state.push_back(state[id]);
+        state.back().insert_path(e, p.nodes);
+        tree.register_points(c, state.back());
+        next.push_back(c);
+      }
+      tree.expanded(id);
+    }
+    level = next;
+  }
+  const int n = static_cast<int>(state.size());
+  SMT_CHECK(n > 50);
+  SMT_CHECK_EQ(tree.size(), static_cast<std::size_t>(n));
+  SMT_CHECK_EQ(tree.live_size(), static_cast<std::size_t>(n));  // all in play: each inner state has live leaves
+  long agree = 0, equal_pairs = 0;
+  auto compare_all = [&] {
+    for(int a = 0; a < n; ++a)
+      for(int b = 0; b < n; ++b) {
+        const bool expected = state[a].same_embedding(state[b]);
+        const bool got = tree.same_embedding(a, state[b]);
+        agree += expected == got;
+        equal_pairs += expected && a != b;
+        SMT_CHECK_EQ(got, expected);
+      }
+  };
+  compare_all();
+  for(int id : level) SMT_CHECK(tree.rebuild(M0, id).same_embedding(state[id]));
+  const std::size_t held = tree.bytes(), pool = tree.pool_size();
+  for(int id : level) tree.release(id);
+  SMT_CHECK_EQ(tree.live_size(), std::size_t(0));  // the leaves' release ends every branch
+  SMT_CHECK_EQ(tree.size(), static_cast<std::size_t>(n));
+  SMT_CHECK(tree.bytes() < held);
+  compare_all();  // the positions outlive the release
+  SMT_CHECK_EQ(agree, 2L * n * n);
+  SMT_CHECK(equal_pairs > 0);  // orders of non-interfering paths reach the same embedding
+  // New states reuse the released slots.
+  const int root2 = tree.add_root({});
+  for(int e = 0; e < ne && tree.live_size() < pool; ++e) tree.add_child(root2, e, {});
+  SMT_CHECK_EQ(tree.pool_size(), pool);
+}
+
 void check_greedy_start_order() {
   using G = SMT::Greedy_method;
   const std::vector<G> methods = SMT::Branch_and_bound_settings().greedy_methods;
@@ -624,6 +693,7 @@ int main() {
     const auto lm = random_landmarks(num_vertices(target), 4, 31u + 7u * seed);
     const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, tet_mesh, lm, opt);
     check_instance(M0, "tetrahedron seed " + std::to_string(seed), true, true);
+    if(seed == 0) check_tree_storage(M0);
   }
   // Random 7- and 8-edge layouts.
   for(unsigned seed = 0; seed < 4; ++seed) {
@@ -728,6 +798,7 @@ int main() {
   SMT_CHECK(lagrangian_checks > 0 && lagrangian_violations == 0);
   SMT_CHECK(unsubtracted_above > 0);
   SMT_CHECK(lagrangian_tighter > 0 && root_lagrangian_runs > 0);
+  SMT_CHECK(released_trees > 0);  // exhausted searches with more than the root, all released
   SMT_CHECK(state_lagrangian_runs > 0);
   SMT_CHECK(penalty_checks > 0 && penalty_detours > 0);
   std::cout << "Lagrangian bound: " << lagrangian_checks << " prefix checks on " << lagrangian_prefixes << " instances, " << lagrangian_violations

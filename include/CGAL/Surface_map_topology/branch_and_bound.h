@@ -314,6 +314,12 @@ struct Branch_and_bound_result {
   /// `path_searches` and `settled_nodes`, which are the same for every cap).
   std::size_t recomputed_candidates = 0;
   double peak_memory_mb = 0;         ///< largest size of the search's own data
+  /// States kept in the decision tree at the end: the root and the generated children that
+  /// were not redundant (each keeps 16 bytes and, with hashing, its path's positions).
+  std::size_t tree_nodes = 0;
+  /// Of those, the states still in play at the end (queued, or expanded with such
+  /// descendants), which hold bounds, paths and candidates; 0 when the queue is exhausted.
+  std::size_t tree_nodes_in_play = 0;
   int threads = 1;                   ///< threads used
   Path_model path_model = Path_model::original_midpoints;  ///< path model of the search
   /// \var time_insert_s
@@ -1230,6 +1236,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     }
     R.time_s = bnb_now_s(t0);
     R.peak_memory_mb = std::max(R.peak_memory_mb, memory_bytes() / (1024.0 * 1024.0));
+    R.tree_nodes = tree.size();
+    R.tree_nodes_in_play = tree.live_size();
     R.path_searches = 0;
     R.settled_nodes = 0;
     for(const auto* group : {&searches, &rescue_searches, &improve_searches})
@@ -1301,6 +1309,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     }
     ++R.states_generated;
     if(settings.use_hashing) register_state(start, start.hash(), id);
+    // A root that is not queued is done: nothing stays in play (`tree_nodes_in_play`).
+    if(root.dead || root.solution || prunable(root.raw_lb)) tree.release(id);
     if(root.dead && root.unrealizable) {
       ++R.unrealizable;
       dropped_min = std::min(dropped_min, start.cost());

@@ -240,6 +240,8 @@ public:
   std::size_t size() const { return records_.size(); }
   /// Nodes not released (the pool slots in use).
   std::size_t live_size() const { return live_.size() - free_.size(); }
+  /// Pool slots ever allocated (the largest number of nodes in play at once).
+  std::size_t pool_size() const { return live_.size(); }
 
   void set_candidates(int id, std::vector<Bnb_candidate> cand) {
     Node& n = node(id);
