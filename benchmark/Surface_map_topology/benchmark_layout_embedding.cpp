@@ -24,7 +24,8 @@
 // face-capacity Lagrangian relaxation at the root, `crossing_lagrangian_iterations`), bnb_rot /
 // bnb_rotN (rotation bound at the root with first steps / with disks of up to N rings,
 // `rotation_bound_rings`; bnb_rot0: off), bnb_rotsN (the disk part in every state too,
-// `rotation_bound_every_state`), variants joined by "+" (bnb_lags5+bb2: both settings), and the
+// `rotation_bound_every_state`), bnb_ascN (N evaluations of the combined ascent at the root,
+// `rotation_ascent_iterations`), variants joined by "+" (bnb_lags5+bb2: both settings), and the
 // ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
 // abl_nomixed, abl_nobounds, abl_nocache. A suffix ":original" or ":refined" selects the path
@@ -73,6 +74,7 @@ const char* usage =
     "                    bnb_crossN (N evaluations of the face-capacity relaxation at the root),\n"
     "                    bnb_rot / bnb_rotN (rotation bound at the root, first steps / disks of N rings),\n"
     "                    bnb_rotsN (as bnb_rotN, and the disk part in every state),\n"
+    "                    bnb_ascN (N evaluations of the combined ascent at the root),\n"
     "                    bnb_lagN (N: lagrangian_root_iterations, 0: off), bnb_lagsN (N:\n"
     "                    lagrangian_state_iterations); variants join with '+' (bnb_lags5+bb2)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
@@ -276,6 +278,8 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
         s.rotation_bound_rings = std::stoi(part.substr(8));
         s.rotation_bound_every_state = true;
       }
+      else if(part.rfind("bnb_asc", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos)
+        s.rotation_ascent_iterations = std::stoi(part.substr(7));
       else if(part == "bnb_rot") s.rotation_bound_rings = 1;
       else if(part.rfind("bnb_rot", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos)
         s.rotation_bound_rings = std::stoi(part.substr(7));
@@ -317,7 +321,9 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
          << " lag_searches " << r.lagrangian_searches << " lag_time " << r.lagrangian_time_s << " lag_states " << r.lagrangian_states
          << " lag_pruned " << r.lagrangian_pruned
          << std::setprecision(8) << " root_crossing_bound " << r.root_crossing_bound << " root_rotation_bound " << r.root_rotation_bound
-         << std::setprecision(3) << " crossing_searches " << r.crossing_searches << " crossing_time " << r.crossing_time_s;
+         << std::setprecision(3) << " crossing_searches " << r.crossing_searches << " crossing_time " << r.crossing_time_s
+         << std::setprecision(8) << " root_ascent_bound " << r.root_rotation_ascent_bound << std::setprecision(3) << " ascent_time "
+         << r.rotation_ascent_time_s;
     row.profile = prof.str();
     result = r.embedding;
   } else {

@@ -212,6 +212,12 @@ struct Branch_and_bound_settings {
   /// from the state's candidates and distances computed once (no further searches). False: at
   /// the root only.
   bool rotation_bound_every_state = false;
+  /// With `rotation_bound_rings` >= 1: evaluations of the combined ascent at the root (issue 7,
+  /// manual "Session 7: combined ascent"): the rotation bound's candidates, restricted searches
+  /// and disk distances priced by node prices (the node-capacity Lagrangian's argument), warm-
+  /// started from the root Lagrangian's best prices; taken into the root floor like the bounds
+  /// above. 0: off, the search is unchanged.
+  int rotation_ascent_iterations = 0;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -340,6 +346,11 @@ struct Branch_and_bound_result {
   std::size_t crossing_searches = 0;
   /// Wall-clock seconds of the root-only bounds.
   double crossing_time_s = 0;
+  /// Root bound of the combined ascent (`rotation_ascent_iterations`; 0 when off).
+  double root_rotation_ascent_bound = 0;
+  /// Wall-clock seconds of the combined ascent (also in `crossing_time_s`, its searches in
+  /// `crossing_searches`).
+  double rotation_ascent_time_s = 0;
 };
 
 namespace internal {
@@ -595,18 +606,6 @@ struct Lagrangian_node_bound {
 
 namespace internal {
 namespace layout {
-
-// Index of a path node among the original nodes (the rows of Landmark_distances).
-inline int lagrangian_node_key(int n, int n0) { return Path_node::is_midpoint(n) ? n0 + Path_node::edge_of(n) : n; }
-
-// Whether original node x is in the search graph of M in the sound model (the nodes the
-// searches may enter; see Embedding_path_search): only those can be used by a completion.
-inline bool lagrangian_node_free(const Layout_embedding& M, int x, int n0) {
-  if(x < n0) return !M.is_vertex_blocked(x);
-  const auto& mesh = M.mesh();
-  const int ed = x - n0;
-  return !M.is_edge_embedded(ed) && !mesh.is_boundary_edge(ed) && mesh.to[2 * ed] < n0 && mesh.to[2 * ed + 1] < n0;
-}
 
 /// Projected subgradient ascent of the Lagrangian node-capacity bound (see
 /// `lagrangian_node_bound()`). `run(n, f)` calls f(i, t) for i in [0, n) (t: the worker, whose
@@ -1281,6 +1280,22 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       if(settings.progress)
         log << "[bnb] rotation bound " << std::setprecision(8) << rb.bound << " (candidates " << rb.candidate_bound << "), raised at "
             << rb.raised_landmarks << " landmarks, " << rb.searches << " searches" << std::defaultfloat << std::endl;
+    }
+    auto enough_bound = [&] { return std::isfinite(UB) ? (1.0 - alpha) * UB : inf; };
+    if(root_open && settings.rotation_bound_rings > 0 && settings.rotation_ascent_iterations > 0 && !(root_floor >= enough_bound())) {
+      // Combined ascent (manual, "Session 7: combined ascent"): a lower bound of every
+      // completion of the root for any prices, so of every state.
+      Bnb_timer timer(R.crossing_time_s);
+      Bnb_timer own(R.rotation_ascent_time_s);
+      const Rotation_ascent_bound ab = rotation_ascent(
+          start, UB, settings.rotation_ascent_iterations, root_prices, enough_bound(), settings.rotation_bound_rings, bound_searchers,
+          [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up);
+      R.crossing_searches += ab.searches;
+      R.root_rotation_ascent_bound = ab.bound;
+      if(!ab.blocked && ab.evaluations > 0) root_floor = std::max(root_floor, ab.bound);
+      if(settings.progress)
+        log << "[bnb] combined ascent " << std::setprecision(8) << ab.bound << " (start " << ab.start_bound << ") after " << ab.evaluations
+            << " evaluations, " << ab.prices.size() << " priced nodes, " << ab.searches << " searches" << std::defaultfloat << std::endl;
     }
     if(root_open && settings.crossing_lagrangian_iterations > 0) {
       // Face-capacity relaxation (manual, "Crossing relaxation"): a lower bound of every

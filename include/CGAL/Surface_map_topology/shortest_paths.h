@@ -179,9 +179,12 @@ namespace layout {
 /// \param T the original target
 /// \param source a vertex of `T`
 /// \param face_ok which faces the arcs may use
+/// \param penalties null, or per node (same index) a cost >= 0 added for entering it (the
+/// node prices of the combined rotation bound, `Rotation_ascent`)
 /// \return the distances (infinite where unreachable)
 template <class Face_ok>
-std::vector<double> original_graph_distances(const Halfedge_mesh& T, int source, const Face_ok& face_ok) {
+std::vector<double> original_graph_distances(const Halfedge_mesh& T, int source, const Face_ok& face_ok,
+                                             const std::vector<double>* penalties = nullptr) {
   using Mesh = Halfedge_mesh;
   const int n0 = T.number_of_vertices(), e0 = T.number_of_edges();
   const double inf = std::numeric_limits<double>::infinity();
@@ -192,7 +195,8 @@ std::vector<double> original_graph_distances(const Halfedge_mesh& T, int source,
   d[source] = 0;
   q.emplace(0.0, source);
   auto relax = [&](int u, double du, const internal::layout::Vec3& pu, int v) {
-    const double dv = du + internal::layout::vdist(pu, pos(v));
+    double dv = du + internal::layout::vdist(pu, pos(v));
+    if(penalties) dv += (*penalties)[v];
     if(dv < d[v]) { d[v] = dv; q.emplace(dv, v); }
   };
   while(!q.empty()) {

@@ -12,8 +12,10 @@
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/shortest_paths.h>
+#include <CGAL/Surface_map_topology/internal/layout/Subgradient_ascent.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <limits>
@@ -25,6 +27,18 @@ namespace CGAL {
 namespace Surface_map_topology {
 namespace internal {
 namespace layout {
+
+/// Index of a path node among the original nodes (the rows of Landmark_distances).
+inline int lagrangian_node_key(int n, int n0) { return Path_node::is_midpoint(n) ? n0 + Path_node::edge_of(n) : n; }
+
+/// Whether original node x is in the search graph of M in the sound model (the nodes the
+/// searches may enter; see Embedding_path_search): only those can be used by a completion.
+inline bool lagrangian_node_free(const Layout_embedding& M, int x, int n0) {
+  if(x < n0) return !M.is_vertex_blocked(x);
+  const auto& mesh = M.mesh();
+  const int ed = x - n0;
+  return !M.is_edge_embedded(ed) && !mesh.is_boundary_edge(ed) && mesh.to[2 * ed] < n0 && mesh.to[2 * ed + 1] < n0;
+}
 
 /// Outcome of `rotation_bound()`.
 struct Rotation_bound {
@@ -39,8 +53,9 @@ struct Rotation_bound {
 /// k costs `cost[i][k]`, infinite if not allowed) among S slots: the minimum over the first
 /// item's slot of a dynamic program over the positions after it. Infinite if none exists.
 /// \param cost m rows of S costs
+/// \param slots null, or receives a cheapest choice (slot per item; untouched if infinite)
 /// \return the minimum total cost
-inline double cheapest_cyclic_assignment(const std::vector<std::vector<double>>& cost) {
+inline double cheapest_cyclic_assignment(const std::vector<std::vector<double>>& cost, std::vector<int>* slots = nullptr) {
   const double inf = std::numeric_limits<double>::infinity();
   const int m = static_cast<int>(cost.size());
   if(m == 0) return 0;
@@ -48,6 +63,9 @@ inline double cheapest_cyclic_assignment(const std::vector<std::vector<double>>&
   if(m > S) return inf;
   double best = inf;
   std::vector<double> g(S), h(S);
+  // With `slots`: back[i][p], the position of item i - 1 in the cheapest choice ending with
+  // item i at position p (same arithmetic as without).
+  std::vector<std::vector<int>> back(slots ? m : 0, std::vector<int>(S, -1));
   for(int a = 0; a < S; ++a) {
     if(!(cost[0][a] < inf)) continue;
     // g[p]: cheapest cost of the items so far with the last one at position p (slot (a + p) % S).
@@ -55,13 +73,21 @@ inline double cheapest_cyclic_assignment(const std::vector<std::vector<double>>&
     g[0] = cost[0][a];
     for(int i = 1; i < m; ++i) {
       double prefix = inf;
+      int arg = -1;
       for(int p = 0; p < S; ++p) {
         h[p] = prefix < inf ? prefix + cost[i][(a + p) % S] : inf;
-        prefix = std::min(prefix, g[p]);
+        if(slots) back[i][p] = arg;
+        if(g[p] < prefix) { prefix = g[p]; arg = p; }
       }
       std::swap(g, h);
     }
-    for(int p = 0; p < S; ++p) best = std::min(best, g[p]);
+    for(int p = 0; p < S; ++p)
+      if(g[p] < best) {
+        best = g[p];
+        if(!slots) continue;
+        slots->assign(m, 0);
+        for(int i = m - 1, q = p; i >= 0; q = back[i][q], --i) (*slots)[i] = (a + q) % S;
+      }
   }
   return best;
 }
@@ -83,6 +109,66 @@ struct Rotation_costs {
   bool blocked = false;                                ///< some edge has no path
 };
 
+/// The restricted searches of the rotation bound of a state: per landmark, its unembedded
+/// non-loop layout halfedges (rows, in the layout's counterclockwise rotation) and, per row and
+/// allowed first step of the landmark's star (column: edge step of the k-th outgoing target
+/// halfedge counterclockwise at 2k, face step across its face at 2k + 1), one task.
+struct Rotation_tasks {
+  struct Task { int v, row, col, lh, h; bool face; };
+  std::vector<Task> tasks;                  ///< all restricted searches
+  std::vector<std::vector<int>> rows;       ///< per landmark, the layout halfedge of each row
+  std::vector<int> columns;                 ///< per landmark, 2 x its degree in the target
+};
+
+/// Builds the `Rotation_tasks` of `M` (sound path model).
+/// \param M the state
+/// \return the tasks
+inline Rotation_tasks rotation_tasks(const Layout_embedding& M) {
+  const Halfedge_mesh& mesh = M.mesh();
+  const Halfedge_mesh& L = M.layout().mesh;
+  const int nl = M.number_of_layout_vertices();
+  Rotation_tasks R;
+  R.rows.resize(nl);
+  R.columns.assign(nl, 0);
+  for(int v = 0; v < nl; ++v) {
+    std::vector<int> star;
+    const int w = M.landmark(v);
+    for(int h = mesh.vertex_out[w], h0 = h;;) {
+      star.push_back(h);
+      h = mesh.ccw(h);
+      if(h == h0) break;
+    }
+    R.columns[v] = static_cast<int>(2 * star.size());
+    for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
+      const int e = lh >> 1;
+      if(!M.is_embedded(e) && M.layout().edge_source(e) != M.layout().edge_target(e)) {
+        const int row = static_cast<int>(R.rows[v].size());
+        R.rows[v].push_back(lh);
+        for(std::size_t k = 0; k < star.size(); ++k) {
+          R.tasks.push_back({v, row, static_cast<int>(2 * k), lh, star[k], false});
+          if(mesh.face[star[k]] >= 0) R.tasks.push_back({v, row, static_cast<int>(2 * k + 1), lh, star[k], true});
+        }
+      }
+      lh = L.ccw(lh);
+      if(lh == l0) break;
+    }
+  }
+  return R;
+}
+
+/// Runs the restricted search of task `k` on `search` (its restriction is reset after).
+/// \param M the state
+/// \param k the task
+/// \param search the searcher
+/// \param trace whether to return the path (`find_graph_path`) or the bound of `find` only
+/// \return the path (only `graph_cost` when not traced)
+inline Traced_path run_rotation_task(const Layout_embedding& M, const Rotation_tasks::Task& k, Embedding_path_search& search, bool trace) {
+  search.restrict_end_step(k.lh & 1, k.h, k.face);
+  Traced_path p = trace ? search.find_graph_path(M, k.lh >> 1) : search.find(M, k.lh >> 1);
+  search.restrict_end_step(-1);
+  return p;
+}
+
 /// Computes `Rotation_costs` of `M` (sound path model); loop edges (both ends at one landmark)
 /// get no rows.
 /// \param M the state
@@ -97,8 +183,6 @@ inline Rotation_costs rotation_costs(const Layout_embedding& M, std::vector<Embe
     if(runner) runner(n, f);
     else for(int i = 0; i < n; ++i) f(i, 0);
   };
-  const Halfedge_mesh& mesh = M.mesh();
-  const Halfedge_mesh& L = M.layout().mesh;
   const int ne = M.number_of_layout_edges(), nl = M.number_of_layout_vertices();
   auto is_loop = [&](int e) { return M.layout().edge_source(e) == M.layout().edge_target(e); };
   std::vector<double> d(ne, 0.0);
@@ -114,42 +198,18 @@ inline Rotation_costs rotation_costs(const Layout_embedding& M, std::vector<Embe
       if(is_loop(e)) out.loops.push_back(d[e]);
     }
   if(out.blocked) return out;
-  struct Task { int v, row, col, lh, h; bool face; };
-  std::vector<Task> tasks;
+  const Rotation_tasks T = rotation_tasks(M);
   out.cost.resize(nl);
   out.candidate_sum.assign(nl, 0.0);
-  for(int v = 0; v < nl; ++v) {
-    std::vector<int> star;
-    const int w = M.landmark(v);
-    for(int h = mesh.vertex_out[w], h0 = h;;) {
-      star.push_back(h);
-      h = mesh.ccw(h);
-      if(h == h0) break;
+  for(int v = 0; v < nl; ++v)
+    for(int lh : T.rows[v]) {
+      out.cost[v].push_back(std::vector<double>(T.columns[v], inf));
+      out.candidate_sum[v] += d[lh >> 1];
     }
-    for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
-      const int e = lh >> 1;
-      if(!M.is_embedded(e) && !is_loop(e)) {
-        const int row = static_cast<int>(out.cost[v].size());
-        out.cost[v].push_back(std::vector<double>(2 * star.size(), inf));
-        out.candidate_sum[v] += d[e];
-        for(std::size_t k = 0; k < star.size(); ++k) {
-          tasks.push_back({v, row, static_cast<int>(2 * k), lh, star[k], false});
-          if(mesh.face[star[k]] >= 0) tasks.push_back({v, row, static_cast<int>(2 * k + 1), lh, star[k], true});
-        }
-      }
-      lh = L.ccw(lh);
-      if(lh == l0) break;
-    }
-  }
-  std::vector<double> value(tasks.size());
-  loop(static_cast<int>(tasks.size()), [&](int i, int t) {
-    const Task& k = tasks[i];
-    searches[t].restrict_end_step(k.lh & 1, k.h, k.face);
-    value[i] = searches[t].find(M, k.lh >> 1).graph_cost;
-    searches[t].restrict_end_step(-1);
-  });
-  for(std::size_t i = 0; i < tasks.size(); ++i) out.cost[tasks[i].v][tasks[i].row][tasks[i].col] = value[i];
-  out.searches += tasks.size();
+  std::vector<double> value(T.tasks.size());
+  loop(static_cast<int>(T.tasks.size()), [&](int i, int t) { value[i] = run_rotation_task(M, T.tasks[i], searches[t], false).graph_cost; });
+  for(std::size_t i = 0; i < T.tasks.size(); ++i) out.cost[T.tasks[i].v][T.tasks[i].row][T.tasks[i].col] = value[i];
+  out.searches += T.tasks.size();
   return out;
 }
 
@@ -214,6 +274,34 @@ inline std::vector<double> disk_distances(const Halfedge_mesh& T, int w, const s
   return original_graph_distances(T, w, [&](int f) { return f >= 0 && inside[f]; });
 }
 
+/// The disks of the rotation bound: per layout vertex v, for the largest number of rings
+/// r <= `rings` (r >= 2) whose disk around v's landmark is valid (`ring_disk`), its exits and
+/// inside faces; both empty for a layout vertex without a valid disk.
+struct Disk_geometry {
+  std::vector<std::vector<int>> exits;    ///< per layout vertex, the exit nodes (ccw)
+  std::vector<std::vector<char>> inside;  ///< per layout vertex, per original face
+};
+
+/// Builds the `Disk_geometry` of the landmarks of `M` (its embedded paths are ignored).
+/// \param M an embedding
+/// \param rings the largest number of rings (>= 2)
+/// \return the disks
+inline Disk_geometry disk_geometry(const Layout_embedding& M, int rings) {
+  const Halfedge_mesh& T = M.original_target();
+  const int nl = M.number_of_layout_vertices();
+  Disk_geometry G;
+  G.exits.resize(nl);
+  G.inside.resize(nl);
+  std::vector<int> landmark(T.number_of_vertices(), -1);
+  for(int l = 0; l < nl; ++l) landmark[M.landmark(l)] = l;
+  for(int v = 0; v < nl; ++v) {
+    int r = rings;
+    while(r >= 2 && !ring_disk(T, M.landmark(v), r, landmark, G.exits[v], G.inside[v])) --r;
+    if(r < 2) { G.exits[v].clear(); G.inside[v].clear(); }
+  }
+  return G;
+}
+
 /// The disk costs of the rotation bound, independent of the state (empty embedding's graph):
 /// per layout vertex v, for the largest number of rings r <= `rings` (r >= 2) whose disk around
 /// v's landmark is valid (`ring_disk`), one row per non-loop layout halfedge at v (in the
@@ -237,15 +325,11 @@ inline Disk_rotation_table disk_rotation_table(const Layout_embedding& M, int ri
   Disk_rotation_table D;
   D.halfedges.resize(nl);
   D.rows.resize(nl);
-  std::vector<int> landmark(T.number_of_vertices(), -1);
-  for(int l = 0; l < nl; ++l) landmark[M.landmark(l)] = l;
+  const Disk_geometry G = disk_geometry(M, rings);
   for(int v = 0; v < nl; ++v) {
-    std::vector<int> exits;
-    std::vector<char> inside;
-    int r = rings;
-    while(r >= 2 && !ring_disk(T, M.landmark(v), r, landmark, exits, inside)) --r;
-    if(r < 2) continue;
-    const std::vector<double> din = disk_distances(T, M.landmark(v), inside);
+    if(G.inside[v].empty()) continue;
+    const std::vector<int>& exits = G.exits[v];
+    const std::vector<double> din = disk_distances(T, M.landmark(v), G.inside[v]);
     for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
       const int e = lh >> 1;
       const int other = (lh & 1) ? M.layout().edge_source(e) : M.layout().edge_target(e);
@@ -341,6 +425,233 @@ inline Rotation_bound rotation_bound(const Layout_embedding& M, std::vector<Embe
   for(double x : C.loops) half_sum += 2 * x;
   out.bound = std::max(out.candidate_bound, M.cost() + 0.5 * half_sum);
   return out;
+}
+
+/// Outcome of `rotation_ascent()`.
+struct Rotation_ascent_bound {
+  /// Best LB(lambda) evaluated (minus infinity when none ran; infinite when `blocked`).
+  double bound = -std::numeric_limits<double>::infinity();
+  double start_bound = -std::numeric_limits<double>::infinity();  ///< LB at the start prices
+  std::vector<std::pair<int, double>> prices;  ///< the positive prices of `bound`, by node
+  int evaluations = 0;                         ///< evaluations of LB(lambda)
+  std::size_t searches = 0;                    ///< path searches (candidates and restricted ones)
+  bool blocked = false;                        ///< some edge has no path (a dead end)
+};
+
+/// One evaluation of the combined bound at node prices `lambda` (manual, "Session 7: combined
+/// ascent"): LB(lambda) = c(M) + (1/2) sum_v max(C^l_v, A^l_v, B^l_v) + the loops' d^l - the
+/// prices of the free nodes, with C^l_v the sum of the priced candidates d^l(e) of v's rows,
+/// A^l_v the cyclic assignment of the priced restricted searches and B^l_v that of the disk
+/// exits (priced distance inside the disk plus priced distance from the exit to the other
+/// landmark in the empty embedding's graph, the exit's price counted once). `usage` receives
+/// the subgradient's use counts: each landmark's half of its chosen paths (the assignment's,
+/// or the candidates where C^l_v is the largest), loops in full.
+class Rotation_ascent_evaluator {
+public:
+  /// Prepares the tasks and disks of state `M`.
+  /// \param M the state (kept by reference)
+  /// \param rings disks of up to `rings` rings (< 2: first steps only)
+  Rotation_ascent_evaluator(const Layout_embedding& M, int rings)
+      : M_(M), n0_(M.original_target().number_of_vertices()), T_(rotation_tasks(M)) {
+    if(rings >= 2) G_ = disk_geometry(M, rings);
+    for(int e = 0; e < M.number_of_layout_edges(); ++e)
+      if(!M.is_embedded(e)) edges_.push_back(e);
+    task_of_.resize(T_.rows.size());
+    for(std::size_t v = 0; v < T_.rows.size(); ++v)
+      task_of_[v].assign(T_.rows[v].size(), std::vector<int>(T_.columns[v], -1));
+    for(std::size_t i = 0; i < T_.tasks.size(); ++i) task_of_[T_.tasks[i].v][T_.tasks[i].row][T_.tasks[i].col] = static_cast<int>(i);
+  }
+
+  /// Number of original nodes (V + E, the index range of the prices).
+  /// \return the count
+  int nodes() const { return n0_ + M_.original_target().number_of_edges(); }
+
+  /// Evaluates LB(lambda); infinite when an edge has no path.
+  /// \param lambda dense prices >= 0 per original node, 0 at the landmarks
+  /// \param searches one searcher per worker of `runner`
+  /// \param runner parallel loop; null: sequential
+  /// \param usage dense, receives the added use counts of the chosen paths' interior nodes
+  /// \param used receives the nodes whose count was raised (may repeat)
+  /// \return LB(lambda)
+  double evaluate(const std::vector<double>& lambda, std::vector<Embedding_path_search>& searches, const Rotation_runner& runner,
+                  std::vector<double>& usage, std::vector<int>& used) {
+    const double inf = std::numeric_limits<double>::infinity();
+    auto loop = [&](int n, const std::function<void(int, int)>& f) {
+      if(runner) runner(n, f);
+      else for(int i = 0; i < n; ++i) f(i, 0);
+    };
+    const int ne = M_.number_of_layout_edges();
+    std::vector<Traced_path> cand(ne);
+    loop(static_cast<int>(edges_.size()), [&](int i, int t) {
+      searches[t].set_node_penalties(&lambda);
+      cand[edges_[i]] = searches[t].find_graph_path(M_, edges_[i]);
+      searches[t].set_node_penalties(nullptr);
+    });
+    searches_ += edges_.size();
+    for(int e : edges_)
+      if(!cand[e].found) return inf;
+    std::vector<Traced_path> step(T_.tasks.size());
+    loop(static_cast<int>(T_.tasks.size()), [&](int i, int t) {
+      searches[t].set_node_penalties(&lambda);
+      step[i] = run_rotation_task(M_, T_.tasks[i], searches[t], true);
+      searches[t].set_node_penalties(nullptr);
+    });
+    searches_ += T_.tasks.size();
+    const std::vector<std::vector<double>> disk = disk_costs(lambda, runner);
+    auto add_use = [&](const Traced_path& p, double w) {
+      for(std::size_t k = 1; k + 1 < p.nodes.size(); ++k) {
+        const int x = lagrangian_node_key(p.nodes[k], n0_);
+        usage[x] += w;
+        used.push_back(x);
+      }
+    };
+    double lb = M_.cost(), half = 0;
+    for(int e : edges_)
+      if(M_.layout().edge_source(e) == M_.layout().edge_target(e)) { lb += cand[e].graph_cost; add_use(cand[e], 1.0); }
+    for(std::size_t v = 0; v < T_.rows.size(); ++v) {
+      const std::vector<int>& rows = T_.rows[v];
+      double c = 0;
+      for(int lh : rows) c += cand[lh >> 1].graph_cost;
+      std::vector<std::vector<double>> cost(rows.size(), std::vector<double>(T_.columns[v], inf));
+      for(std::size_t r = 0; r < rows.size(); ++r)
+        for(int k = 0; k < T_.columns[v]; ++k)
+          if(task_of_[v][r][k] >= 0) cost[r][k] = step[task_of_[v][r][k]].graph_cost;
+      std::vector<int> slots;
+      double a = cheapest_cyclic_assignment(cost, &slots);
+      if(!(a < inf)) { a = 0; slots.clear(); }  // an infeasible assignment is ignored (weaker, safe)
+      const double b = v < disk.size() && !disk[v].empty() ? disk[v][0] : 0.0;
+      half += std::max(c, std::max(a, b));
+      // The subgradient follows the assignment's paths unless the candidates are the largest.
+      if(c >= std::max(a, b) || slots.empty()) for(int lh : rows) add_use(cand[lh >> 1], 0.5);
+      else for(std::size_t r = 0; r < rows.size(); ++r) add_use(step[task_of_[v][r][slots[r]]], 0.5);
+    }
+    lb += 0.5 * half;
+    // Each free node is interior to one path of a completion at most: its price is subtracted
+    // once (the landmarks are priced 0).
+    for(int x = 0; x < nodes(); ++x)
+      if(lambda[x] > 0 && lagrangian_node_free(M_, x, n0_)) lb -= lambda[x];
+    return lb;
+  }
+
+  /// Path searches run so far.
+  /// \return the count
+  std::size_t searches() const { return searches_; }
+
+private:
+  // Per landmark with a disk: {B^l_v} (one entry); empty without a disk or rows.
+  std::vector<std::vector<double>> disk_costs(const std::vector<double>& lambda, const Rotation_runner& runner) const {
+    const int nl = static_cast<int>(T_.rows.size());
+    std::vector<std::vector<double>> out(nl);
+    if(G_.inside.empty()) return out;
+    const Halfedge_mesh& T = M_.original_target();
+    // Priced distances from every landmark in the empty embedding's graph (u -> x counts the
+    // price of x and not that of u, which is 0), and inside each disk.
+    std::vector<std::vector<double>> from(nl), inside(nl);
+    auto all = [](int) { return true; };
+    auto f = [&](int i, int) {
+      if(i < nl) from[i] = original_graph_distances(T, M_.landmark(i), all, &lambda);
+      else if(!G_.inside[i - nl].empty() && !T_.rows[i - nl].empty()) {
+        const std::vector<char>& in = G_.inside[i - nl];
+        inside[i - nl] = original_graph_distances(T, M_.landmark(i - nl), [&](int g) { return g >= 0 && in[g]; }, &lambda);
+      }
+    };
+    if(runner) runner(2 * nl, f);
+    else for(int i = 0; i < 2 * nl; ++i) f(i, 0);
+    for(int v = 0; v < nl; ++v) {
+      if(inside[v].empty()) continue;
+      const std::vector<int>& exits = G_.exits[v];
+      std::vector<std::vector<double>> cost;
+      for(int lh : T_.rows[v]) {
+        const int e = lh >> 1;
+        const int u = (lh & 1) ? M_.layout().edge_source(e) : M_.layout().edge_target(e);
+        std::vector<double> c(exits.size());
+        for(std::size_t j = 0; j < exits.size(); ++j) c[j] = inside[v][exits[j]] + from[u][exits[j]] - lambda[exits[j]];
+        cost.push_back(std::move(c));
+      }
+      const double b = cheapest_cyclic_assignment(cost);
+      if(b < std::numeric_limits<double>::infinity()) out[v].push_back(b);
+    }
+    return out;
+  }
+
+  const Layout_embedding& M_;
+  int n0_;
+  Rotation_tasks T_;
+  Disk_geometry G_;
+  std::vector<int> edges_;
+  std::vector<std::vector<std::vector<int>>> task_of_;
+  std::size_t searches_ = 0;
+};
+
+/// The combined ascent (manual, "Session 7: combined ascent"): projected subgradient ascent of
+/// the node prices lambda of `Rotation_ascent_evaluator::evaluate()`, a lower bound of every
+/// completion of `M` for every lambda >= 0; g_x = (use count of x by the chosen paths) - 1, the
+/// Polyak steps and restarts of `Subgradient_step_control`. The subgradient is a heuristic
+/// direction (the bound is a maximum of concave functions); soundness does not depend on it.
+/// Stops after `iterations` evaluations, at a zero subgradient, once the bound reaches `enough`,
+/// or when `stop()` says so. Deterministic (results are combined in a fixed order).
+/// \tparam Stop a predicate
+/// \param M the state (sound path model)
+/// \param upper_bound the Polyak steps' target (infinite: 1% above the bound)
+/// \param iterations the most evaluations
+/// \param start the prices of the first evaluation (e.g. the node Lagrangian's best)
+/// \param enough a bound at which to stop
+/// \param rings disks of up to `rings` rings (< 2: first steps only)
+/// \param searches one searcher per worker of `runner` (sound model)
+/// \param runner parallel loop; null: sequential
+/// \param stop polled between evaluations
+/// \return the best bound and its prices
+template <class Stop>
+Rotation_ascent_bound rotation_ascent(const Layout_embedding& M, double upper_bound, int iterations,
+                                      const std::vector<std::pair<int, double>>& start, double enough, int rings,
+                                      std::vector<Embedding_path_search>& searches, const Rotation_runner& runner, const Stop& stop) {
+  Rotation_ascent_bound R;
+  Rotation_ascent_evaluator E(M, rings);
+  const int N = E.nodes();
+  std::vector<char> landmark(N, 0);
+  for(int l = 0; l < M.number_of_layout_vertices(); ++l) landmark[M.landmark(l)] = 1;
+  std::vector<double> lambda(N, 0.0), usage(N, 0.0);
+  std::vector<char> in_support(N, 0);
+  std::vector<int> support, used;
+  auto add_support = [&](int x) {
+    if(!in_support[x]) { in_support[x] = 1; support.push_back(x); }
+  };
+  for(const auto& p : start)
+    if(!landmark[p.first]) { lambda[p.first] = p.second; add_support(p.first); }
+  std::vector<std::pair<int, double>> g, best_g;
+  Subgradient_step_control control;
+  for(int it = 0; it < iterations && !stop(); ++it) {
+    used.clear();
+    double lb = E.evaluate(lambda, searches, runner, usage, used);
+    ++R.evaluations;
+    R.searches = E.searches();
+    if(!(lb < std::numeric_limits<double>::infinity())) { R.blocked = true; R.bound = lb; return R; }
+    for(int x : used) add_support(x);
+    g.clear();
+    for(int x : support) {
+      const double gx = usage[x] - 1;
+      usage[x] = 0;
+      if(landmark[x]) continue;
+      if(gx > 0 || (gx < 0 && lambda[x] > 0)) g.push_back({x, gx});
+    }
+    if(it == 0) R.start_bound = lb;
+    const auto outcome = control.update(lb, support, lambda, R.bound, R.prices);
+    if(outcome == Subgradient_step_control::improved) best_g = g;
+    else if(outcome == Subgradient_step_control::restored) {
+      g = best_g;
+      lb = R.bound;
+    }
+    if(R.bound >= enough) break;
+    double norm2 = 0;
+    for(const auto& gx : g) norm2 += gx.second * gx.second;
+    if(norm2 == 0) break;
+    const double target = std::isfinite(upper_bound) ? upper_bound : lb + 0.01 * std::abs(lb);
+    if(!(target > lb)) break;
+    const double t = control.theta() * (target - lb) / norm2;
+    for(const auto& gx : g) lambda[gx.first] = std::max(0.0, lambda[gx.first] + t * gx.second);
+  }
+  std::sort(R.prices.begin(), R.prices.end());
+  return R;
 }
 
 } // namespace layout
