@@ -157,6 +157,7 @@ struct Brute_force {
   double best = std::numeric_limits<double>::infinity();
   long leaves = 0, checks = 0, violations = 0, unsubtracted_violations = 0, raised = 0, over_candidates = 0;
   long rotation_violations = 0, rotation_raised = 0, mirrored_violations = 0, disk_raised = 0, state_raised = 0;
+  long ascent_checks = 0, ascent_violations = 0, ascent_raised = 0, ascent_unsubtracted = 0;
   std::unique_ptr<SL::Disk_rotation_table> disk;
 
   void run(const SMT::Layout_embedding& M0) {
@@ -206,6 +207,37 @@ struct Brute_force {
     }
     for(double x : C.loops) half += 2 * x;
     if(M.cost() + 0.5 * half > sub * (1 + 1e-10)) ++mirrored_violations;
+    check_ascent(M, sub, rd.bound);
+  }
+  // The combined ascent (the rotation bound with 3-ring disks, priced by node prices) never
+  // exceeds the cheapest completion: from zero prices (where it is the rotation bound), 2
+  // evaluations (Polyak target: the cheapest completion), and at fixed prices on the nodes of
+  // the candidates; the latter without the subtracted prices does exceed it somewhere.
+  void check_ascent(const SMT::Layout_embedding& M, double sub, double rotation) {
+    const SL::Rotation_ascent_bound ab =
+        SL::rotation_ascent(M, sub, 2, {}, std::numeric_limits<double>::infinity(), 3, relax, SL::Rotation_runner(), [] { return false; });
+    ++ascent_checks;
+    if(ab.bound > sub * (1 + 1e-10)) ++ascent_violations;
+    if(std::abs(ab.start_bound - rotation) > 1e-8 * rotation) ++ascent_violations;
+    if(ab.bound > rotation * (1 + 1e-12)) ++ascent_raised;
+    SL::Rotation_ascent_evaluator E(M, 3);
+    const int n0 = M.original_target().number_of_vertices();
+    std::vector<double> fixed(E.nodes(), 0.0), usage(E.nodes(), 0.0);
+    for(int e = 0; e < M.number_of_layout_edges(); ++e) {
+      if(M.is_embedded(e)) continue;
+      const SMT::Traced_path p = relax[0].find_graph_path(M, e);
+      for(std::size_t k = 1; k + 1 < p.nodes.size(); ++k) {
+        const int x = SL::lagrangian_node_key(p.nodes[k], n0);
+        fixed[x] = 0.01 * (1 + (x * 7919) % 5);
+      }
+    }
+    std::vector<int> used;
+    const double lb = E.evaluate(fixed, relax, SL::Rotation_runner(), usage, used);
+    if(lb > sub * (1 + 1e-10)) ++ascent_violations;
+    double unsubtracted = lb;
+    for(int x = 0; x < E.nodes(); ++x)
+      if(fixed[x] > 0 && SL::lagrangian_node_free(M, x, n0)) unsubtracted += fixed[x];
+    if(unsubtracted > sub * (1 + 1e-10)) ++ascent_unsubtracted;
   }
 };
 
@@ -221,6 +253,7 @@ SMT::Branch_and_bound_settings exact_settings(int iterations) {
 }
 
 long total_state_raised = 0, total_disk_raised = 0, total_rotation_raised = 0, total_mirrored = 0, rotation_roots = 0;
+long total_ascent_checks = 0, total_ascent_raised = 0, total_ascent_unsubtracted = 0, ascent_roots = 0;
 long relaxed_roots = 0, total_checks = 0, total_violations = 0, total_unsubtracted = 0, total_raised = 0, bnb_runs = 0;
 
 // One branch-and-bound run with a root bound (`root`: its result field): the brute-force
@@ -259,6 +292,10 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label) {
   total_disk_raised += bf.disk_raised;
   total_state_raised += bf.state_raised;
   total_mirrored += bf.mirrored_violations;
+  SMT_CHECK_EQ(bf.ascent_violations, 0L);
+  total_ascent_checks += bf.ascent_checks;
+  total_ascent_raised += bf.ascent_raised;
+  total_ascent_unsubtracted += bf.ascent_unsubtracted;
   // The branch-and-bound with each root bound finds the brute-force optimum, with a root bound
   // between the candidate bound and the optimum; off, the search is the old one.
   const SMT::Branch_and_bound_result r = check_bnb(M0, exact_settings(20), bf.best, relaxed_roots, &SMT::Branch_and_bound_result::root_crossing_bound);
@@ -267,6 +304,11 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label) {
   const SMT::Branch_and_bound_result rr = check_bnb(M0, rs, bf.best, rotation_roots, &SMT::Branch_and_bound_result::root_rotation_bound);
   rs.rotation_bound_every_state = true;
   check_bnb(M0, rs, bf.best, rotation_roots, &SMT::Branch_and_bound_result::root_rotation_bound);
+  rs.rotation_bound_every_state = false;
+  rs.rotation_ascent_iterations = 3;
+  const SMT::Branch_and_bound_result ra = check_bnb(M0, rs, bf.best, ascent_roots, &SMT::Branch_and_bound_result::root_rotation_ascent_bound);
+  // Warm-started from the node Lagrangian's best prices, where its candidate part alone is that bound.
+  if(std::isfinite(ra.root_lagrangian_bound)) SMT_CHECK(ra.root_rotation_ascent_bound >= ra.root_lagrangian_bound * (1 - 1e-9));
   const SMT::Branch_and_bound_result off = SMT::branch_and_bound_embedding(M0, exact_settings(0));
   SMT_CHECK_EQ(off.crossing_searches, std::size_t(0));
   SMT_CHECK_EQ(off.root_crossing_bound, 0.0);
@@ -326,6 +368,10 @@ int main() {
   SMT_CHECK(total_mirrored > 0);         // and the prefix check fails for a wrong rotation
   SMT_CHECK(total_disk_raised > 0);      // the disks raise it further somewhere
   SMT_CHECK(total_state_raised > 0);     // and so does the per-state form
+  SMT_CHECK(total_ascent_checks > 0);
+  SMT_CHECK(total_ascent_raised > 0);        // the prices raise the rotation bound somewhere
+  SMT_CHECK(total_ascent_unsubtracted > 0);  // and the check fails without the subtracted prices
+  SMT_CHECK(ascent_roots > 0);
   // Same bound on every mesh type (the relaxation runs on the package's own halfedge copy).
   {
     const Surface_mesh cube = to_cgal_mesh<Surface_mesh>(read_soup(smt_test::test_data("layouts/cube.off")));
@@ -352,6 +398,8 @@ int main() {
   std::cout << total_checks << " prefix bounds checked, " << total_raised << " raised by the prices, " << total_unsubtracted
             << " violated without the subtracted prices; rotation bound: " << total_rotation_raised << " prefixes raised, "
             << total_mirrored << " violated with reversed rotations, " << total_disk_raised << " raised by 3-ring disks, " << total_state_raised
-            << " by the per-state form; " << penalty_checks << " penalty checks; " << bnb_runs << " bnb runs" << std::endl;
+            << " by the per-state form; " << penalty_checks << " penalty checks; " << bnb_runs << " bnb runs" << std::endl
+            << "combined ascent: " << total_ascent_checks << " prefixes, raised above the rotation bound at " << total_ascent_raised
+            << ", violated without the subtracted prices at " << total_ascent_unsubtracted << std::endl;
   return smt_test::summary();
 }

@@ -427,12 +427,15 @@ inline Rotation_bound rotation_bound(const Layout_embedding& M, std::vector<Embe
   return out;
 }
 
+/// Sparse node prices (node, price), indexed as the rows of `Landmark_distances`.
+using Node_price_list = std::vector<std::pair<int, double>>;
+
 /// Outcome of `rotation_ascent()`.
 struct Rotation_ascent_bound {
   /// Best LB(lambda) evaluated (minus infinity when none ran; infinite when `blocked`).
   double bound = -std::numeric_limits<double>::infinity();
   double start_bound = -std::numeric_limits<double>::infinity();  ///< LB at the start prices
-  std::vector<std::pair<int, double>> prices;  ///< the positive prices of `bound`, by node
+  Node_price_list prices;                       ///< the positive prices of `bound`, by node
   int evaluations = 0;                         ///< evaluations of LB(lambda)
   std::size_t searches = 0;                    ///< path searches (candidates and restricted ones)
   bool blocked = false;                        ///< some edge has no path (a dead end)
@@ -603,7 +606,7 @@ private:
 /// \return the best bound and its prices
 template <class Stop>
 Rotation_ascent_bound rotation_ascent(const Layout_embedding& M, double upper_bound, int iterations,
-                                      const std::vector<std::pair<int, double>>& start, double enough, int rings,
+                                      const Node_price_list& start, double enough, int rings,
                                       std::vector<Embedding_path_search>& searches, const Rotation_runner& runner, const Stop& stop) {
   Rotation_ascent_bound R;
   Rotation_ascent_evaluator E(M, rings);
