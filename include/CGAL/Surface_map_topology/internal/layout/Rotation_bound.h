@@ -311,6 +311,7 @@ inline Disk_geometry disk_geometry(const Layout_embedding& M, int rings) {
 struct Disk_rotation_table {
   std::vector<std::vector<int>> halfedges;             ///< per layout vertex, its rows' halfedges
   std::vector<std::vector<std::vector<double>>> rows;  ///< per layout vertex, per row, per exit
+  std::vector<std::vector<std::pair<int, int>>> exit_slot;  ///< per layout vertex, (exit node, slot), by node
 };
 
 /// Builds the `Disk_rotation_table` of the layout of `M` (its embedded paths are ignored).
@@ -325,11 +326,15 @@ inline Disk_rotation_table disk_rotation_table(const Layout_embedding& M, int ri
   Disk_rotation_table D;
   D.halfedges.resize(nl);
   D.rows.resize(nl);
+  D.exit_slot.resize(nl);
   const Disk_geometry G = disk_geometry(M, rings);
   for(int v = 0; v < nl; ++v) {
     if(G.inside[v].empty()) continue;
     const std::vector<int>& exits = G.exits[v];
     const std::vector<double> din = disk_distances(T, M.landmark(v), G.inside[v]);
+    D.exit_slot[v].clear();
+    for(std::size_t j = 0; j < exits.size(); ++j) D.exit_slot[v].push_back({exits[j], static_cast<int>(j)});
+    std::sort(D.exit_slot[v].begin(), D.exit_slot[v].end());
     for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
       const int e = lh >> 1;
       const int other = (lh & 1) ? M.layout().edge_source(e) : M.layout().edge_target(e);
@@ -351,19 +356,78 @@ inline Disk_rotation_table disk_rotation_table(const Layout_embedding& M, int ri
   return D;
 }
 
-/// The disk part A_v of the rotation bound at layout vertex `v` in state `M`: the cheapest
-/// cyclically ordered choice of distinct exits for v's unembedded halfedges (rows of `D`); 0 if
-/// v has no disk or no such choice exists.
+/// The original node (index as in `Landmark_distances`) of vertex `t` of the refined mesh of
+/// `M`: `t` itself if original, else the midpoint of the original edge that its split cut (in
+/// the sound model a path only crosses original edges); -1 if there is none.
+/// \param M the state
+/// \param t a vertex of `M.mesh()`
+/// \return the node or -1
+inline int original_node_of_vertex(const Layout_embedding& M, int t) {
+  const Halfedge_mesh& mesh = M.mesh();
+  const int n0 = mesh.original_vertices;
+  if(t < n0) return t;
+  const int a = mesh.parent_a[t - n0], b = mesh.parent_b[t - n0];
+  if(a >= n0 || b >= n0) return -1;
+  const int h = M.original_target().find_halfedge(a, b);
+  return h < 0 ? -1 : n0 + Halfedge_mesh::edge(h);
+}
+
+/// The slot of the first exit of the disk of `v` (`D.exit_slot[v]`) on the embedded path of
+/// layout halfedge `lh` leaving `v`, walked from `v`; -1 if none is found.
+/// \param D the table
+/// \param M the state
+/// \param v a layout vertex
+/// \param lh an embedded layout halfedge leaving `v`
+/// \return the slot or -1
+inline int embedded_exit_slot(const Disk_rotation_table& D, const Layout_embedding& M, int v, int lh) {
+  const std::vector<int>& path = M.path(lh >> 1);
+  const std::vector<std::pair<int, int>>& slots = D.exit_slot[v];
+  for(std::size_t k = 1; k < path.size(); ++k) {
+    const int x = original_node_of_vertex(M, (lh & 1) ? path[path.size() - 1 - k] : path[k]);
+    const auto it = std::lower_bound(slots.begin(), slots.end(), std::make_pair(x, -1));
+    if(x >= 0 && it != slots.end() && it->first == x) return it->second;
+  }
+  return -1;
+}
+
+/// The cheapest cyclically ordered choice of distinct exits of the disk of `v` for the
+/// halfedges `D.halfedges[v]`: an unembedded one i at the costs `row(i)`, an embedded one at
+/// its own path's first exit at no cost (its length is in c(M)); 0 if none is unembedded or no
+/// such choice exists.
+/// \tparam Row a function from a row index to its exit costs
+/// \param D the table (its rows are not read)
+/// \param M the state
+/// \param v a layout vertex
+/// \param row the costs of the unembedded rows
+/// \return the assignment's cost or 0
+template <class Row>
+double disk_assignment(const Disk_rotation_table& D, const Layout_embedding& M, int v, const Row& row) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> cost;
+  bool open = false;
+  const std::size_t S = D.exit_slot[v].size();
+  for(std::size_t i = 0; i < D.halfedges[v].size(); ++i) {
+    const int lh = D.halfedges[v][i];
+    if(!M.is_embedded(lh >> 1)) { cost.push_back(row(i)); open = true; continue; }
+    // Its first exit is distinct from the others' and in the rotation's order (manual,
+    // "Session 7"); unknown: any exit, at no cost (weaker, still valid).
+    const int slot = embedded_exit_slot(D, M, v, lh);
+    cost.push_back(std::vector<double>(S, slot < 0 ? 0.0 : inf));
+    if(slot >= 0) cost.back()[slot] = 0;
+  }
+  if(!open) return 0;
+  const double a = cheapest_cyclic_assignment(cost);
+  return a < inf ? a : 0;
+}
+
+/// The disk part A_v of the rotation bound at layout vertex `v` in state `M`
+/// (`disk_assignment()` with the rows of `D`); 0 if v has no disk.
 /// \param D the table
 /// \param M the state
 /// \param v a layout vertex
 /// \return A_v or 0
 inline double disk_rotation_value(const Disk_rotation_table& D, const Layout_embedding& M, int v) {
-  std::vector<std::vector<double>> cost;
-  for(std::size_t i = 0; i < D.halfedges[v].size(); ++i)
-    if(!M.is_embedded(D.halfedges[v][i] >> 1)) cost.push_back(D.rows[v][i]);
-  const double a = cheapest_cyclic_assignment(cost);
-  return a < std::numeric_limits<double>::infinity() ? a : 0;
+  return disk_assignment(D, M, v, [&](std::size_t i) { return D.rows[v][i]; });
 }
 
 /// The rotation bound of a state from its candidates and the disks only (no further searches):
@@ -457,6 +521,7 @@ public:
   Rotation_ascent_evaluator(const Layout_embedding& M, int rings)
       : M_(M), n0_(M.original_target().number_of_vertices()), T_(rotation_tasks(M)) {
     if(rings >= 2) G_ = disk_geometry(M, rings);
+    disk_skeleton();
     for(int e = 0; e < M.number_of_layout_edges(); ++e)
       if(!M.is_embedded(e)) edges_.push_back(e);
     task_of_.resize(T_.rows.size());
@@ -541,6 +606,24 @@ public:
   std::size_t searches() const { return searches_; }
 
 private:
+  // The halfedges and exit slots of each landmark's disk (`Disk_rotation_table` without rows).
+  void disk_skeleton() {
+    const Halfedge_mesh& L = M_.layout().mesh;
+    const int nl = M_.number_of_layout_vertices();
+    D_.halfedges.resize(nl);
+    D_.exit_slot.resize(nl);
+    for(int v = 0; v < nl && !G_.inside.empty(); ++v) {
+      if(G_.inside[v].empty()) continue;
+      for(std::size_t j = 0; j < G_.exits[v].size(); ++j) D_.exit_slot[v].push_back({G_.exits[v][j], static_cast<int>(j)});
+      std::sort(D_.exit_slot[v].begin(), D_.exit_slot[v].end());
+      for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
+        if(M_.layout().edge_source(lh >> 1) != M_.layout().edge_target(lh >> 1)) D_.halfedges[v].push_back(lh);
+        lh = L.ccw(lh);
+        if(lh == l0) break;
+      }
+    }
+  }
+
   // Per landmark with a disk: {B^l_v} (one entry); empty without a disk or rows.
   std::vector<std::vector<double>> disk_costs(const std::vector<double>& lambda, const Rotation_runner& runner) const {
     const int nl = static_cast<int>(T_.rows.size());
@@ -563,16 +646,13 @@ private:
     for(int v = 0; v < nl; ++v) {
       if(inside[v].empty()) continue;
       const std::vector<int>& exits = G_.exits[v];
-      std::vector<std::vector<double>> cost;
-      for(int lh : T_.rows[v]) {
-        const int e = lh >> 1;
+      out[v].push_back(disk_assignment(D_, M_, v, [&](std::size_t i) {
+        const int lh = D_.halfedges[v][i], e = lh >> 1;
         const int u = (lh & 1) ? M_.layout().edge_source(e) : M_.layout().edge_target(e);
         std::vector<double> c(exits.size());
         for(std::size_t j = 0; j < exits.size(); ++j) c[j] = inside[v][exits[j]] + from[u][exits[j]] - lambda[exits[j]];
-        cost.push_back(std::move(c));
-      }
-      const double b = cheapest_cyclic_assignment(cost);
-      if(b < std::numeric_limits<double>::infinity()) out[v].push_back(b);
+        return c;
+      }));
     }
     return out;
   }
@@ -581,6 +661,7 @@ private:
   int n0_;
   Rotation_tasks T_;
   Disk_geometry G_;
+  Disk_rotation_table D_;
   std::vector<int> edges_;
   std::vector<std::vector<std::vector<int>>> task_of_;
   std::size_t searches_ = 0;
