@@ -216,8 +216,11 @@ struct Branch_and_bound_settings {
   /// manual "Session 7: combined ascent"): the rotation bound's candidates, restricted searches
   /// and disk distances priced by node prices (the node-capacity Lagrangian's argument), warm-
   /// started from the root Lagrangian's best prices; taken into the root floor like the bounds
-  /// above. 0: off, the search is unchanged.
-  int rotation_ascent_iterations = 0;
+  /// above. Default 1: one evaluation at the Lagrangian's prices (nearly all of the gain:
+  /// +0.08-0.94% on the icosahedra, +0.15-0.81% on the open F2 k = 16 instances, F2 bull k = 16
+  /// walk 1 proven; 0.1-0.7 s there, 3 s on the 26k-vertex armadillo). 0: off, the search is
+  /// unchanged.
+  int rotation_ascent_iterations = 1;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -663,21 +666,10 @@ Lagrangian_node_bound lagrangian_ascent(const Layout_embedding& M, double upper_
       if(gx > 0 || (gx < 0 && lambda[x] > 0)) g.push_back({x, static_cast<double>(gx)});
     }
     if(it == 0) R.start_bound = lb;
-    const auto outcome = control.update(lb, support, lambda, R.bound, R.prices);
-    if(outcome == Subgradient_step_control::improved) best_g = g;
-    else if(outcome == Subgradient_step_control::restored) {
-      g = best_g;
-      lb = R.bound;
-    }
-    if(R.bound >= enough) break;
-    double norm2 = 0;
-    for(const auto& gx : g) norm2 += gx.second * gx.second;
-    if(norm2 == 0) { R.stationary = true; break; }
-    // Polyak step toward the incumbent (a target 1% above the bound without one).
-    const double target = std::isfinite(upper_bound) ? upper_bound : lb + 0.01 * std::abs(lb);
-    if(!(target > lb)) break;
-    const double step = control.theta() * (target - lb) / norm2;
-    for(const auto& gx : g) lambda[gx.first] = std::max(0.0, lambda[gx.first] + step * gx.second);
+    // Polyak steps toward the incumbent (a target 1% above the bound without one).
+    const auto step = control.step(lb, upper_bound, enough, support, lambda, R.bound, R.prices, g, best_g);
+    if(step == Subgradient_step_control::stationary) R.stationary = true;
+    if(step != Subgradient_step_control::stepped) break;
   }
   std::sort(R.prices.begin(), R.prices.end());
   return R;

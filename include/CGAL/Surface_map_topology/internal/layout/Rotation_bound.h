@@ -719,20 +719,7 @@ Rotation_ascent_bound rotation_ascent(const Layout_embedding& M, double upper_bo
       if(gx > 0 || (gx < 0 && lambda[x] > 0)) g.push_back({x, gx});
     }
     if(it == 0) R.start_bound = lb;
-    const auto outcome = control.update(lb, support, lambda, R.bound, R.prices);
-    if(outcome == Subgradient_step_control::improved) best_g = g;
-    else if(outcome == Subgradient_step_control::restored) {
-      g = best_g;
-      lb = R.bound;
-    }
-    if(R.bound >= enough) break;
-    double norm2 = 0;
-    for(const auto& gx : g) norm2 += gx.second * gx.second;
-    if(norm2 == 0) break;
-    const double target = std::isfinite(upper_bound) ? upper_bound : lb + 0.01 * std::abs(lb);
-    if(!(target > lb)) break;
-    const double t = control.theta() * (target - lb) / norm2;
-    for(const auto& gx : g) lambda[gx.first] = std::max(0.0, lambda[gx.first] + t * gx.second);
+    if(control.step(lb, upper_bound, enough, support, lambda, R.bound, R.prices, g, best_g) != Subgradient_step_control::stepped) break;
   }
   std::sort(R.prices.begin(), R.prices.end());
   return R;

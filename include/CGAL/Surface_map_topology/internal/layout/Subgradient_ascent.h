@@ -9,6 +9,8 @@
 #ifndef CGAL_SURFACE_MAP_TOPOLOGY_INTERNAL_LAYOUT_SUBGRADIENT_ASCENT_H
 #define CGAL_SURFACE_MAP_TOPOLOGY_INTERNAL_LAYOUT_SUBGRADIENT_ASCENT_H
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -47,6 +49,32 @@ public:
 
   // The Polyak factor theta of the step theta (target - LB) / |g|^2.
   double theta() const { return theta_; }
+
+  enum Step { stepped, reached, stationary, no_target };
+
+  // The rest of one iteration of a node-price ascent after an evaluation with bound `lb` and
+  // projected subgradient `g` (nonzero entries): `update()` (a restore also restores the best
+  // bound's subgradient), then stop once `best` reaches `enough` or at a zero subgradient, else
+  // the projected Polyak step toward `upper_bound` (a target 1% above the bound without one).
+  Step step(double lb, double upper_bound, double enough, const std::vector<int>& support, std::vector<double>& price,
+            double& best, std::vector<std::pair<int, double>>& best_prices, std::vector<std::pair<int, double>>& g,
+            std::vector<std::pair<int, double>>& best_g) {
+    const Outcome outcome = update(lb, support, price, best, best_prices);
+    if(outcome == improved) best_g = g;
+    else if(outcome == restored) {
+      g = best_g;
+      lb = best;
+    }
+    if(best >= enough) return reached;
+    double norm2 = 0;
+    for(const auto& gx : g) norm2 += gx.second * gx.second;
+    if(norm2 == 0) return stationary;
+    const double target = std::isfinite(upper_bound) ? upper_bound : lb + 0.01 * std::abs(lb);
+    if(!(target > lb)) return no_target;
+    const double t = theta_ * (target - lb) / norm2;
+    for(const auto& gx : g) price[gx.first] = std::max(0.0, price[gx.first] + t * gx.second);
+    return stepped;
+  }
 
 private:
   double theta_;
