@@ -209,8 +209,8 @@ struct Branch_and_bound_settings {
   /// 0: off, the search is unchanged.
   int rotation_bound_rings = 30;
   /// With `rotation_bound_rings` >= 2: the disk part of the rotation bound in every state too,
-  /// from the state's candidates and distances computed once (no further searches). False: at
-  /// the root only.
+  /// from the state's candidates and distances computed once (no further searches; the embedded
+  /// paths keep their own first exits). False: at the root only.
   bool rotation_bound_every_state = false;
   /// With `rotation_bound_rings` >= 1: evaluations of the combined ascent at the root (issue 7,
   /// manual "Session 7: combined ascent"): the rotation bound's candidates, restricted searches

@@ -7,6 +7,8 @@
 // order, through distinct first steps. Per landmark, the cheapest cyclically ordered choice of
 // first steps (each edge's distance with that first step) bounds half of the edges' costs.
 // Proof: doc/Surface_map_topology/branch_and_bound.md, "Rotation bound".
+// The combined ascent prices that bound's searches and disk distances with the node prices of
+// the Lagrangian node-capacity bound (proof: the same page, "Session 7: combined ascent").
 #ifndef CGAL_SURFACE_MAP_TOPOLOGY_INTERNAL_LAYOUT_ROTATION_BOUND_H
 #define CGAL_SURFACE_MAP_TOPOLOGY_INTERNAL_LAYOUT_ROTATION_BOUND_H
 
