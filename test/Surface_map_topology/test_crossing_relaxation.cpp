@@ -329,6 +329,20 @@ SL::Rotation_bound root_rotation(const Mesh& target, const Surface_mesh& layout,
   return SL::rotation_bound(SMT::make_layout_embedding(target, layout, lm, opt), s);
 }
 
+// The combined ascent at the root (4 evaluations from small prices on every 7th node, 3-ring
+// disks), so that its prices are positive.
+template <class Mesh>
+SL::Rotation_ascent_bound root_ascent(const Mesh& target, const Surface_mesh& layout, const std::vector<std::size_t>& lm) {
+  SMT::Layout_embedding_options opt;
+  opt.check_orientation = false;
+  std::vector<SMT::Embedding_path_search> s(1, SMT::Embedding_path_search(SMT::Path_model::original_midpoints));
+  const double inf = std::numeric_limits<double>::infinity();
+  const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, layout, lm, opt);
+  SL::Node_price_list start;
+  for(int x = 0; x < M0.original_target().number_of_vertices() + M0.original_target().number_of_edges(); x += 7) start.push_back({x, 1e-3});
+  return SL::rotation_ascent(M0, inf, 4, start, inf, 3, s, SL::Rotation_runner(), [] { return false; });
+}
+
 template <class Mesh>
 SL::Crossing_bound root_bound(const Mesh& target, const Surface_mesh& layout, const std::vector<std::size_t>& lm) {
   SMT::Layout_embedding_options opt;
@@ -385,7 +399,12 @@ int main() {
     const SL::Rotation_bound rref = root_rotation(target, cube, lm);
     SMT_CHECK(rref.bound > rref.candidate_bound);
     SMT_CHECK_EQ(root_rotation(poly, cube, lm).bound, rref.bound);
+    const SL::Rotation_ascent_bound aref = root_ascent(target, cube, lm);
+    SMT_CHECK(aref.evaluations == 4 && aref.bound >= aref.start_bound && !aref.prices.empty());
+    SMT_CHECK(root_ascent(poly, cube, lm).bound == aref.bound && root_ascent(poly, cube, lm).prices == aref.prices);
 #ifdef SMT_HAS_OPENMESH
+    const SL::Rotation_ascent_bound ao = root_ascent(smt_test::to_open_mesh(ts), cube, lm);
+    SMT_CHECK(ao.bound == aref.bound && ao.prices == aref.prices);
     const SL::Crossing_bound o = root_bound(smt_test::to_open_mesh(ts), cube, lm);
     SMT_CHECK(o.bound == ref.bound && o.prices == ref.prices);
     SMT_CHECK_EQ(root_rotation(smt_test::to_open_mesh(ts), cube, lm).bound, rref.bound);
@@ -393,7 +412,8 @@ int main() {
     smt_test::skip("OpenMesh not available");
 #endif
     std::cout << "cube root: candidate bound " << ref.zero_price_bound << ", relaxation " << ref.bound << " (" << ref.priced_faces
-              << " priced faces, " << ref.contacts.overused_faces << " faces shared by candidates), rotation bound " << rref.bound << std::endl;
+              << " priced faces, " << ref.contacts.overused_faces << " faces shared by candidates), rotation bound " << rref.bound
+              << ", combined ascent " << aref.bound << " (" << aref.prices.size() << " priced nodes)" << std::endl;
   }
   std::cout << total_checks << " prefix bounds checked, " << total_raised << " raised by the prices, " << total_unsubtracted
             << " violated without the subtracted prices; rotation bound: " << total_rotation_raised << " prefixes raised, "
