@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Step control shared by the projected subgradient ascents of the Lagrangian lower bounds of
-// the branch-and-bound (issue 7, thesis 4.4.3): node prices (`lagrangian_node_bound()`) and face
-// prices (`Crossing_relaxation`). Both keep the best bound and its sparse prices, and return to
+// the branch-and-bound (issue 7, thesis 4.4.3): node prices (`lagrangian_node_bound()`, the
+// combined ascent `rotation_ascent()`) and face prices (`Crossing_relaxation`). Both keep the best bound and its sparse prices, and return to
 // them with half the Polyak factor after 3 evaluations without a better bound (the Polyak steps
 // toward the incumbent overshoot once the bound is near the dual optimum).
 #ifndef CGAL_SURFACE_MAP_TOPOLOGY_INTERNAL_LAYOUT_SUBGRADIENT_ASCENT_H
