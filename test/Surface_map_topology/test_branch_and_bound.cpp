@@ -597,8 +597,6 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
   }
 }
 
-// Start order of the greedy initialization (issue 7): list order on one thread; with more,
-// Praun's method first, the others in list order (results are offered in list order).
 // The decision tree's storage (issue 7, session 7): every state of a three-level tree of
 // insertion orders is registered; `same_embedding()` against every state must agree with
 // `Layout_embedding::same_embedding()` (the varint-coded positions decode exactly), also after
@@ -662,6 +660,8 @@ void check_tree_storage(const SMT::Layout_embedding& M0) {
   SMT_CHECK_EQ(tree.pool_size(), pool);
 }
 
+// Start order of the greedy initialization (issue 7): list order on one thread; with more,
+// Praun's method first, the others in list order (results are offered in list order).
 void check_greedy_start_order() {
   using G = SMT::Greedy_method;
   const std::vector<G> methods = SMT::Branch_and_bound_settings().greedy_methods;
