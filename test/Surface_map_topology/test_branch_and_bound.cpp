@@ -660,6 +660,52 @@ void check_tree_storage(const SMT::Layout_embedding& M0) {
   SMT_CHECK_EQ(tree.pool_size(), pool);
 }
 
+// The compact codes of the tree (session 7), at their edges: position ids decode exactly for
+// any differences (signs, the int range, empty sequences), and the hash table finds every
+// node registered under a hash, through its growths (64 to 4096 slots) with long runs of
+// equal hashes (few distinct ones, as with `Branch_and_bound_settings::hash_bits` small).
+void check_tree_codes() {
+  using SMT::internal::layout::Bnb_id_arena;
+  using SMT::internal::layout::Bnb_state_hash;
+  const int lo = std::numeric_limits<int>::min(), hi = std::numeric_limits<int>::max();
+  std::vector<std::vector<int>> seqs{{}, {0}, {hi}, {lo}, {hi, lo, hi, 0, -1, 1, lo}, {5, 4, 3, 2, 1, 0}};
+  std::mt19937 rng(7u);
+  for(int k = 0; k < 200; ++k) {
+    std::vector<int> v(rng() % 12);
+    for(int& x : v) x = static_cast<int>(rng());
+    seqs.push_back(v);
+  }
+  Bnb_id_arena arena;
+  std::vector<std::size_t> at;
+  for(const auto& v : seqs) at.push_back(arena.append(v));
+  for(std::size_t k = 0; k < seqs.size(); ++k) {
+    std::vector<int> got;
+    std::size_t n = 0;
+    SMT_CHECK(arena.read(at[k], [&](std::size_t c) { n = c; return true; }, [&](int id) { got.push_back(id); return true; }));
+    SMT_CHECK_EQ(n, seqs[k].size());
+    SMT_CHECK(got == seqs[k]);
+  }
+  Bnb_state_hash known;
+  std::vector<std::vector<int>> by_hash(9);  // hashes 0..7 repeated, 8: never inserted
+  for(int id = 0; id < 3000; ++id) {
+    const std::uint64_t h = (id % 3 == 0) ? static_cast<std::uint64_t>(rng() % 8) : (std::uint64_t(1) << 40) + static_cast<std::uint64_t>(id);
+    known.insert(h, id);
+    if(h < 8) by_hash[h].push_back(id);
+  }
+  SMT_CHECK_EQ(known.size(), std::size_t(3000));
+  for(std::uint64_t h = 0; h < 9; ++h) {
+    std::vector<int> found;
+    SMT_CHECK(!known.find_if(h, [&](int node) { found.push_back(node); return false; }));
+    std::sort(found.begin(), found.end());
+    SMT_CHECK(found == by_hash[h]);
+  }
+  for(int id = 1; id < 3000; id += 3) {
+    int hits = 0;
+    SMT_CHECK(known.find_if((std::uint64_t(1) << 40) + static_cast<std::uint64_t>(id), [&](int node) { ++hits; return node == id; }));
+    SMT_CHECK_EQ(hits, 1);
+  }
+}
+
 // Start order of the greedy initialization (issue 7): list order on one thread; with more,
 // Praun's method first, the others in list order (results are offered in list order).
 void check_greedy_start_order() {
@@ -675,6 +721,7 @@ void check_greedy_start_order() {
 
 int main() {
   check_greedy_start_order();
+  check_tree_codes();
   const std::string sphere = smt_test::cgal_mesh("sphere.off");
   if(sphere.empty()) {
     smt_test::skip("CGAL mesh sphere.off not found: branch-and-bound tests need it");
