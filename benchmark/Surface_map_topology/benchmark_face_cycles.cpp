@@ -1,0 +1,547 @@
+// Copyright (c) 2026 Surface_map_topology contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Go/no-go probe of a face-cycle lower bound (issue 7, session 7): in an embedding of a genus-0
+// layout, the three paths of every layout face (a, b, c) (counterclockwise) form a closed curve
+// whose left side is a disk holding no other landmark. Relaxation measured here: the shortest
+// closed walk a -> b -> c -> a of the empty embedding's graph (Path_model::original_midpoints,
+// other landmarks blocked) whose crossings with cut paths from a to the landmarks of a set K
+// have even parity, the corner at a counted as cut on the left (so that a lies on the right
+// side with the other landmarks: this sees the orientation). Parities are exact (integer
+// coordinates in each triangle). (1/2) sum_F T_F(K) bounds every completion of the root.
+//
+// Usage: benchmark_face_cycles --manifest F --only NAME,... [--time-limit S] [--kmax K]
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <CGAL/Surface_map_topology/Layout_embedding.h>
+#include <CGAL/Surface_map_topology/branch_and_bound.h>
+
+#include "smt_random_landmarks.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace SMT = CGAL::Surface_map_topology;
+using HM = SMT::internal::layout::Halfedge_mesh;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+
+namespace {
+
+struct P2 { long long x, y; };
+long long orient(const P2& a, const P2& b, const P2& c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+int sgn(long long v) { return (v > 0) - (v < 0); }
+
+// Each original triangle in its own frame: corners c0 = from(face_he), c1, c2 at (0,0), (60,0),
+// (0,60) (counterclockwise, as the face); E_i the edge opposite c_i, M_i its midpoint. Chords
+// (the segments of G_0 inside the face): s = i median c_i - M_i, s = 3 + i midline M_{i+1} - M_{i+2}.
+const P2 corner2[3] = {{0, 0}, {60, 0}, {0, 60}};
+P2 mid2(int i) { const P2 &p = corner2[(i + 1) % 3], &q = corner2[(i + 2) % 3]; return {(p.x + q.x) / 2, (p.y + q.y) / 2}; }
+const P2 q_interior = {21, 12};  // barycentric (9, 7, 4) / 20: on no chord
+
+struct Frame { int c[3]; int E[3]; };
+
+struct Probe {
+  const HM& T;
+  int n0, e0, N;
+  std::vector<Frame> frame;
+  std::vector<int> lm_of;  // per original vertex: layout vertex or -1
+  std::vector<SMT::internal::layout::Vec3> pos;
+  Probe(const HM& t, const std::vector<int>& landmarks) : T(t), n0(t.number_of_vertices()), e0(t.number_of_edges()), N(n0 + e0) {
+    frame.resize(T.number_of_faces());
+    for(int f = 0; f < T.number_of_faces(); ++f) {
+      int h = T.face_he[f];
+      Frame& F = frame[f];
+      F.c[0] = T.from(h); F.c[1] = T.to[h]; F.c[2] = T.to[T.next[h]];
+      // E_i opposite c_i: E_2 = edge(h) (c0 c1), E_0 = edge(next h) (c1 c2), E_1 = edge(prev h) (c2 c0)
+      F.E[2] = HM::edge(h); F.E[0] = HM::edge(T.next[h]); F.E[1] = HM::edge(T.next[T.next[h]]);
+    }
+    lm_of.assign(n0, -1);
+    for(std::size_t l = 0; l < landmarks.size(); ++l) lm_of[landmarks[l]] = static_cast<int>(l);
+    pos.resize(N);
+    for(int v = 0; v < n0; ++v) pos[v] = T.point[v];
+    for(int e = 0; e < e0; ++e) pos[n0 + e] = T.midpoint(e);
+  }
+  int corner_index(int f, int v) const { for(int i = 0; i < 3; ++i) if(frame[f].c[i] == v) return i; return -1; }
+  int edge_index(int f, int e) const { for(int i = 0; i < 3; ++i) if(frame[f].E[i] == e) return i; return -1; }
+  // Arc ids: edge arc along e: e; chord s of face f: e0 + 6 f + s.
+  template <class F> void arcs(int u, F&& fn) const {
+    if(u < n0) {
+      int h = T.vertex_out[u], h0 = h;
+      do {
+        fn(T.to[h], HM::edge(h));
+        if(T.face[h] >= 0) { const int f = T.face[h]; fn(n0 + HM::edge(T.next[h]), e0 + 6 * f + corner_index(f, u)); }
+        h = T.ccw(h);
+      } while(h != h0);
+    } else {
+      const int e = u - n0;
+      for(int side = 0; side < 2; ++side) {
+        const int k = 2 * e + side, f = T.face[k];
+        if(f < 0) continue;
+        const int i = edge_index(f, e);
+        fn(T.to[T.next[k]], e0 + 6 * f + i);                 // median to the apex c_i
+        for(int j = 1; j <= 2; ++j) {                        // midlines to M_{i+j}
+          const int other = (i + j) % 3, third = 3 - i - other;
+          fn(n0 + frame[f].E[other], e0 + 6 * f + 3 + third);
+        }
+      }
+    }
+  }
+  void chord2(int s, P2& A, P2& B) const {
+    if(s < 3) { A = corner2[s]; B = mid2(s); }
+    else { A = mid2((s - 3 + 1) % 3); B = mid2((s - 3 + 2) % 3); }
+  }
+};
+
+// A cut path from landmark vertex a to landmark vertex z: faces f_0..f_k (dual BFS), polyline
+// a -> q_f0 -> p_e1 -> q_f1 -> ... -> q_fk -> z, p_e at 1/3 of edge e from its smaller vertex.
+struct Cut { std::vector<int> faces, edges; int a, z; };
+
+Cut route_cut(const Probe& P, int a, int z) {
+  const HM& T = P.T;
+  std::vector<int> from(T.number_of_faces(), -2), queue;
+  std::vector<int> target(T.number_of_faces(), 0);
+  { int h = T.vertex_out[z], h0 = h; do { if(T.face[h] >= 0) target[T.face[h]] = 1; h = T.ccw(h); } while(h != h0); }
+  { int h = T.vertex_out[a], h0 = h; do { if(T.face[h] >= 0 && from[T.face[h]] == -2) { from[T.face[h]] = -1; queue.push_back(T.face[h]); } h = T.ccw(h); } while(h != h0); }
+  int end = -1;
+  for(std::size_t q = 0; q < queue.size() && end < 0; ++q) {
+    const int f = queue[q];
+    if(target[f]) { end = f; break; }
+    int h = T.face_he[f];
+    for(int k = 0; k < 3; ++k, h = T.next[h]) {
+      const int g = T.face[h ^ 1];
+      if(g >= 0 && from[g] == -2) { from[g] = f; queue.push_back(g); }
+    }
+  }
+  Cut c; c.a = a; c.z = z;
+  for(int f = end; f >= 0; f = from[f]) c.faces.push_back(f);
+  std::reverse(c.faces.begin(), c.faces.end());
+  for(std::size_t i = 0; i + 1 < c.faces.size(); ++i) {
+    const int f = c.faces[i], g = c.faces[i + 1];
+    int h = T.face_he[f], e = -1;
+    for(int k = 0; k < 3; ++k, h = T.next[h]) if(T.face[h ^ 1] == g) e = HM::edge(h);
+    c.edges.push_back(e);
+  }
+  return c;
+}
+
+P2 edge_point(const Probe& P, int f, int e) {
+  const int i = P.edge_index(f, e);
+  const int u = P.frame[f].c[(i + 1) % 3], v = P.frame[f].c[(i + 2) % 3];
+  const P2 pu = corner2[(i + 1) % 3], pv = corner2[(i + 2) % 3];
+  const P2 lo = u < v ? pu : pv, hi = u < v ? pv : pu;
+  return {(2 * lo.x + hi.x) / 3, (2 * lo.y + hi.y) / 3};
+}
+
+long long degenerate = 0;
+
+// Toggles bit `bit` of the arcs the cut crosses (parity), corners at a, z excluded.
+void add_cut(const Probe& P, const Cut& c, int bit, std::vector<unsigned>& mask) {
+  for(int e : c.edges) mask[e] ^= 1u << bit;
+  for(std::size_t i = 0; i < c.faces.size(); ++i) {
+    const int f = c.faces[i];
+    P2 in = i == 0 ? corner2[P.corner_index(f, c.a)] : edge_point(P, f, c.edges[i - 1]);
+    P2 out = i + 1 == c.faces.size() ? corner2[P.corner_index(f, c.z)] : edge_point(P, f, c.edges[i]);
+    const bool in_corner = i == 0, out_corner = i + 1 == c.faces.size();
+    const P2 segs[2][2] = {{in, q_interior}, {q_interior, out}};
+    for(int s = 0; s < 6; ++s) {
+      P2 A, B;
+      P.chord2(s, A, B);
+      int count = 0;
+      for(int k = 0; k < 2; ++k) {
+        const P2 C = segs[k][0], D = segs[k][1];
+        auto same = [](const P2& x, const P2& y) { return x.x == y.x && x.y == y.y; };
+        if((k == 0 && in_corner && (same(C, A) || same(C, B))) || (k == 1 && out_corner && (same(D, A) || same(D, B)))) continue;
+        const int o1 = sgn(orient(A, B, C)), o2 = sgn(orient(A, B, D)), o3 = sgn(orient(C, D, A)), o4 = sgn(orient(C, D, B));
+        if(o1 == 0 || o2 == 0 || o3 == 0 || o4 == 0) {
+          // Only the corner touching case is allowed (handled above); anything else is degenerate.
+          if(!(o1 * o2 > 0 || o3 * o4 > 0)) ++degenerate;
+          continue;
+        }
+        if(o1 != o2 && o3 != o4) ++count;
+      }
+      if(count & 1) mask[P.e0 + 6 * f + s] ^= 1u << bit;
+    }
+  }
+}
+
+// Angular key of a direction at vertex a: (index of halfedge in a's ccw ring, 0 = along it /
+// 1 = inside its face, direction in that face's frame).
+struct Key { int i, kind; P2 d; };
+struct Ring {
+  std::vector<int> he;  // ccw from vertex_out
+  int index(int h) const { for(std::size_t i = 0; i < he.size(); ++i) if(he[i] == h) return static_cast<int>(i); return -1; }
+};
+int cmp(const Key& x, const Key& y) {
+  if(x.i != y.i) return x.i < y.i ? -1 : 1;
+  if(x.kind != y.kind) return x.kind < y.kind ? -1 : 1;
+  if(x.kind == 0) return 0;
+  const long long c = x.d.x * y.d.y - x.d.y * y.d.x;
+  return c > 0 ? -1 : (c < 0 ? 1 : 0);
+}
+// Direction at a of the arc between a and node u (arc id).
+Key arc_key(const Probe& P, const Ring& R, int a, int u, int arc) {
+  if(arc < P.e0) return {R.index(P.T.find_halfedge(a, u)), 0, {0, 0}};
+  const int f = (arc - P.e0) / 6;
+  const int ci = P.corner_index(f, a);
+  int h = P.T.vertex_out[a], h0 = h;
+  do { if(P.T.face[h] == f) break; h = P.T.ccw(h); } while(h != h0);
+  const P2 c = corner2[ci], m = mid2(ci);
+  return {R.index(h), 1, {m.x - c.x, m.y - c.y}};
+}
+Key cut_key(const Probe& P, const Ring& R, const Cut& c, bool at_z = false) {
+  const int f = at_z ? c.faces.back() : c.faces[0];
+  const int v = at_z ? c.z : c.a;
+  const int ci = P.corner_index(f, v);
+  int h = P.T.vertex_out[v], h0 = h;
+  do { if(P.T.face[h] == f) break; h = P.T.ccw(h); } while(h != h0);
+  const P2 cc = corner2[ci];
+  return {R.index(h), 1, {q_interior.x - cc.x, q_interior.y - cc.y}};
+}
+// Is t strictly inside the ccw sector from o to i?
+bool in_sector(const Key& o, const Key& i, const Key& t) {
+  const int oi = cmp(o, i), ot = cmp(o, t), ti = cmp(t, i);
+  if(oi < 0) return ot < 0 && ti < 0;
+  if(oi > 0) return ot < 0 || ti < 0;
+  return false;
+}
+
+struct Walk { double cost = std::numeric_limits<double>::infinity(); std::vector<int> nodes, arcs; };
+
+// Shortest closed walk a -> b -> c -> a (layers 0, 1, 2) in the cover given by the cut bits
+// `bits` (masks restricted to them), corner at a cut on the left; other landmarks blocked.
+Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<unsigned>& mask, const std::vector<int>& bits,
+               const std::vector<Key>& cut_keys, const std::vector<std::vector<double>>& dist_from,
+               const std::array<int, 3>& end_cut = {{-1, -1, -1}}, const std::array<Key, 3>& end_key = {}) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const int nb = static_cast<int>(bits.size()), S = 1 << nb;
+  auto sub = [&](unsigned m) { unsigned r = 0; for(int k = 0; k < nb; ++k) if(m >> bits[k] & 1u) r |= 1u << k; return r; };
+  const int a = abc[0];
+  Ring R;
+  { int h = P.T.vertex_out[a], h0 = h; do { R.he.push_back(h); h = P.T.ccw(h); } while(h != h0); }
+  // Remaining-distance lower bounds for A*.
+  const int la = P.lm_of[abc[0]], lb = P.lm_of[abc[1]], lc = P.lm_of[abc[2]];
+  const double dbc = dist_from[lb][abc[2]], dca = dist_from[lc][abc[0]];
+  auto heur = [&](int layer, int u) {
+    if(layer == 0) return dist_from[lb][u] + dbc + dca;
+    if(layer == 1) return dist_from[lc][u] + dca;
+    return dist_from[la][u];
+  };
+  const std::size_t NS = static_cast<std::size_t>(P.N) * 3 * S;
+  std::vector<double> d(NS, inf);
+  std::vector<long long> pred(NS), touched;
+  std::vector<int> pred_arc(NS), mid_arc(NS);
+  Walk best;
+  // One run per first arc out of a: the corner's contribution needs the first and last arcs.
+  std::vector<std::pair<int, int>> firsts;
+  P.arcs(a, [&](int u, int arc) { firsts.push_back({u, arc}); });
+  for(const auto& fa : firsts) {
+    const int u1 = fa.first;
+    if(u1 < P.n0 && P.lm_of[u1] >= 0 && u1 != abc[1]) continue;
+    const Key ko = arc_key(P, R, a, u1, fa.second);
+    for(long long t : touched) d[t] = inf;
+    touched.clear();
+    using Item = std::pair<double, long long>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+    auto id = [&](int u, int layer, unsigned m) { return (static_cast<long long>(u) * 3 + layer) * S + m; };
+    int layer0 = 0;
+    if(u1 == abc[1]) continue;  // a -> b along one edge: excluded, reported by the caller
+    const double l1 = SMT::internal::layout::vdist(P.pos[a], P.pos[u1]);
+    const long long s0 = id(u1, layer0, sub(mask[fa.second]));
+    d[s0] = l1; touched.push_back(s0); pred[s0] = -1; pred_arc[s0] = fa.second;
+    q.emplace(l1 + heur(layer0, u1), s0);
+    double found = inf; long long found_state = -1; int found_arc = -1;
+    while(!q.empty()) {
+      const Item it = q.top();
+      q.pop();
+      if(it.first >= found || it.first >= best.cost) break;
+      const long long s = it.second;
+      const int m = static_cast<int>(s % S), layer = static_cast<int>((s / S) % 3), u = static_cast<int>(s / S / 3);
+      if(it.first > d[s] + heur(layer, u) + 1e-12) continue;
+      const double du = d[s];
+      P.arcs(u, [&](int v, int arc) {
+        const double len = SMT::internal::layout::vdist(P.pos[u], P.pos[v]);
+        const unsigned mv = static_cast<unsigned>(m) ^ sub(mask[arc]);
+        if(v < P.n0 && P.lm_of[v] >= 0) {
+          // A landmark: the goal of this layer only.
+          if(layer == 2 && v == a) {
+            unsigned corner = 0;
+            const Key ki = arc_key(P, R, a, u, arc);
+            for(int k = 0; k < nb; ++k) if(in_sector(ko, ki, cut_keys[bits[k]])) corner |= 1u << k;
+            if(arc != fa.second && (mv ^ corner) == 0 && du + len < found) { found = du + len; found_state = s; found_arc = arc; }
+            return;
+          }
+          if((layer == 0 && v == abc[1]) || (layer == 1 && v == abc[2])) {
+            // Corner at v: the next arc out of v is chosen here, so that the corner's left
+            // sector (from the out arc ccw to the in arc) is known; the same arc back is no corner.
+            const int corner_of = layer + 1, kb = end_cut[corner_of];
+            Ring Rv;
+            { int hh = P.T.vertex_out[v], h0 = hh; do { Rv.he.push_back(hh); hh = P.T.ccw(hh); } while(hh != h0); }
+            const Key ki = arc_key(P, Rv, v, u, arc);
+            P.arcs(v, [&](int w2, int arc2) {
+              if(arc2 == arc) return;
+              unsigned mw = mv ^ sub(mask[arc2]);
+              if(kb >= 0) {
+                const Key ko2 = arc_key(P, Rv, v, w2, arc2);
+                for(int k = 0; k < nb; ++k) if(bits[k] == kb && in_sector(ko2, ki, end_key[corner_of])) mw ^= 1u << k;
+              }
+              const int nl2 = layer + 1;
+              const double len2 = SMT::internal::layout::vdist(P.pos[v], P.pos[w2]);
+              if(w2 < P.n0 && P.lm_of[w2] >= 0) {
+                if(nl2 == 1 && w2 == abc[2]) return;  // b -> c along one edge: not handled (rare)
+                if(!(nl2 == 2 && w2 == a)) return;
+                return;  // c -> a along one edge: not handled (rare)
+              }
+              const long long t = id(w2, nl2, mw);
+              const double dt = du + len + len2;
+              if(dt < d[t]) { if(d[t] == inf) touched.push_back(t); d[t] = dt; pred[t] = -2 - s; pred_arc[t] = arc2; mid_arc[t] = arc; q.emplace(dt + heur(nl2, w2), t); }
+            });
+          }
+          return;
+        }
+        const long long t = id(v, layer, mv);
+        if(du + len < d[t]) { if(d[t] == inf) touched.push_back(t); d[t] = du + len; pred[t] = s; pred_arc[t] = arc; q.emplace(du + len + heur(layer, v), t); }
+      });
+    }
+    if(found < best.cost) {
+      best.cost = found;
+      best.nodes.assign(1, a);
+      best.arcs.assign(1, found_arc);
+      for(long long s = found_state; s >= 0;) {
+        best.nodes.push_back(static_cast<int>(s / S / 3));
+        best.arcs.push_back(pred_arc[s]);
+        long long p = pred[s];
+        if(p <= -2) {  // through a corner landmark
+          p = -2 - p;
+          const int u = static_cast<int>(s / S / 3);
+          int corner = -1;
+          P.arcs(u, [&](int v, int arc) { if(arc == pred_arc[s] && v < P.n0 && P.lm_of[v] >= 0) corner = v; });
+          best.nodes.push_back(corner);
+          best.arcs.push_back(mid_arc[s]);
+        }
+        s = p;
+      }
+      best.nodes.push_back(a);
+      std::reverse(best.nodes.begin(), best.nodes.end());
+      std::reverse(best.arcs.begin(), best.arcs.end());
+      // nodes[0] = a, nodes[k] -> nodes[k+1] by arcs[k]; layer switch nodes b, c appear twice.
+      std::vector<int> n2, a2;
+      for(std::size_t k = 0; k < best.nodes.size(); ++k)
+        if(n2.empty() || n2.back() != best.nodes[k]) n2.push_back(best.nodes[k]);
+      best.nodes = n2;
+      (void)a2;
+    }
+  }
+  (void)la;
+  return best;
+}
+
+// Parity of the walk's crossings with every cut (bit per cut), corner at a cut on the left.
+unsigned walk_parity(const Probe& P, const std::vector<int>& nodes, const std::vector<unsigned>& mask, const std::vector<Key>& cut_keys,
+                     const std::vector<int>& end_vertex, const std::vector<Key>& end_keys) {
+  unsigned m = 0;
+  std::vector<int> arcs;
+  for(std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+    int found = -1;
+    P.arcs(nodes[k], [&](int v, int arc) { if(v == nodes[k + 1] && found < 0) found = arc; });
+    if(found < 0) { std::cerr << "walk not in G_0\n"; return ~0u; }
+    arcs.push_back(found);
+    m ^= mask[found];
+  }
+  const int a = nodes[0];
+  Ring R;
+  { int h = P.T.vertex_out[a], h0 = h; do { R.he.push_back(h); h = P.T.ccw(h); } while(h != h0); }
+  const Key ko = arc_key(P, R, a, nodes[1], arcs.front());
+  const Key ki = arc_key(P, R, a, nodes[nodes.size() - 2], arcs.back());
+  for(std::size_t k = 0; k < cut_keys.size(); ++k) if(in_sector(ko, ki, cut_keys[k])) m ^= 1u << k;
+  // Corners at the cuts' other ends on the walk (b, c).
+  for(std::size_t j = 1; j + 1 < nodes.size(); ++j)
+    for(std::size_t k = 0; k < end_keys.size(); ++k)
+      if(end_vertex[k] == nodes[j]) {
+        Ring Rv;
+        { int h = P.T.vertex_out[nodes[j]], h0 = h; do { Rv.he.push_back(h); h = P.T.ccw(h); } while(h != h0); }
+        const Key o2 = arc_key(P, Rv, nodes[j], nodes[j + 1], arcs[j]);
+        const Key i2 = arc_key(P, Rv, nodes[j], nodes[j - 1], arcs[j - 1]);
+        if(in_sector(o2, i2, end_keys[k])) m ^= 1u << k;
+      }
+  return m;
+}
+
+Mesh read_mesh(const std::string& path) {
+  std::vector<Point> pts;
+  std::vector<std::vector<std::size_t>> polys;
+  if(!CGAL::IO::read_polygon_soup(path, pts, polys) || pts.empty()) throw SMT::File_error("cannot read mesh " + path);
+  Mesh m;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, m);
+  return m;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::string manifest, only;
+  double time_limit = 30;
+  int kmax = 4;
+  for(int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i], v = argv[i + 1];
+    if(a == "--manifest") manifest = v;
+    else if(a == "--only") only = "," + v + ",";
+    else if(a == "--time-limit") time_limit = std::stod(v);
+    else if(a == "--kmax") kmax = std::stoi(v);
+  }
+  std::ifstream in(manifest);
+  std::string line, dir = manifest.substr(0, manifest.find_last_of('/') + 1);
+  while(std::getline(in, line)) {
+    if(line.find('#') != std::string::npos) line.resize(line.find('#'));
+    std::istringstream ss(line);
+    std::string name, family, target, layout, lms;
+    if(!(ss >> name >> family >> target >> layout >> lms)) continue;
+    if(only.find("," + name + ",") == std::string::npos) continue;
+    if(target.rfind("cgal:", 0) == 0) target = std::string(SMT_CGAL_MESH_DIR) + "/" + target.substr(5) + ".off";
+    const Mesh tm = read_mesh(target), lmesh = read_mesh(dir + layout);
+    SMT::Layout_embedding_options opt;
+    opt.check_orientation = false;
+    const SMT::Layout_embedding M0 = SMT::make_layout_embedding(
+        tm, lmesh, smt_tool::random_landmarks(num_vertices(tm), num_vertices(lmesh), static_cast<unsigned>(std::stoul(lms.substr(7)))), opt);
+    const HM& T = M0.original_target();
+    const HM& L = M0.layout().mesh;
+    const int nl = M0.number_of_layout_vertices();
+    Probe P(T, M0.landmarks());
+    std::vector<std::vector<double>> dist_from(nl);
+    for(int l = 0; l < nl; ++l) dist_from[l] = SMT::internal::layout::original_graph_distances(T, M0.landmark(l), [](int) { return true; });
+
+    // Incumbent and root floor of a default run.
+    SMT::Branch_and_bound_settings s;
+    s.time_limit = time_limit;
+    s.threads = 1;
+    const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+    const double floor = std::max({r.root_candidate_bound, r.root_lagrangian_bound, r.root_rotation_bound, r.root_crossing_bound});
+    const SMT::Layout_embedding& E = r.embedding;
+    auto g0_node = [&](int t) -> int {
+      if(t < P.n0) return t;
+      const int pa = E.mesh().parent_a[t - P.n0], pb = E.mesh().parent_b[t - P.n0];
+      if(pa >= P.n0 || pb >= P.n0) return -1;
+      const int h = T.find_halfedge(pa, pb);
+      return h < 0 ? -1 : P.n0 + HM::edge(h);
+    };
+
+    double sum_root = 0, sum_bound = 0, sum_inc = 0, sum_a = 0, sum_abc = 0;
+    int adjacent = 0, faces_repeat = 0, faces_all_wrong = 0, faces_left = 0;
+    double excess_wrong = 0, excess_ok = 0;
+    int faces_bad_root = 0, faces_bad_inc = 0, faces_inc_checked = 0, faces_raised = 0;
+    std::ostringstream per_face;
+    for(int f = 0; f < L.number_of_faces(); ++f) {
+      const int h = L.face_he[f];
+      const int lab[3] = {L.from(h), L.to[h], L.to[L.next[h]]};
+      const std::array<int, 3> abc = {M0.landmark(lab[0]), M0.landmark(lab[1]), M0.landmark(lab[2])};
+      // Cuts from a to every other landmark, then to b and to c (corners on the walk).
+      std::vector<Cut> cuts;
+      for(int l = 0; l < nl; ++l) if(l != lab[0] && l != lab[1] && l != lab[2]) cuts.push_back(route_cut(P, abc[0], M0.landmark(l)));
+      const int n_other = static_cast<int>(cuts.size()), kb = n_other, kc = n_other + 1;
+      cuts.push_back(route_cut(P, abc[0], abc[1]));
+      cuts.push_back(route_cut(P, abc[0], abc[2]));
+      std::vector<unsigned> mask(P.e0 + 6 * T.number_of_faces(), 0u);
+      Ring R;
+      { int hh = T.vertex_out[abc[0]], h0 = hh; do { R.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
+      std::vector<Key> keys, end_keys;
+      std::vector<int> end_vertex;
+      for(std::size_t k = 0; k < cuts.size(); ++k) {
+        add_cut(P, cuts[k], static_cast<int>(k), mask);
+        keys.push_back(cut_key(P, R, cuts[k]));
+        const bool on_walk = static_cast<int>(k) >= n_other;
+        end_vertex.push_back(on_walk ? cuts[k].z : -1);
+        Ring Rz;
+        { int hh = T.vertex_out[cuts[k].z], h0 = hh; do { Rz.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
+        end_keys.push_back(cut_key(P, Rz, cuts[k], true));
+      }
+      const std::array<int, 3> end_cut = {{-1, kb, kc}};
+      const std::array<Key, 3> end_key = {{Key{}, end_keys[kb], end_keys[kc]}};
+      if(T.find_halfedge(abc[0], abc[1]) >= 0 || T.find_halfedge(abc[1], abc[2]) >= 0 || T.find_halfedge(abc[2], abc[0]) >= 0) { ++adjacent; per_face << "  (face " << f << ": adjacent landmarks)\n"; }
+      std::vector<int> bits;
+      Walk w = face_walk(P, abc, mask, bits, keys, dist_from, end_cut, end_key);
+      const double root = w.cost;
+      unsigned par = walk_parity(P, w.nodes, mask, keys, end_vertex, end_keys);
+      const unsigned other_mask = (1u << n_other) - 1;
+      const int bad_root = __builtin_popcount(par & other_mask), bad_root_bc = __builtin_popcount(par & ~other_mask);
+      if(par & other_mask) ++faces_bad_root;
+      if((par & other_mask) == other_mask) ++faces_all_wrong;
+      // Variant a: corner at a only, cuts to other landmarks added while violated.
+      auto adaptive = [&](std::vector<int> bits0, unsigned allowed, int cap, unsigned& left) {
+        Walk x = face_walk(P, abc, mask, bits0, keys, dist_from, end_cut, end_key);
+        unsigned pr = walk_parity(P, x.nodes, mask, keys, end_vertex, end_keys) & allowed;
+        for(int it = 0; it < 12 && pr && static_cast<int>(bits0.size()) < cap; ++it) {
+          for(int k = 0; k < static_cast<int>(cuts.size()) && static_cast<int>(bits0.size()) < cap; ++k)
+            if((pr >> k & 1u) && std::find(bits0.begin(), bits0.end(), k) == bits0.end()) bits0.push_back(k);
+          x = face_walk(P, abc, mask, bits0, keys, dist_from, end_cut, end_key);
+          pr = walk_parity(P, x.nodes, mask, keys, end_vertex, end_keys) & allowed;
+        }
+        left = pr;
+        return x;
+      };
+      unsigned left_a = 0, left_abc = 0;
+      Walk wa = adaptive({}, other_mask, kmax, left_a);
+      Walk wabc = adaptive({kb, kc}, ~0u, kmax + 2, left_abc);
+      const bool adj = T.find_halfedge(abc[0], abc[1]) >= 0 || T.find_halfedge(abc[1], abc[2]) >= 0 || T.find_halfedge(abc[2], abc[0]) >= 0;
+      if(adj) {
+        // The walks exclude arcs between two landmarks: fall back to the unconstrained distances (valid).
+        const double fb = dist_from[P.lm_of[abc[0]]][abc[1]] + dist_from[P.lm_of[abc[1]]][abc[2]] + dist_from[P.lm_of[abc[2]]][abc[0]];
+        wa.cost = std::min(wa.cost, fb);
+        wabc.cost = std::min(wabc.cost, fb);
+      }
+      {
+        // A node visited twice: the relaxed walk is no simple curve (a true face's is).
+        std::vector<int> seen(wabc.nodes.begin(), wabc.nodes.end() - 1);
+        std::sort(seen.begin(), seen.end());
+        if(std::adjacent_find(seen.begin(), seen.end()) != seen.end()) ++faces_repeat;
+      }
+      sum_a += wa.cost;
+      sum_abc += wabc.cost;
+      if(wabc.cost > root * (1 + 1e-12)) ++faces_raised;
+      if(left_abc) ++faces_left;
+      w = wabc;
+      par = left_abc;
+      // Incumbent's face: the three paths, counterclockwise.
+      double inc = 0;
+      std::vector<int> cyc;
+      bool mapped = r.found;
+      for(int k = 0, lh = h; k < 3; ++k, lh = L.next[lh]) {
+        const int e = lh >> 1;
+        inc += E.path_length(e);
+        std::vector<int> p = E.path(e);
+        if(lh & 1) std::reverse(p.begin(), p.end());
+        for(std::size_t j = (k == 0 ? 0 : 1); j < p.size(); ++j) {
+          const int g = g0_node(p[j]);
+          if(g < 0) mapped = false;
+          cyc.push_back(g);
+        }
+      }
+      int bad_inc = -1;
+      if(mapped) { ++faces_inc_checked; bad_inc = __builtin_popcount(walk_parity(P, cyc, mask, keys, end_vertex, end_keys)); if(bad_inc) ++faces_bad_inc; }
+      (bad_root ? excess_wrong : excess_ok) += inc - root;
+      sum_root += adj ? std::min(root, wabc.cost) : root; sum_bound += w.cost; sum_inc += inc;
+      per_face << "  face " << f << " root " << root << " wrong-side landmarks " << bad_root << " (b, c: " << bad_root_bc << ") T_a " << wa.cost
+               << " (left " << __builtin_popcount(left_a) << ") T_abc " << wabc.cost << " (left " << __builtin_popcount(left_abc) << ")" << " incumbent " << inc << " incumbent wrong " << bad_inc << "\n";
+    }
+    std::cout << std::setprecision(7) << name << ": candidate bound (sum of shortest triangles / 2) " << sum_root / 2
+              << " [bnb root_candidate " << r.root_candidate_bound << "], root floor " << floor << " (rot " << r.root_rotation_bound << ", lag "
+              << r.root_lagrangian_bound << "), corner a only " << sum_a / 2 << " (" << std::setprecision(4) << 100 * (sum_a / 2 / floor - 1) << "% over floor), corners a b c " << std::setprecision(7) << sum_bound / 2 << " (" << std::setprecision(4)
+              << 100 * (sum_bound / 2 / floor - 1) << "% over floor, " << 100 * (sum_bound / 2 / (sum_root / 2) - 1) << "% over candidates), incumbent "
+              << std::setprecision(7) << r.cost << " [faces/2 " << sum_inc / 2 << "] lb " << r.lower_bound << "; faces with wrong-side landmarks at root "
+              << faces_bad_root << "/" << L.number_of_faces() << ", raised " << faces_raised << ", incumbent faces checked " << faces_inc_checked
+              << " wrong " << faces_bad_inc << ", degenerate " << degenerate << ", faces with adjacent landmarks (unconstrained distances used) " << adjacent << ", relaxed walks repeating a node " << faces_repeat << ", relaxed walks still violating a parity (cap reached) " << faces_left << "\n" << per_face.str() << std::flush;
+  }
+  return 0;
+}
