@@ -10,7 +10,7 @@
 // side with the other landmarks: this sees the orientation). Parities are exact (integer
 // coordinates in each triangle). (1/2) sum_F T_F(K) bounds every completion of the root.
 //
-// Usage: benchmark_face_cycles --manifest F --only NAME,... [--time-limit S] [--kmax K]
+// Usage: benchmark_face_cycles --manifest F --only NAME,... [--time-limit S] [--kmax K] [--sound-incumbent 1]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -395,12 +395,14 @@ int main(int argc, char** argv) {
   std::string manifest, only;
   double time_limit = 30;
   int kmax = 4;
+  bool sound = false;  // incumbents of the search alone (sound model): every face is checked
   for(int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if(a == "--manifest") manifest = v;
     else if(a == "--only") only = "," + v + ",";
     else if(a == "--time-limit") time_limit = std::stod(v);
     else if(a == "--kmax") kmax = std::stoi(v);
+    else if(a == "--sound-incumbent") sound = v == "1";
   }
   std::ifstream in(manifest);
   std::string line, dir = manifest.substr(0, manifest.find_last_of('/') + 1);
@@ -427,6 +429,7 @@ int main(int argc, char** argv) {
     SMT::Branch_and_bound_settings s;
     s.time_limit = time_limit;
     s.threads = 1;
+    if(sound) { s.greedy_initialization = false; s.complete_dead_ends = false; }
     const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
     const double floor = std::max({r.root_candidate_bound, r.root_lagrangian_bound, r.root_rotation_bound, r.root_crossing_bound});
     const SMT::Layout_embedding& E = r.embedding;
@@ -439,7 +442,7 @@ int main(int argc, char** argv) {
     };
 
     double sum_root = 0, sum_bound = 0, sum_inc = 0, sum_a = 0, sum_abc = 0;
-    int adjacent = 0, faces_repeat = 0, faces_all_wrong = 0, faces_left = 0;
+    int adjacent = 0, faces_repeat = 0, faces_all_wrong = 0, faces_left = 0, faces_above_incumbent = 0, faces_reversed_caught = 0;
     double excess_wrong = 0, excess_ok = 0;
     int faces_bad_root = 0, faces_bad_inc = 0, faces_inc_checked = 0, faces_raised = 0;
     std::ostringstream per_face;
@@ -529,6 +532,14 @@ int main(int argc, char** argv) {
         }
       }
       int bad_inc = -1;
+      if(mapped && wabc.cost > inc * (1 + 1e-9)) ++faces_above_incumbent;
+      if(mapped) {
+        // The same walk reversed bounds its landmark-free disk on the right: the check must see it.
+        std::vector<int> rev(cyc.rbegin(), cyc.rend());
+        std::vector<Key> keys_rev;
+        const unsigned pr = walk_parity(P, rev, mask, keys, end_vertex, end_keys) & other_mask;
+        if(pr) ++faces_reversed_caught;
+      }
       if(mapped) { ++faces_inc_checked; bad_inc = __builtin_popcount(walk_parity(P, cyc, mask, keys, end_vertex, end_keys)); if(bad_inc) ++faces_bad_inc; }
       (bad_root ? excess_wrong : excess_ok) += inc - root;
       sum_root += adj ? std::min(root, wabc.cost) : root; sum_bound += w.cost; sum_inc += inc;
@@ -540,8 +551,8 @@ int main(int argc, char** argv) {
               << r.root_lagrangian_bound << "), corner a only " << sum_a / 2 << " (" << std::setprecision(4) << 100 * (sum_a / 2 / floor - 1) << "% over floor), corners a b c " << std::setprecision(7) << sum_bound / 2 << " (" << std::setprecision(4)
               << 100 * (sum_bound / 2 / floor - 1) << "% over floor, " << 100 * (sum_bound / 2 / (sum_root / 2) - 1) << "% over candidates), incumbent "
               << std::setprecision(7) << r.cost << " [faces/2 " << sum_inc / 2 << "] lb " << r.lower_bound << "; faces with wrong-side landmarks at root "
-              << faces_bad_root << "/" << L.number_of_faces() << ", raised " << faces_raised << ", incumbent faces checked " << faces_inc_checked
-              << " wrong " << faces_bad_inc << ", degenerate " << degenerate << ", faces with adjacent landmarks (unconstrained distances used) " << adjacent << ", relaxed walks repeating a node " << faces_repeat << ", relaxed walks still violating a parity (cap reached) " << faces_left << "\n" << per_face.str() << std::flush;
+              << faces_bad_root << "/" << L.number_of_faces() << " (all others wrong: " << faces_all_wrong << "), incumbent perimeter minus shortest triangle: those faces " << excess_wrong << ", the others " << excess_ok << ", raised " << faces_raised << ", incumbent faces checked " << faces_inc_checked
+              << " wrong " << faces_bad_inc << " below the relaxation " << faces_above_incumbent << " reversed and caught " << faces_reversed_caught << ", degenerate " << degenerate << ", faces with adjacent landmarks (unconstrained distances used) " << adjacent << ", relaxed walks repeating a node " << faces_repeat << ", relaxed walks still violating a parity (cap reached) " << faces_left << "\n" << per_face.str() << std::flush;
   }
   return 0;
 }
