@@ -13,12 +13,11 @@
 // Usage: benchmark_face_cycles --manifest F --only NAME,... [--time-limit S] [--kmax K] [--sound-incumbent 1]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/branch_and_bound.h>
 
+#include "smt_layout_input.h"  // read_layout_mesh
 #include "smt_random_landmarks.h"
 
 #include <algorithm>
@@ -30,6 +29,7 @@
 #include <limits>
 #include <queue>
 #include <sstream>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -240,10 +240,9 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
     if(layer == 1) return dist_from[lc][u] + dca;
     return dist_from[la][u];
   };
-  const std::size_t NS = static_cast<std::size_t>(P.N) * 3 * S;
-  std::vector<double> d(NS, inf);
-  std::vector<long long> pred(NS), touched;
-  std::vector<int> pred_arc(NS), mid_arc(NS);
+  // Sparse labels: A* settles few of the N x 3 x 2^|K| states.
+  struct Label { double d = std::numeric_limits<double>::infinity(); long long pred = -1; int arc = -1, mid = -1; };
+  std::unordered_map<long long, Label> lab;
   Walk best;
   // One run per first arc out of a: the corner's contribution needs the first and last arcs.
   std::vector<std::pair<int, int>> firsts;
@@ -252,8 +251,7 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
     const int u1 = fa.first;
     if(u1 < P.n0 && P.lm_of[u1] >= 0 && u1 != abc[1]) continue;
     const Key ko = arc_key(P, R, a, u1, fa.second);
-    for(long long t : touched) d[t] = inf;
-    touched.clear();
+    lab.clear();
     using Item = std::pair<double, long long>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
     auto id = [&](int u, int layer, unsigned m) { return (static_cast<long long>(u) * 3 + layer) * S + m; };
@@ -261,7 +259,7 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
     if(u1 == abc[1]) continue;  // a -> b along one edge: excluded, reported by the caller
     const double l1 = SMT::internal::layout::vdist(P.pos[a], P.pos[u1]);
     const long long s0 = id(u1, layer0, sub(mask[fa.second]));
-    d[s0] = l1; touched.push_back(s0); pred[s0] = -1; pred_arc[s0] = fa.second;
+    { Label& L0 = lab[s0]; L0.d = l1; L0.pred = -1; L0.arc = fa.second; }
     q.emplace(l1 + heur(layer0, u1), s0);
     double found = inf; long long found_state = -1; int found_arc = -1;
     while(!q.empty()) {
@@ -270,8 +268,8 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
       if(it.first >= found || it.first >= best.cost) break;
       const long long s = it.second;
       const int m = static_cast<int>(s % S), layer = static_cast<int>((s / S) % 3), u = static_cast<int>(s / S / 3);
-      if(it.first > d[s] + heur(layer, u) + 1e-12) continue;
-      const double du = d[s];
+      const double du = lab[s].d;
+      if(it.first > du + heur(layer, u) + 1e-12) continue;
       P.arcs(u, [&](int v, int arc) {
         const double len = SMT::internal::layout::vdist(P.pos[u], P.pos[v]);
         const unsigned mv = static_cast<unsigned>(m) ^ sub(mask[arc]);
@@ -307,13 +305,15 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
               }
               const long long t = id(w2, nl2, mw);
               const double dt = du + len + len2;
-              if(dt < d[t]) { if(d[t] == inf) touched.push_back(t); d[t] = dt; pred[t] = -2 - s; pred_arc[t] = arc2; mid_arc[t] = arc; q.emplace(dt + heur(nl2, w2), t); }
+              Label& Lt = lab[t];
+              if(dt < Lt.d) { Lt.d = dt; Lt.pred = -2 - s; Lt.arc = arc2; Lt.mid = arc; q.emplace(dt + heur(nl2, w2), t); }
             });
           }
           return;
         }
         const long long t = id(v, layer, mv);
-        if(du + len < d[t]) { if(d[t] == inf) touched.push_back(t); d[t] = du + len; pred[t] = s; pred_arc[t] = arc; q.emplace(du + len + heur(layer, v), t); }
+        Label& Lt = lab[t];
+        if(du + len < Lt.d) { Lt.d = du + len; Lt.pred = s; Lt.arc = arc; q.emplace(du + len + heur(layer, v), t); }
       });
     }
     if(found < best.cost) {
@@ -322,15 +322,16 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
       best.arcs.assign(1, found_arc);
       for(long long s = found_state; s >= 0;) {
         best.nodes.push_back(static_cast<int>(s / S / 3));
-        best.arcs.push_back(pred_arc[s]);
-        long long p = pred[s];
+        const Label& Ls = lab[s];
+        best.arcs.push_back(Ls.arc);
+        long long p = Ls.pred;
         if(p <= -2) {  // through a corner landmark
           p = -2 - p;
           const int u = static_cast<int>(s / S / 3);
           int corner = -1;
-          P.arcs(u, [&](int v, int arc) { if(arc == pred_arc[s] && v < P.n0 && P.lm_of[v] >= 0) corner = v; });
+          P.arcs(u, [&](int v, int arc) { if(arc == Ls.arc && v < P.n0 && P.lm_of[v] >= 0) corner = v; });
           best.nodes.push_back(corner);
-          best.arcs.push_back(mid_arc[s]);
+          best.arcs.push_back(Ls.mid);
         }
         s = p;
       }
@@ -380,15 +381,6 @@ unsigned walk_parity(const Probe& P, const std::vector<int>& nodes, const std::v
   return m;
 }
 
-Mesh read_mesh(const std::string& path) {
-  std::vector<Point> pts;
-  std::vector<std::vector<std::size_t>> polys;
-  if(!CGAL::IO::read_polygon_soup(path, pts, polys) || pts.empty()) throw SMT::File_error("cannot read mesh " + path);
-  Mesh m;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, m);
-  return m;
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -413,7 +405,7 @@ int main(int argc, char** argv) {
     if(!(ss >> name >> family >> target >> layout >> lms)) continue;
     if(only.find("," + name + ",") == std::string::npos) continue;
     if(target.rfind("cgal:", 0) == 0) target = std::string(SMT_CGAL_MESH_DIR) + "/" + target.substr(5) + ".off";
-    const Mesh tm = read_mesh(target), lmesh = read_mesh(dir + layout);
+    const Mesh tm = smt_tool::read_layout_mesh(target, "target"), lmesh = smt_tool::read_layout_mesh(dir + layout, "layout");
     SMT::Layout_embedding_options opt;
     opt.check_orientation = false;
     const SMT::Layout_embedding M0 = SMT::make_layout_embedding(
@@ -442,7 +434,7 @@ int main(int argc, char** argv) {
     };
 
     double sum_root = 0, sum_bound = 0, sum_inc = 0, sum_a = 0, sum_abc = 0;
-    int adjacent = 0, faces_repeat = 0, faces_all_wrong = 0, faces_left = 0, faces_above_incumbent = 0, faces_reversed_caught = 0;
+    int adjacent = 0, faces_repeat = 0, faces_all_wrong = 0, faces_left = 0, faces_above_incumbent = 0, faces_reversed_caught = 0, faces_raised_repeat = 0;
     double excess_wrong = 0, excess_ok = 0;
     int faces_bad_root = 0, faces_bad_inc = 0, faces_inc_checked = 0, faces_raised = 0;
     std::ostringstream per_face;
@@ -508,7 +500,15 @@ int main(int argc, char** argv) {
         // A node visited twice: the relaxed walk is no simple curve (a true face's is).
         std::vector<int> seen(wabc.nodes.begin(), wabc.nodes.end() - 1);
         std::sort(seen.begin(), seen.end());
-        if(std::adjacent_find(seen.begin(), seen.end()) != seen.end()) ++faces_repeat;
+        bool twice = std::adjacent_find(seen.begin(), seen.end()) != seen.end();
+        // Two chords in one triangle: no two paths of a completion do that (face capacity).
+        std::vector<int> tri;
+        for(std::size_t k = 0; k + 1 < wabc.nodes.size(); ++k)
+          P.arcs(wabc.nodes[k], [&](int v, int arc) { if(v == wabc.nodes[k + 1] && arc >= P.e0) tri.push_back((arc - P.e0) / 6); });
+        std::sort(tri.begin(), tri.end());
+        twice = twice || std::adjacent_find(tri.begin(), tri.end()) != tri.end();
+        if(twice) ++faces_repeat;
+        if(twice && wabc.cost > root * (1 + 1e-12)) ++faces_raised_repeat;
       }
       sum_a += wa.cost;
       sum_abc += wabc.cost;
@@ -536,7 +536,6 @@ int main(int argc, char** argv) {
       if(mapped) {
         // The same walk reversed bounds its landmark-free disk on the right: the check must see it.
         std::vector<int> rev(cyc.rbegin(), cyc.rend());
-        std::vector<Key> keys_rev;
         const unsigned pr = walk_parity(P, rev, mask, keys, end_vertex, end_keys) & other_mask;
         if(pr) ++faces_reversed_caught;
       }
@@ -552,7 +551,7 @@ int main(int argc, char** argv) {
               << 100 * (sum_bound / 2 / floor - 1) << "% over floor, " << 100 * (sum_bound / 2 / (sum_root / 2) - 1) << "% over candidates), incumbent "
               << std::setprecision(7) << r.cost << " [faces/2 " << sum_inc / 2 << "] lb " << r.lower_bound << "; faces with wrong-side landmarks at root "
               << faces_bad_root << "/" << L.number_of_faces() << " (all others wrong: " << faces_all_wrong << "), incumbent perimeter minus shortest triangle: those faces " << excess_wrong << ", the others " << excess_ok << ", raised " << faces_raised << ", incumbent faces checked " << faces_inc_checked
-              << " wrong " << faces_bad_inc << " below the relaxation " << faces_above_incumbent << " reversed and caught " << faces_reversed_caught << ", degenerate " << degenerate << ", faces with adjacent landmarks (unconstrained distances used) " << adjacent << ", relaxed walks repeating a node " << faces_repeat << ", relaxed walks still violating a parity (cap reached) " << faces_left << "\n" << per_face.str() << std::flush;
+              << " wrong " << faces_bad_inc << " below the relaxation " << faces_above_incumbent << " reversed and caught " << faces_reversed_caught << ", degenerate " << degenerate << ", faces with adjacent landmarks (unconstrained distances used) " << adjacent << ", relaxed walks using a node or triangle twice " << faces_repeat << " (raised ones " << faces_raised_repeat << ")" << ", relaxed walks still violating a parity (cap reached) " << faces_left << "\n" << per_face.str() << std::flush;
   }
   return 0;
 }
