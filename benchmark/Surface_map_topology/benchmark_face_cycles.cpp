@@ -30,6 +30,7 @@
 #include <queue>
 #include <sstream>
 #include <unordered_map>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -223,9 +224,71 @@ struct Walk { double cost = std::numeric_limits<double>::infinity(); std::vector
 
 // Shortest closed walk a -> b -> c -> a (layers 0, 1, 2) in the cover given by the cut bits
 // `bits` (masks restricted to them), corner at a cut on the left; other landmarks blocked.
+
+// The disk variant: a's disk D (rotation bound's `ring_disk`, no landmark but a in it). The arcs
+// of a true face from a to its first exit x_o and from its last entry x_i to a are disjoint
+// simple arcs in D; they split D so that a cut from a that leaves D once, at p, and never comes
+// back crosses them an odd number of times exactly when its start lies in the left sector at a
+// XOR p lies on the counterclockwise boundary arc from x_o to x_i. With the corner cut on the
+// left at a, the start terms cancel: only [p in arc(x_o, x_i)] is left, and the walk is replaced
+// by its part W from x_o to x_i (cost of the arcs in D at least the disk distances to x_o, x_i).
+struct Disk {
+  std::vector<int> exits;       // ccw along the boundary
+  std::vector<int> exit_index;  // per node: index in exits or -1
+  std::vector<char> inside;     // per face
+  std::vector<double> din;      // per node: distance from a inside D
+  std::vector<int> cut_pos;     // per cut: 2 j + 1 when it leaves D between exits j and j + 1
+};
+
+// Cut from a to z for the disk variant: inside D to the boundary, across it once, then outside.
+Cut route_cut_disk(const Probe& P, const Disk& D, int a, int z, int& pos) {
+  const HM& T = P.T;
+  const int nf = T.number_of_faces();
+  auto bfs = [&](std::vector<int> starts, const std::function<bool(int)>& allowed, const std::function<bool(int)>& goal) {
+    std::vector<int> from(nf, -2), order;
+    for(int f : starts) if(allowed(f) && from[f] == -2) { from[f] = -1; order.push_back(f); }
+    for(std::size_t q = 0; q < order.size(); ++q) {
+      const int f = order[q];
+      if(goal(f)) { std::vector<int> path; for(int g = f; g >= 0; g = from[g]) path.push_back(g); std::reverse(path.begin(), path.end()); return path; }
+      int h = T.face_he[f];
+      for(int k = 0; k < 3; ++k, h = T.next[h]) { const int g = T.face[h ^ 1]; if(g >= 0 && allowed(g) && from[g] == -2) { from[g] = f; order.push_back(g); } }
+    }
+    return std::vector<int>();
+  };
+  std::vector<int> around_a, around_z(nf, 0);
+  { int h = T.vertex_out[a], h0 = h; do { if(T.face[h] >= 0) around_a.push_back(T.face[h]); h = T.ccw(h); } while(h != h0); }
+  { int h = T.vertex_out[z], h0 = h; do { if(T.face[h] >= 0) around_z[T.face[h]] = 1; h = T.ccw(h); } while(h != h0); }
+  auto on_boundary = [&](int f) { int h = T.face_he[f]; for(int k = 0; k < 3; ++k, h = T.next[h]) if(T.face[h ^ 1] >= 0 && !D.inside[T.face[h ^ 1]]) return true; return false; };
+  const std::vector<int> in_path = bfs(around_a, [&](int f) { return D.inside[f] != 0; }, on_boundary);
+  const int fb = in_path.back();
+  int hb = T.face_he[fb];
+  for(int k = 0; k < 3; ++k, hb = T.next[hb]) if(T.face[hb ^ 1] >= 0 && !D.inside[T.face[hb ^ 1]]) break;
+  const std::vector<int> out_path = bfs({T.face[hb ^ 1]}, [&](int f) { return !D.inside[f]; }, [&](int f) { return around_z[f] != 0; });
+  Cut c; c.a = a; c.z = z;
+  c.faces = in_path;
+  c.faces.insert(c.faces.end(), out_path.begin(), out_path.end());
+  for(std::size_t i = 0; i + 1 < c.faces.size(); ++i) {
+    const int f = c.faces[i], g = c.faces[i + 1];
+    int h = T.face_he[f], e = -1;
+    for(int k = 0; k < 3; ++k, h = T.next[h]) if(T.face[h ^ 1] == g) e = HM::edge(h);
+    c.edges.push_back(e);
+  }
+  // hb: inside face on its left, from exit vertex u to v, midpoint between them.
+  const int u = T.from(hb), v = T.to[hb];
+  const int iu = D.exit_index[u], im = D.exit_index[P.n0 + HM::edge(hb)];
+  pos = u < v ? 2 * iu + 1 : 2 * im + 1;
+  return c;
+}
+
+// p (doubled position pc, odd) strictly on the ccw boundary arc from exit index io to ii.
+bool on_arc(int io, int ii, int pc) {
+  const int o = 2 * io, i = 2 * ii;
+  return o < i ? (o < pc && pc < i) : (pc > o || pc < i);
+}
+
 Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<unsigned>& mask, const std::vector<int>& bits,
                const std::vector<Key>& cut_keys, const std::vector<std::vector<double>>& dist_from,
-               const std::array<int, 3>& end_cut = {{-1, -1, -1}}, const std::array<Key, 3>& end_key = {}) {
+               const std::array<int, 3>& end_cut = {{-1, -1, -1}}, const std::array<Key, 3>& end_key = {}, const Disk* disk = nullptr) {
   const double inf = std::numeric_limits<double>::infinity();
   const int nb = static_cast<int>(bits.size()), S = 1 << nb;
   auto sub = [&](unsigned m) { unsigned r = 0; for(int k = 0; k < nb; ++k) if(m >> bits[k] & 1u) r |= 1u << k; return r; };
@@ -246,19 +309,21 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
   Walk best;
   // One run per first arc out of a: the corner's contribution needs the first and last arcs.
   std::vector<std::pair<int, int>> firsts;
-  P.arcs(a, [&](int u, int arc) { firsts.push_back({u, arc}); });
+  if(disk) for(int x : disk->exits) firsts.push_back({x, -1});
+  else P.arcs(a, [&](int u, int arc) { firsts.push_back({u, arc}); });
   for(const auto& fa : firsts) {
     const int u1 = fa.first;
     if(u1 < P.n0 && P.lm_of[u1] >= 0 && u1 != abc[1]) continue;
-    const Key ko = arc_key(P, R, a, u1, fa.second);
+    const Key ko = disk ? Key{} : arc_key(P, R, a, u1, fa.second);
     lab.clear();
     using Item = std::pair<double, long long>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
     auto id = [&](int u, int layer, unsigned m) { return (static_cast<long long>(u) * 3 + layer) * S + m; };
     int layer0 = 0;
     if(u1 == abc[1]) continue;  // a -> b along one edge: excluded, reported by the caller
-    const double l1 = SMT::internal::layout::vdist(P.pos[a], P.pos[u1]);
-    const long long s0 = id(u1, layer0, sub(mask[fa.second]));
+    const double l1 = disk ? disk->din[u1] : SMT::internal::layout::vdist(P.pos[a], P.pos[u1]);
+    if(!(l1 < inf)) continue;
+    const long long s0 = id(u1, layer0, disk ? 0u : sub(mask[fa.second]));
     { Label& L0 = lab[s0]; L0.d = l1; L0.pred = -1; L0.arc = fa.second; }
     q.emplace(l1 + heur(layer0, u1), s0);
     double found = inf; long long found_state = -1; int found_arc = -1;
@@ -270,12 +335,19 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
       const int m = static_cast<int>(s % S), layer = static_cast<int>((s / S) % 3), u = static_cast<int>(s / S / 3);
       const double du = lab[s].d;
       if(it.first > du + heur(layer, u) + 1e-12) continue;
+      if(disk && layer == 2 && u != u1 && disk->exit_index[u] >= 0) {
+        // End at the last entry into D: the boundary arc's bits close the walk.
+        unsigned arcbits = 0;
+        for(int k = 0; k < nb; ++k) if(on_arc(disk->exit_index[u1], disk->exit_index[u], disk->cut_pos[bits[k]])) arcbits |= 1u << k;
+        const double tot = du + disk->din[u];
+        if((static_cast<unsigned>(m) ^ arcbits) == 0 && tot < found) { found = tot; found_state = s; found_arc = -1; }
+      }
       P.arcs(u, [&](int v, int arc) {
         const double len = SMT::internal::layout::vdist(P.pos[u], P.pos[v]);
         const unsigned mv = static_cast<unsigned>(m) ^ sub(mask[arc]);
         if(v < P.n0 && P.lm_of[v] >= 0) {
           // A landmark: the goal of this layer only.
-          if(layer == 2 && v == a) {
+          if(layer == 2 && v == a && !disk) {
             unsigned corner = 0;
             const Key ki = arc_key(P, R, a, u, arc);
             for(int k = 0; k < nb; ++k) if(in_sector(ko, ki, cut_keys[bits[k]])) corner |= 1u << k;
@@ -318,8 +390,9 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
     }
     if(found < best.cost) {
       best.cost = found;
-      best.nodes.assign(1, a);
-      best.arcs.assign(1, found_arc);
+      best.nodes.clear();
+      best.arcs.clear();
+      if(!disk) { best.nodes.assign(1, a); best.arcs.assign(1, found_arc); }
       for(long long s = found_state; s >= 0;) {
         best.nodes.push_back(static_cast<int>(s / S / 3));
         const Label& Ls = lab[s];
@@ -335,7 +408,7 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
         }
         s = p;
       }
-      best.nodes.push_back(a);
+      if(!disk) best.nodes.push_back(a);
       std::reverse(best.nodes.begin(), best.nodes.end());
       std::reverse(best.arcs.begin(), best.arcs.end());
       // nodes[0] = a, nodes[k] -> nodes[k+1] by arcs[k]; layer switch nodes b, c appear twice.
@@ -382,6 +455,40 @@ unsigned walk_parity(const Probe& P, const std::vector<int>& nodes, const std::v
 }
 
 } // namespace
+
+// Parity of a disk-variant walk W (first exit ... last entry), corners at b, c as in walk_parity.
+unsigned walk_parity_disk(const Probe& P, const std::vector<int>& W, const std::vector<unsigned>& mask, const std::vector<int>& end_vertex,
+                          const std::vector<Key>& end_keys, const Disk& D) {
+  if(W.size() < 2 || D.exit_index[W.front()] < 0 || D.exit_index[W.back()] < 0 || W.front() == W.back()) return ~0u;
+  unsigned m = 0;
+  std::vector<int> arcs;
+  for(std::size_t k = 0; k + 1 < W.size(); ++k) {
+    int found = -1;
+    P.arcs(W[k], [&](int v, int arc) { if(v == W[k + 1] && found < 0) found = arc; });
+    if(found < 0) return ~0u;
+    arcs.push_back(found);
+    m ^= mask[found];
+  }
+  for(std::size_t k = 0; k < D.cut_pos.size(); ++k) if(on_arc(D.exit_index[W.front()], D.exit_index[W.back()], D.cut_pos[k])) m ^= 1u << k;
+  for(std::size_t j = 1; j + 1 < W.size(); ++j)
+    for(std::size_t k = 0; k < end_keys.size(); ++k)
+      if(end_vertex[k] == W[j]) {
+        Ring Rv;
+        { int h = P.T.vertex_out[W[j]], h0 = h; do { Rv.he.push_back(h); h = P.T.ccw(h); } while(h != h0); }
+        if(in_sector(arc_key(P, Rv, W[j], W[j + 1], arcs[j]), arc_key(P, Rv, W[j], W[j - 1], arcs[j - 1]), end_keys[k])) m ^= 1u << k;
+      }
+  return m;
+}
+
+// The part of a closed walk a ... a from its first exit of D to its last entry.
+std::vector<int> disk_part(const std::vector<int>& cyc, const Disk& D) {
+  std::size_t i = 1, j = cyc.size() - 2;
+  while(i < cyc.size() && (cyc[i] < 0 || D.exit_index[cyc[i]] < 0)) ++i;
+  while(j > 0 && (cyc[j] < 0 || D.exit_index[cyc[j]] < 0)) --j;
+  if(i >= j) return std::vector<int>();
+  return std::vector<int>(cyc.begin() + i, cyc.begin() + j + 1);
+}
+
 
 int main(int argc, char** argv) {
   std::string manifest, only;
@@ -434,6 +541,8 @@ int main(int argc, char** argv) {
     };
 
     double sum_root = 0, sum_bound = 0, sum_inc = 0, sum_a = 0, sum_abc = 0;
+    double sum_disk = 0;
+    int disk_checked = 0, disk_wrong = 0, disk_above = 0, disk_rev_caught = 0;
     int adjacent = 0, faces_repeat = 0, faces_all_wrong = 0, faces_left = 0, faces_above_incumbent = 0, faces_reversed_caught = 0, faces_raised_repeat = 0;
     double excess_wrong = 0, excess_ok = 0;
     int faces_bad_root = 0, faces_bad_inc = 0, faces_inc_checked = 0, faces_raised = 0;
@@ -486,6 +595,8 @@ int main(int argc, char** argv) {
         left = pr;
         return x;
       };
+      std::vector<unsigned> disk_mask_ptr;
+      std::vector<Key> disk_end_ptr;
       unsigned left_a = 0, left_abc = 0;
       Walk wa = adaptive({}, other_mask, kmax, left_a);
       Walk wabc = adaptive({kb, kc}, ~0u, kmax + 2, left_abc);
@@ -510,6 +621,50 @@ int main(int argc, char** argv) {
         if(twice) ++faces_repeat;
         if(twice && wabc.cost > root * (1 + 1e-12)) ++faces_raised_repeat;
       }
+      // Disk variant (corner a replaced by its disk's first exit and last entry).
+      double tdisk = -1;
+      int disk_left = -1;
+      Disk D;
+      {
+        std::vector<int> exits;
+        std::vector<char> inside;
+        int rr = 30;
+        while(rr >= 2 && !SMT::internal::layout::ring_disk(T, abc[0], rr, P.lm_of, exits, inside)) --rr;
+        if(rr >= 2) {
+          D.exits = exits;
+          D.inside = inside;
+          D.exit_index.assign(P.N, -1);
+          for(std::size_t j = 0; j < exits.size(); ++j) D.exit_index[exits[j]] = static_cast<int>(j);
+          D.din = SMT::internal::layout::disk_distances(T, abc[0], inside);
+          std::vector<Cut> dcuts;
+          for(const Cut& c : cuts) { int pos = 0; dcuts.push_back(route_cut_disk(P, D, abc[0], c.z, pos)); D.cut_pos.push_back(pos); }
+          std::vector<unsigned> dmask(P.e0 + 6 * T.number_of_faces(), 0u);
+          std::vector<Key> dend;
+          for(std::size_t k = 0; k < dcuts.size(); ++k) {
+            add_cut(P, dcuts[k], static_cast<int>(k), dmask);
+            Ring Rz;
+            { int hh = T.vertex_out[dcuts[k].z], h0 = hh; do { Rz.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
+            dend.push_back(cut_key(P, Rz, dcuts[k], true));
+          }
+          const std::array<Key, 3> dend_key = {{Key{}, dend[kb], dend[kc]}};
+          std::vector<int> dbits = {kb, kc};
+          Walk x = face_walk(P, abc, dmask, dbits, keys, dist_from, end_cut, dend_key, &D);
+          unsigned pr = walk_parity_disk(P, x.nodes, dmask, end_vertex, dend, D);
+          for(int it = 0; it < 12 && pr && x.cost < std::numeric_limits<double>::infinity(); ++it) {
+            for(int k = 0; k < static_cast<int>(dcuts.size()); ++k)
+              if((pr >> k & 1u) && std::find(dbits.begin(), dbits.end(), k) == dbits.end()) dbits.push_back(k);
+            x = face_walk(P, abc, dmask, dbits, keys, dist_from, end_cut, dend_key, &D);
+            pr = walk_parity_disk(P, x.nodes, dmask, end_vertex, dend, D);
+          }
+          tdisk = x.cost;
+          disk_left = __builtin_popcount(pr);
+          disk_mask_ptr = dmask;
+          disk_end_ptr = dend;
+        }
+      }
+      const double tbest = std::max(wabc.cost, adj ? 0.0 : tdisk);
+      sum_disk += adj ? wabc.cost : std::max(wabc.cost, tdisk);
+      (void)tbest;
       sum_a += wa.cost;
       sum_abc += wabc.cost;
       if(wabc.cost > root * (1 + 1e-12)) ++faces_raised;
@@ -533,6 +688,15 @@ int main(int argc, char** argv) {
       }
       int bad_inc = -1;
       if(mapped && wabc.cost > inc * (1 + 1e-9)) ++faces_above_incumbent;
+      if(mapped && tdisk >= 0) {
+        const std::vector<int> W = disk_part(cyc, D);
+        std::vector<int> cr(cyc.rbegin(), cyc.rend());
+        const std::vector<int> Wr = disk_part(cr, D);
+        ++disk_checked;
+        if(walk_parity_disk(P, W, disk_mask_ptr, end_vertex, disk_end_ptr, D)) ++disk_wrong;
+        if(walk_parity_disk(P, Wr, disk_mask_ptr, end_vertex, disk_end_ptr, D) & other_mask) ++disk_rev_caught;
+        if(tdisk > inc * (1 + 1e-9)) ++disk_above;
+      }
       if(mapped) {
         // The same walk reversed bounds its landmark-free disk on the right: the check must see it.
         std::vector<int> rev(cyc.rbegin(), cyc.rend());
@@ -548,7 +712,7 @@ int main(int argc, char** argv) {
     std::cout << std::setprecision(7) << name << ": candidate bound (sum of shortest triangles / 2) " << sum_root / 2
               << " [bnb root_candidate " << r.root_candidate_bound << "], root floor " << floor << " (rot " << r.root_rotation_bound << ", lag "
               << r.root_lagrangian_bound << "), corner a only " << sum_a / 2 << " (" << std::setprecision(4) << 100 * (sum_a / 2 / floor - 1) << "% over floor), corners a b c " << std::setprecision(7) << sum_bound / 2 << " (" << std::setprecision(4)
-              << 100 * (sum_bound / 2 / floor - 1) << "% over floor, " << 100 * (sum_bound / 2 / (sum_root / 2) - 1) << "% over candidates), incumbent "
+              << 100 * (sum_bound / 2 / floor - 1) << "% over floor; with a's disk " << std::setprecision(7) << sum_disk / 2 << " (" << std::setprecision(4) << 100 * (sum_disk / 2 / floor - 1) << "% over floor, disk check: faces " << disk_checked << " wrong " << disk_wrong << " below " << disk_above << " reversed caught " << disk_rev_caught << "), " << 100 * (sum_bound / 2 / (sum_root / 2) - 1) << "% over candidates), incumbent "
               << std::setprecision(7) << r.cost << " [faces/2 " << sum_inc / 2 << "] lb " << r.lower_bound << "; faces with wrong-side landmarks at root "
               << faces_bad_root << "/" << L.number_of_faces() << " (all others wrong: " << faces_all_wrong << "), incumbent perimeter minus shortest triangle: those faces " << excess_wrong << ", the others " << excess_ok << ", raised " << faces_raised << ", incumbent faces checked " << faces_inc_checked
               << " wrong " << faces_bad_inc << " below the relaxation " << faces_above_incumbent << " reversed and caught " << faces_reversed_caught << ", degenerate " << degenerate << ", faces with adjacent landmarks (unconstrained distances used) " << adjacent << ", relaxed walks using a node or triangle twice " << faces_repeat << " (raised ones " << faces_raised_repeat << ")" << ", relaxed walks still violating a parity (cap reached) " << faces_left << "\n" << per_face.str() << std::flush;
