@@ -280,6 +280,64 @@ Cut route_cut_disk(const Probe& P, const Disk& D, int a, int z, int& pos) {
   return c;
 }
 
+// Cut from a to z with disks at the face's corners: inside D_a to its boundary, across once, then
+// outside every disk (the arms in D_b, D_c are not modelled) to z, or, if z is a corner with a disk
+// D_z, across D_z's boundary once and inside it to z. pos_a, pos_z: crossings as in cut_pos.
+Cut route_cut_disks(const Probe& P, const Disk& Da, int a, int z, const Disk* Dz, const std::vector<char>& forbidden, int& pos_a, int& pos_z) {
+  const HM& T = P.T;
+  const int nf = T.number_of_faces();
+  auto bfs = [&](std::vector<int> starts, const std::function<bool(int)>& allowed, const std::function<bool(int)>& goal) {
+    std::vector<int> from(nf, -2), order;
+    for(int f : starts) if(allowed(f) && from[f] == -2) { from[f] = -1; order.push_back(f); }
+    for(std::size_t q = 0; q < order.size(); ++q) {
+      const int f = order[q];
+      if(goal(f)) { std::vector<int> path; for(int g = f; g >= 0; g = from[g]) path.push_back(g); std::reverse(path.begin(), path.end()); return path; }
+      int h = T.face_he[f];
+      for(int k = 0; k < 3; ++k, h = T.next[h]) { const int g = T.face[h ^ 1]; if(g >= 0 && allowed(g) && from[g] == -2) { from[g] = f; order.push_back(g); } }
+    }
+    return std::vector<int>();
+  };
+  auto faces_around = [&](int v) { std::vector<int> out; int h = T.vertex_out[v], h0 = h; do { if(T.face[h] >= 0) out.push_back(T.face[h]); h = T.ccw(h); } while(h != h0); return out; };
+  std::vector<char> around_z(nf, 0);
+  for(int f : faces_around(z)) around_z[f] = 1;
+  auto crossing = [&](const Disk& D, int f_in, int f_out, int& pos) {
+    int h = T.face_he[f_in];
+    for(int k = 0; k < 3; ++k, h = T.next[h]) if(T.face[h ^ 1] == f_out) break;
+    const int u = T.from(h), v = T.to[h];
+    pos = u < v ? 2 * D.exit_index[u] + 1 : 2 * D.exit_index[P.n0 + HM::edge(h)] + 1;
+  };
+  auto adjacent_to = [&](int f, const std::vector<char>& set) { int h = T.face_he[f]; for(int k = 0; k < 3; ++k, h = T.next[h]) if(T.face[h ^ 1] >= 0 && set[T.face[h ^ 1]]) return T.face[h ^ 1]; return -1; };
+  auto outside_ok = [&](int f) { return !Da.inside[f] && !forbidden[f]; };
+  std::vector<char> not_a(nf);
+  for(int f = 0; f < nf; ++f) not_a[f] = outside_ok(f);
+  const std::vector<int> in_path = bfs(faces_around(a), [&](int f) { return Da.inside[f] != 0; }, [&](int f) { return adjacent_to(f, not_a) >= 0; });
+  if(in_path.empty()) { pos_a = -1; return Cut(); }
+  const int f_exit = in_path.back(), g_first = adjacent_to(f_exit, not_a);
+  crossing(Da, f_exit, g_first, pos_a);
+  std::vector<int> path = in_path;
+  if(Dz) {
+    const std::vector<int> out_path = bfs({g_first}, outside_ok, [&](int f) { return adjacent_to(f, Dz->inside) >= 0; });
+    if(out_path.empty()) { pos_a = -1; return Cut(); }
+    const int g_last = out_path.back(), f_enter = adjacent_to(g_last, Dz->inside);
+    crossing(*Dz, f_enter, g_last, pos_z);
+    const std::vector<int> z_path = bfs({f_enter}, [&](int f) { return Dz->inside[f] != 0; }, [&](int f) { return around_z[f] != 0; });
+    path.insert(path.end(), out_path.begin(), out_path.end());
+    path.insert(path.end(), z_path.begin(), z_path.end());
+  } else {
+    const std::vector<int> out_path = bfs({g_first}, outside_ok, [&](int f) { return around_z[f] != 0; });
+    if(out_path.empty()) { pos_a = -1; return Cut(); }
+    path.insert(path.end(), out_path.begin(), out_path.end());
+  }
+  Cut c; c.a = a; c.z = z; c.faces = path;
+  for(std::size_t i = 0; i + 1 < c.faces.size(); ++i) {
+    const int f = c.faces[i], g = c.faces[i + 1];
+    int h = T.face_he[f], e = -1;
+    for(int k = 0; k < 3; ++k, h = T.next[h]) if(T.face[h ^ 1] == g) e = HM::edge(h);
+    c.edges.push_back(e);
+  }
+  return c;
+}
+
 // p (doubled position pc, odd) strictly on the ccw boundary arc from exit index io to ii.
 bool on_arc(int io, int ii, int pc) {
   const int o = 2 * io, i = 2 * ii;
@@ -288,7 +346,8 @@ bool on_arc(int io, int ii, int pc) {
 
 Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<unsigned>& mask, const std::vector<int>& bits,
                const std::vector<Key>& cut_keys, const std::vector<std::vector<double>>& dist_from,
-               const std::array<int, 3>& end_cut = {{-1, -1, -1}}, const std::array<Key, 3>& end_key = {}, const Disk* disk = nullptr) {
+               const std::array<int, 3>& end_cut = {{-1, -1, -1}}, const std::array<Key, 3>& end_key = {}, const Disk* disk = nullptr,
+               const Disk* disk_b = nullptr, const Disk* disk_c = nullptr) {
   const double inf = std::numeric_limits<double>::infinity();
   const int nb = static_cast<int>(bits.size()), S = 1 << nb;
   auto sub = [&](unsigned m) { unsigned r = 0; for(int k = 0; k < nb; ++k) if(m >> bits[k] & 1u) r |= 1u << k; return r; };
@@ -335,6 +394,22 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
       const int m = static_cast<int>(s % S), layer = static_cast<int>((s / S) % 3), u = static_cast<int>(s / S / 3);
       const double du = lab[s].d;
       if(it.first > du + heur(layer, u) + 1e-12) continue;
+      const Disk* corner_disk = layer == 0 ? disk_b : (layer == 1 ? disk_c : nullptr);
+      if(corner_disk && corner_disk->exit_index[u] >= 0) {
+        // Last entry into the next corner's disk: leave it by another exit, next layer; the
+        // cut to that corner enters its disk once, at cut_pos (its bit as at a).
+        const Disk& Dc = *corner_disk;
+        const int kc2 = end_cut[layer + 1];
+        for(int x : Dc.exits) {
+          if(x == u || !(Dc.din[x] < inf)) continue;
+          unsigned mw = static_cast<unsigned>(m);
+          for(int k = 0; k < nb; ++k) if(bits[k] == kc2 && on_arc(Dc.exit_index[x], Dc.exit_index[u], Dc.cut_pos[kc2])) mw ^= 1u << k;
+          const long long t = id(x, layer + 1, mw);
+          const double dt = du + Dc.din[u] + Dc.din[x];
+          Label& Lt = lab[t];
+          if(dt < Lt.d) { Lt.d = dt; Lt.pred = -2 - s; Lt.arc = -1; Lt.mid = -1; q.emplace(dt + heur(layer + 1, x), t); }
+        }
+      }
       if(disk && layer == 2 && u != u1 && disk->exit_index[u] >= 0) {
         // End at the last entry into D: the boundary arc's bits close the walk.
         unsigned arcbits = 0;
@@ -354,7 +429,7 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
             if(arc != fa.second && (mv ^ corner) == 0 && du + len < found) { found = du + len; found_state = s; found_arc = arc; }
             return;
           }
-          if((layer == 0 && v == abc[1]) || (layer == 1 && v == abc[2])) {
+          if(((layer == 0 && v == abc[1] && !disk_b) || (layer == 1 && v == abc[2] && !disk_c))) {
             // Corner at v: the next arc out of v is chosen here, so that the corner's left
             // sector (from the out arc ccw to the in arc) is known; the same arc back is no corner.
             const int corner_of = layer + 1, kb = end_cut[corner_of];
@@ -398,7 +473,8 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
         const Label& Ls = lab[s];
         best.arcs.push_back(Ls.arc);
         long long p = Ls.pred;
-        if(p <= -2) {  // through a corner landmark
+        if(p <= -2 && Ls.arc < 0) { p = -2 - p; best.nodes.push_back(-1); }  // across a corner's disk
+        else if(p <= -2) {  // through a corner landmark
           p = -2 - p;
           const int u = static_cast<int>(s / S / 3);
           int corner = -1;
@@ -458,11 +534,12 @@ unsigned walk_parity(const Probe& P, const std::vector<int>& nodes, const std::v
 
 // Parity of a disk-variant walk W (first exit ... last entry), corners at b, c as in walk_parity.
 unsigned walk_parity_disk(const Probe& P, const std::vector<int>& W, const std::vector<unsigned>& mask, const std::vector<int>& end_vertex,
-                          const std::vector<Key>& end_keys, const Disk& D) {
+                          const std::vector<Key>& end_keys, const Disk& D, const Disk* Db = nullptr, const Disk* Dcc = nullptr, int kb = -1, int kcc = -1) {
   if(W.size() < 2 || D.exit_index[W.front()] < 0 || D.exit_index[W.back()] < 0 || W.front() == W.back()) return ~0u;
   unsigned m = 0;
   std::vector<int> arcs;
   for(std::size_t k = 0; k + 1 < W.size(); ++k) {
+    if(W[k] < 0 || W[k + 1] < 0) { arcs.push_back(-1); continue; }  // across a corner's disk (-1 separates)
     int found = -1;
     P.arcs(W[k], [&](int v, int arc) { if(v == W[k + 1] && found < 0) found = arc; });
     if(found < 0) return ~0u;
@@ -470,9 +547,22 @@ unsigned walk_parity_disk(const Probe& P, const std::vector<int>& W, const std::
     m ^= mask[found];
   }
   for(std::size_t k = 0; k < D.cut_pos.size(); ++k) if(on_arc(D.exit_index[W.front()], D.exit_index[W.back()], D.cut_pos[k])) m ^= 1u << k;
+  std::vector<std::pair<const Disk*, int>> seps;
+  if(Db) seps.push_back({Db, kb});
+  if(Dcc) seps.push_back({Dcc, kcc});
+  std::size_t corner = 0;
+  for(std::size_t j = 1; j + 1 < W.size(); ++j)
+    if(W[j] < 0) {
+      if(corner >= seps.size()) return ~0u;
+      const Disk* Dc = seps[corner].first;
+      const int kc2 = seps[corner].second;
+      ++corner;
+      if(!Dc || Dc->exit_index[W[j - 1]] < 0 || Dc->exit_index[W[j + 1]] < 0 || W[j - 1] == W[j + 1]) return ~0u;
+      if(on_arc(Dc->exit_index[W[j + 1]], Dc->exit_index[W[j - 1]], Dc->cut_pos[kc2])) m ^= 1u << kc2;
+    }
   for(std::size_t j = 1; j + 1 < W.size(); ++j)
     for(std::size_t k = 0; k < end_keys.size(); ++k)
-      if(end_vertex[k] == W[j]) {
+      if(end_vertex[k] == W[j] && arcs[j] >= 0 && arcs[j - 1] >= 0) {
         Ring Rv;
         { int h = P.T.vertex_out[W[j]], h0 = h; do { Rv.he.push_back(h); h = P.T.ccw(h); } while(h != h0); }
         if(in_sector(arc_key(P, Rv, W[j], W[j + 1], arcs[j]), arc_key(P, Rv, W[j], W[j - 1], arcs[j - 1]), end_keys[k])) m ^= 1u << k;
@@ -481,6 +571,21 @@ unsigned walk_parity_disk(const Probe& P, const std::vector<int>& W, const std::
 }
 
 // The part of a closed walk a ... a from its first exit of D to its last entry.
+// With disks at b and c too, the arms inside them are replaced by a separator -1 (last entry,
+// -1, first exit).
+std::vector<int> cut_corner(const std::vector<int>& W, int corner, const Disk& Dc) {
+  std::size_t at = 0;
+  while(at < W.size() && W[at] != corner) ++at;
+  if(at == W.size()) return std::vector<int>();
+  std::size_t i = at, j = at;
+  while(i > 0 && (W[i] < 0 || Dc.exit_index[W[i]] < 0 || i == at)) --i;
+  while(j + 1 < W.size() && (W[j] < 0 || Dc.exit_index[W[j]] < 0 || j == at)) ++j;
+  std::vector<int> out(W.begin(), W.begin() + i + 1);
+  out.push_back(-1);
+  out.insert(out.end(), W.begin() + j, W.end());
+  return out;
+}
+
 std::vector<int> disk_part(const std::vector<int>& cyc, const Disk& D) {
   std::size_t i = 1, j = cyc.size() - 2;
   while(i < cyc.size() && (cyc[i] < 0 || D.exit_index[cyc[i]] < 0)) ++i;
@@ -489,6 +594,28 @@ std::vector<int> disk_part(const std::vector<int>& cyc, const Disk& D) {
   return std::vector<int>(cyc.begin() + i, cyc.begin() + j + 1);
 }
 
+
+// The disk of `rings` rings (or fewer) around v, with `ring_disk`'s validity; false if none.
+bool build_disk(const Probe& P, int v, int rings, Disk& D, int& used) {
+  std::vector<int> exits;
+  std::vector<char> inside;
+  int r = rings;
+  while(r >= 2 && !SMT::internal::layout::ring_disk(P.T, v, r, P.lm_of, exits, inside)) --r;
+  used = r;
+  if(r < 2) return false;
+  D.exits = exits;
+  D.inside = inside;
+  D.exit_index.assign(P.N, -1);
+  for(std::size_t j = 0; j < exits.size(); ++j) D.exit_index[exits[j]] = static_cast<int>(j);
+  D.din = SMT::internal::layout::disk_distances(P.T, v, inside);
+  D.cut_pos.clear();
+  return true;
+}
+bool disks_meet(const Disk& x, const Disk& y) {
+  for(std::size_t f = 0; f < x.inside.size(); ++f) if(x.inside[f] && y.inside[f]) return true;
+  for(int e : x.exits) if(y.exit_index[e] >= 0) return true;
+  return false;
+}
 
 int main(int argc, char** argv) {
   std::string manifest, only;
@@ -541,7 +668,10 @@ int main(int argc, char** argv) {
     };
 
     double sum_root = 0, sum_bound = 0, sum_inc = 0, sum_a = 0, sum_abc = 0;
-    double sum_disk = 0;
+    double sum_disk = 0, sum3 = 0;
+    int n3_disks = 0;
+    int no3_disk = 0, no3_sep = 0, no3_route = 0;
+    int faces_no3 = 0, d3_checked = 0, d3_wrong = 0, d3_above = 0, d3_rev = 0;
     int disk_checked = 0, disk_wrong = 0, disk_above = 0, disk_rev_caught = 0;
     int adjacent = 0, faces_repeat = 0, faces_all_wrong = 0, faces_left = 0, faces_above_incumbent = 0, faces_reversed_caught = 0, faces_raised_repeat = 0;
     double excess_wrong = 0, excess_ok = 0;
@@ -662,6 +792,76 @@ int main(int argc, char** argv) {
           disk_end_ptr = dend;
         }
       }
+      // Disks at all three corners, pairwise disjoint (the larger one shrunk while two meet).
+      double t3 = -1;
+      int left3 = -1;
+      Disk D3[3];
+      std::vector<unsigned> mask3;
+      const Disk *pb = nullptr, *pc = nullptr;
+      std::vector<Key> end3;
+      {
+        int r[3] = {30, 30, 30}, used[3];
+        bool has[3] = {true, true, true};
+        for(int i = 0; i < 3; ++i) { has[i] = build_disk(P, abc[i], r[i], D3[i], used[i]); r[i] = used[i]; }
+        bool ok = has[0];
+        bool separate = false;
+        for(int guard = 0; ok && guard < 400; ++guard) {
+          int bad_i = -1, bad_j = -1;
+          for(int i = 0; i < 3 && bad_i < 0; ++i)
+            for(int j = i + 1; j < 3; ++j)
+              if(has[i] && has[j] && disks_meet(D3[i], D3[j])) { bad_i = r[i] >= r[j] ? i : j; bad_j = i + j - bad_i; break; }
+          if(bad_i < 0) { separate = true; break; }
+          if(r[bad_i] - 1 >= 2 && build_disk(P, abc[bad_i], r[bad_i] - 1, D3[bad_i], used[bad_i])) { r[bad_i] = used[bad_i]; continue; }
+          // Too close for two disks: b's or c's is dropped (its corner by first steps).
+          const int drop = bad_i != 0 ? bad_i : bad_j;
+          build_disk(P, abc[bad_i], r[bad_i], D3[bad_i], used[bad_i]);
+          has[drop] = false;
+        }
+        n3_disks += has[1] + has[2];
+        if(!ok) ++no3_disk;
+        else if(!separate) { ok = false; ++no3_sep; }
+        if(ok && !adj) {
+          std::vector<char> forb(T.number_of_faces(), 0);
+          for(int f = 0; f < T.number_of_faces(); ++f) forb[f] = (has[1] && D3[1].inside[f]) || (has[2] && D3[2].inside[f]);
+          const int ncuts = static_cast<int>(cuts.size());
+          D3[1].cut_pos.assign(ncuts, -1);
+          D3[2].cut_pos.assign(ncuts, -1);
+          std::vector<Cut> c3;
+          for(int k = 0; k < ncuts && ok; ++k) {
+            const Disk* Dz = k == kb && has[1] ? &D3[1] : (k == kc && has[2] ? &D3[2] : nullptr);
+            int pa = -1, pz = -1;
+            c3.push_back(route_cut_disks(P, D3[0], abc[0], cuts[k].z, Dz, forb, pa, pz));
+            if(pa < 0) { ok = false; ++no3_route; }
+            D3[0].cut_pos.push_back(pa);
+            if(k == kb) D3[1].cut_pos[k] = pz;
+            if(k == kc) D3[2].cut_pos[k] = pz;
+          }
+          if(ok) {
+            mask3.assign(P.e0 + 6 * T.number_of_faces(), 0u);
+            for(int k = 0; k < ncuts; ++k) {
+              add_cut(P, c3[k], k, mask3);
+              Ring Rz;
+              { int hh = T.vertex_out[c3[k].z], h0 = hh; do { Rz.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
+              end3.push_back(cut_key(P, Rz, c3[k], true));
+            }
+            pb = has[1] ? &D3[1] : nullptr;
+            pc = has[2] ? &D3[2] : nullptr;
+            const std::array<Key, 3> ek3 = {{Key{}, end3[kb], end3[kc]}};
+            std::vector<int> b3 = {kb, kc};
+            Walk x = face_walk(P, abc, mask3, b3, keys, dist_from, end_cut, ek3, &D3[0], pb, pc);
+            unsigned pr = walk_parity_disk(P, x.nodes, mask3, end_vertex, end3, D3[0], pb, pc, kb, kc);
+            for(int it = 0; it < 12 && pr && x.cost < std::numeric_limits<double>::infinity(); ++it) {
+              for(int k = 0; k < ncuts; ++k) if((pr >> k & 1u) && std::find(b3.begin(), b3.end(), k) == b3.end()) b3.push_back(k);
+              x = face_walk(P, abc, mask3, b3, keys, dist_from, end_cut, ek3, &D3[0], pb, pc);
+              pr = walk_parity_disk(P, x.nodes, mask3, end_vertex, end3, D3[0], pb, pc, kb, kc);
+            }
+            t3 = x.cost;
+            left3 = __builtin_popcount(pr);
+          }
+        }
+        if(t3 < 0) ++faces_no3;
+      }
+      sum3 += adj ? wabc.cost : std::max({wabc.cost, tdisk, t3});
       const double tbest = std::max(wabc.cost, adj ? 0.0 : tdisk);
       sum_disk += adj ? wabc.cost : std::max(wabc.cost, tdisk);
       (void)tbest;
@@ -697,6 +897,17 @@ int main(int argc, char** argv) {
         if(walk_parity_disk(P, Wr, disk_mask_ptr, end_vertex, disk_end_ptr, D) & other_mask) ++disk_rev_caught;
         if(tdisk > inc * (1 + 1e-9)) ++disk_above;
       }
+      if(mapped && t3 >= 0) {
+        std::vector<int> cr(cyc.rbegin(), cyc.rend());
+        std::vector<int> W = disk_part(cyc, D3[0]), Wr = disk_part(cr, D3[0]);
+        if(pb) { W = cut_corner(W, abc[1], *pb); Wr = cut_corner(Wr, abc[1], *pb); }
+        if(pc) { W = cut_corner(W, abc[2], *pc); Wr = cut_corner(Wr, abc[2], *pc); }
+        ++d3_checked;
+        if(walk_parity_disk(P, W, mask3, end_vertex, end3, D3[0], pb, pc, kb, kc)) ++d3_wrong;
+        // Reversed, c comes first: its disk is the first separator.
+        if(walk_parity_disk(P, Wr, mask3, end_vertex, end3, D3[0], pc, pb, kc, kb) & other_mask) ++d3_rev;
+        if(t3 > inc * (1 + 1e-9)) ++d3_above;
+      }
       if(mapped) {
         // The same walk reversed bounds its landmark-free disk on the right: the check must see it.
         std::vector<int> rev(cyc.rbegin(), cyc.rend());
@@ -712,7 +923,7 @@ int main(int argc, char** argv) {
     std::cout << std::setprecision(7) << name << ": candidate bound (sum of shortest triangles / 2) " << sum_root / 2
               << " [bnb root_candidate " << r.root_candidate_bound << "], root floor " << floor << " (rot " << r.root_rotation_bound << ", lag "
               << r.root_lagrangian_bound << "), corner a only " << sum_a / 2 << " (" << std::setprecision(4) << 100 * (sum_a / 2 / floor - 1) << "% over floor), corners a b c " << std::setprecision(7) << sum_bound / 2 << " (" << std::setprecision(4)
-              << 100 * (sum_bound / 2 / floor - 1) << "% over floor; with a's disk " << std::setprecision(7) << sum_disk / 2 << " (" << std::setprecision(4) << 100 * (sum_disk / 2 / floor - 1) << "% over floor, disk check: faces " << disk_checked << " wrong " << disk_wrong << " below " << disk_above << " reversed caught " << disk_rev_caught << "), " << 100 * (sum_bound / 2 / (sum_root / 2) - 1) << "% over candidates), incumbent "
+              << 100 * (sum_bound / 2 / floor - 1) << "% over floor; with a's disk " << std::setprecision(7) << sum_disk / 2 << " (" << std::setprecision(4) << 100 * (sum_disk / 2 / floor - 1) << "% over floor, disk check: faces " << disk_checked << " wrong " << disk_wrong << " below " << disk_above << " reversed caught " << disk_rev_caught << "); disks at a, b, c " << std::setprecision(7) << sum3 / 2 << " (" << std::setprecision(4) << 100 * (sum3 / 2 / floor - 1) << "% over floor, faces without " << faces_no3 << " [no disk " << no3_disk << ", not separated " << no3_sep << ", no route " << no3_route << ", disks at b, c " << n3_disks << "]" << ", check: faces " << d3_checked << " wrong " << d3_wrong << " below " << d3_above << " reversed caught " << d3_rev << "), " << 100 * (sum_bound / 2 / (sum_root / 2) - 1) << "% over candidates), incumbent "
               << std::setprecision(7) << r.cost << " [faces/2 " << sum_inc / 2 << "] lb " << r.lower_bound << "; faces with wrong-side landmarks at root "
               << faces_bad_root << "/" << L.number_of_faces() << " (all others wrong: " << faces_all_wrong << "), incumbent perimeter minus shortest triangle: those faces " << excess_wrong << ", the others " << excess_ok << ", raised " << faces_raised << ", incumbent faces checked " << faces_inc_checked
               << " wrong " << faces_bad_inc << " below the relaxation " << faces_above_incumbent << " reversed and caught " << faces_reversed_caught << ", degenerate " << degenerate << ", faces with adjacent landmarks (unconstrained distances used) " << adjacent << ", relaxed walks using a node or triangle twice " << faces_repeat << " (raised ones " << faces_raised_repeat << ")" << ", relaxed walks still violating a parity (cap reached) " << faces_left << "\n" << per_face.str() << std::flush;
