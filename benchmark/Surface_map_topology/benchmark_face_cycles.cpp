@@ -1,14 +1,24 @@
 // Copyright (c) 2026 Surface_map_topology contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Go/no-go probe of a face-cycle lower bound (issue 7, session 7): in an embedding of a genus-0
-// layout, the three paths of every layout face (a, b, c) (counterclockwise) form a closed curve
-// whose left side is a disk holding no other landmark. Relaxation measured here: the shortest
-// closed walk a -> b -> c -> a of the empty embedding's graph (Path_model::original_midpoints,
-// other landmarks blocked) whose crossings with cut paths from a to the landmarks of a set K
-// have even parity, the corner at a counted as cut on the left (so that a lies on the right
-// side with the other landmarks: this sees the orientation). Parities are exact (integer
-// coordinates in each triangle). (1/2) sum_F T_F(K) bounds every completion of the root.
+// Go/no-go probe of a face-cycle lower bound (issue 7, session 7; manual: "Session 7:
+// landmark-free faces"). In an embedding of a genus-0 layout the three paths of every layout
+// face (a, b, c) (counterclockwise) form a simple closed curve whose left side is a disk holding
+// no other landmark, so (1/2) sum_F T_F <= every completion, T_F any lower bound of the shortest
+// such curve. Relaxations measured (per face, empty embedding's graph G_0 of
+// Path_model::original_midpoints, other landmarks blocked):
+//  - corners: the shortest closed walk a -> b -> c -> a whose crossings with cut paths from a to
+//    the landmarks of a set K have even parity (a Z_2 cover per cut), each corner where a cut
+//    ends cut on the left (so the corner lies on the right side with the other landmarks: this
+//    sees the orientation); "corner a only": cuts to the landmarks not in F; "corners a b c":
+//    also to b and c. K grows by the cuts the current walk violates (all of them if needed).
+//  - disks: the corners replaced by the disks of the rotation bound (first exit, last entry,
+//    distances inside the disk, the cuts crossing each disk boundary once): at a only, or at
+//    a, b and c (pairwise disjoint disks).
+// Parities are exact (integer coordinates in each triangle). The tool also checks the relaxations
+// against the faces of a sound-model incumbent (--sound-incumbent 1: no greedy start, no
+// thesis-model completions): their walks satisfy every parity and are never below the
+// relaxation, the reversed walks are caught.
 //
 // Usage: benchmark_face_cycles --manifest F --only NAME,... [--time-limit S] [--kmax K] [--sound-incumbent 1]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
