@@ -20,7 +20,7 @@
 // thesis-model completions): their walks satisfy every parity and are never below the
 // relaxation, the reversed walks are caught.
 //
-// Usage: benchmark_face_cycles --manifest F --only NAME,... [--time-limit S] [--kmax K] [--sound-incumbent 1]
+// Usage: benchmark_face_cycles --manifest F --only NAME,... [--time-limit S] [--kmax K] [--sound-incumbent 1] [--rotations 3]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -121,6 +121,18 @@ struct Probe {
 // a -> q_f0 -> p_e1 -> q_f1 -> ... -> q_fk -> z, p_e at 1/3 of edge e from its smaller vertex.
 struct Cut { std::vector<int> faces, edges; int a, z; };
 
+// The cut through the given faces (consecutive ones share an edge), its crossed edges.
+Cut cut_through(const HM& T, int a, int z, const std::vector<int>& faces) {
+  Cut c; c.a = a; c.z = z; c.faces = faces;
+  for(std::size_t i = 0; i + 1 < c.faces.size(); ++i) {
+    const int f = c.faces[i], g = c.faces[i + 1];
+    int h = T.face_he[f], e = -1;
+    for(int k = 0; k < 3; ++k, h = T.next[h]) if(T.face[h ^ 1] == g) e = HM::edge(h);
+    c.edges.push_back(e);
+  }
+  return c;
+}
+
 Cut route_cut(const Probe& P, int a, int z) {
   const HM& T = P.T;
   std::vector<int> from(T.number_of_faces(), -2), queue;
@@ -137,16 +149,10 @@ Cut route_cut(const Probe& P, int a, int z) {
       if(g >= 0 && from[g] == -2) { from[g] = f; queue.push_back(g); }
     }
   }
-  Cut c; c.a = a; c.z = z;
-  for(int f = end; f >= 0; f = from[f]) c.faces.push_back(f);
-  std::reverse(c.faces.begin(), c.faces.end());
-  for(std::size_t i = 0; i + 1 < c.faces.size(); ++i) {
-    const int f = c.faces[i], g = c.faces[i + 1];
-    int h = T.face_he[f], e = -1;
-    for(int k = 0; k < 3; ++k, h = T.next[h]) if(T.face[h ^ 1] == g) e = HM::edge(h);
-    c.edges.push_back(e);
-  }
-  return c;
+  std::vector<int> faces;
+  for(int f = end; f >= 0; f = from[f]) faces.push_back(f);
+  std::reverse(faces.begin(), faces.end());
+  return cut_through(T, a, z, faces);
 }
 
 P2 edge_point(const Probe& P, int f, int e) {
@@ -250,46 +256,6 @@ struct Disk {
   std::vector<int> cut_pos;     // per cut: 2 j + 1 when it leaves D between exits j and j + 1
 };
 
-// Cut from a to z for the disk variant: inside D to the boundary, across it once, then outside.
-Cut route_cut_disk(const Probe& P, const Disk& D, int a, int z, int& pos) {
-  const HM& T = P.T;
-  const int nf = T.number_of_faces();
-  auto bfs = [&](std::vector<int> starts, const std::function<bool(int)>& allowed, const std::function<bool(int)>& goal) {
-    std::vector<int> from(nf, -2), order;
-    for(int f : starts) if(allowed(f) && from[f] == -2) { from[f] = -1; order.push_back(f); }
-    for(std::size_t q = 0; q < order.size(); ++q) {
-      const int f = order[q];
-      if(goal(f)) { std::vector<int> path; for(int g = f; g >= 0; g = from[g]) path.push_back(g); std::reverse(path.begin(), path.end()); return path; }
-      int h = T.face_he[f];
-      for(int k = 0; k < 3; ++k, h = T.next[h]) { const int g = T.face[h ^ 1]; if(g >= 0 && allowed(g) && from[g] == -2) { from[g] = f; order.push_back(g); } }
-    }
-    return std::vector<int>();
-  };
-  std::vector<int> around_a, around_z(nf, 0);
-  { int h = T.vertex_out[a], h0 = h; do { if(T.face[h] >= 0) around_a.push_back(T.face[h]); h = T.ccw(h); } while(h != h0); }
-  { int h = T.vertex_out[z], h0 = h; do { if(T.face[h] >= 0) around_z[T.face[h]] = 1; h = T.ccw(h); } while(h != h0); }
-  auto on_boundary = [&](int f) { int h = T.face_he[f]; for(int k = 0; k < 3; ++k, h = T.next[h]) if(T.face[h ^ 1] >= 0 && !D.inside[T.face[h ^ 1]]) return true; return false; };
-  const std::vector<int> in_path = bfs(around_a, [&](int f) { return D.inside[f] != 0; }, on_boundary);
-  const int fb = in_path.back();
-  int hb = T.face_he[fb];
-  for(int k = 0; k < 3; ++k, hb = T.next[hb]) if(T.face[hb ^ 1] >= 0 && !D.inside[T.face[hb ^ 1]]) break;
-  const std::vector<int> out_path = bfs({T.face[hb ^ 1]}, [&](int f) { return !D.inside[f]; }, [&](int f) { return around_z[f] != 0; });
-  Cut c; c.a = a; c.z = z;
-  c.faces = in_path;
-  c.faces.insert(c.faces.end(), out_path.begin(), out_path.end());
-  for(std::size_t i = 0; i + 1 < c.faces.size(); ++i) {
-    const int f = c.faces[i], g = c.faces[i + 1];
-    int h = T.face_he[f], e = -1;
-    for(int k = 0; k < 3; ++k, h = T.next[h]) if(T.face[h ^ 1] == g) e = HM::edge(h);
-    c.edges.push_back(e);
-  }
-  // hb: inside face on its left, from exit vertex u to v, midpoint between them.
-  const int u = T.from(hb), v = T.to[hb];
-  const int iu = D.exit_index[u], im = D.exit_index[P.n0 + HM::edge(hb)];
-  pos = u < v ? 2 * iu + 1 : 2 * im + 1;
-  return c;
-}
-
 // Cut from a to z with disks at the face's corners: inside D_a to its boundary, across once, then
 // outside every disk (the arms in D_b, D_c are not modelled) to z, or, if z is a corner with a disk
 // D_z, across D_z's boundary once and inside it to z. pos_a, pos_z: crossings as in cut_pos.
@@ -338,14 +304,7 @@ Cut route_cut_disks(const Probe& P, const Disk& Da, int a, int z, const Disk* Dz
     if(out_path.empty()) { pos_a = -1; return Cut(); }
     path.insert(path.end(), out_path.begin(), out_path.end());
   }
-  Cut c; c.a = a; c.z = z; c.faces = path;
-  for(std::size_t i = 0; i + 1 < c.faces.size(); ++i) {
-    const int f = c.faces[i], g = c.faces[i + 1];
-    int h = T.face_he[f], e = -1;
-    for(int k = 0; k < 3; ++k, h = T.next[h]) if(T.face[h ^ 1] == g) e = HM::edge(h);
-    c.edges.push_back(e);
-  }
-  return c;
+  return cut_through(T, a, z, path);
 }
 
 // p (doubled position pc, odd) strictly on the ccw boundary arc from exit index io to ii.
@@ -631,7 +590,8 @@ int main(int argc, char** argv) {
   std::string manifest, only;
   double time_limit = 30;
   int kmax = 4;
-  bool sound = false;  // incumbents of the search alone (sound model): every face is checked
+  bool sound = false;
+  int rotations = 1;  // 3: each corner of a face as a (sums below are over all rotations)  // incumbents of the search alone (sound model): every face is checked
   for(int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if(a == "--manifest") manifest = v;
@@ -639,6 +599,7 @@ int main(int argc, char** argv) {
     else if(a == "--time-limit") time_limit = std::stod(v);
     else if(a == "--kmax") kmax = std::stoi(v);
     else if(a == "--sound-incumbent") sound = v == "1";
+    else if(a == "--rotations") rotations = std::stoi(v);
   }
   std::ifstream in(manifest);
   std::string line, dir = manifest.substr(0, manifest.find_last_of('/') + 1);
@@ -687,8 +648,12 @@ int main(int argc, char** argv) {
     double excess_wrong = 0, excess_ok = 0;
     int faces_bad_root = 0, faces_bad_inc = 0, faces_inc_checked = 0, faces_raised = 0;
     std::ostringstream per_face;
-    for(int f = 0; f < L.number_of_faces(); ++f) {
-      const int h = L.face_he[f];
+    std::vector<double> best_rot(L.number_of_faces(), 0.0);
+    for(int fr = 0; fr < L.number_of_faces() * rotations; ++fr) {
+      // With --rotations 3 every corner of the face takes the place of a once.
+      const int f = fr / rotations;
+      int h = L.face_he[f];
+      for(int k = 0; k < fr % rotations; ++k) h = L.next[h];
       const int lab[3] = {L.from(h), L.to[h], L.to[L.next[h]]};
       const std::array<int, 3> abc = {M0.landmark(lab[0]), M0.landmark(lab[1]), M0.landmark(lab[2])};
       // Cuts from a to every other landmark, then to b and to c (corners on the walk).
@@ -777,7 +742,12 @@ int main(int argc, char** argv) {
           for(std::size_t j = 0; j < exits.size(); ++j) D.exit_index[exits[j]] = static_cast<int>(j);
           D.din = SMT::internal::layout::disk_distances(T, abc[0], inside);
           std::vector<Cut> dcuts;
-          for(const Cut& c : cuts) { int pos = 0; dcuts.push_back(route_cut_disk(P, D, abc[0], c.z, pos)); D.cut_pos.push_back(pos); }
+          const std::vector<char> none(T.number_of_faces(), 0);
+          for(const Cut& c : cuts) {
+            int pos = 0, unused = 0;
+            dcuts.push_back(route_cut_disks(P, D, abc[0], c.z, nullptr, none, pos, unused));
+            D.cut_pos.push_back(pos);
+          }
           std::vector<unsigned> dmask(P.e0 + 6 * T.number_of_faces(), 0u);
           std::vector<Key> dend;
           for(std::size_t k = 0; k < dcuts.size(); ++k) {
@@ -872,6 +842,7 @@ int main(int argc, char** argv) {
         if(t3 < 0) ++faces_no3;
       }
       sum3 += adj ? wabc.cost : std::max({wabc.cost, tdisk, t3});
+      best_rot[f] = std::max(best_rot[f], adj ? wabc.cost : std::max({wabc.cost, tdisk, t3}));
       const double tbest = std::max(wabc.cost, adj ? 0.0 : tdisk);
       sum_disk += adj ? wabc.cost : std::max(wabc.cost, tdisk);
       (void)tbest;
@@ -937,6 +908,12 @@ int main(int argc, char** argv) {
               << std::setprecision(7) << r.cost << " [faces/2 " << sum_inc / 2 << "] lb " << r.lower_bound << "; faces with wrong-side landmarks at root "
               << faces_bad_root << "/" << L.number_of_faces() << " (all others wrong: " << faces_all_wrong << "), incumbent perimeter minus shortest triangle: those faces " << excess_wrong << ", the others " << excess_ok << ", raised " << faces_raised << ", incumbent faces checked " << faces_inc_checked
               << " wrong " << faces_bad_inc << " below the relaxation " << faces_above_incumbent << " reversed and caught " << faces_reversed_caught << ", degenerate " << degenerate << ", faces with adjacent landmarks (unconstrained distances used) " << adjacent << ", relaxed walks using a node or triangle twice " << faces_repeat << " (raised ones " << faces_raised_repeat << ")" << ", relaxed walks still violating a parity (cap reached) " << faces_left << "\n" << per_face.str() << std::flush;
+    if(rotations > 1) {
+      double best = 0;
+      for(double x : best_rot) best += x;
+      std::cout << std::setprecision(7) << name << ": best corner as a, per face: " << best / 2 << " (" << std::setprecision(4) << 100 * (best / 2 / floor - 1)
+                << "% over floor)\n" << std::flush;
+    }
   }
   return 0;
 }
