@@ -457,14 +457,12 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
       std::reverse(best.nodes.begin(), best.nodes.end());
       std::reverse(best.arcs.begin(), best.arcs.end());
       // nodes[0] = a, nodes[k] -> nodes[k+1] by arcs[k]; layer switch nodes b, c appear twice.
-      std::vector<int> n2, a2;
+      std::vector<int> n2;
       for(std::size_t k = 0; k < best.nodes.size(); ++k)
         if(n2.empty() || n2.back() != best.nodes[k]) n2.push_back(best.nodes[k]);
       best.nodes = n2;
-      (void)a2;
     }
   }
-  (void)la;
   return best;
 }
 
@@ -843,9 +841,7 @@ int main(int argc, char** argv) {
       }
       sum3 += adj ? wabc.cost : std::max({wabc.cost, tdisk, t3});
       best_rot[f] = std::max(best_rot[f], adj ? wabc.cost : std::max({wabc.cost, tdisk, t3}));
-      const double tbest = std::max(wabc.cost, adj ? 0.0 : tdisk);
       sum_disk += adj ? wabc.cost : std::max(wabc.cost, tdisk);
-      (void)tbest;
       sum_a += wa.cost;
       sum_abc += wabc.cost;
       if(wabc.cost > root * (1 + 1e-12)) ++faces_raised;
