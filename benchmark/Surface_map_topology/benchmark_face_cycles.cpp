@@ -1,0 +1,915 @@
+// Copyright (c) 2026 Surface_map_topology contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Go/no-go probe of a face-cycle lower bound (issue 7, session 7; manual: "Session 7:
+// landmark-free faces"). In an embedding of a genus-0 layout the three paths of every layout
+// face (a, b, c) (counterclockwise) form a simple closed curve whose left side is a disk holding
+// no other landmark, so (1/2) sum_F T_F <= every completion, T_F any lower bound of the shortest
+// such curve. Relaxations measured (per face, empty embedding's graph G_0 of
+// Path_model::original_midpoints, other landmarks blocked):
+//  - corners: the shortest closed walk a -> b -> c -> a whose crossings with cut paths from a to
+//    the landmarks of a set K have even parity (a Z_2 cover per cut), each corner where a cut
+//    ends cut on the left (so the corner lies on the right side with the other landmarks: this
+//    sees the orientation); "corner a only": cuts to the landmarks not in F; "corners a b c":
+//    also to b and c. K grows by the cuts the current walk violates (all of them if needed).
+//  - disks: the corners replaced by the disks of the rotation bound (first exit, last entry,
+//    distances inside the disk, the cuts crossing each disk boundary once): at a only, or at
+//    a, b and c (pairwise disjoint disks).
+// Parities are exact (integer coordinates in each triangle). The tool also checks the relaxations
+// against the faces of a sound-model incumbent (--sound-incumbent 1: no greedy start, no
+// thesis-model completions): their walks satisfy every parity and are never below the
+// relaxation, the reversed walks are caught.
+//
+// Usage: benchmark_face_cycles --manifest F --only NAME,... [--time-limit S] [--kmax K] [--sound-incumbent 1] [--rotations 3]
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Surface_map_topology/Layout_embedding.h>
+#include <CGAL/Surface_map_topology/branch_and_bound.h>
+
+#include "smt_layout_input.h"  // read_layout_mesh
+#include "smt_random_landmarks.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <unordered_map>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace SMT = CGAL::Surface_map_topology;
+using HM = SMT::internal::layout::Halfedge_mesh;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+
+namespace {
+
+struct P2 { long long x, y; };
+long long orient(const P2& a, const P2& b, const P2& c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+int sgn(long long v) { return (v > 0) - (v < 0); }
+
+// Each original triangle in its own frame: corners c0 = from(face_he), c1, c2 at (0,0), (60,0),
+// (0,60) (counterclockwise, as the face); E_i the edge opposite c_i, M_i its midpoint. Chords
+// (the segments of G_0 inside the face): s = i median c_i - M_i, s = 3 + i midline M_{i+1} - M_{i+2}.
+const P2 corner2[3] = {{0, 0}, {60, 0}, {0, 60}};
+P2 mid2(int i) { const P2 &p = corner2[(i + 1) % 3], &q = corner2[(i + 2) % 3]; return {(p.x + q.x) / 2, (p.y + q.y) / 2}; }
+const P2 q_interior = {21, 12};  // barycentric (9, 7, 4) / 20: on no chord
+
+struct Frame { int c[3]; int E[3]; };
+
+struct Probe {
+  const HM& T;
+  int n0, e0, N;
+  std::vector<Frame> frame;
+  std::vector<int> lm_of;  // per original vertex: layout vertex or -1
+  std::vector<SMT::internal::layout::Vec3> pos;
+  Probe(const HM& t, const std::vector<int>& landmarks) : T(t), n0(t.number_of_vertices()), e0(t.number_of_edges()), N(n0 + e0) {
+    frame.resize(T.number_of_faces());
+    for(int f = 0; f < T.number_of_faces(); ++f) {
+      int h = T.face_he[f];
+      Frame& F = frame[f];
+      F.c[0] = T.from(h); F.c[1] = T.to[h]; F.c[2] = T.to[T.next[h]];
+      // E_i opposite c_i: E_2 = edge(h) (c0 c1), E_0 = edge(next h) (c1 c2), E_1 = edge(prev h) (c2 c0)
+      F.E[2] = HM::edge(h); F.E[0] = HM::edge(T.next[h]); F.E[1] = HM::edge(T.next[T.next[h]]);
+    }
+    lm_of.assign(n0, -1);
+    for(std::size_t l = 0; l < landmarks.size(); ++l) lm_of[landmarks[l]] = static_cast<int>(l);
+    pos.resize(N);
+    for(int v = 0; v < n0; ++v) pos[v] = T.point[v];
+    for(int e = 0; e < e0; ++e) pos[n0 + e] = T.midpoint(e);
+  }
+  int corner_index(int f, int v) const { for(int i = 0; i < 3; ++i) if(frame[f].c[i] == v) return i; return -1; }
+  int edge_index(int f, int e) const { for(int i = 0; i < 3; ++i) if(frame[f].E[i] == e) return i; return -1; }
+  // Arc ids: edge arc along e: e; chord s of face f: e0 + 6 f + s.
+  template <class F> void arcs(int u, F&& fn) const {
+    if(u < n0) {
+      int h = T.vertex_out[u], h0 = h;
+      do {
+        fn(T.to[h], HM::edge(h));
+        if(T.face[h] >= 0) { const int f = T.face[h]; fn(n0 + HM::edge(T.next[h]), e0 + 6 * f + corner_index(f, u)); }
+        h = T.ccw(h);
+      } while(h != h0);
+    } else {
+      const int e = u - n0;
+      for(int side = 0; side < 2; ++side) {
+        const int k = 2 * e + side, f = T.face[k];
+        if(f < 0) continue;
+        const int i = edge_index(f, e);
+        fn(T.to[T.next[k]], e0 + 6 * f + i);                 // median to the apex c_i
+        for(int j = 1; j <= 2; ++j) {                        // midlines to M_{i+j}
+          const int other = (i + j) % 3, third = 3 - i - other;
+          fn(n0 + frame[f].E[other], e0 + 6 * f + 3 + third);
+        }
+      }
+    }
+  }
+  void chord2(int s, P2& A, P2& B) const {
+    if(s < 3) { A = corner2[s]; B = mid2(s); }
+    else { A = mid2((s - 3 + 1) % 3); B = mid2((s - 3 + 2) % 3); }
+  }
+};
+
+// A cut path from landmark vertex a to landmark vertex z: faces f_0..f_k (dual BFS), polyline
+// a -> q_f0 -> p_e1 -> q_f1 -> ... -> q_fk -> z, p_e at 1/3 of edge e from its smaller vertex.
+struct Cut { std::vector<int> faces, edges; int a, z; };
+
+// The cut through the given faces (consecutive ones share an edge), its crossed edges.
+Cut cut_through(const HM& T, int a, int z, const std::vector<int>& faces) {
+  Cut c; c.a = a; c.z = z; c.faces = faces;
+  for(std::size_t i = 0; i + 1 < c.faces.size(); ++i) {
+    const int f = c.faces[i], g = c.faces[i + 1];
+    int h = T.face_he[f], e = -1;
+    for(int k = 0; k < 3; ++k, h = T.next[h]) if(T.face[h ^ 1] == g) e = HM::edge(h);
+    c.edges.push_back(e);
+  }
+  return c;
+}
+
+Cut route_cut(const Probe& P, int a, int z) {
+  const HM& T = P.T;
+  std::vector<int> from(T.number_of_faces(), -2), queue;
+  std::vector<int> target(T.number_of_faces(), 0);
+  { int h = T.vertex_out[z], h0 = h; do { if(T.face[h] >= 0) target[T.face[h]] = 1; h = T.ccw(h); } while(h != h0); }
+  { int h = T.vertex_out[a], h0 = h; do { if(T.face[h] >= 0 && from[T.face[h]] == -2) { from[T.face[h]] = -1; queue.push_back(T.face[h]); } h = T.ccw(h); } while(h != h0); }
+  int end = -1;
+  for(std::size_t q = 0; q < queue.size() && end < 0; ++q) {
+    const int f = queue[q];
+    if(target[f]) { end = f; break; }
+    int h = T.face_he[f];
+    for(int k = 0; k < 3; ++k, h = T.next[h]) {
+      const int g = T.face[h ^ 1];
+      if(g >= 0 && from[g] == -2) { from[g] = f; queue.push_back(g); }
+    }
+  }
+  std::vector<int> faces;
+  for(int f = end; f >= 0; f = from[f]) faces.push_back(f);
+  std::reverse(faces.begin(), faces.end());
+  return cut_through(T, a, z, faces);
+}
+
+P2 edge_point(const Probe& P, int f, int e) {
+  const int i = P.edge_index(f, e);
+  const int u = P.frame[f].c[(i + 1) % 3], v = P.frame[f].c[(i + 2) % 3];
+  const P2 pu = corner2[(i + 1) % 3], pv = corner2[(i + 2) % 3];
+  const P2 lo = u < v ? pu : pv, hi = u < v ? pv : pu;
+  return {(2 * lo.x + hi.x) / 3, (2 * lo.y + hi.y) / 3};
+}
+
+long long degenerate = 0;
+
+// Toggles bit `bit` of the arcs the cut crosses (parity), corners at a, z excluded.
+void add_cut(const Probe& P, const Cut& c, int bit, std::vector<unsigned>& mask) {
+  for(int e : c.edges) mask[e] ^= 1u << bit;
+  for(std::size_t i = 0; i < c.faces.size(); ++i) {
+    const int f = c.faces[i];
+    P2 in = i == 0 ? corner2[P.corner_index(f, c.a)] : edge_point(P, f, c.edges[i - 1]);
+    P2 out = i + 1 == c.faces.size() ? corner2[P.corner_index(f, c.z)] : edge_point(P, f, c.edges[i]);
+    const bool in_corner = i == 0, out_corner = i + 1 == c.faces.size();
+    const P2 segs[2][2] = {{in, q_interior}, {q_interior, out}};
+    for(int s = 0; s < 6; ++s) {
+      P2 A, B;
+      P.chord2(s, A, B);
+      int count = 0;
+      for(int k = 0; k < 2; ++k) {
+        const P2 C = segs[k][0], D = segs[k][1];
+        auto same = [](const P2& x, const P2& y) { return x.x == y.x && x.y == y.y; };
+        if((k == 0 && in_corner && (same(C, A) || same(C, B))) || (k == 1 && out_corner && (same(D, A) || same(D, B)))) continue;
+        const int o1 = sgn(orient(A, B, C)), o2 = sgn(orient(A, B, D)), o3 = sgn(orient(C, D, A)), o4 = sgn(orient(C, D, B));
+        if(o1 == 0 || o2 == 0 || o3 == 0 || o4 == 0) {
+          // Only the corner touching case is allowed (handled above); anything else is degenerate.
+          if(!(o1 * o2 > 0 || o3 * o4 > 0)) ++degenerate;
+          continue;
+        }
+        if(o1 != o2 && o3 != o4) ++count;
+      }
+      if(count & 1) mask[P.e0 + 6 * f + s] ^= 1u << bit;
+    }
+  }
+}
+
+// Angular key of a direction at vertex a: (index of halfedge in a's ccw ring, 0 = along it /
+// 1 = inside its face, direction in that face's frame).
+struct Key { int i, kind; P2 d; };
+struct Ring {
+  std::vector<int> he;  // ccw from vertex_out
+  int index(int h) const { for(std::size_t i = 0; i < he.size(); ++i) if(he[i] == h) return static_cast<int>(i); return -1; }
+};
+int cmp(const Key& x, const Key& y) {
+  if(x.i != y.i) return x.i < y.i ? -1 : 1;
+  if(x.kind != y.kind) return x.kind < y.kind ? -1 : 1;
+  if(x.kind == 0) return 0;
+  const long long c = x.d.x * y.d.y - x.d.y * y.d.x;
+  return c > 0 ? -1 : (c < 0 ? 1 : 0);
+}
+// Direction at a of the arc between a and node u (arc id).
+Key arc_key(const Probe& P, const Ring& R, int a, int u, int arc) {
+  if(arc < P.e0) return {R.index(P.T.find_halfedge(a, u)), 0, {0, 0}};
+  const int f = (arc - P.e0) / 6;
+  const int ci = P.corner_index(f, a);
+  int h = P.T.vertex_out[a], h0 = h;
+  do { if(P.T.face[h] == f) break; h = P.T.ccw(h); } while(h != h0);
+  const P2 c = corner2[ci], m = mid2(ci);
+  return {R.index(h), 1, {m.x - c.x, m.y - c.y}};
+}
+Key cut_key(const Probe& P, const Ring& R, const Cut& c, bool at_z = false) {
+  const int f = at_z ? c.faces.back() : c.faces[0];
+  const int v = at_z ? c.z : c.a;
+  const int ci = P.corner_index(f, v);
+  int h = P.T.vertex_out[v], h0 = h;
+  do { if(P.T.face[h] == f) break; h = P.T.ccw(h); } while(h != h0);
+  const P2 cc = corner2[ci];
+  return {R.index(h), 1, {q_interior.x - cc.x, q_interior.y - cc.y}};
+}
+// Is t strictly inside the ccw sector from o to i?
+bool in_sector(const Key& o, const Key& i, const Key& t) {
+  const int oi = cmp(o, i), ot = cmp(o, t), ti = cmp(t, i);
+  if(oi < 0) return ot < 0 && ti < 0;
+  if(oi > 0) return ot < 0 || ti < 0;
+  return false;
+}
+
+struct Walk { double cost = std::numeric_limits<double>::infinity(); std::vector<int> nodes, arcs; };
+
+// Shortest closed walk a -> b -> c -> a (layers 0, 1, 2) in the cover given by the cut bits
+// `bits` (masks restricted to them), corner at a cut on the left; other landmarks blocked.
+
+// The disk variant: a's disk D (rotation bound's `ring_disk`, no landmark but a in it). The arcs
+// of a true face from a to its first exit x_o and from its last entry x_i to a are disjoint
+// simple arcs in D; they split D so that a cut from a that leaves D once, at p, and never comes
+// back crosses them an odd number of times exactly when its start lies in the left sector at a
+// XOR p lies on the counterclockwise boundary arc from x_o to x_i. With the corner cut on the
+// left at a, the start terms cancel: only [p in arc(x_o, x_i)] is left, and the walk is replaced
+// by its part W from x_o to x_i (cost of the arcs in D at least the disk distances to x_o, x_i).
+struct Disk {
+  std::vector<int> exits;       // ccw along the boundary
+  std::vector<int> exit_index;  // per node: index in exits or -1
+  std::vector<char> inside;     // per face
+  std::vector<double> din;      // per node: distance from a inside D
+  std::vector<int> cut_pos;     // per cut: 2 j + 1 when it leaves D between exits j and j + 1
+};
+
+// Cut from a to z with disks at the face's corners: inside D_a to its boundary, across once, then
+// outside every disk (the arms in D_b, D_c are not modelled) to z, or, if z is a corner with a disk
+// D_z, across D_z's boundary once and inside it to z. pos_a, pos_z: crossings as in cut_pos.
+Cut route_cut_disks(const Probe& P, const Disk& Da, int a, int z, const Disk* Dz, const std::vector<char>& forbidden, int& pos_a, int& pos_z) {
+  const HM& T = P.T;
+  const int nf = T.number_of_faces();
+  auto bfs = [&](std::vector<int> starts, const std::function<bool(int)>& allowed, const std::function<bool(int)>& goal) {
+    std::vector<int> from(nf, -2), order;
+    for(int f : starts) if(allowed(f) && from[f] == -2) { from[f] = -1; order.push_back(f); }
+    for(std::size_t q = 0; q < order.size(); ++q) {
+      const int f = order[q];
+      if(goal(f)) { std::vector<int> path; for(int g = f; g >= 0; g = from[g]) path.push_back(g); std::reverse(path.begin(), path.end()); return path; }
+      int h = T.face_he[f];
+      for(int k = 0; k < 3; ++k, h = T.next[h]) { const int g = T.face[h ^ 1]; if(g >= 0 && allowed(g) && from[g] == -2) { from[g] = f; order.push_back(g); } }
+    }
+    return std::vector<int>();
+  };
+  auto faces_around = [&](int v) { std::vector<int> out; int h = T.vertex_out[v], h0 = h; do { if(T.face[h] >= 0) out.push_back(T.face[h]); h = T.ccw(h); } while(h != h0); return out; };
+  std::vector<char> around_z(nf, 0);
+  for(int f : faces_around(z)) around_z[f] = 1;
+  auto crossing = [&](const Disk& D, int f_in, int f_out, int& pos) {
+    int h = T.face_he[f_in];
+    for(int k = 0; k < 3; ++k, h = T.next[h]) if(T.face[h ^ 1] == f_out) break;
+    const int u = T.from(h), v = T.to[h];
+    pos = u < v ? 2 * D.exit_index[u] + 1 : 2 * D.exit_index[P.n0 + HM::edge(h)] + 1;
+  };
+  auto adjacent_to = [&](int f, const std::vector<char>& set) { int h = T.face_he[f]; for(int k = 0; k < 3; ++k, h = T.next[h]) if(T.face[h ^ 1] >= 0 && set[T.face[h ^ 1]]) return T.face[h ^ 1]; return -1; };
+  auto outside_ok = [&](int f) { return !Da.inside[f] && !forbidden[f]; };
+  std::vector<char> not_a(nf);
+  for(int f = 0; f < nf; ++f) not_a[f] = outside_ok(f);
+  const std::vector<int> in_path = bfs(faces_around(a), [&](int f) { return Da.inside[f] != 0; }, [&](int f) { return adjacent_to(f, not_a) >= 0; });
+  if(in_path.empty()) { pos_a = -1; return Cut(); }
+  const int f_exit = in_path.back(), g_first = adjacent_to(f_exit, not_a);
+  crossing(Da, f_exit, g_first, pos_a);
+  std::vector<int> path = in_path;
+  if(Dz) {
+    const std::vector<int> out_path = bfs({g_first}, outside_ok, [&](int f) { return adjacent_to(f, Dz->inside) >= 0; });
+    if(out_path.empty()) { pos_a = -1; return Cut(); }
+    const int g_last = out_path.back(), f_enter = adjacent_to(g_last, Dz->inside);
+    crossing(*Dz, f_enter, g_last, pos_z);
+    const std::vector<int> z_path = bfs({f_enter}, [&](int f) { return Dz->inside[f] != 0; }, [&](int f) { return around_z[f] != 0; });
+    path.insert(path.end(), out_path.begin(), out_path.end());
+    path.insert(path.end(), z_path.begin(), z_path.end());
+  } else {
+    const std::vector<int> out_path = bfs({g_first}, outside_ok, [&](int f) { return around_z[f] != 0; });
+    if(out_path.empty()) { pos_a = -1; return Cut(); }
+    path.insert(path.end(), out_path.begin(), out_path.end());
+  }
+  return cut_through(T, a, z, path);
+}
+
+// p (doubled position pc, odd) strictly on the ccw boundary arc from exit index io to ii.
+bool on_arc(int io, int ii, int pc) {
+  const int o = 2 * io, i = 2 * ii;
+  return o < i ? (o < pc && pc < i) : (pc > o || pc < i);
+}
+
+Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<unsigned>& mask, const std::vector<int>& bits,
+               const std::vector<Key>& cut_keys, const std::vector<std::vector<double>>& dist_from,
+               const std::array<int, 3>& end_cut = {{-1, -1, -1}}, const std::array<Key, 3>& end_key = {}, const Disk* disk = nullptr,
+               const Disk* disk_b = nullptr, const Disk* disk_c = nullptr) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const int nb = static_cast<int>(bits.size()), S = 1 << nb;
+  auto sub = [&](unsigned m) { unsigned r = 0; for(int k = 0; k < nb; ++k) if(m >> bits[k] & 1u) r |= 1u << k; return r; };
+  const int a = abc[0];
+  Ring R;
+  { int h = P.T.vertex_out[a], h0 = h; do { R.he.push_back(h); h = P.T.ccw(h); } while(h != h0); }
+  // Remaining-distance lower bounds for A*.
+  const int la = P.lm_of[abc[0]], lb = P.lm_of[abc[1]], lc = P.lm_of[abc[2]];
+  const double dbc = dist_from[lb][abc[2]], dca = dist_from[lc][abc[0]];
+  auto heur = [&](int layer, int u) {
+    if(layer == 0) return dist_from[lb][u] + dbc + dca;
+    if(layer == 1) return dist_from[lc][u] + dca;
+    return dist_from[la][u];
+  };
+  // Sparse labels: A* settles few of the N x 3 x 2^|K| states.
+  struct Label { double d = std::numeric_limits<double>::infinity(); long long pred = -1; int arc = -1, mid = -1; };
+  std::unordered_map<long long, Label> lab;
+  Walk best;
+  // One run per first arc out of a: the corner's contribution needs the first and last arcs.
+  std::vector<std::pair<int, int>> firsts;
+  if(disk) for(int x : disk->exits) firsts.push_back({x, -1});
+  else P.arcs(a, [&](int u, int arc) { firsts.push_back({u, arc}); });
+  for(const auto& fa : firsts) {
+    const int u1 = fa.first;
+    if(u1 < P.n0 && P.lm_of[u1] >= 0 && u1 != abc[1]) continue;
+    const Key ko = disk ? Key{} : arc_key(P, R, a, u1, fa.second);
+    lab.clear();
+    using Item = std::pair<double, long long>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+    auto id = [&](int u, int layer, unsigned m) { return (static_cast<long long>(u) * 3 + layer) * S + m; };
+    int layer0 = 0;
+    if(u1 == abc[1]) continue;  // a -> b along one edge: excluded, reported by the caller
+    const double l1 = disk ? disk->din[u1] : SMT::internal::layout::vdist(P.pos[a], P.pos[u1]);
+    if(!(l1 < inf)) continue;
+    const long long s0 = id(u1, layer0, disk ? 0u : sub(mask[fa.second]));
+    { Label& L0 = lab[s0]; L0.d = l1; L0.pred = -1; L0.arc = fa.second; }
+    q.emplace(l1 + heur(layer0, u1), s0);
+    double found = inf; long long found_state = -1; int found_arc = -1;
+    while(!q.empty()) {
+      const Item it = q.top();
+      q.pop();
+      if(it.first >= found || it.first >= best.cost) break;
+      const long long s = it.second;
+      const int m = static_cast<int>(s % S), layer = static_cast<int>((s / S) % 3), u = static_cast<int>(s / S / 3);
+      const double du = lab[s].d;
+      if(it.first > du + heur(layer, u) + 1e-12) continue;
+      const Disk* corner_disk = layer == 0 ? disk_b : (layer == 1 ? disk_c : nullptr);
+      if(corner_disk && corner_disk->exit_index[u] >= 0) {
+        // Last entry into the next corner's disk: leave it by another exit, next layer; the
+        // cut to that corner enters its disk once, at cut_pos (its bit as at a).
+        const Disk& Dc = *corner_disk;
+        const int kc2 = end_cut[layer + 1];
+        for(int x : Dc.exits) {
+          if(x == u || !(Dc.din[x] < inf)) continue;
+          unsigned mw = static_cast<unsigned>(m);
+          for(int k = 0; k < nb; ++k) if(bits[k] == kc2 && on_arc(Dc.exit_index[x], Dc.exit_index[u], Dc.cut_pos[kc2])) mw ^= 1u << k;
+          const long long t = id(x, layer + 1, mw);
+          const double dt = du + Dc.din[u] + Dc.din[x];
+          Label& Lt = lab[t];
+          if(dt < Lt.d) { Lt.d = dt; Lt.pred = -2 - s; Lt.arc = -1; Lt.mid = -1; q.emplace(dt + heur(layer + 1, x), t); }
+        }
+      }
+      if(disk && layer == 2 && u != u1 && disk->exit_index[u] >= 0) {
+        // End at the last entry into D: the boundary arc's bits close the walk.
+        unsigned arcbits = 0;
+        for(int k = 0; k < nb; ++k) if(on_arc(disk->exit_index[u1], disk->exit_index[u], disk->cut_pos[bits[k]])) arcbits |= 1u << k;
+        const double tot = du + disk->din[u];
+        if((static_cast<unsigned>(m) ^ arcbits) == 0 && tot < found) { found = tot; found_state = s; found_arc = -1; }
+      }
+      P.arcs(u, [&](int v, int arc) {
+        const double len = SMT::internal::layout::vdist(P.pos[u], P.pos[v]);
+        const unsigned mv = static_cast<unsigned>(m) ^ sub(mask[arc]);
+        if(v < P.n0 && P.lm_of[v] >= 0) {
+          // A landmark: the goal of this layer only.
+          if(layer == 2 && v == a && !disk) {
+            unsigned corner = 0;
+            const Key ki = arc_key(P, R, a, u, arc);
+            for(int k = 0; k < nb; ++k) if(in_sector(ko, ki, cut_keys[bits[k]])) corner |= 1u << k;
+            if(arc != fa.second && (mv ^ corner) == 0 && du + len < found) { found = du + len; found_state = s; found_arc = arc; }
+            return;
+          }
+          if(((layer == 0 && v == abc[1] && !disk_b) || (layer == 1 && v == abc[2] && !disk_c))) {
+            // Corner at v: the next arc out of v is chosen here, so that the corner's left
+            // sector (from the out arc ccw to the in arc) is known; the same arc back is no corner.
+            const int corner_of = layer + 1, kb = end_cut[corner_of];
+            Ring Rv;
+            { int hh = P.T.vertex_out[v], h0 = hh; do { Rv.he.push_back(hh); hh = P.T.ccw(hh); } while(hh != h0); }
+            const Key ki = arc_key(P, Rv, v, u, arc);
+            P.arcs(v, [&](int w2, int arc2) {
+              if(arc2 == arc) return;
+              unsigned mw = mv ^ sub(mask[arc2]);
+              if(kb >= 0) {
+                const Key ko2 = arc_key(P, Rv, v, w2, arc2);
+                for(int k = 0; k < nb; ++k) if(bits[k] == kb && in_sector(ko2, ki, end_key[corner_of])) mw ^= 1u << k;
+              }
+              const int nl2 = layer + 1;
+              const double len2 = SMT::internal::layout::vdist(P.pos[v], P.pos[w2]);
+              if(w2 < P.n0 && P.lm_of[w2] >= 0) {
+                if(nl2 == 1 && w2 == abc[2]) return;  // b -> c along one edge: not handled (rare)
+                if(!(nl2 == 2 && w2 == a)) return;
+                return;  // c -> a along one edge: not handled (rare)
+              }
+              const long long t = id(w2, nl2, mw);
+              const double dt = du + len + len2;
+              Label& Lt = lab[t];
+              if(dt < Lt.d) { Lt.d = dt; Lt.pred = -2 - s; Lt.arc = arc2; Lt.mid = arc; q.emplace(dt + heur(nl2, w2), t); }
+            });
+          }
+          return;
+        }
+        const long long t = id(v, layer, mv);
+        Label& Lt = lab[t];
+        if(du + len < Lt.d) { Lt.d = du + len; Lt.pred = s; Lt.arc = arc; q.emplace(du + len + heur(layer, v), t); }
+      });
+    }
+    if(found < best.cost) {
+      best.cost = found;
+      best.nodes.clear();
+      best.arcs.clear();
+      if(!disk) { best.nodes.assign(1, a); best.arcs.assign(1, found_arc); }
+      for(long long s = found_state; s >= 0;) {
+        best.nodes.push_back(static_cast<int>(s / S / 3));
+        const Label& Ls = lab[s];
+        best.arcs.push_back(Ls.arc);
+        long long p = Ls.pred;
+        if(p <= -2 && Ls.arc < 0) { p = -2 - p; best.nodes.push_back(-1); }  // across a corner's disk
+        else if(p <= -2) {  // through a corner landmark
+          p = -2 - p;
+          const int u = static_cast<int>(s / S / 3);
+          int corner = -1;
+          P.arcs(u, [&](int v, int arc) { if(arc == Ls.arc && v < P.n0 && P.lm_of[v] >= 0) corner = v; });
+          best.nodes.push_back(corner);
+          best.arcs.push_back(Ls.mid);
+        }
+        s = p;
+      }
+      if(!disk) best.nodes.push_back(a);
+      std::reverse(best.nodes.begin(), best.nodes.end());
+      std::reverse(best.arcs.begin(), best.arcs.end());
+      // nodes[0] = a, nodes[k] -> nodes[k+1] by arcs[k]; layer switch nodes b, c appear twice.
+      std::vector<int> n2;
+      for(std::size_t k = 0; k < best.nodes.size(); ++k)
+        if(n2.empty() || n2.back() != best.nodes[k]) n2.push_back(best.nodes[k]);
+      best.nodes = n2;
+    }
+  }
+  return best;
+}
+
+// Parity of the walk's crossings with every cut (bit per cut), corner at a cut on the left.
+unsigned walk_parity(const Probe& P, const std::vector<int>& nodes, const std::vector<unsigned>& mask, const std::vector<Key>& cut_keys,
+                     const std::vector<int>& end_vertex, const std::vector<Key>& end_keys) {
+  unsigned m = 0;
+  std::vector<int> arcs;
+  for(std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+    int found = -1;
+    P.arcs(nodes[k], [&](int v, int arc) { if(v == nodes[k + 1] && found < 0) found = arc; });
+    if(found < 0) { std::cerr << "walk not in G_0\n"; return ~0u; }
+    arcs.push_back(found);
+    m ^= mask[found];
+  }
+  const int a = nodes[0];
+  Ring R;
+  { int h = P.T.vertex_out[a], h0 = h; do { R.he.push_back(h); h = P.T.ccw(h); } while(h != h0); }
+  const Key ko = arc_key(P, R, a, nodes[1], arcs.front());
+  const Key ki = arc_key(P, R, a, nodes[nodes.size() - 2], arcs.back());
+  for(std::size_t k = 0; k < cut_keys.size(); ++k) if(in_sector(ko, ki, cut_keys[k])) m ^= 1u << k;
+  // Corners at the cuts' other ends on the walk (b, c).
+  for(std::size_t j = 1; j + 1 < nodes.size(); ++j)
+    for(std::size_t k = 0; k < end_keys.size(); ++k)
+      if(end_vertex[k] == nodes[j]) {
+        Ring Rv;
+        { int h = P.T.vertex_out[nodes[j]], h0 = h; do { Rv.he.push_back(h); h = P.T.ccw(h); } while(h != h0); }
+        const Key o2 = arc_key(P, Rv, nodes[j], nodes[j + 1], arcs[j]);
+        const Key i2 = arc_key(P, Rv, nodes[j], nodes[j - 1], arcs[j - 1]);
+        if(in_sector(o2, i2, end_keys[k])) m ^= 1u << k;
+      }
+  return m;
+}
+
+} // namespace
+
+// Parity of a disk-variant walk W (first exit ... last entry), corners at b, c as in walk_parity.
+unsigned walk_parity_disk(const Probe& P, const std::vector<int>& W, const std::vector<unsigned>& mask, const std::vector<int>& end_vertex,
+                          const std::vector<Key>& end_keys, const Disk& D, const Disk* Db = nullptr, const Disk* Dcc = nullptr, int kb = -1, int kcc = -1) {
+  if(W.size() < 2 || D.exit_index[W.front()] < 0 || D.exit_index[W.back()] < 0 || W.front() == W.back()) return ~0u;
+  unsigned m = 0;
+  std::vector<int> arcs;
+  for(std::size_t k = 0; k + 1 < W.size(); ++k) {
+    if(W[k] < 0 || W[k + 1] < 0) { arcs.push_back(-1); continue; }  // across a corner's disk (-1 separates)
+    int found = -1;
+    P.arcs(W[k], [&](int v, int arc) { if(v == W[k + 1] && found < 0) found = arc; });
+    if(found < 0) return ~0u;
+    arcs.push_back(found);
+    m ^= mask[found];
+  }
+  for(std::size_t k = 0; k < D.cut_pos.size(); ++k) if(on_arc(D.exit_index[W.front()], D.exit_index[W.back()], D.cut_pos[k])) m ^= 1u << k;
+  std::vector<std::pair<const Disk*, int>> seps;
+  if(Db) seps.push_back({Db, kb});
+  if(Dcc) seps.push_back({Dcc, kcc});
+  std::size_t corner = 0;
+  for(std::size_t j = 1; j + 1 < W.size(); ++j)
+    if(W[j] < 0) {
+      if(corner >= seps.size()) return ~0u;
+      const Disk* Dc = seps[corner].first;
+      const int kc2 = seps[corner].second;
+      ++corner;
+      if(!Dc || Dc->exit_index[W[j - 1]] < 0 || Dc->exit_index[W[j + 1]] < 0 || W[j - 1] == W[j + 1]) return ~0u;
+      if(on_arc(Dc->exit_index[W[j + 1]], Dc->exit_index[W[j - 1]], Dc->cut_pos[kc2])) m ^= 1u << kc2;
+    }
+  for(std::size_t j = 1; j + 1 < W.size(); ++j)
+    for(std::size_t k = 0; k < end_keys.size(); ++k)
+      if(end_vertex[k] == W[j] && arcs[j] >= 0 && arcs[j - 1] >= 0) {
+        Ring Rv;
+        { int h = P.T.vertex_out[W[j]], h0 = h; do { Rv.he.push_back(h); h = P.T.ccw(h); } while(h != h0); }
+        if(in_sector(arc_key(P, Rv, W[j], W[j + 1], arcs[j]), arc_key(P, Rv, W[j], W[j - 1], arcs[j - 1]), end_keys[k])) m ^= 1u << k;
+      }
+  return m;
+}
+
+// The part of a closed walk a ... a from its first exit of D to its last entry.
+// With disks at b and c too, the arms inside them are replaced by a separator -1 (last entry,
+// -1, first exit).
+std::vector<int> cut_corner(const std::vector<int>& W, int corner, const Disk& Dc) {
+  std::size_t at = 0;
+  while(at < W.size() && W[at] != corner) ++at;
+  if(at == W.size()) return std::vector<int>();
+  std::size_t i = at, j = at;
+  while(i > 0 && (W[i] < 0 || Dc.exit_index[W[i]] < 0 || i == at)) --i;
+  while(j + 1 < W.size() && (W[j] < 0 || Dc.exit_index[W[j]] < 0 || j == at)) ++j;
+  std::vector<int> out(W.begin(), W.begin() + i + 1);
+  out.push_back(-1);
+  out.insert(out.end(), W.begin() + j, W.end());
+  return out;
+}
+
+std::vector<int> disk_part(const std::vector<int>& cyc, const Disk& D) {
+  std::size_t i = 1, j = cyc.size() - 2;
+  while(i < cyc.size() && (cyc[i] < 0 || D.exit_index[cyc[i]] < 0)) ++i;
+  while(j > 0 && (cyc[j] < 0 || D.exit_index[cyc[j]] < 0)) --j;
+  if(i >= j) return std::vector<int>();
+  return std::vector<int>(cyc.begin() + i, cyc.begin() + j + 1);
+}
+
+
+// The disk of `rings` rings (or fewer) around v, with `ring_disk`'s validity; false if none.
+bool build_disk(const Probe& P, int v, int rings, Disk& D, int& used) {
+  std::vector<int> exits;
+  std::vector<char> inside;
+  int r = rings;
+  while(r >= 2 && !SMT::internal::layout::ring_disk(P.T, v, r, P.lm_of, exits, inside)) --r;
+  used = r;
+  if(r < 2) return false;
+  D.exits = exits;
+  D.inside = inside;
+  D.exit_index.assign(P.N, -1);
+  for(std::size_t j = 0; j < exits.size(); ++j) D.exit_index[exits[j]] = static_cast<int>(j);
+  D.din = SMT::internal::layout::disk_distances(P.T, v, inside);
+  D.cut_pos.clear();
+  return true;
+}
+bool disks_meet(const Disk& x, const Disk& y) {
+  for(std::size_t f = 0; f < x.inside.size(); ++f) if(x.inside[f] && y.inside[f]) return true;
+  for(int e : x.exits) if(y.exit_index[e] >= 0) return true;
+  return false;
+}
+
+int main(int argc, char** argv) {
+  std::string manifest, only;
+  double time_limit = 30;
+  int kmax = 4;
+  bool sound = false;
+  int rotations = 1;  // 3: each corner of a face as a (sums below are over all rotations)  // incumbents of the search alone (sound model): every face is checked
+  for(int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i], v = argv[i + 1];
+    if(a == "--manifest") manifest = v;
+    else if(a == "--only") only = "," + v + ",";
+    else if(a == "--time-limit") time_limit = std::stod(v);
+    else if(a == "--kmax") kmax = std::stoi(v);
+    else if(a == "--sound-incumbent") sound = v == "1";
+    else if(a == "--rotations") rotations = std::stoi(v);
+  }
+  std::ifstream in(manifest);
+  std::string line, dir = manifest.substr(0, manifest.find_last_of('/') + 1);
+  while(std::getline(in, line)) {
+    if(line.find('#') != std::string::npos) line.resize(line.find('#'));
+    std::istringstream ss(line);
+    std::string name, family, target, layout, lms;
+    if(!(ss >> name >> family >> target >> layout >> lms)) continue;
+    if(only.find("," + name + ",") == std::string::npos) continue;
+    if(target.rfind("cgal:", 0) == 0) target = std::string(SMT_CGAL_MESH_DIR) + "/" + target.substr(5) + ".off";
+    const Mesh tm = smt_tool::read_layout_mesh(target, "target"), lmesh = smt_tool::read_layout_mesh(dir + layout, "layout");
+    SMT::Layout_embedding_options opt;
+    opt.check_orientation = false;
+    const SMT::Layout_embedding M0 = SMT::make_layout_embedding(
+        tm, lmesh, smt_tool::random_landmarks(num_vertices(tm), num_vertices(lmesh), static_cast<unsigned>(std::stoul(lms.substr(7)))), opt);
+    const HM& T = M0.original_target();
+    const HM& L = M0.layout().mesh;
+    const int nl = M0.number_of_layout_vertices();
+    Probe P(T, M0.landmarks());
+    std::vector<std::vector<double>> dist_from(nl);
+    for(int l = 0; l < nl; ++l) dist_from[l] = SMT::internal::layout::original_graph_distances(T, M0.landmark(l), [](int) { return true; });
+
+    // Incumbent and root floor of a default run.
+    SMT::Branch_and_bound_settings s;
+    s.time_limit = time_limit;
+    s.threads = 1;
+    if(sound) { s.greedy_initialization = false; s.complete_dead_ends = false; }
+    const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+    const double floor = std::max({r.root_candidate_bound, r.root_lagrangian_bound, r.root_rotation_bound, r.root_crossing_bound});
+    const SMT::Layout_embedding& E = r.embedding;
+    auto g0_node = [&](int t) -> int {
+      if(t < P.n0) return t;
+      const int pa = E.mesh().parent_a[t - P.n0], pb = E.mesh().parent_b[t - P.n0];
+      if(pa >= P.n0 || pb >= P.n0) return -1;
+      const int h = T.find_halfedge(pa, pb);
+      return h < 0 ? -1 : P.n0 + HM::edge(h);
+    };
+
+    double sum_root = 0, sum_bound = 0, sum_inc = 0, sum_a = 0, sum_abc = 0;
+    double sum_disk = 0, sum3 = 0;
+    int n3_disks = 0;
+    int no3_disk = 0, no3_sep = 0, no3_route = 0;
+    int faces_no3 = 0, d3_checked = 0, d3_wrong = 0, d3_above = 0, d3_rev = 0;
+    int disk_checked = 0, disk_wrong = 0, disk_above = 0, disk_rev_caught = 0;
+    int adjacent = 0, faces_repeat = 0, faces_all_wrong = 0, faces_left = 0, faces_above_incumbent = 0, faces_reversed_caught = 0, faces_raised_repeat = 0;
+    double excess_wrong = 0, excess_ok = 0;
+    int faces_bad_root = 0, faces_bad_inc = 0, faces_inc_checked = 0, faces_raised = 0;
+    std::ostringstream per_face;
+    std::vector<double> best_rot(L.number_of_faces(), 0.0);
+    for(int fr = 0; fr < L.number_of_faces() * rotations; ++fr) {
+      // With --rotations 3 every corner of the face takes the place of a once.
+      const int f = fr / rotations;
+      int h = L.face_he[f];
+      for(int k = 0; k < fr % rotations; ++k) h = L.next[h];
+      const int lab[3] = {L.from(h), L.to[h], L.to[L.next[h]]};
+      const std::array<int, 3> abc = {M0.landmark(lab[0]), M0.landmark(lab[1]), M0.landmark(lab[2])};
+      // Cuts from a to every other landmark, then to b and to c (corners on the walk).
+      std::vector<Cut> cuts;
+      for(int l = 0; l < nl; ++l) if(l != lab[0] && l != lab[1] && l != lab[2]) cuts.push_back(route_cut(P, abc[0], M0.landmark(l)));
+      const int n_other = static_cast<int>(cuts.size()), kb = n_other, kc = n_other + 1;
+      cuts.push_back(route_cut(P, abc[0], abc[1]));
+      cuts.push_back(route_cut(P, abc[0], abc[2]));
+      std::vector<unsigned> mask(P.e0 + 6 * T.number_of_faces(), 0u);
+      Ring R;
+      { int hh = T.vertex_out[abc[0]], h0 = hh; do { R.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
+      std::vector<Key> keys, end_keys;
+      std::vector<int> end_vertex;
+      for(std::size_t k = 0; k < cuts.size(); ++k) {
+        add_cut(P, cuts[k], static_cast<int>(k), mask);
+        keys.push_back(cut_key(P, R, cuts[k]));
+        const bool on_walk = static_cast<int>(k) >= n_other;
+        end_vertex.push_back(on_walk ? cuts[k].z : -1);
+        Ring Rz;
+        { int hh = T.vertex_out[cuts[k].z], h0 = hh; do { Rz.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
+        end_keys.push_back(cut_key(P, Rz, cuts[k], true));
+      }
+      const std::array<int, 3> end_cut = {{-1, kb, kc}};
+      const std::array<Key, 3> end_key = {{Key{}, end_keys[kb], end_keys[kc]}};
+      if(T.find_halfedge(abc[0], abc[1]) >= 0 || T.find_halfedge(abc[1], abc[2]) >= 0 || T.find_halfedge(abc[2], abc[0]) >= 0) { ++adjacent; per_face << "  (face " << f << ": adjacent landmarks)\n"; }
+      std::vector<int> bits;
+      Walk w = face_walk(P, abc, mask, bits, keys, dist_from, end_cut, end_key);
+      const double root = w.cost;
+      unsigned par = walk_parity(P, w.nodes, mask, keys, end_vertex, end_keys);
+      const unsigned other_mask = (1u << n_other) - 1;
+      const int bad_root = __builtin_popcount(par & other_mask), bad_root_bc = __builtin_popcount(par & ~other_mask);
+      if(par & other_mask) ++faces_bad_root;
+      if((par & other_mask) == other_mask) ++faces_all_wrong;
+      // Variant a: corner at a only, cuts to other landmarks added while violated.
+      auto adaptive = [&](std::vector<int> bits0, unsigned allowed, int cap, unsigned& left) {
+        Walk x = face_walk(P, abc, mask, bits0, keys, dist_from, end_cut, end_key);
+        unsigned pr = walk_parity(P, x.nodes, mask, keys, end_vertex, end_keys) & allowed;
+        for(int it = 0; it < 12 && pr && static_cast<int>(bits0.size()) < cap; ++it) {
+          for(int k = 0; k < static_cast<int>(cuts.size()) && static_cast<int>(bits0.size()) < cap; ++k)
+            if((pr >> k & 1u) && std::find(bits0.begin(), bits0.end(), k) == bits0.end()) bits0.push_back(k);
+          x = face_walk(P, abc, mask, bits0, keys, dist_from, end_cut, end_key);
+          pr = walk_parity(P, x.nodes, mask, keys, end_vertex, end_keys) & allowed;
+        }
+        left = pr;
+        return x;
+      };
+      std::vector<unsigned> disk_mask_ptr;
+      std::vector<Key> disk_end_ptr;
+      unsigned left_a = 0, left_abc = 0;
+      Walk wa = adaptive({}, other_mask, kmax, left_a);
+      Walk wabc = adaptive({kb, kc}, ~0u, kmax + 2, left_abc);
+      const bool adj = T.find_halfedge(abc[0], abc[1]) >= 0 || T.find_halfedge(abc[1], abc[2]) >= 0 || T.find_halfedge(abc[2], abc[0]) >= 0;
+      if(adj) {
+        // The walks exclude arcs between two landmarks: fall back to the unconstrained distances (valid).
+        const double fb = dist_from[P.lm_of[abc[0]]][abc[1]] + dist_from[P.lm_of[abc[1]]][abc[2]] + dist_from[P.lm_of[abc[2]]][abc[0]];
+        wa.cost = std::min(wa.cost, fb);
+        wabc.cost = std::min(wabc.cost, fb);
+      }
+      {
+        // A node visited twice: the relaxed walk is no simple curve (a true face's is).
+        std::vector<int> seen(wabc.nodes.begin(), wabc.nodes.end() - 1);
+        std::sort(seen.begin(), seen.end());
+        bool twice = std::adjacent_find(seen.begin(), seen.end()) != seen.end();
+        // Two chords in one triangle: no two paths of a completion do that (face capacity).
+        std::vector<int> tri;
+        for(std::size_t k = 0; k + 1 < wabc.nodes.size(); ++k)
+          P.arcs(wabc.nodes[k], [&](int v, int arc) { if(v == wabc.nodes[k + 1] && arc >= P.e0) tri.push_back((arc - P.e0) / 6); });
+        std::sort(tri.begin(), tri.end());
+        twice = twice || std::adjacent_find(tri.begin(), tri.end()) != tri.end();
+        if(twice) ++faces_repeat;
+        if(twice && wabc.cost > root * (1 + 1e-12)) ++faces_raised_repeat;
+      }
+      // Disk variant (corner a replaced by its disk's first exit and last entry).
+      double tdisk = -1;
+      int disk_left = -1;
+      Disk D;
+      {
+        std::vector<int> exits;
+        std::vector<char> inside;
+        int rr = 30;
+        while(rr >= 2 && !SMT::internal::layout::ring_disk(T, abc[0], rr, P.lm_of, exits, inside)) --rr;
+        if(rr >= 2) {
+          D.exits = exits;
+          D.inside = inside;
+          D.exit_index.assign(P.N, -1);
+          for(std::size_t j = 0; j < exits.size(); ++j) D.exit_index[exits[j]] = static_cast<int>(j);
+          D.din = SMT::internal::layout::disk_distances(T, abc[0], inside);
+          std::vector<Cut> dcuts;
+          const std::vector<char> none(T.number_of_faces(), 0);
+          for(const Cut& c : cuts) {
+            int pos = 0, unused = 0;
+            dcuts.push_back(route_cut_disks(P, D, abc[0], c.z, nullptr, none, pos, unused));
+            D.cut_pos.push_back(pos);
+          }
+          std::vector<unsigned> dmask(P.e0 + 6 * T.number_of_faces(), 0u);
+          std::vector<Key> dend;
+          for(std::size_t k = 0; k < dcuts.size(); ++k) {
+            add_cut(P, dcuts[k], static_cast<int>(k), dmask);
+            Ring Rz;
+            { int hh = T.vertex_out[dcuts[k].z], h0 = hh; do { Rz.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
+            dend.push_back(cut_key(P, Rz, dcuts[k], true));
+          }
+          const std::array<Key, 3> dend_key = {{Key{}, dend[kb], dend[kc]}};
+          std::vector<int> dbits = {kb, kc};
+          Walk x = face_walk(P, abc, dmask, dbits, keys, dist_from, end_cut, dend_key, &D);
+          unsigned pr = walk_parity_disk(P, x.nodes, dmask, end_vertex, dend, D);
+          for(int it = 0; it < 12 && pr && x.cost < std::numeric_limits<double>::infinity(); ++it) {
+            for(int k = 0; k < static_cast<int>(dcuts.size()); ++k)
+              if((pr >> k & 1u) && std::find(dbits.begin(), dbits.end(), k) == dbits.end()) dbits.push_back(k);
+            x = face_walk(P, abc, dmask, dbits, keys, dist_from, end_cut, dend_key, &D);
+            pr = walk_parity_disk(P, x.nodes, dmask, end_vertex, dend, D);
+          }
+          tdisk = x.cost;
+          disk_left = __builtin_popcount(pr);
+          disk_mask_ptr = dmask;
+          disk_end_ptr = dend;
+        }
+      }
+      // Disks at all three corners, pairwise disjoint (the larger one shrunk while two meet).
+      double t3 = -1;
+      int left3 = -1;
+      Disk D3[3];
+      std::vector<unsigned> mask3;
+      const Disk *pb = nullptr, *pc = nullptr;
+      std::vector<Key> end3;
+      {
+        int r[3] = {30, 30, 30}, used[3];
+        bool has[3] = {true, true, true};
+        for(int i = 0; i < 3; ++i) { has[i] = build_disk(P, abc[i], r[i], D3[i], used[i]); r[i] = used[i]; }
+        bool ok = has[0];
+        bool separate = false;
+        for(int guard = 0; ok && guard < 400; ++guard) {
+          int bad_i = -1, bad_j = -1;
+          for(int i = 0; i < 3 && bad_i < 0; ++i)
+            for(int j = i + 1; j < 3; ++j)
+              if(has[i] && has[j] && disks_meet(D3[i], D3[j])) { bad_i = r[i] >= r[j] ? i : j; bad_j = i + j - bad_i; break; }
+          if(bad_i < 0) { separate = true; break; }
+          if(r[bad_i] - 1 >= 2 && build_disk(P, abc[bad_i], r[bad_i] - 1, D3[bad_i], used[bad_i])) { r[bad_i] = used[bad_i]; continue; }
+          // Too close for two disks: b's or c's is dropped (its corner by first steps).
+          const int drop = bad_i != 0 ? bad_i : bad_j;
+          build_disk(P, abc[bad_i], r[bad_i], D3[bad_i], used[bad_i]);
+          has[drop] = false;
+        }
+        n3_disks += has[1] + has[2];
+        if(!ok) ++no3_disk;
+        else if(!separate) { ok = false; ++no3_sep; }
+        if(ok && !adj) {
+          std::vector<char> forb(T.number_of_faces(), 0);
+          for(int f = 0; f < T.number_of_faces(); ++f) forb[f] = (has[1] && D3[1].inside[f]) || (has[2] && D3[2].inside[f]);
+          const int ncuts = static_cast<int>(cuts.size());
+          D3[1].cut_pos.assign(ncuts, -1);
+          D3[2].cut_pos.assign(ncuts, -1);
+          std::vector<Cut> c3;
+          for(int k = 0; k < ncuts && ok; ++k) {
+            const Disk* Dz = k == kb && has[1] ? &D3[1] : (k == kc && has[2] ? &D3[2] : nullptr);
+            int pa = -1, pz = -1;
+            c3.push_back(route_cut_disks(P, D3[0], abc[0], cuts[k].z, Dz, forb, pa, pz));
+            if(pa < 0) { ok = false; ++no3_route; }
+            D3[0].cut_pos.push_back(pa);
+            if(k == kb) D3[1].cut_pos[k] = pz;
+            if(k == kc) D3[2].cut_pos[k] = pz;
+          }
+          if(ok) {
+            mask3.assign(P.e0 + 6 * T.number_of_faces(), 0u);
+            for(int k = 0; k < ncuts; ++k) {
+              add_cut(P, c3[k], k, mask3);
+              Ring Rz;
+              { int hh = T.vertex_out[c3[k].z], h0 = hh; do { Rz.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
+              end3.push_back(cut_key(P, Rz, c3[k], true));
+            }
+            pb = has[1] ? &D3[1] : nullptr;
+            pc = has[2] ? &D3[2] : nullptr;
+            const std::array<Key, 3> ek3 = {{Key{}, end3[kb], end3[kc]}};
+            std::vector<int> b3 = {kb, kc};
+            Walk x = face_walk(P, abc, mask3, b3, keys, dist_from, end_cut, ek3, &D3[0], pb, pc);
+            unsigned pr = walk_parity_disk(P, x.nodes, mask3, end_vertex, end3, D3[0], pb, pc, kb, kc);
+            for(int it = 0; it < 12 && pr && x.cost < std::numeric_limits<double>::infinity(); ++it) {
+              for(int k = 0; k < ncuts; ++k) if((pr >> k & 1u) && std::find(b3.begin(), b3.end(), k) == b3.end()) b3.push_back(k);
+              x = face_walk(P, abc, mask3, b3, keys, dist_from, end_cut, ek3, &D3[0], pb, pc);
+              pr = walk_parity_disk(P, x.nodes, mask3, end_vertex, end3, D3[0], pb, pc, kb, kc);
+            }
+            t3 = x.cost;
+            left3 = __builtin_popcount(pr);
+          }
+        }
+        if(t3 < 0) ++faces_no3;
+      }
+      sum3 += adj ? wabc.cost : std::max({wabc.cost, tdisk, t3});
+      best_rot[f] = std::max(best_rot[f], adj ? wabc.cost : std::max({wabc.cost, tdisk, t3}));
+      sum_disk += adj ? wabc.cost : std::max(wabc.cost, tdisk);
+      sum_a += wa.cost;
+      sum_abc += wabc.cost;
+      if(wabc.cost > root * (1 + 1e-12)) ++faces_raised;
+      if(left_abc) ++faces_left;
+      w = wabc;
+      par = left_abc;
+      // Incumbent's face: the three paths, counterclockwise.
+      double inc = 0;
+      std::vector<int> cyc;
+      bool mapped = r.found;
+      for(int k = 0, lh = h; k < 3; ++k, lh = L.next[lh]) {
+        const int e = lh >> 1;
+        inc += E.path_length(e);
+        std::vector<int> p = E.path(e);
+        if(lh & 1) std::reverse(p.begin(), p.end());
+        for(std::size_t j = (k == 0 ? 0 : 1); j < p.size(); ++j) {
+          const int g = g0_node(p[j]);
+          if(g < 0) mapped = false;
+          cyc.push_back(g);
+        }
+      }
+      int bad_inc = -1;
+      if(mapped && wabc.cost > inc * (1 + 1e-9)) ++faces_above_incumbent;
+      if(mapped && tdisk >= 0) {
+        const std::vector<int> W = disk_part(cyc, D);
+        std::vector<int> cr(cyc.rbegin(), cyc.rend());
+        const std::vector<int> Wr = disk_part(cr, D);
+        ++disk_checked;
+        if(walk_parity_disk(P, W, disk_mask_ptr, end_vertex, disk_end_ptr, D)) ++disk_wrong;
+        if(walk_parity_disk(P, Wr, disk_mask_ptr, end_vertex, disk_end_ptr, D) & other_mask) ++disk_rev_caught;
+        if(tdisk > inc * (1 + 1e-9)) ++disk_above;
+      }
+      if(mapped && t3 >= 0) {
+        std::vector<int> cr(cyc.rbegin(), cyc.rend());
+        std::vector<int> W = disk_part(cyc, D3[0]), Wr = disk_part(cr, D3[0]);
+        if(pb) { W = cut_corner(W, abc[1], *pb); Wr = cut_corner(Wr, abc[1], *pb); }
+        if(pc) { W = cut_corner(W, abc[2], *pc); Wr = cut_corner(Wr, abc[2], *pc); }
+        ++d3_checked;
+        if(walk_parity_disk(P, W, mask3, end_vertex, end3, D3[0], pb, pc, kb, kc)) ++d3_wrong;
+        // Reversed, c comes first: its disk is the first separator.
+        if(walk_parity_disk(P, Wr, mask3, end_vertex, end3, D3[0], pc, pb, kc, kb) & other_mask) ++d3_rev;
+        if(t3 > inc * (1 + 1e-9)) ++d3_above;
+      }
+      if(mapped) {
+        // The same walk reversed bounds its landmark-free disk on the right: the check must see it.
+        std::vector<int> rev(cyc.rbegin(), cyc.rend());
+        const unsigned pr = walk_parity(P, rev, mask, keys, end_vertex, end_keys) & other_mask;
+        if(pr) ++faces_reversed_caught;
+      }
+      if(mapped) { ++faces_inc_checked; bad_inc = __builtin_popcount(walk_parity(P, cyc, mask, keys, end_vertex, end_keys)); if(bad_inc) ++faces_bad_inc; }
+      (bad_root ? excess_wrong : excess_ok) += inc - root;
+      sum_root += adj ? std::min(root, wabc.cost) : root; sum_bound += w.cost; sum_inc += inc;
+      per_face << "  face " << f << " root " << root << " wrong-side landmarks " << bad_root << " (b, c: " << bad_root_bc << ") T_a " << wa.cost
+               << " (left " << __builtin_popcount(left_a) << ") T_abc " << wabc.cost << " (left " << __builtin_popcount(left_abc) << ")" << " incumbent " << inc << " incumbent wrong " << bad_inc << "\n";
+    }
+    std::cout << std::setprecision(7) << name << ": candidate bound (sum of shortest triangles / 2) " << sum_root / 2
+              << " [bnb root_candidate " << r.root_candidate_bound << "], root floor " << floor << " (rot " << r.root_rotation_bound << ", lag "
+              << r.root_lagrangian_bound << "), corner a only " << sum_a / 2 << " (" << std::setprecision(4) << 100 * (sum_a / 2 / floor - 1) << "% over floor), corners a b c " << std::setprecision(7) << sum_bound / 2 << " (" << std::setprecision(4)
+              << 100 * (sum_bound / 2 / floor - 1) << "% over floor; with a's disk " << std::setprecision(7) << sum_disk / 2 << " (" << std::setprecision(4) << 100 * (sum_disk / 2 / floor - 1) << "% over floor, disk check: faces " << disk_checked << " wrong " << disk_wrong << " below " << disk_above << " reversed caught " << disk_rev_caught << "); disks at a, b, c " << std::setprecision(7) << sum3 / 2 << " (" << std::setprecision(4) << 100 * (sum3 / 2 / floor - 1) << "% over floor, faces without " << faces_no3 << " [no disk " << no3_disk << ", not separated " << no3_sep << ", no route " << no3_route << ", disks at b, c " << n3_disks << "]" << ", check: faces " << d3_checked << " wrong " << d3_wrong << " below " << d3_above << " reversed caught " << d3_rev << "), " << 100 * (sum_bound / 2 / (sum_root / 2) - 1) << "% over candidates), incumbent "
+              << std::setprecision(7) << r.cost << " [faces/2 " << sum_inc / 2 << "] lb " << r.lower_bound << "; faces with wrong-side landmarks at root "
+              << faces_bad_root << "/" << L.number_of_faces() << " (all others wrong: " << faces_all_wrong << "), incumbent perimeter minus shortest triangle: those faces " << excess_wrong << ", the others " << excess_ok << ", raised " << faces_raised << ", incumbent faces checked " << faces_inc_checked
+              << " wrong " << faces_bad_inc << " below the relaxation " << faces_above_incumbent << " reversed and caught " << faces_reversed_caught << ", degenerate " << degenerate << ", faces with adjacent landmarks (unconstrained distances used) " << adjacent << ", relaxed walks using a node or triangle twice " << faces_repeat << " (raised ones " << faces_raised_repeat << ")" << ", relaxed walks still violating a parity (cap reached) " << faces_left << "\n" << per_face.str() << std::flush;
+    if(rotations > 1) {
+      double best = 0;
+      for(double x : best_rot) best += x;
+      std::cout << std::setprecision(7) << name << ": best corner as a, per face: " << best / 2 << " (" << std::setprecision(4) << 100 * (best / 2 / floor - 1)
+                << "% over floor)\n" << std::flush;
+    }
+  }
+  return 0;
+}
