@@ -24,7 +24,9 @@
 // face-capacity Lagrangian relaxation at the root, `crossing_lagrangian_iterations`), bnb_rot /
 // bnb_rotN (rotation bound at the root with first steps / with disks of up to N rings,
 // `rotation_bound_rings`; bnb_rot0: off), bnb_rotsN (the disk part in every state too,
-// `rotation_bound_every_state`), variants joined by "+" (bnb_lags5+bb2: both settings), and the
+// `rotation_bound_every_state`), bnb_lns / bnb_lnsN (large-neighbourhood search on the incumbent,
+// `neighbourhood_search`, with `neighbourhood_share` N percent; bnb_lns: the default share),
+// variants joined by "+" (bnb_lags5+bb2: both settings), and the
 // ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
 // abl_nomixed, abl_nobounds, abl_nocache. A suffix ":original" or ":refined" selects the path
@@ -73,6 +75,8 @@ const char* usage =
     "                    bnb_crossN (N evaluations of the face-capacity relaxation at the root),\n"
     "                    bnb_rot / bnb_rotN (rotation bound at the root, first steps / disks of N rings),\n"
     "                    bnb_rotsN (as bnb_rotN, and the disk part in every state),\n"
+    "                    bnb_lns / bnb_lnsN (large-neighbourhood search on incumbents, N: share of\n"
+    "                    the searches in percent),\n"
     "                    bnb_lagN (N: lagrangian_root_iterations, 0: off), bnb_lagsN (N:\n"
     "                    lagrangian_state_iterations); variants join with '+' (bnb_lags5+bb2)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
@@ -268,6 +272,15 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
       else if(part.rfind("bnb_bb", 0) == 0 && part.size() > 6 && part.find_first_not_of("0123456789", 6) == std::string::npos)
         s.best_bound_interval = static_cast<std::size_t>(std::stoul(part.substr(6)));
       else if(part == "bnb_improve") s.improve_incumbents = true;
+      else if(part == "bnb_lns") s.neighbourhood_search = true;
+      else if(part == "bnb_lnsorig") {
+        s.neighbourhood_search = true;
+        s.neighbourhood_path_model = SMT::Path_model::original_midpoints;
+      }
+      else if(part.rfind("bnb_lns", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos) {
+        s.neighbourhood_search = true;
+        s.neighbourhood_share = std::stoi(part.substr(7)) / 100.0;
+      }
       else if(part.rfind("bnb_lag", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos)
         s.lagrangian_root_iterations = std::stoi(part.substr(7));
       else if(part.rfind("bnb_lags", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos)
@@ -317,7 +330,12 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
          << " lag_searches " << r.lagrangian_searches << " lag_time " << r.lagrangian_time_s << " lag_states " << r.lagrangian_states
          << " lag_pruned " << r.lagrangian_pruned
          << std::setprecision(8) << " root_crossing_bound " << r.root_crossing_bound << " root_rotation_bound " << r.root_rotation_bound
-         << std::setprecision(3) << " crossing_searches " << r.crossing_searches << " crossing_time " << r.crossing_time_s;
+         << std::setprecision(3) << " crossing_searches " << r.crossing_searches << " crossing_time " << r.crossing_time_s
+         << " lns_improvements " << r.neighbourhood_improvements << " lns_tried " << r.neighbourhoods_tried << " lns_searches "
+         << r.neighbourhood_searches << " lns_rejected " << r.neighbourhood_rejected << " best_source " << r.best_source << " ub_events";
+    // The incumbent's history: time, cost and source of every improvement.
+    for(const SMT::Bound_event& ev : r.upper_bound_events)
+      prof << ' ' << std::setprecision(4) << ev.time_s << ':' << std::setprecision(8) << ev.value << ':' << ev.source;
     row.profile = prof.str();
     result = r.embedding;
   } else {

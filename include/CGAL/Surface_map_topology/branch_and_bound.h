@@ -13,6 +13,7 @@
 #include <CGAL/Surface_map_topology/shortest_paths.h>
 #include <CGAL/Surface_map_topology/internal/layout/Bnb_tree.h>
 #include <CGAL/Surface_map_topology/internal/layout/Crossing_relaxation.h>
+#include <CGAL/Surface_map_topology/internal/layout/Neighbourhood_search.h>
 #include <CGAL/Surface_map_topology/internal/layout/Rotation_bound.h>
 #include <CGAL/Surface_map_topology/internal/layout/Subgradient_ascent.h>
 
@@ -177,6 +178,24 @@ struct Branch_and_bound_settings {
   bool improve_incumbents = false;
   /// Cap of the improvement's path searches relative to all other path searches.
   double improvement_share = 0.2;
+  /// Large-neighbourhood search on the incumbent (manual, "Session 7: large-neighbourhood
+  /// search"): the paths of a small set of layout edges (an edge, a face, a vertex star, the two
+  /// faces at an edge, the stars of both ends of an edge) are removed from the incumbent and
+  /// inserted again by a small depth-first branch-and-bound over their insertion orders in
+  /// `neighbourhood_path_model`; a cheaper result that the exact validator accepts is offered as
+  /// incumbent. Only incumbents change; bounds, pruning and the proof are untouched (as for
+  /// greedy incumbents, with the thesis model the result may be shorter than the optimum of
+  /// `path_model`). Its path searches are capped at `neighbourhood_share` of the other searches
+  /// plus E (E + 1) for E layout edges (counted, so runs stay deterministic).
+  bool neighbourhood_search = false;
+  /// Cap of the neighbourhood search's path searches relative to all other path searches.
+  double neighbourhood_share = 0.2;
+  /// Path model of the paths inserted by the neighbourhood search. The thesis model (default)
+  /// works on the incumbent as it is (the greedy methods and the completions of dead ends
+  /// produce it in that model). `Path_model::original_midpoints` keeps every incumbent in the
+  /// model of the bounds (an incumbent of the thesis model is first repaired: its paths of the
+  /// other model are inserted again), and needs a `start` without paths.
+  Path_model neighbourhood_path_model = Path_model::refined_midpoints;
   /// With `Path_model::original_midpoints` and the candidate bounds: evaluations of the
   /// Lagrangian node-capacity bound at the root (`lagrangian_node_bound()`, subgradient
   /// ascent toward the incumbent). The root's bound is the larger of the candidate bound and
@@ -275,6 +294,13 @@ struct Branch_and_bound_result {
   std::size_t closed_branches = 0;   ///< conflict-free states completed at once (4.4.5)
   std::size_t dead_end_completions = 0;  ///< dead ends completed in the thesis model (`complete_dead_ends`)
   std::size_t improvements = 0;  ///< incumbents improved by replaying reordered sequences (`improve_incumbents`)
+  /// Incumbents improved by the large-neighbourhood search (`neighbourhood_search`).
+  std::size_t neighbourhood_improvements = 0;
+  std::size_t neighbourhoods_tried = 0;  ///< neighbourhoods re-inserted by that search
+  /// Path searches of that search (also counted in `path_searches`).
+  std::size_t neighbourhood_searches = 0;
+  /// Cheaper re-insertions of that search refused by the exact validator (0 unless a bug).
+  std::size_t neighbourhood_rejected = 0;
   /// Greedy runs that finished after the search had started and improved the final incumbent.
   std::size_t late_greedy = 0;
   /// Lowest cost of the greedy runs that succeeded (infinite if none). Guarantee: with greedy
@@ -764,6 +790,13 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   const bool rescue = sound_model && settings.complete_dead_ends;
   std::vector<Embedding_path_search> rescue_searches(rescue ? T : 0, Embedding_path_search(Path_model::refined_midpoints));
   std::vector<Embedding_path_search> improve_searches(settings.improve_incumbents ? T : 0, Embedding_path_search(settings.greedy_path_model));
+  // Large-neighbourhood search (`neighbourhood_search`): its own searchers, in the sound model.
+  std::unique_ptr<Neighbourhood_search> lns;
+  if(settings.neighbourhood_search && ne > 0) {
+    lns.reset(new Neighbourhood_search(start, settings.neighbourhood_path_model));
+    if(!lns->enabled()) lns.reset();
+  }
+  std::vector<Embedding_path_search> lns_searches(lns ? T : 0, Embedding_path_search(settings.neighbourhood_path_model));
   std::shared_ptr<const Landmark_distances> heuristic_table;
   if(sound_model && settings.use_landmark_heuristic && ne > 0) {
     // Rows only for the goals of the searches (edge targets).
@@ -771,6 +804,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     for(int e = 0; e < ne; ++e) goals[start.layout().edge_target(e)] = 1;
     heuristic_table = std::make_shared<const Landmark_distances>(start, goals);
     for(auto& s : searches) s.set_landmark_distances(heuristic_table);
+    for(auto& s : lns_searches) s.set_landmark_distances(heuristic_table);
   }
   // Searchers that trace dropped candidate paths again (their counts stay out of the counts
   // that steer the completions of dead ends, so the search does not depend on the cache cap).
@@ -1214,6 +1248,53 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     }
   };
 
+  // Large-neighbourhood search (`neighbourhood_search`): the incumbent, when new, is offered as
+  // base; then batches of untried neighbourhoods (a fixed size, evaluated in parallel, the
+  // cheapest result of a batch taken, ties to the first: independent of the threads) while the
+  // counted share of searches allows.
+  double lns_seen = inf;  // UB when the incumbent was last offered to it
+  const std::function<bool()> lns_stop = time_up;
+  auto search_neighbourhoods = [&] {
+    if(!lns || !R.found) return;
+    auto spent = [&] {
+      std::uint64_t n = 0;
+      for(const auto& sr : lns_searches) n += sr.statistics().searches;
+      return static_cast<double>(n);
+    };
+    if(UB < lns_seen) {
+      // A new incumbent; its repair in the sound model can be cheaper than it.
+      lns_seen = UB;
+      lns->offer(R.embedding, lns_searches[0], lns_stop);
+      if(lns->has_base() && offer(lns->base(), "bnb-neighbourhood")) {
+        ++R.neighbourhood_improvements;
+        lns_seen = UB;
+      }
+    }
+    while(!time_up()) {
+      std::uint64_t other = 0;
+      for(const auto* group : {&searches, &rescue_searches})
+        for(const auto& sr : *group) other += sr.statistics().searches;
+      if(spent() >= settings.neighbourhood_share * static_cast<double>(other) + static_cast<double>(ne) * (ne + 1)) return;
+      const std::vector<int> batch = lns->next(bnb_child_chunk);
+      if(batch.empty()) return;
+      std::vector<Lns_outcome> out(batch.size());
+      pool.run(static_cast<int>(batch.size()), [&](int i, int t) { out[i] = lns->try_neighbourhood(batch[i], lns_searches[t], lns_stop); });
+      int w = -1;
+      for(std::size_t i = 0; i < batch.size(); ++i) {
+        if(out[i].aborted) return;
+        lns->tried(batch[i]);
+        ++R.neighbourhoods_tried;
+        if(out[i].improved && (w < 0 || out[i].M.cost() < out[w].M.cost())) w = static_cast<int>(i);
+      }
+      if(w < 0) continue;
+      if(!lns->accept(out[w].M)) { ++R.neighbourhood_rejected; continue; }
+      if(offer(out[w].M, "bnb-neighbourhood")) {
+        ++R.neighbourhood_improvements;
+        lns_seen = UB;
+      }
+    }
+  };
+
   auto finish = [&](const std::string& status, const std::string& message) {
     collect_greedy();
     R.status = status;
@@ -1233,11 +1314,12 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     R.peak_memory_mb = std::max(R.peak_memory_mb, memory_bytes() / (1024.0 * 1024.0));
     R.path_searches = 0;
     R.settled_nodes = 0;
-    for(const auto* group : {&searches, &rescue_searches, &improve_searches})
+    for(const auto* group : {&searches, &rescue_searches, &improve_searches, &lns_searches})
       for(const auto& s : *group) {
         R.path_searches += s.statistics().searches;
         R.settled_nodes += s.statistics().settled;
       }
+    for(const auto& s : lns_searches) R.neighbourhood_searches += s.statistics().searches;
     if(settings.progress) {
       log << "[bnb] " << status << ": " << message << std::endl;
       const double mb = 1024.0 * 1024.0;
@@ -1323,6 +1405,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   }
 
   improve_incumbent();  // the greedy incumbent (or the root's completion)
+  search_neighbourhoods();
 
   // ---- main loop (4.4.1) --------------------------------------------------------------------
   std::vector<Eval> evals;
@@ -1538,6 +1621,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     tree.expanded(sid);
     trim_caches();
     if(UB < ub_before) improve_incumbent();
+    search_neighbourhoods();
   }
 }
 
