@@ -7,6 +7,7 @@
 // handling, determinism across runs and thread counts, memory guard and time limit.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include "smt_meshes.h"  // mesh types: Polyhedron, Open_mesh
 #include "smt_soup.h"
 #include "smt_random_landmarks.h"
 
@@ -353,6 +354,7 @@ void check_searches(const SMT::Layout_embedding& M0, const std::string& label) {
 }
 
 long total_bound_decreases = 0, instances = 0, total_improvements = 0;
+long lns_improvements[2] = {0, 0}, lns_tried = 0, lns_sound_checks = 0;
 long lagrangian_checks = 0, lagrangian_violations = 0, unsubtracted_checks = 0, unsubtracted_above = 0, lagrangian_tighter = 0;
 long state_lagrangian_runs = 0, state_lagrangian_pruned = 0;
 long lagrangian_prefixes = 0, root_lagrangian_tighter = 0, root_lagrangian_runs = 0, root_lagrangian_raised = 0;
@@ -397,6 +399,74 @@ void check_lagrangian_prefixes(const SMT::Layout_embedding& M0, double optimum, 
 long refined_violations = 0, refined_decreases = 0, refined_checks = 0;
 double max_required_slack = 0;
 double total_bnb_s = 0;
+
+// Upper-bound events of `r` from `source`.
+std::size_t events_of(const SMT::Branch_and_bound_result& r, const std::string& source) {
+  std::size_t n = 0;
+  for(const auto& ev : r.upper_bound_events)
+    if(ev.source == source) ++n;
+  return n;
+}
+
+// The run of `r` again with settings `s` on two threads: the same sequence, cost and states.
+SMT::Branch_and_bound_result rerun_on_two_threads(const SMT::Layout_embedding& M0, SMT::Branch_and_bound_settings s,
+                                                  const SMT::Branch_and_bound_result& r) {
+  s.threads = 2;
+  const SMT::Branch_and_bound_result again = SMT::branch_and_bound_embedding(M0, s);
+  SMT_CHECK(again.insertion_sequence == r.insertion_sequence);
+  SMT_CHECK_EQ(again.cost, r.cost);
+  SMT_CHECK_EQ(again.states_explored, r.states_explored);
+  return again;
+}
+
+// Large-neighbourhood search on incumbents (`neighbourhood_search`, session 7), in both path
+// models: only incumbents change, so the proof and the bound stay those of the sound model and
+// the cost is never above the optimum the search without it proves; every improvement is an
+// upper-bound event of its own and passed the validator; deterministic across runs and threads.
+// Off (the default), it runs no search.
+void check_neighbourhood_search(const SMT::Layout_embedding& M0, double optimum, const SMT::Branch_and_bound_result& without,
+                                const std::string& label) {
+  SMT_CHECK_EQ(without.neighbourhood_searches, std::size_t(0));
+  SMT_CHECK_EQ(without.neighbourhoods_tried, std::size_t(0));
+  for(int m = 0; m < 2; ++m) {
+    SMT::Branch_and_bound_settings s = exact_settings();
+    s.neighbourhood_search = true;
+    s.neighbourhood_share = 1.0;
+    s.neighbourhood_path_model = m == 0 ? SMT::Path_model::original_midpoints : SMT::Path_model::refined_midpoints;
+    const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+    SMT_CHECK(r.found && r.proven);
+    SMT_CHECK_LE(r.cost, optimum * (1 + 1e-12));
+    SMT_CHECK_LE(r.cost, without.cost * (1 + 1e-12));
+    SMT_CHECK(r.lower_bound <= optimum * (1 + 1e-12));
+    SMT_CHECK_NEAR(r.embedding.cost(), r.cost, 1e-9);
+    const SMT::Embedding_validation v = SMT::validate_embedding(r.embedding);
+    SMT_CHECK(v.valid && v.complete);
+    SMT_CHECK_EQ(r.neighbourhood_rejected, std::size_t(0));
+    SMT_CHECK(r.neighbourhood_searches > 0 && r.neighbourhood_searches <= r.path_searches);
+    SMT_CHECK_EQ(events_of(r, "bnb-neighbourhood"), r.neighbourhood_improvements);
+    // In the sound model the result is an embedding of that model: optimal there.
+    if(m == 0) SMT_CHECK(close(r.cost, optimum));
+    lns_improvements[m] += static_cast<long>(r.neighbourhood_improvements);
+    lns_tried += static_cast<long>(r.neighbourhoods_tried);
+    const SMT::Branch_and_bound_result again = rerun_on_two_threads(M0, s, r);
+    SMT_CHECK_EQ(again.neighbourhood_improvements, r.neighbourhood_improvements);
+    SMT_CHECK_EQ(again.neighbourhood_searches, r.neighbourhood_searches);
+    if(r.neighbourhood_improvements)
+      std::cout << label << ": " << r.neighbourhood_improvements << " incumbents improved by the neighbourhood search ("
+                << (m == 0 ? "sound" : "thesis") << " model), cost " << r.cost << " vs sound optimum " << optimum << std::endl;
+  }
+  // The paths of a sound-model result, read back in the original target's encoding and inserted
+  // into the empty embedding in its order, give the same embedding.
+  std::vector<std::vector<int>> nodes = SMT::internal::layout::lns_sound_part(without.embedding);
+  SMT::Layout_embedding C = M0;
+  bool all = true;
+  for(int e : without.embedding.insertion_sequence()) {
+    all = all && !nodes[e].empty();
+    if(!nodes[e].empty()) C.insert_path(e, nodes[e]);
+  }
+  SMT_CHECK(all && C.same_embedding(without.embedding));
+  ++lns_sound_checks;
+}
 
 void check_instance(const SMT::Layout_embedding& M0, const std::string& label, bool check_bounds, bool all_configs) {
   ++instances;
@@ -549,18 +619,13 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     SMT_CHECK_NEAR(r.embedding.cost(), r.cost, 1e-9);
     const SMT::Embedding_validation v = SMT::validate_embedding(r.embedding);
     SMT_CHECK(v.valid && v.complete);
-    std::size_t events = 0;
-    for(const auto& ev : r.upper_bound_events)
-      if(ev.source == "bnb-improvement") ++events;
-    SMT_CHECK_EQ(events, r.improvements);
+    SMT_CHECK_EQ(events_of(r, "bnb-improvement"), r.improvements);
     total_improvements += static_cast<long>(r.improvements);
-    s.threads = 2;
-    const SMT::Branch_and_bound_result again = SMT::branch_and_bound_embedding(M0, s);
-    SMT_CHECK(again.insertion_sequence == r.insertion_sequence);
-    SMT_CHECK_EQ(again.states_explored, r.states_explored);
+    const SMT::Branch_and_bound_result again = rerun_on_two_threads(M0, s, r);
     SMT_CHECK_EQ(again.improvements, r.improvements);
     if(r.improvements) std::cout << label << ": " << r.improvements << " incumbents improved by replays, cost " << r.cost << " vs sound optimum " << bf.best << std::endl;
   }
+  check_neighbourhood_search(M0, bf.best, reference, label);
   // Repeated run: identical result.
   {
     const SMT::Branch_and_bound_result again = SMT::branch_and_bound_embedding(M0, exact_settings());
@@ -700,6 +765,51 @@ int main() {
         }
       }
     }
+    // Neighbourhoods of the cube: 12 edges, 6 faces (4 edges), 8 stars (3), 12 pairs of faces at
+    // an edge (7), 12 pairs of stars at an edge (5).
+    {
+      std::vector<int> level;
+      const auto sets = SMT::internal::layout::lns_neighbourhoods(M0.layout(), 9, level);
+      std::vector<int> count(3, 0), size7(3, 0);
+      for(std::size_t i = 0; i < sets.size(); ++i) {
+        ++count[level[i]];
+        if(sets[i].size() == 7) ++size7[level[i]];
+        SMT_CHECK(std::is_sorted(sets[i].begin(), sets[i].end()));
+      }
+      SMT_CHECK(count == std::vector<int>({12, 26, 12}));
+      SMT_CHECK_EQ(size7[1], 12);
+      SMT_CHECK_EQ(SMT::internal::layout::lns_neighbourhoods(M0.layout(), 4, level).size(), std::size_t(12 + 6 + 8));
+    }
+    // The neighbourhood search (thesis model, default) after the greedy initialization, 40 states:
+    // never above the best greedy result (it starts from it and only accepts improvements), and
+    // the same on Polyhedron_3 and OpenMesh targets.
+    {
+      SMT::Branch_and_bound_settings g;
+      g.max_states = 40;
+      g.time_limit = 60;
+      const SMT::Branch_and_bound_result off = SMT::branch_and_bound_embedding(M0, g);
+      g.neighbourhood_search = true;
+      const SMT::Branch_and_bound_result on = SMT::branch_and_bound_embedding(M0, g);
+      SMT_CHECK(on.found && off.found && on.cost < on.best_greedy_cost);
+      SMT_CHECK(on.neighbourhood_improvements > 0);
+      SMT_CHECK(validate_embedding(on.embedding).valid && validate_embedding(on.embedding).complete);
+      std::cout << "cube, greedy initialization, 40 states: " << off.cost << " without, " << on.cost << " with the neighbourhood search ("
+                << on.neighbourhood_improvements << " improvements, " << on.neighbourhood_searches << " searches)" << std::endl;
+      auto same = [&](const SMT::Layout_embedding& N) {
+        const SMT::Branch_and_bound_result q = SMT::branch_and_bound_embedding(N, g);
+        SMT_CHECK_EQ(q.cost, on.cost);
+        SMT_CHECK_EQ(q.neighbourhood_improvements, on.neighbourhood_improvements);
+        SMT_CHECK(q.insertion_sequence == on.insertion_sequence);
+      };
+      smt_test::Polyhedron poly = smt_test::to_cgal_mesh<smt_test::Polyhedron>(ts);
+      CGAL::set_halfedgeds_items_id(poly);
+      same(SMT::make_layout_embedding(poly, cube_mesh, lm, opt));
+#ifdef SMT_HAS_OPENMESH
+      same(SMT::make_layout_embedding(smt_test::to_open_mesh(ts), cube_mesh, lm, opt));
+#else
+      smt_test::skip("OpenMesh not available");
+#endif
+    }
     // Progress output goes to the given stream and can be silenced.
     std::ostringstream out;
     SMT::Branch_and_bound_settings p = exact_settings();
@@ -722,6 +832,10 @@ int main() {
   std::cout << cache_comparisons << " runs with cache cap 0 identical to the uncapped ones: " << total_dropped_caches
             << " caches dropped, " << total_recomputed << " candidate paths traced again" << std::endl;
   SMT_CHECK(total_improvements > 0);  // the improvement of incumbents is exercised
+  SMT_CHECK(lns_tried > 0 && lns_sound_checks > 0);
+  SMT_CHECK(lns_improvements[0] > 0 && lns_improvements[1] > 0);  // both models improve some incumbent
+  std::cout << "neighbourhood search: " << lns_tried << " neighbourhoods tried, " << lns_improvements[0] << " (sound model) and "
+            << lns_improvements[1] << " (thesis model) incumbents improved" << std::endl;
   // The Lagrangian bound: never above the cheapest completion at any prefix; the same values
   // without the subtraction of the prices are above it at some prefixes (the check can fail);
   // the ascent raises the bound above the candidate bound somewhere.

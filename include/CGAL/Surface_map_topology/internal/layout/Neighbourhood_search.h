@@ -298,6 +298,10 @@ public:
   static constexpr std::size_t max_size = 9;
   /// Path searches of one re-insertion, per edge of the neighbourhood.
   static constexpr std::size_t searches_per_edge = 100;
+  /// Smallest relative improvement accepted: in the thesis model each accepted re-insertion
+  /// refines the target further (the removed paths' vertices stay), and below this the
+  /// improvements are a creep toward geodesics that costs more in mesh size than it gains.
+  static constexpr double min_gain = 1e-6;
 
   /// \param start the embedding the branch-and-bound completes; the edges it embeds are never removed
   /// \param model the path model of the re-inserted paths
@@ -351,7 +355,7 @@ public:
       take(M, false);
       return spent;
     }
-    const double to_beat = has_base_ ? base_.cost() * (1 - 1e-9) : std::numeric_limits<double>::infinity();
+    const double to_beat = has_base_ ? base_.cost() * (1 - min_gain) : std::numeric_limits<double>::infinity();
     Lns_outcome repaired = Lns_reinsertion(search, to_beat, searches_per_edge * missing, stop).run(S);
     spent += repaired.searches;
     if(repaired.improved && !repaired.aborted) take(repaired.M, false);
@@ -382,7 +386,7 @@ public:
       S = base_;
       for(int e : sets_[i]) S.remove_path(e);
     }
-    Lns_reinsertion dfs(search, base_.cost() * (1 - 1e-9), searches_per_edge * sets_[i].size(), stop);
+    Lns_reinsertion dfs(search, base_.cost() * (1 - min_gain), searches_per_edge * sets_[i].size(), stop);
     return dfs.run(S);
   }
 
