@@ -301,7 +301,10 @@ public:
   /// Smallest relative improvement accepted: in the thesis model each accepted re-insertion
   /// refines the target further (the removed paths' vertices stay), and below this the
   /// improvements are a creep toward geodesics that costs more in mesh size than it gains.
-  static constexpr double min_gain = 1e-6;
+  static constexpr double min_gain = 1e-5;
+  /// In the thesis model, no neighbourhood is tried on a base whose refined target has more
+  /// than this many times the vertices of the original one (bounds the memory of the copies).
+  static constexpr int max_refinement = 8;
 
   /// \param start the embedding the branch-and-bound completes; the edges it embeds are never removed
   /// \param model the path model of the re-inserted paths
@@ -366,6 +369,7 @@ public:
   std::vector<int> next(std::size_t k) const {
     std::vector<int> out;
     if(!has_base_) return out;
+    if(base_.mesh().number_of_vertices() > max_refinement * start_.original_target().number_of_vertices()) return out;
     for(int i : order_)
       if(!tried_[i] && out.size() < k) out.push_back(i);
     return out;
