@@ -467,11 +467,22 @@ public:
   /// \return whether every path of `o` visits the same positions as the path of the same layout edge here
   bool same_embedding(const Layout_embedding& o) const {
     if(paths_.size() != o.paths_.size()) return false;
-    for(std::size_t e = 0; e < paths_.size(); ++e) {
-      if(paths_[e].size() != o.paths_[e].size()) return false;
-      for(std::size_t k = 0; k < paths_[e].size(); ++k)
-        if(mesh_.point[paths_[e][k]] != o.mesh_.point[o.paths_[e][k]]) return false;
-    }
+    for(std::size_t e = 0; e < paths_.size(); ++e)
+      if(!same_path(o, static_cast<int>(e))) return false;
+    return true;
+  }
+
+  /// Whether the path of layout edge `layout_edge` runs through the same positions here and in
+  /// `o` (exact coordinates; both unembedded counts as equal).
+  /// \param o an embedding of a layout with at least `layout_edge` + 1 edges
+  /// \param layout_edge a layout edge
+  /// \return true if both paths have the same vertex positions in the same order
+  bool same_path(const Layout_embedding& o, int layout_edge) const {
+    const std::vector<int>& p = paths_[layout_edge];
+    const std::vector<int>& q = o.paths_[layout_edge];
+    if(p.size() != q.size()) return false;
+    for(std::size_t k = 0; k < p.size(); ++k)
+      if(mesh_.point[p[k]] != o.mesh_.point[q[k]]) return false;
     return true;
   }
 

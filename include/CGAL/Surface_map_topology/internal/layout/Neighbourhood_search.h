@@ -6,9 +6,11 @@
 // face, the star of a landmark, the two faces at an edge, the stars of both ends of an edge) are
 // removed from a complete embedding and inserted again by a depth-first branch-and-bound over
 // their insertion orders (thesis 4.4 restricted to those edges: candidate paths, the bound of
-// 4.4.3, conflicts and delayed insertions of 4.4.5, reuse of candidates of 4.4.7), all paths in
-// Path_model::original_midpoints, so that every embedding it produces is one that the bounds of
-// the search cover. Only incumbents change; bounds, pruning and proofs are untouched.
+// 4.4.3, conflicts and delayed insertions of 4.4.5, reuse of candidates of 4.4.7), in the path
+// model of its searchers: by default the thesis model (Path_model::refined_midpoints), which works
+// on the incumbent as it is; with Path_model::original_midpoints every embedding it produces is
+// one that the bounds of the search cover. Only incumbents change; bounds, pruning and proofs are
+// untouched.
 #ifndef CGAL_SURFACE_MAP_TOPOLOGY_INTERNAL_LAYOUT_NEIGHBOURHOOD_SEARCH_H
 #define CGAL_SURFACE_MAP_TOPOLOGY_INTERNAL_LAYOUT_NEIGHBOURHOOD_SEARCH_H
 
@@ -92,7 +94,6 @@ struct Lns_outcome {
   bool improved = false;  ///< an embedding cheaper than the one to beat was found
   bool aborted = false;   ///< stopped by the stop predicate (the result is then discarded)
   Layout_embedding M;     ///< the cheapest complete embedding found, if improved
-  std::size_t searches = 0;  ///< path searches run
 };
 
 /// Depth-first branch-and-bound over the insertion orders of the unembedded edges of a state
@@ -121,7 +122,6 @@ public:
   Lns_outcome run(const Layout_embedding& S) {
     const std::vector<const Bnb_candidate*> none(S.number_of_layout_edges(), nullptr);
     visit(S, none, nullptr);
-    out_.searches = searches_;
     return std::move(out_);
   }
 
@@ -263,17 +263,6 @@ inline std::vector<std::vector<int>> lns_neighbourhoods(const Layout_embedding::
   return sets;
 }
 
-/// Whether the refined target paths of `a` and `b` for layout edge `e` run through the same
-/// points (exact coordinates).
-inline bool lns_same_path(const Layout_embedding& a, const Layout_embedding& b, int e) {
-  const std::vector<int>& p = a.path(e);
-  const std::vector<int>& q = b.path(e);
-  if(p.size() != q.size()) return false;
-  for(std::size_t k = 0; k < p.size(); ++k)
-    if(a.mesh().point[p[k]] != b.mesh().point[q[k]]) return false;
-  return true;
-}
-
 /// The large-neighbourhood search of the branch-and-bound (`Branch_and_bound_settings::
 /// neighbourhood_search`). It keeps a base, the cheapest complete embedding offered to it or
 /// found by it, and tries each neighbourhood once on a base: its edges' paths are removed and
@@ -338,14 +327,14 @@ public:
   /// validator (`validate_embedding()`) accepts it. In the sound model an embedding with paths
   /// of another model keeps those of the sound model (`lns_sound_part()`) and the others are
   /// inserted again as a neighbourhood (`Lns_reinsertion`); a completion cheaper than the base
-  /// is taken. Returns the path searches spent (and once, one per edge for the shortest paths in
-  /// the empty embedding that order the neighbourhoods).
-  std::size_t offer(const Layout_embedding& M, Embedding_path_search& search, const std::function<bool()>& stop) {
-    std::size_t spent = shortest_lengths(search);
-    if(!enabled() || !M.is_complete() || (has_base_ && !(M.cost() < base_.cost()))) return spent;
+  /// is taken. Its path searches (and once, one per edge for the shortest paths in the empty
+  /// embedding that order the neighbourhoods) are counted by `search`'s statistics.
+  void offer(const Layout_embedding& M, Embedding_path_search& search, const std::function<bool()>& stop) {
+    shortest_lengths(search);
+    if(!enabled() || !M.is_complete() || (has_base_ && !(M.cost() < base_.cost()))) return;
     if(!sound_) {
       take(M, false);
-      return spent;
+      return;
     }
     std::vector<std::vector<int>> nodes = lns_sound_part(M);
     Layout_embedding S = start_;
@@ -356,13 +345,11 @@ public:
     }
     if(missing == 0) {
       take(M, false);
-      return spent;
+      return;
     }
     const double to_beat = has_base_ ? base_.cost() * (1 - min_gain) : std::numeric_limits<double>::infinity();
     Lns_outcome repaired = Lns_reinsertion(search, to_beat, searches_per_edge * missing, stop).run(S);
-    spent += repaired.searches;
     if(repaired.improved && !repaired.aborted) take(repaired.M, false);
-    return spent;
   }
 
   /// Up to `k` untried neighbourhoods, in the order described above (empty: none left).
@@ -421,7 +408,7 @@ private:
       const Layout_embedding::Layout& L = start_.layout();
       std::vector<char> touched(L.number_of_vertices(), 0);
       for(int e = 0; e < M.number_of_layout_edges(); ++e)
-        if(!lns_same_path(M, base_, e)) touched[L.edge_source(e)] = touched[L.edge_target(e)] = 1;
+        if(!M.same_path(base_, e)) touched[L.edge_source(e)] = touched[L.edge_target(e)] = 1;
       keep = tried_;
       for(std::size_t i = 0; i < sets_.size(); ++i)
         for(int e : sets_[i])
@@ -432,8 +419,8 @@ private:
     return true;
   }
 
-  std::size_t shortest_lengths(Embedding_path_search& search) {
-    if(!shortest_.empty() || !enabled()) return 0;
+  void shortest_lengths(Embedding_path_search& search) {
+    if(!shortest_.empty() || !enabled()) return;
     const int ne = start_.number_of_layout_edges();
     shortest_.assign(ne, 0.0);
     for(int e = 0; e < ne; ++e) {
@@ -441,7 +428,6 @@ private:
       const Traced_path p = search.find_graph_path(start_, e);
       if(p.found) shortest_[e] = p.cost;
     }
-    return static_cast<std::size_t>(ne - start_.number_of_embedded_edges());
   }
 
   // A new base: neighbourhoods ordered by level, then by the excess of their paths (largest
