@@ -1350,11 +1350,15 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     const int id = tree.add_root(std::move(root.fresh));
     if(root.aborted) return finish("time_limit", "time limit reached while evaluating the root state");
     const bool root_open = extra_bounds && !root.dead && !root.solution && !root.pruned_early;
+    // The rotation bound's and the combined ascent's tasks and disks, built once (manual,
+    // "Session 8: search-core speed").
+    Rotation_frame root_frame;
     if(root_open && settings.rotation_bound_rings > 0) {
       // Rotation bound (manual, "Rotation bound"): a lower bound of every completion of the root.
       Bnb_timer timer(R.crossing_time_s);
-      const Rotation_bound rb =
-          rotation_bound(start, bound_searchers, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, settings.rotation_bound_rings);
+      root_frame = rotation_frame(start, settings.rotation_bound_rings);
+      const Rotation_bound rb = rotation_bound(start, bound_searchers, [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); },
+                                               settings.rotation_bound_rings, &root_frame);
       R.crossing_searches += rb.searches;
       R.root_rotation_bound = rb.bound;
       if(!rb.blocked) root_floor = std::max(root_floor, rb.bound);
@@ -1370,7 +1374,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       Bnb_timer own(R.rotation_ascent_time_s);
       const Rotation_ascent_bound ab = rotation_ascent(
           start, UB, settings.rotation_ascent_iterations, root_prices, enough_bound(), settings.rotation_bound_rings, bound_searchers,
-          [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up);
+          [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up, &root_frame);
       R.crossing_searches += ab.searches;
       R.root_rotation_ascent_bound = ab.bound;
       if(!ab.blocked && ab.evaluations > 0) root_floor = std::max(root_floor, ab.bound);

@@ -176,9 +176,10 @@ inline Traced_path run_rotation_task(const Layout_embedding& M, const Rotation_t
 /// \param M the state
 /// \param searches one searcher per worker of `runner` (restrictions are reset)
 /// \param runner parallel loop; null: sequential
+/// \param tasks null, or the `rotation_tasks()` of `M` (built once for the bound and the ascent)
 /// \return the costs
 inline Rotation_costs rotation_costs(const Layout_embedding& M, std::vector<Embedding_path_search>& searches,
-                                     const Rotation_runner& runner = Rotation_runner()) {
+                                     const Rotation_runner& runner = Rotation_runner(), const Rotation_tasks* tasks = nullptr) {
   const double inf = std::numeric_limits<double>::infinity();
   Rotation_costs out;
   auto loop = [&](int n, const std::function<void(int, int)>& f) {
@@ -200,7 +201,9 @@ inline Rotation_costs rotation_costs(const Layout_embedding& M, std::vector<Embe
       if(is_loop(e)) out.loops.push_back(d[e]);
     }
   if(out.blocked) return out;
-  const Rotation_tasks T = rotation_tasks(M);
+  Rotation_tasks own;
+  if(!tasks) own = rotation_tasks(M);
+  const Rotation_tasks& T = tasks ? *tasks : own;
   out.cost.resize(nl);
   out.candidate_sum.assign(nl, 0.0);
   for(int v = 0; v < nl; ++v)
@@ -320,8 +323,11 @@ struct Disk_rotation_table {
 /// \param M an embedding (its target, layout and landmarks are used)
 /// \param rings the largest number of rings (>= 2)
 /// \param table distances from every layout vertex in the empty embedding's graph
+/// \param geometry null, or the `disk_geometry()` of `M` and `rings` (built once for the bound
+/// and the ascent)
 /// \return the table
-inline Disk_rotation_table disk_rotation_table(const Layout_embedding& M, int rings, const Landmark_distances& table) {
+inline Disk_rotation_table disk_rotation_table(const Layout_embedding& M, int rings, const Landmark_distances& table,
+                                               const Disk_geometry* geometry = nullptr) {
   const Halfedge_mesh& T = M.original_target();
   const Halfedge_mesh& L = M.layout().mesh;
   const int nl = M.number_of_layout_vertices();
@@ -329,7 +335,9 @@ inline Disk_rotation_table disk_rotation_table(const Layout_embedding& M, int ri
   D.halfedges.resize(nl);
   D.rows.resize(nl);
   D.exit_slot.resize(nl);
-  const Disk_geometry G = disk_geometry(M, rings);
+  Disk_geometry own;
+  if(!geometry) own = disk_geometry(M, rings);
+  const Disk_geometry& G = geometry ? *geometry : own;
   for(int v = 0; v < nl; ++v) {
     if(G.inside[v].empty()) continue;
     const std::vector<int>& exits = G.exits[v];
@@ -455,6 +463,25 @@ inline double disk_rotation_state_bound(const Disk_rotation_table& D, const Layo
   return M.cost() + 0.5 * half;
 }
 
+/// What the rotation bound and the combined ascent of one state share and what does not depend
+/// on prices: the restricted searches and the landmarks' disks (manual, "Session 8: search-core
+/// speed"; the root built both twice before).
+struct Rotation_frame {
+  Rotation_tasks tasks;  ///< `rotation_tasks()` of the state
+  Disk_geometry disks;   ///< `disk_geometry()` of the state (empty for fewer than 2 rings)
+};
+
+/// Builds the `Rotation_frame` of `M`.
+/// \param M the state (sound path model)
+/// \param rings disks of up to `rings` rings (< 2: no disks)
+/// \return the frame
+inline Rotation_frame rotation_frame(const Layout_embedding& M, int rings) {
+  Rotation_frame F;
+  F.tasks = rotation_tasks(M);
+  if(rings >= 2) F.disks = disk_geometry(M, rings);
+  return F;
+}
+
 /// The rotation bound of state `M` (sound path model): c(M) + (1/2) sum over landmarks v of
 /// max(A_v, C_v) (+ the loop edges' candidates), where C_v is the sum of the candidates of the
 /// unembedded layout halfedges at v and A_v the cheapest assignment of distinct first steps to
@@ -466,13 +493,15 @@ inline double disk_rotation_state_bound(const Disk_rotation_table& D, const Layo
 /// \param searches one searcher per worker of `runner` (sound model; restrictions are reset)
 /// \param runner parallel loop; null: sequential
 /// \param rings 1: first steps only; r >= 2: also disks of up to r rings
+/// \param frame null, or the `rotation_frame()` of `M` and `rings`
 /// \return the bound and statistics
 inline Rotation_bound rotation_bound(const Layout_embedding& M, std::vector<Embedding_path_search>& searches,
-                                     const Rotation_runner& runner = Rotation_runner(), int rings = 1) {
-  const Rotation_costs C = rotation_costs(M, searches, runner);
+                                     const Rotation_runner& runner = Rotation_runner(), int rings = 1, const Rotation_frame* frame = nullptr) {
+  const Rotation_costs C = rotation_costs(M, searches, runner, frame ? &frame->tasks : nullptr);
   std::vector<double> disk(C.cost.size(), 0.0);
   if(rings >= 2 && !C.blocked) {
-    const Disk_rotation_table D = disk_rotation_table(M, rings, Landmark_distances(M, std::vector<char>()));
+    const Disk_rotation_table D =
+        disk_rotation_table(M, rings, Landmark_distances(M, std::vector<char>()), frame ? &frame->disks : nullptr);
     for(std::size_t v = 0; v < C.cost.size(); ++v) disk[v] = disk_rotation_value(D, M, static_cast<int>(v));
   }
   Rotation_bound out;
@@ -520,9 +549,13 @@ public:
   /// Prepares the tasks and disks of state `M`.
   /// \param M the state (kept by reference)
   /// \param rings disks of up to `rings` rings (< 2: first steps only)
-  Rotation_ascent_evaluator(const Layout_embedding& M, int rings)
-      : M_(M), n0_(M.original_target().number_of_vertices()), T_(rotation_tasks(M)) {
-    if(rings >= 2) G_ = disk_geometry(M, rings);
+  Rotation_ascent_evaluator(const Layout_embedding& M, int rings) : Rotation_ascent_evaluator(M, rotation_frame(M, rings)) {}
+
+  /// Uses the tasks and disks `F` of state `M`, built once for the rotation bound too.
+  /// \param M the state (kept by reference)
+  /// \param F its `rotation_frame()` (copied)
+  Rotation_ascent_evaluator(const Layout_embedding& M, Rotation_frame F)
+      : M_(M), n0_(M.original_target().number_of_vertices()), T_(std::move(F.tasks)), G_(std::move(F.disks)) {
     disk_skeleton();
     for(int e = 0; e < M.number_of_layout_edges(); ++e)
       if(!M.is_embedded(e)) edges_.push_back(e);
@@ -687,12 +720,14 @@ private:
 /// \param runner parallel loop; null: sequential
 /// \param stop polled between evaluations
 /// \return the best bound and its prices
+/// \param frame null, or the `rotation_frame()` of `M` and `rings` (shared with the rotation bound)
 template <class Stop>
 Rotation_ascent_bound rotation_ascent(const Layout_embedding& M, double upper_bound, int iterations,
                                       const Node_price_list& start, double enough, int rings,
-                                      std::vector<Embedding_path_search>& searches, const Rotation_runner& runner, const Stop& stop) {
+                                      std::vector<Embedding_path_search>& searches, const Rotation_runner& runner, const Stop& stop,
+                                      const Rotation_frame* frame = nullptr) {
   Rotation_ascent_bound R;
-  Rotation_ascent_evaluator E(M, rings);
+  Rotation_ascent_evaluator E(M, frame ? *frame : rotation_frame(M, rings));
   const int N = E.nodes();
   std::vector<char> landmark(N, 0);
   for(int l = 0; l < M.number_of_layout_vertices(); ++l) landmark[M.landmark(l)] = 1;
