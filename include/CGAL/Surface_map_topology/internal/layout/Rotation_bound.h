@@ -413,19 +413,20 @@ inline int embedded_exit_slot(const Disk_rotation_table& D, const Layout_embeddi
 template <class Row>
 double disk_assignment(const Disk_rotation_table& D, const Layout_embedding& M, int v, const Row& row) {
   const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<int>& halfedges = D.halfedges[v];
+  // Without an unembedded halfedge the value is 0: decided before the embedded paths are walked.
+  if(std::all_of(halfedges.begin(), halfedges.end(), [&](int lh) { return M.is_embedded(lh >> 1); })) return 0;
   std::vector<std::vector<double>> cost;
-  bool open = false;
   const std::size_t S = D.exit_slot[v].size();
-  for(std::size_t i = 0; i < D.halfedges[v].size(); ++i) {
-    const int lh = D.halfedges[v][i];
-    if(!M.is_embedded(lh >> 1)) { cost.push_back(row(i)); open = true; continue; }
+  for(std::size_t i = 0; i < halfedges.size(); ++i) {
+    const int lh = halfedges[i];
+    if(!M.is_embedded(lh >> 1)) { cost.push_back(row(i)); continue; }
     // Its first exit is distinct from the others' and in the rotation's order (manual,
     // "Session 7"); unknown: any exit, at no cost (weaker, still valid).
     const int slot = embedded_exit_slot(D, M, v, lh);
     cost.push_back(std::vector<double>(S, slot < 0 ? 0.0 : inf));
     if(slot >= 0) cost.back()[slot] = 0;
   }
-  if(!open) return 0;
   const double a = cheapest_cyclic_assignment(cost);
   return a < inf ? a : 0;
 }
