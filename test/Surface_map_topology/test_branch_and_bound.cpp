@@ -23,9 +23,12 @@
 #include <chrono>
 #include <iostream>
 #include <limits>
+#include <iterator>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace SMT = CGAL::Surface_map_topology;
@@ -725,6 +728,66 @@ void check_tree_storage(const SMT::Layout_embedding& M0) {
   SMT_CHECK_EQ(tree.pool_size(), pool);
 }
 
+// The open states' queue (session 8: live entries by pool slot): random pushes with many ties
+// of priority and bound, pops, removals of any queued state, re-pushes, and releases whose pool
+// slots new states reuse while stale entries of the released ones are still in the heap; every
+// pop must be the smallest live (priority, lb, id) of a reference set, and the live count and
+// the scan (`for_each`) must match it.
+void check_queue_order() {
+  using SMT::internal::layout::Bnb_entry;
+  using SMT::internal::layout::Bnb_queue;
+  using SMT::internal::layout::Bnb_tree;
+  Bnb_tree tree(4);
+  const int root = tree.add_root({});
+  Bnb_queue queue(tree);
+  std::set<std::tuple<double, double, int>> ref;
+  std::vector<int> unqueued;  // live nodes not queued (pushed again or released)
+  std::mt19937 rng(20261224u);
+  auto value = [&] { return static_cast<double>(rng() % 4); };
+  long pops = 0, removals = 0;
+  for(int step = 0; step < 4000; ++step) {
+    const unsigned op = rng() % 10;
+    if(op < 4 || ref.empty()) {
+      int id;
+      if(!unqueued.empty() && rng() % 2) { id = unqueued.back(); unqueued.pop_back(); }
+      else id = tree.add_child(root, 0, {});
+      const Bnb_entry e{value(), value(), id};
+      queue.push(e);
+      ref.insert({e.priority, e.lb, id});
+    } else if(op < 7) {
+      const auto expected = *ref.begin();
+      const Bnb_entry top = queue.top();
+      SMT_CHECK(std::make_tuple(top.priority, top.lb, top.id) == expected);
+      queue.pop();
+      ref.erase(ref.begin());
+      ++pops;
+      if(rng() % 2) tree.release(top.id);  // its slot goes to a later node
+      else unqueued.push_back(top.id);
+    } else {
+      auto it = ref.begin();
+      std::advance(it, static_cast<long>(rng() % ref.size()));
+      const int id = std::get<2>(*it);
+      queue.remove(id);
+      ref.erase(it);
+      ++removals;
+      if(rng() % 2) tree.release(id);
+      else unqueued.push_back(id);
+    }
+    SMT_CHECK_EQ(queue.size(), ref.size());
+  }
+  std::size_t scanned = 0;
+  queue.for_each([&](const Bnb_entry& e) { scanned += ref.count({e.priority, e.lb, e.id}); });
+  SMT_CHECK_EQ(scanned, ref.size());
+  while(!ref.empty()) {
+    SMT_CHECK(std::make_tuple(queue.top().priority, queue.top().lb, queue.top().id) == *ref.begin());
+    queue.pop();
+    ref.erase(ref.begin());
+  }
+  SMT_CHECK(queue.empty());
+  SMT_CHECK(pops > 500 && removals > 500);
+  SMT_CHECK(tree.pool_size() < tree.size());  // slots were reused
+}
+
 // The compact codes of the tree (session 7), at their edges: position ids decode exactly for
 // any differences (signs, the int range, empty sequences), and the hash table finds every
 // node registered under a hash, through its growths (64 to 4096 slots) with long runs of
@@ -787,6 +850,7 @@ void check_greedy_start_order() {
 int main() {
   check_greedy_start_order();
   check_tree_codes();
+  check_queue_order();
   const std::string sphere = smt_test::cgal_mesh("sphere.off");
   if(sphere.empty()) {
     smt_test::skip("CGAL mesh sphere.off not found: branch-and-bound tests need it");

@@ -903,7 +903,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   const bool want_conflicts = settings.use_delayed_insertions || settings.use_mixed_priority;
 
   using Entry = Bnb_entry;
-  Bnb_queue queue;
+  Bnb_queue queue(tree);
   std::multiset<std::pair<double, int>> queue_bounds;  // for the global lower bound (4.4.2)
   Bnb_state_hash known;  // hash -> registered nodes (4.4.4)
   // Candidate paths held by queued states, kept under `candidate_cache_mb` (4.4.7).

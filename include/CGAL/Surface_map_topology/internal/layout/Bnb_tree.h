@@ -226,11 +226,10 @@ public:
   void register_points(int id, const Layout_embedding& M) {
     if(id == 0) return;  // the root's paths are those of the start state
     const std::vector<int>& verts = M.path(records_[id].edge);
-    std::vector<int> ids;
-    ids.reserve(verts.size());
-    for(int v : verts) ids.push_back(points_.id(M.mesh().point[v]));
+    point_ids_.clear();  // a buffer kept across calls: no allocation per child
+    for(int v : verts) point_ids_.push_back(points_.id(M.mesh().point[v]));
     if(ids_.bytes() > std::numeric_limits<std::uint32_t>::max()) throw std::length_error("Bnb_tree: more than 4 GB of positions");
-    records_[id].points_at = static_cast<std::uint32_t>(ids_.append(ids));
+    records_[id].points_at = static_cast<std::uint32_t>(ids_.append(point_ids_));
   }
 
   /// The data of node `id`. \pre `id` is not released.
@@ -238,6 +237,8 @@ public:
   const Node& node(int id) const { return live_[records_[id].live]; }
   /// Nodes created (the records kept).
   std::size_t size() const { return records_.size(); }
+  /// The pool slot of node `id` (stable until it is released). \pre `id` is not released.
+  int slot(int id) const { return records_[id].live; }
   /// Nodes not released (the pool slots in use).
   std::size_t live_size() const { return live_.size() - free_.size(); }
   /// Pool slots ever allocated (the largest number of nodes in play at once).
@@ -397,6 +398,7 @@ private:
   std::vector<int> free_;  // released pool slots
   Bnb_id_arena ids_;
   Bnb_point_table points_;
+  std::vector<int> point_ids_;  // `register_points()`'s buffer
   std::size_t bytes_ = 0;
 };
 
@@ -406,6 +408,7 @@ struct Bnb_entry {
   double priority, lb;
   int id;
   std::uint32_t seq = 0;  // set by `Bnb_queue::push()` (tells a live entry from a removed one)
+  int slot = -1;          // set by `Bnb_queue::push()`: the pool slot of `id` (`Bnb_tree::slot()`)
   bool operator>(const Bnb_entry& o) const {
     if(priority != o.priority) return priority > o.priority;
     if(lb != o.lb) return lb > o.lb;
@@ -417,8 +420,10 @@ struct Bnb_entry {
 /// `std::greater`) that also removes a given state (lazily: its entry is skipped when it
 /// reaches the top, and the heap is rebuilt when skipped entries outnumber the live ones), and
 /// whose live entries can be scanned (cache cap, `Branch_and_bound_settings::candidate_cache_mb`).
+/// A queued node is not released, so its pool slot in `tree` names it while it is queued.
 class Bnb_queue {
 public:
+  explicit Bnb_queue(const Bnb_tree& tree) : tree_(tree) {}
   bool empty() const { return live_ == 0; }
   std::size_t size() const { return live_; }
   const Bnb_entry& top() {
@@ -427,21 +432,23 @@ public:
   }
   void push(Bnb_entry e) {
     e.seq = ++seq_;
-    queued_[e.id] = e.seq;
+    e.slot = tree_.slot(e.id);
+    if(static_cast<std::size_t>(e.slot) >= queued_.size()) queued_.resize(e.slot + 1, 0);
+    queued_[e.slot] = e.seq;
     ++live_;
     heap_.push_back(e);
     std::push_heap(heap_.begin(), heap_.end(), std::greater<Bnb_entry>());
   }
   void pop() {
     skip_removed();
-    queued_.erase(heap_.front().id);
+    queued_[heap_.front().slot] = 0;
     --live_;
     std::pop_heap(heap_.begin(), heap_.end(), std::greater<Bnb_entry>());
     heap_.pop_back();
   }
   /// Removes the queued state `id` (not the top one necessarily).
   void remove(int id) {
-    queued_.erase(id);
+    queued_[tree_.slot(id)] = 0;
     --live_;
     if(heap_.size() > 2 * live_ + 64) {
       heap_.erase(std::remove_if(heap_.begin(), heap_.end(), [&](const Bnb_entry& e) { return !live(e); }), heap_.end());
@@ -454,26 +461,25 @@ public:
     for(const Bnb_entry& e : heap_)
       if(live(e)) f(e);
   }
-  /// Approximate bytes (the heap, the map's entries with their node overhead and buckets).
-  std::size_t bytes() const {
-    return heap_.capacity() * sizeof(Bnb_entry) + queued_.size() * (2 * sizeof(int) + 2 * sizeof(void*)) + queued_.bucket_count() * sizeof(void*);
-  }
+  /// Approximate bytes (the heap and the sequence numbers by slot).
+  std::size_t bytes() const { return heap_.capacity() * sizeof(Bnb_entry) + queued_.capacity() * sizeof(std::uint32_t); }
 
 private:
-  bool live(const Bnb_entry& e) const {
-    const auto it = queued_.find(e.id);
-    return it != queued_.end() && it->second == e.seq;
-  }
+  // Sequence numbers are unique (from 1) and a slot holds 0 when its node is not queued, so an
+  // entry of a popped, removed or re-pushed node never matches.
+  bool live(const Bnb_entry& e) const { return queued_[e.slot] == e.seq; }
   void skip_removed() {
     while(!live(heap_.front())) {
       std::pop_heap(heap_.begin(), heap_.end(), std::greater<Bnb_entry>());
       heap_.pop_back();
     }
   }
+  const Bnb_tree& tree_;
   std::vector<Bnb_entry> heap_;
-  // Queued tree node -> `seq` of its live entry: a map, as the queue holds few of the 10^6
-  // tree nodes (an array over all of them cost 4-8 MB, issue 7).
-  std::unordered_map<int, std::uint32_t> queued_;
+  // Pool slot -> `seq` of the live entry of its node (0: none): indexed by slot, as the pool
+  // holds the few nodes in play, not the 10^6 tree nodes (an array over those cost 4-8 MB,
+  // issue 7), and a vector read replaces a hash lookup per push, pop and top.
+  std::vector<std::uint32_t> queued_;
   std::uint32_t seq_ = 0;
   std::size_t live_ = 0;
 };
