@@ -618,7 +618,7 @@ private:
 /// Sparse node prices of the Lagrangian bound (`lagrangian_node_bound()`): pairs (node, price),
 /// prices > 0, sorted by node; nodes are indexed as the rows of `Landmark_distances` (x < V:
 /// original vertex x, V + e: midpoint of original edge e).
-using Node_prices = std::vector<std::pair<int, double>>;
+using Node_prices = internal::layout::Node_price_list;
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Outcome of `lagrangian_node_bound()`.
@@ -971,7 +971,9 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     if(!queue_bounds.empty()) lb = std::min(lb, queue_bounds.begin()->first);
     return std::min(UB, std::max(lb, root_floor));
   };
-  auto prunable = [&](double lb) { return std::isfinite(UB) && std::max(lb, root_floor) >= (1.0 - alpha) * UB; };
+  // The pruning threshold (1 - alpha) UB (4.4.2); infinite without an incumbent.
+  auto pruning_threshold = [&] { return std::isfinite(UB) ? (1.0 - alpha) * UB : inf; };
+  auto prunable = [&](double lb) { return std::isfinite(UB) && std::max(lb, root_floor) >= pruning_threshold(); };
   auto note_pruned = [&](double lb) {
     ++R.pruned;
     lb = std::max(lb, root_floor);
@@ -1085,7 +1087,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       auto todo_lower = [&](int f) {
         return capped && sound_model && parent_cand && (*parent_cand)[f] ? (*parent_cand)[f]->bound : 0.0;
       };
-      const double threshold = (1.0 - alpha) * UB;
+      const double threshold = pruning_threshold();
       if(early) {
         partial = M.cost();
         for(int f = 0; f < ne; ++f)
@@ -1177,7 +1179,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   auto lagrangian_bound = [&](const Layout_embedding& M, int iterations, const Node_prices& start) {
     Bnb_timer timer(R.lagrangian_time_s);
     Lagrangian_node_bound L = lagrangian_ascent(
-        M, UB, iterations, start, std::isfinite(UB) ? (1.0 - alpha) * UB : inf, [&](int n, const auto& f) { pool.run(n, f); },
+        M, UB, iterations, start, pruning_threshold(), [&](int n, const auto& f) { pool.run(n, f); },
         [&](int t) -> Embedding_path_search& { return bound_searchers[t]; }, time_up);
     R.lagrangian_searches += L.searches;
     return L;
@@ -1366,14 +1368,13 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         log << "[bnb] rotation bound " << std::setprecision(8) << rb.bound << " (candidates " << rb.candidate_bound << "), raised at "
             << rb.raised_landmarks << " landmarks, " << rb.searches << " searches" << std::defaultfloat << std::endl;
     }
-    auto enough_bound = [&] { return std::isfinite(UB) ? (1.0 - alpha) * UB : inf; };
-    if(root_open && settings.rotation_bound_rings > 0 && settings.rotation_ascent_iterations > 0 && !(root_floor >= enough_bound())) {
+    if(root_open && settings.rotation_bound_rings > 0 && settings.rotation_ascent_iterations > 0 && !(root_floor >= pruning_threshold())) {
       // Combined ascent (manual, "Session 7: combined ascent"): a lower bound of every
       // completion of the root for any prices, so of every state.
       Bnb_timer timer(R.crossing_time_s);
       Bnb_timer own(R.rotation_ascent_time_s);
       const Rotation_ascent_bound ab = rotation_ascent(
-          start, UB, settings.rotation_ascent_iterations, root_prices, enough_bound(), settings.rotation_bound_rings, bound_searchers,
+          start, UB, settings.rotation_ascent_iterations, root_prices, pruning_threshold(), settings.rotation_bound_rings, bound_searchers,
           [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up, &root_frame);
       R.crossing_searches += ab.searches;
       R.root_rotation_ascent_bound = ab.bound;

@@ -178,6 +178,7 @@ public:
     std::vector<char> is_active(mu.size(), 0);
     std::vector<int> usage(mu.size(), 0);
     std::vector<Traced_path> paths(edges.size()), best_paths;
+    std::vector<std::pair<int, double>> g;  // projected subgradient (face, usage - 1)
     Subgradient_step_control control(theta0_);
     out.bound = -std::numeric_limits<double>::infinity();
     auto loop = [&](int n, const std::function<void(int, int)>& f) {
@@ -230,15 +231,12 @@ public:
           if(s.face >= 0) { if(usage[s.face]++ == 0) touched.push_back(s.face); }
       for(int f : touched)
         if(usage[f] >= 2 && !is_active[f]) { is_active[f] = 1; active.push_back(f); }
-      double norm2 = 0;
-      for(int f : active) {
-        const double g = usage[f] - 1.0;
-        if(mu[f] > 0 || g > 0) norm2 += g * g;
-      }
-      if(norm2 == 0 || !(target > lb)) { for(int f : touched) usage[f] = 0; break; }  // optimal prices, or at the target
-      const double step = control.theta() * (target - lb) / norm2;
-      for(int f : active) mu[f] = std::max(0.0, mu[f] + step * (usage[f] - 1.0));
+      g.clear();
+      for(int f : active)
+        if(mu[f] > 0 || usage[f] >= 2) g.push_back({f, usage[f] - 1.0});
       for(int f : touched) usage[f] = 0;
+      // Optimal prices (zero subgradient), or at the target: done.
+      if(control.polyak_step(lb, target, g, mu) != Subgradient_step_control::stepped) break;
     }
     for(auto& s : searches) s.set_face_penalties(nullptr);
     return out;

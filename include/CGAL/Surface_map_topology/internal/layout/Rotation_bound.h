@@ -307,6 +307,33 @@ inline Disk_geometry disk_geometry(const Layout_embedding& M, int rings) {
   return G;
 }
 
+/// The exits of a disk (`Disk_geometry::exits`) as pairs (exit node, slot), sorted by node
+/// (the lookup of `embedded_exit_slot()`).
+/// \param exits the exit nodes in counterclockwise order
+/// \return the pairs
+inline std::vector<std::pair<int, int>> sorted_exit_slots(const std::vector<int>& exits) {
+  std::vector<std::pair<int, int>> out;
+  for(std::size_t j = 0; j < exits.size(); ++j) out.push_back({exits[j], static_cast<int>(j)});
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// The layout halfedges leaving layout vertex `v` that are not on loop edges, in the layout's
+/// counterclockwise rotation (the rows of a disk, `Disk_rotation_table::halfedges`).
+/// \param M an embedding (its layout is used)
+/// \param v a layout vertex
+/// \return the halfedges
+inline std::vector<int> non_loop_halfedges(const Layout_embedding& M, int v) {
+  const Halfedge_mesh& L = M.layout().mesh;
+  std::vector<int> out;
+  for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
+    if(M.layout().edge_source(lh >> 1) != M.layout().edge_target(lh >> 1)) out.push_back(lh);
+    lh = L.ccw(lh);
+    if(lh == l0) break;
+  }
+  return out;
+}
+
 /// The disk costs of the rotation bound, independent of the state (empty embedding's graph):
 /// per layout vertex v, for the largest number of rings r <= `rings` (r >= 2) whose disk around
 /// v's landmark is valid (`ring_disk`), one row per non-loop layout halfedge at v (in the
@@ -329,7 +356,6 @@ struct Disk_rotation_table {
 inline Disk_rotation_table disk_rotation_table(const Layout_embedding& M, int rings, const Landmark_distances& table,
                                                const Disk_geometry* geometry = nullptr) {
   const Halfedge_mesh& T = M.original_target();
-  const Halfedge_mesh& L = M.layout().mesh;
   const int nl = M.number_of_layout_vertices();
   Disk_rotation_table D;
   D.halfedges.resize(nl);
@@ -342,25 +368,19 @@ inline Disk_rotation_table disk_rotation_table(const Layout_embedding& M, int ri
     if(G.inside[v].empty()) continue;
     const std::vector<int>& exits = G.exits[v];
     const std::vector<double> din = disk_distances(T, M.landmark(v), G.inside[v]);
-    D.exit_slot[v].clear();
-    for(std::size_t j = 0; j < exits.size(); ++j) D.exit_slot[v].push_back({exits[j], static_cast<int>(j)});
-    std::sort(D.exit_slot[v].begin(), D.exit_slot[v].end());
-    for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
+    D.exit_slot[v] = sorted_exit_slots(exits);
+    for(int lh : non_loop_halfedges(M, v)) {
       const int e = lh >> 1;
-      const int other = (lh & 1) ? M.layout().edge_source(e) : M.layout().edge_target(e);
-      const std::vector<double>* row = table.row(other);
-      if(other != v && row) {
-        std::vector<double> c(exits.size());
-        for(std::size_t j = 0; j < exits.size(); ++j) c[j] = din[exits[j]] + (*row)[exits[j]];
-        D.halfedges[v].push_back(lh);
-        D.rows[v].push_back(std::move(c));
-      } else if(other != v) {
+      const std::vector<double>* row = table.row((lh & 1) ? M.layout().edge_source(e) : M.layout().edge_target(e));
+      if(!row) {
         D.halfedges[v].clear();  // no distances to that landmark: no disk part at v
         D.rows[v].clear();
         break;
       }
-      lh = L.ccw(lh);
-      if(lh == l0) break;
+      std::vector<double> c(exits.size());
+      for(std::size_t j = 0; j < exits.size(); ++j) c[j] = din[exits[j]] + (*row)[exits[j]];
+      D.halfedges[v].push_back(lh);
+      D.rows[v].push_back(std::move(c));
     }
   }
   return D;
@@ -644,19 +664,13 @@ public:
 private:
   // The halfedges and exit slots of each landmark's disk (`Disk_rotation_table` without rows).
   void disk_skeleton() {
-    const Halfedge_mesh& L = M_.layout().mesh;
     const int nl = M_.number_of_layout_vertices();
     D_.halfedges.resize(nl);
     D_.exit_slot.resize(nl);
     for(int v = 0; v < nl && !G_.inside.empty(); ++v) {
       if(G_.inside[v].empty()) continue;
-      for(std::size_t j = 0; j < G_.exits[v].size(); ++j) D_.exit_slot[v].push_back({G_.exits[v][j], static_cast<int>(j)});
-      std::sort(D_.exit_slot[v].begin(), D_.exit_slot[v].end());
-      for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
-        if(M_.layout().edge_source(lh >> 1) != M_.layout().edge_target(lh >> 1)) D_.halfedges[v].push_back(lh);
-        lh = L.ccw(lh);
-        if(lh == l0) break;
-      }
+      D_.exit_slot[v] = sorted_exit_slots(G_.exits[v]);
+      D_.halfedges[v] = non_loop_halfedges(M_, v);
     }
   }
 
