@@ -734,8 +734,8 @@ private:
 /// \param searches one searcher per worker of `runner` (sound model)
 /// \param runner parallel loop; null: sequential
 /// \param stop polled between evaluations
-/// \return the best bound and its prices
 /// \param frame null, or the `rotation_frame()` of `M` and `rings` (shared with the rotation bound)
+/// \return the best bound and its prices
 template <class Stop>
 Rotation_ascent_bound rotation_ascent(const Layout_embedding& M, double upper_bound, int iterations,
                                       const Node_price_list& start, double enough, int rings,
