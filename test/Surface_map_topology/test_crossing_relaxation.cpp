@@ -158,6 +158,7 @@ struct Brute_force {
   long leaves = 0, checks = 0, violations = 0, unsubtracted_violations = 0, raised = 0, over_candidates = 0;
   long rotation_violations = 0, rotation_raised = 0, mirrored_violations = 0, disk_raised = 0, state_raised = 0;
   long ascent_checks = 0, ascent_violations = 0, ascent_raised = 0, ascent_unsubtracted = 0;
+  long rotation_calls = 0;  // every 8th prefix also checks the shared `Rotation_frame` (cheap)
   std::unique_ptr<SL::Disk_rotation_table> disk;
 
   void run(const SMT::Layout_embedding& M0) {
@@ -191,6 +192,15 @@ struct Brute_force {
     if(rd.bound > sub * (1 + 1e-10)) ++rotation_violations;
     if(rd.bound < rb.bound) ++rotation_violations;
     if(rd.bound > rb.bound * (1 + 1e-12)) ++disk_raised;
+    // One `Rotation_frame` shared by the bound and the ascent (as at the root of the search)
+    // gives the same numbers as the tasks and disks each builds for itself.
+    const bool check_frame = rotation_calls++ % 8 == 0;
+    const SL::Rotation_frame F = check_frame ? SL::rotation_frame(M, 3) : SL::Rotation_frame();
+    if(check_frame) {
+      const SL::Rotation_bound rf = SL::rotation_bound(M, relax, SL::Rotation_runner(), 3, &F);
+      SMT_CHECK(rf.bound == rd.bound && rf.candidate_bound == rd.candidate_bound);
+      SMT_CHECK(rf.searches == rd.searches && rf.raised_landmarks == rd.raised_landmarks && rf.blocked == rd.blocked);
+    }
     // The per-state form (candidates and the state-independent disk table, 3 rings).
     if(!disk) disk.reset(new SL::Disk_rotation_table(SL::disk_rotation_table(M, 3, SMT::Landmark_distances(M, std::vector<char>()))));
     std::vector<double> b(M.number_of_layout_edges(), 0.0);
@@ -207,15 +217,20 @@ struct Brute_force {
     }
     for(double x : C.loops) half += 2 * x;
     if(M.cost() + 0.5 * half > sub * (1 + 1e-10)) ++mirrored_violations;
-    check_ascent(M, sub, rd.bound);
+    check_ascent(M, sub, rd.bound, check_frame ? &F : nullptr);
   }
   // The combined ascent (the rotation bound with 3-ring disks, priced by node prices) never
   // exceeds the cheapest completion: from zero prices (where it is the rotation bound), 2
   // evaluations (Polyak target: the cheapest completion), and at fixed prices on the nodes of
   // the candidates; the latter without the subtracted prices does exceed it somewhere.
-  void check_ascent(const SMT::Layout_embedding& M, double sub, double rotation) {
+  void check_ascent(const SMT::Layout_embedding& M, double sub, double rotation, const SL::Rotation_frame* frame) {
     const SL::Rotation_ascent_bound ab =
         SL::rotation_ascent(M, sub, 2, {}, std::numeric_limits<double>::infinity(), 3, relax, SL::Rotation_runner(), [] { return false; });
+    if(frame) {
+      const SL::Rotation_ascent_bound af = SL::rotation_ascent(M, sub, 2, {}, std::numeric_limits<double>::infinity(), 3, relax,
+                                                               SL::Rotation_runner(), [] { return false; }, frame);
+      SMT_CHECK(af.bound == ab.bound && af.start_bound == ab.start_bound && af.prices == ab.prices && af.searches == ab.searches);
+    }
     ++ascent_checks;
     if(ab.bound > sub * (1 + 1e-10)) ++ascent_violations;
     if(std::abs(ab.start_bound - rotation) > 1e-8 * rotation) ++ascent_violations;
