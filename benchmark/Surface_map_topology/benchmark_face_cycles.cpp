@@ -21,6 +21,7 @@
 // relaxation, the reversed walks are caught.
 //
 // Usage: benchmark_face_cycles --manifest F --only NAME,... [--time-limit S] [--kmax K] [--sound-incumbent 1] [--rotations 3]
+//        [--prices 1 [--iterations I] [--max-states N] [--lag-iterations I]]  (session 8: priced walks)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -316,8 +317,12 @@ bool on_arc(int io, int ii, int pc) {
 Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<unsigned>& mask, const std::vector<int>& bits,
                const std::vector<Key>& cut_keys, const std::vector<std::vector<double>>& dist_from,
                const std::array<int, 3>& end_cut = {{-1, -1, -1}}, const std::array<Key, 3>& end_key = {}, const Disk* disk = nullptr,
-               const Disk* disk_b = nullptr, const Disk* disk_c = nullptr) {
+               const Disk* disk_b = nullptr, const Disk* disk_c = nullptr, const double* node_price = nullptr, const double* tri_price = nullptr) {
   const double inf = std::numeric_limits<double>::infinity();
+  // Session 8: prices for entering a node (not a landmark) and for a chord inside an original
+  // triangle (corners variant only). Non-negative, so the A* heuristic stays admissible.
+  auto nodep = [&](int v) { return node_price && !(v < P.n0 && P.lm_of[v] >= 0) ? node_price[v] : 0.0; };
+  auto arcp = [&](int arc) { return tri_price && arc >= P.e0 ? tri_price[(arc - P.e0) / 6] : 0.0; };
   const int nb = static_cast<int>(bits.size()), S = 1 << nb;
   auto sub = [&](unsigned m) { unsigned r = 0; for(int k = 0; k < nb; ++k) if(m >> bits[k] & 1u) r |= 1u << k; return r; };
   const int a = abc[0];
@@ -349,7 +354,7 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
     auto id = [&](int u, int layer, unsigned m) { return (static_cast<long long>(u) * 3 + layer) * S + m; };
     int layer0 = 0;
     if(u1 == abc[1]) continue;  // a -> b along one edge: excluded, reported by the caller
-    const double l1 = disk ? disk->din[u1] : SMT::internal::layout::vdist(P.pos[a], P.pos[u1]);
+    const double l1 = disk ? disk->din[u1] : SMT::internal::layout::vdist(P.pos[a], P.pos[u1]) + nodep(u1) + arcp(fa.second);
     if(!(l1 < inf)) continue;
     const long long s0 = id(u1, layer0, disk ? 0u : sub(mask[fa.second]));
     { Label& L0 = lab[s0]; L0.d = l1; L0.pred = -1; L0.arc = fa.second; }
@@ -387,7 +392,7 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
         if((static_cast<unsigned>(m) ^ arcbits) == 0 && tot < found) { found = tot; found_state = s; found_arc = -1; }
       }
       P.arcs(u, [&](int v, int arc) {
-        const double len = SMT::internal::layout::vdist(P.pos[u], P.pos[v]);
+        const double len = SMT::internal::layout::vdist(P.pos[u], P.pos[v]) + nodep(v) + arcp(arc);
         const unsigned mv = static_cast<unsigned>(m) ^ sub(mask[arc]);
         if(v < P.n0 && P.lm_of[v] >= 0) {
           // A landmark: the goal of this layer only.
@@ -413,7 +418,7 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
                 for(int k = 0; k < nb; ++k) if(bits[k] == kb && in_sector(ko2, ki, end_key[corner_of])) mw ^= 1u << k;
               }
               const int nl2 = layer + 1;
-              const double len2 = SMT::internal::layout::vdist(P.pos[v], P.pos[w2]);
+              const double len2 = SMT::internal::layout::vdist(P.pos[v], P.pos[w2]) + nodep(w2) + arcp(arc2);
               if(w2 < P.n0 && P.lm_of[w2] >= 0) {
                 if(nl2 == 1 && w2 == abc[2]) return;  // b -> c along one edge: not handled (rare)
                 if(!(nl2 == 2 && w2 == a)) return;
@@ -584,11 +589,296 @@ bool disks_meet(const Disk& x, const Disk& y) {
   return false;
 }
 
+// ---- Session 8: simple face walks by prices (manual: "Session 8: simple face walks") ----
+// A layout face's true walk (its three paths) uses every node of G_0 (original vertex, midpoint
+// of an original edge; landmarks aside) and every original triangle at most once (node and face
+// capacities of Path_model::original_midpoints), and the faces together use each node at most
+// twice (every path lies on two faces). Prices on these capacities give lower bounds:
+//   L(lambda, mu) = (1/2) sum_F [min_W (len W + (lambda + mu_F).use_W + mu_F^tri.use_W) - sum mu_F]
+//                   - sum_n lambda_n.
+
+// One layout face's relaxation data (corners a, b, c variant of session 7).
+struct Face_setup {
+  std::array<int, 3> abc;
+  std::array<int, 3> ledges;  // the face's layout edges
+  bool adj = false;           // two landmarks adjacent in the target: walks miss the single edge
+  std::vector<unsigned> mask;
+  std::vector<Key> keys, end_keys;
+  std::vector<int> end_vertex;
+  std::array<int, 3> end_cut;
+  std::array<Key, 3> end_key;
+  std::vector<int> bits;  // cuts of the cover (grown, kept between evaluations)
+  std::vector<int> cyc;   // the incumbent's walk in G_0 (a ... a), if mapped
+  bool mapped = false;
+};
+
+// Priced elements: node x in [0, N), triangle t as N + t.
+struct Walk_use {
+  double len = 0;
+  std::vector<int> elems;  // with multiplicity
+  bool ok = true;          // every step an arc of G_0
+};
+Walk_use walk_use(const Probe& P, const std::vector<int>& nodes) {
+  Walk_use u;
+  for(std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+    int found = -1;
+    P.arcs(nodes[k], [&](int v, int arc) { if(v == nodes[k + 1] && found < 0) found = arc; });
+    if(found < 0) { u.ok = false; continue; }
+    u.len += SMT::internal::layout::vdist(P.pos[nodes[k]], P.pos[nodes[k + 1]]);
+    if(found >= P.e0) u.elems.push_back(P.N + (found - P.e0) / 6);
+    const int v = nodes[k + 1];
+    if(k + 2 < nodes.size() && !(v < P.n0 && P.lm_of[v] >= 0)) u.elems.push_back(v);
+  }
+  std::sort(u.elems.begin(), u.elems.end());
+  return u;
+}
+bool simple_use(const Walk_use& u) { return std::adjacent_find(u.elems.begin(), u.elems.end()) == u.elems.end(); }
+
+// The relaxed walk of face F at the given prices (dense, nodes then triangles), its cover grown
+// by the cuts it violates (cap on the cuts as in session 7).
+Walk priced_walk(const Probe& P, Face_setup& F, const std::vector<std::vector<double>>& dist_from, const std::vector<double>& price, int cap,
+                 int& left) {
+  Walk x = face_walk(P, F.abc, F.mask, F.bits, F.keys, dist_from, F.end_cut, F.end_key, nullptr, nullptr, nullptr, price.data(), price.data() + P.N);
+  unsigned pr = walk_parity(P, x.nodes, F.mask, F.keys, F.end_vertex, F.end_keys);
+  for(int it = 0; it < 12 && pr && static_cast<int>(F.bits.size()) < cap; ++it) {
+    for(int k = 0; k < static_cast<int>(F.keys.size()) && static_cast<int>(F.bits.size()) < cap; ++k)
+      if((pr >> k & 1u) && std::find(F.bits.begin(), F.bits.end(), k) == F.bits.end()) F.bits.push_back(k);
+    x = face_walk(P, F.abc, F.mask, F.bits, F.keys, dist_from, F.end_cut, F.end_key, nullptr, nullptr, nullptr, price.data(), price.data() + P.N);
+    pr = walk_parity(P, x.nodes, F.mask, F.keys, F.end_vertex, F.end_keys);
+  }
+  left = __builtin_popcount(pr);
+  return x;
+}
+
+struct Variant_result {
+  double best = -std::numeric_limits<double>::infinity(), first = 0, root_lag_first = 0;
+  int evaluations = 0, nonsimple = 0, left = 0, dominated_violations = 0;
+  double cpu = 0;
+  // Soundness checks against the incumbent's faces (summed over evaluations).
+  int inc_faces = 0, inc_nonsimple = 0, inc_parity = 0, inc_rev_caught = 0, inc_over2 = 0, face_above = 0, wrong_face_above = 0;
+  int global_above = 0, wrong_global_above = 0;
+};
+
+// Ascent of L over the global node prices (`global`) and/or the per-walk prices (`per_walk`),
+// from `start` (root Lagrangian prices or none); projected subgradient with the library's
+// step control (Polyak steps toward the incumbent `ub`).
+Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::vector<Face_setup>& faces,
+                          const std::vector<std::vector<double>>& dist_from, const SMT::Node_prices& start, bool global, bool per_walk,
+                          int iterations, int cap, double ub, double inc_cost) {
+  namespace IL = SMT::internal::layout;
+  const int N = P.N, NT = P.T.number_of_faces(), W = N + NT, nf = static_cast<int>(faces.size());
+  const int ne = M0.number_of_layout_edges();
+  Variant_result R;
+  const std::clock_t c0 = std::clock();
+  // One dense vector: lambda on [0, N), mu_F on [N + F W, N + (F + 1) W).
+  std::vector<double> price(N + static_cast<std::size_t>(nf) * W, 0.0);
+  std::vector<char> in_support(price.size(), 0);
+  std::vector<int> support;
+  auto add_support = [&](int k) { if(!in_support[k]) { in_support[k] = 1; support.push_back(k); } };
+  for(const auto& p : start) { price[p.first] = p.second; add_support(p.first); }
+  std::vector<std::vector<int>> face_support(nf);  // per face: its elements in the support
+  IL::Subgradient_step_control control;
+  std::vector<std::pair<int, double>> g, best_g, best_prices;
+  SMT::Embedding_path_search search(SMT::Path_model::original_midpoints);
+  std::vector<double> lambda(N), fp(W);
+  std::vector<double> sum_use(N);
+  for(int it = 0; it < iterations; ++it) {
+    std::copy(price.begin(), price.begin() + N, lambda.begin());
+    // The root Lagrangian at the same node prices (library searches): LB(lambda), and the
+    // adjacent faces' terms sum_{e in F} d^lambda(e).
+    std::vector<double> d(ne);
+    std::vector<std::vector<int>> dn(ne);
+    search.set_node_penalties(&lambda);
+    double lag = 0;
+    for(int e = 0; e < ne; ++e) {
+      const SMT::Traced_path tp = search.find_graph_path(M0, e);
+      d[e] = tp.cost;
+      lag += tp.cost;
+      for(std::size_t k = 1; k + 1 < tp.nodes.size(); ++k) dn[e].push_back(IL::lagrangian_node_key(tp.nodes[k], P.n0));
+    }
+    search.set_node_penalties(nullptr);
+    double sum_lambda = 0;
+    for(int x = 0; x < N; ++x) if(lambda[x] > 0 && IL::lagrangian_node_free(M0, x, P.n0)) sum_lambda += lambda[x];
+    lag -= sum_lambda;
+    std::fill(sum_use.begin(), sum_use.end(), 0.0);
+    double total = 0;
+    int nonsimple = 0, left_total = 0, inc_nodes_over = 0;
+    std::vector<double> inc_sum(N, 0.0);
+    g.clear();
+    bool inc_all = true;
+    double inc_total = 0;
+    for(int fi = 0; fi < nf; ++fi) {
+      Face_setup& F = faces[fi];
+      const double dF = d[F.ledges[0]] + d[F.ledges[1]] + d[F.ledges[2]];
+      double* mu = price.data() + N + static_cast<std::size_t>(fi) * W;
+      if(F.adj) {
+        // Valid term (shortest paths of the face's edges); its uses are those paths' nodes.
+        total += dF;
+        for(int k = 0; k < 3; ++k) for(int x : dn[F.ledges[k]]) sum_use[x] += 1;
+        inc_all = false;
+        continue;
+      }
+      for(int x = 0; x < N; ++x) fp[x] = lambda[x];
+      for(int t = 0; t < NT; ++t) fp[N + t] = 0;
+      double sum_mu = 0;
+      for(int k : face_support[fi]) { fp[k] += mu[k]; sum_mu += mu[k]; }
+      int left = 0;
+      const Walk w = priced_walk(P, F, dist_from, fp, cap, left);
+      left_total += left > 0;
+      const double TF = w.cost - sum_mu;
+      total += TF;
+      if(!global && !per_walk) {}
+      if(TF < dF - 1e-9 && face_support[fi].empty()) ++R.dominated_violations;
+      const Walk_use u = walk_use(P, w.nodes);
+      if(!simple_use(u)) ++nonsimple;
+      for(int k : u.elems) if(k < N) sum_use[k] += 1;
+      if(per_walk) {
+        // Lazy support: elements the walk reuses; g = (1/2)(use - 1) on the support.
+        for(std::size_t j = 0; j + 1 < u.elems.size(); ++j)
+          if(u.elems[j] == u.elems[j + 1] && !in_support[N + static_cast<std::size_t>(fi) * W + u.elems[j]]) {
+            add_support(N + fi * W + u.elems[j]);
+            face_support[fi].push_back(u.elems[j]);
+          }
+        for(int k : face_support[fi]) {
+          const int use = static_cast<int>(std::upper_bound(u.elems.begin(), u.elems.end(), k) - std::lower_bound(u.elems.begin(), u.elems.end(), k));
+          const double gk = 0.5 * (use - 1);
+          if(gk > 0 || (gk < 0 && mu[k] > 0)) g.push_back({N + fi * W + k, gk});
+        }
+      }
+      // Soundness: the incumbent's walk of F at the same prices.
+      if(F.mapped) {
+        const Walk_use iu = walk_use(P, F.cyc);
+        if(!iu.ok) { inc_all = false; continue; }
+        ++R.inc_faces;
+        if(!simple_use(iu)) ++R.inc_nonsimple;
+        if(walk_parity(P, F.cyc, F.mask, F.keys, F.end_vertex, F.end_keys)) ++R.inc_parity;
+        std::vector<int> rev(F.cyc.rbegin(), F.cyc.rend());
+        const unsigned other = (1u << (F.keys.size() - 2)) - 1;
+        if(walk_parity(P, rev, F.mask, F.keys, F.end_vertex, F.end_keys) & other) ++R.inc_rev_caught;
+        double lam_use = 0;
+        for(int k : iu.elems) if(k < N) { lam_use += lambda[k]; inc_sum[k] += 1; }
+        // Sound claim T_F <= len + lambda.use (the mu terms are <= 0 on a simple walk); the wrong
+        // variant drops the subtracted sum of mu_F.
+        if(TF > iu.len + lam_use + 1e-9) ++R.face_above;
+        if(TF + sum_mu > iu.len + lam_use + 1e-9) ++R.wrong_face_above;
+        inc_total += iu.len;
+      } else inc_all = false;
+    }
+    for(int x = 0; x < N; ++x) if(inc_sum[x] > 2) ++inc_nodes_over;
+    R.inc_over2 += inc_nodes_over;
+    const double L = 0.5 * total - sum_lambda;
+    // Every completion costs at least L (the incumbent is one with --sound-incumbent 1); the wrong
+    // variant drops the subtracted sum of lambda.
+    (void)inc_all;
+    (void)inc_total;
+    if(L > inc_cost + 1e-9) ++R.global_above;
+    if(0.5 * total > inc_cost + 1e-9) ++R.wrong_global_above;
+    if(global) {
+      for(int x = 0; x < N; ++x) if(sum_use[x] > 0) add_support(x);
+      for(int k : support) {
+        if(k >= N) continue;
+        const double gk = 0.5 * sum_use[k] - 1;
+        if(gk > 0 || (gk < 0 && price[k] > 0)) g.push_back({k, gk});
+      }
+    }
+    ++R.evaluations;
+    if(it == 0) { R.first = L; R.root_lag_first = lag; }
+    if(L > R.best) { R.nonsimple = nonsimple; R.left = left_total; }
+    if(!global && !per_walk) { R.best = L; break; }
+    const auto step = control.step(L, ub, std::numeric_limits<double>::infinity(), support, price, R.best, best_prices, g, best_g);
+    if(step != IL::Subgradient_step_control::stepped) break;
+  }
+  R.cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  return R;
+}
+
+// The face setups (session 7's corners a, b, c variant), the incumbent's walks, and the four
+// measurements of session 8, printed as one line per variant.
+template <class G0>
+void run_prices(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, const HM& L, const SMT::Branch_and_bound_result& r, double floor,
+                const std::vector<std::vector<double>>& dist_from, const G0& g0_node, const std::string& name, int iterations, int cap,
+                int lag_iterations) {
+  const SMT::Layout_embedding& E = r.embedding;
+  std::vector<Face_setup> faces;
+  for(int f = 0; f < L.number_of_faces(); ++f) {
+    const int h = L.face_he[f];
+    const int lab[3] = {L.from(h), L.to[h], L.to[L.next[h]]};
+    Face_setup F;
+    F.abc = {{M0.landmark(lab[0]), M0.landmark(lab[1]), M0.landmark(lab[2])}};
+    std::vector<Cut> cuts;
+    for(int l = 0; l < M0.number_of_layout_vertices(); ++l)
+      if(l != lab[0] && l != lab[1] && l != lab[2]) cuts.push_back(route_cut(P, F.abc[0], M0.landmark(l)));
+    const int n_other = static_cast<int>(cuts.size()), kb = n_other, kc = n_other + 1;
+    cuts.push_back(route_cut(P, F.abc[0], F.abc[1]));
+    cuts.push_back(route_cut(P, F.abc[0], F.abc[2]));
+    F.mask.assign(P.e0 + 6 * T.number_of_faces(), 0u);
+    Ring R;
+    { int hh = T.vertex_out[F.abc[0]], h0 = hh; do { R.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
+    for(std::size_t k = 0; k < cuts.size(); ++k) {
+      add_cut(P, cuts[k], static_cast<int>(k), F.mask);
+      F.keys.push_back(cut_key(P, R, cuts[k]));
+      F.end_vertex.push_back(static_cast<int>(k) >= n_other ? cuts[k].z : -1);
+      Ring Rz;
+      { int hh = T.vertex_out[cuts[k].z], h0 = hh; do { Rz.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
+      F.end_keys.push_back(cut_key(P, Rz, cuts[k], true));
+    }
+    F.end_cut = {{-1, kb, kc}};
+    F.end_key = {{Key{}, F.end_keys[kb], F.end_keys[kc]}};
+    F.bits = {kb, kc};
+    F.adj = T.find_halfedge(F.abc[0], F.abc[1]) >= 0 || T.find_halfedge(F.abc[1], F.abc[2]) >= 0 || T.find_halfedge(F.abc[2], F.abc[0]) >= 0;
+    F.mapped = r.found;
+    for(int k = 0, lh = h; k < 3; ++k, lh = L.next[lh]) {
+      const int e = lh >> 1;
+      F.ledges[k] = e;
+      std::vector<int> p = E.path(e);
+      if(lh & 1) std::reverse(p.begin(), p.end());
+      for(std::size_t j = (k == 0 ? 0 : 1); j < p.size() && F.mapped; ++j) {
+        const int g = g0_node(p[j]);
+        if(g < 0) F.mapped = false;
+        F.cyc.push_back(g);
+      }
+    }
+    faces.push_back(F);
+  }
+  // The root Lagrangian ascent of the library (its prices are reused; its time is the baseline).
+  SMT::Embedding_path_search search(SMT::Path_model::original_midpoints);
+  const std::clock_t c0 = std::clock();
+  const SMT::Lagrangian_node_bound lag = SMT::lagrangian_node_bound(M0, r.found ? r.cost : std::numeric_limits<double>::infinity(), lag_iterations, search);
+  const double lag_cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  const double ub = r.found ? r.cost : std::numeric_limits<double>::infinity();
+  std::cout << std::setprecision(7) << name << ": root floor " << floor << " (candidates " << r.root_candidate_bound << ", lag " << r.root_lagrangian_bound
+            << ", rot " << r.root_rotation_bound << ", crossing " << r.root_crossing_bound << "), incumbent " << r.cost << " (found " << r.found
+            << "), this run's root Lagrangian " << lag.bound << " (" << lag.evaluations << " evaluations, cpu " << lag_cpu << " s, "
+            << lag.prices.size() << " priced nodes), cuts cap " << cap << ", iterations " << iterations << "\n" << std::flush;
+  struct V { const char* label; bool start_root, global, per_walk; int its; };
+  const V variants[] = {{"plain (no prices)", false, false, false, 1},
+                        {"1a root prices", true, false, false, 1},
+                        {"1b global ascent", true, true, false, iterations},
+                        {"2 per-walk ascent", false, false, true, iterations},
+                        {"3 both", true, true, true, iterations}};
+  for(const V& v : variants) {
+    // Every variant starts from the cuts to b and c only (independent, deterministic runs).
+    for(Face_setup& F : faces) F.bits = {static_cast<int>(F.keys.size()) - 2, static_cast<int>(F.keys.size()) - 1};
+    const Variant_result x = run_priced(P, M0, faces, dist_from, v.start_root ? lag.prices : SMT::Node_prices(), v.global, v.per_walk, v.its, cap, ub, ub);
+    std::cout << std::setprecision(7) << name << ": " << v.label << " L " << x.best << " (" << std::setprecision(4) << 100 * (x.best / floor - 1)
+              << "% over floor) first " << std::setprecision(7) << x.first << " root Lagrangian at the first prices " << x.root_lag_first
+              << ", evaluations " << x.evaluations << ", cpu " << x.cpu << " s (" << std::setprecision(3) << x.cpu / lag_cpu << " x root Lagrangian), non-simple walks "
+              << x.nonsimple << "/" << faces.size() << ", walks at the cut cap " << x.left << ", walks below the root Lagrangian's face terms " << x.dominated_violations
+              << "; checks: incumbent faces " << x.inc_faces << " non-simple " << x.inc_nonsimple << " parity " << x.inc_parity << " reversed caught " << x.inc_rev_caught
+              << " nodes over 2 " << x.inc_over2 << " face above incumbent " << x.face_above << " (wrong variant " << x.wrong_face_above << "), L above incumbent "
+              << x.global_above << " (wrong variant " << x.wrong_global_above << ")\n" << std::flush;
+  }
+}
+
 int main(int argc, char** argv) {
   std::string manifest, only;
   double time_limit = 30;
   int kmax = 4;
   bool sound = false;
+  bool prices = false;        // session 8: the priced face walks instead of session 7's variants
+  int iterations = 10;        // evaluations per ascent (session 8)
+  std::size_t max_states = 0; // the branch-and-bound run's state cap (0: none)
+  int lag_iterations = 100;   // evaluations of the root Lagrangian ascent whose prices are reused
   int rotations = 1;  // 3: each corner of a face as a (sums below are over all rotations)  // incumbents of the search alone (sound model): every face is checked
   for(int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
@@ -598,6 +888,10 @@ int main(int argc, char** argv) {
     else if(a == "--kmax") kmax = std::stoi(v);
     else if(a == "--sound-incumbent") sound = v == "1";
     else if(a == "--rotations") rotations = std::stoi(v);
+    else if(a == "--prices") prices = v == "1";
+    else if(a == "--iterations") iterations = std::stoi(v);
+    else if(a == "--max-states") max_states = std::stoul(v);
+    else if(a == "--lag-iterations") lag_iterations = std::stoi(v);
   }
   std::ifstream in(manifest);
   std::string line, dir = manifest.substr(0, manifest.find_last_of('/') + 1);
@@ -625,6 +919,7 @@ int main(int argc, char** argv) {
     s.time_limit = time_limit;
     s.threads = 1;
     if(sound) { s.greedy_initialization = false; s.complete_dead_ends = false; }
+    s.max_states = max_states;
     const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
     const double floor = std::max({r.root_candidate_bound, r.root_lagrangian_bound, r.root_rotation_bound, r.root_crossing_bound});
     const SMT::Layout_embedding& E = r.embedding;
@@ -636,6 +931,10 @@ int main(int argc, char** argv) {
       return h < 0 ? -1 : P.n0 + HM::edge(h);
     };
 
+    if(prices) {
+      run_prices(P, M0, T, L, r, floor, dist_from, g0_node, name, iterations, kmax + 2, lag_iterations);
+      continue;
+    }
     double sum_root = 0, sum_bound = 0, sum_inc = 0, sum_a = 0, sum_abc = 0;
     double sum_disk = 0, sum3 = 0;
     int n3_disks = 0;
