@@ -650,6 +650,10 @@ Walk priced_walk(const Probe& P, Face_setup& F, const std::vector<std::vector<do
   return x;
 }
 
+double g_theta0 = 1.0;  // --theta0: first Polyak factor of the session 8 ascents
+bool g_trace = false;
+double g_target_gap = 0.02;  // --target-gap: Polyak target relative to the best bound (0: the incumbent)    // --trace 1: every evaluation's L
+
 struct Variant_result {
   double best = -std::numeric_limits<double>::infinity(), first = 0, root_lag_first = 0;
   int evaluations = 0, nonsimple = 0, left = 0, dominated_violations = 0;
@@ -677,7 +681,7 @@ Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::
   auto add_support = [&](int k) { if(!in_support[k]) { in_support[k] = 1; support.push_back(k); } };
   for(const auto& p : start) { price[p.first] = p.second; add_support(p.first); }
   std::vector<std::vector<int>> face_support(nf);  // per face: its elements in the support
-  IL::Subgradient_step_control control;
+  IL::Subgradient_step_control control(g_theta0);
   std::vector<std::pair<int, double>> g, best_g, best_prices;
   SMT::Embedding_path_search search(SMT::Path_model::original_midpoints);
   std::vector<double> lambda(N), fp(W);
@@ -782,10 +786,15 @@ Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::
       }
     }
     ++R.evaluations;
+    if(g_trace) std::cout << "    evaluation " << it << " L " << std::setprecision(7) << L << " root Lagrangian " << lag << " non-simple " << nonsimple << " |g| entries " << g.size() << " theta " << control.theta() << "\n";
     if(it == 0) { R.first = L; R.root_lag_first = lag; }
     if(L > R.best) { R.nonsimple = nonsimple; R.left = left_total; }
     if(!global && !per_walk) { R.best = L; break; }
-    const auto step = control.step(L, ub, std::numeric_limits<double>::infinity(), support, price, R.best, best_prices, g, best_g);
+    // Polyak target: g_target_gap above the best bound so far (the incumbent, often 15-30% above,
+    // makes the steps overshoot), capped by the incumbent.
+    const double best_so_far = std::max(R.best, L);
+    const double target = g_target_gap > 0 ? std::min(ub, best_so_far + g_target_gap * std::abs(best_so_far)) : ub;
+    const auto step = control.step(L, target, std::numeric_limits<double>::infinity(), support, price, R.best, best_prices, g, best_g);
     if(step != IL::Subgradient_step_control::stepped) break;
   }
   R.cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
@@ -889,6 +898,9 @@ int main(int argc, char** argv) {
     else if(a == "--sound-incumbent") sound = v == "1";
     else if(a == "--rotations") rotations = std::stoi(v);
     else if(a == "--prices") prices = v == "1";
+    else if(a == "--theta0") g_theta0 = std::stod(v);
+    else if(a == "--trace") g_trace = v == "1";
+    else if(a == "--target-gap") g_target_gap = std::stod(v);
     else if(a == "--iterations") iterations = std::stoi(v);
     else if(a == "--max-states") max_states = std::stoul(v);
     else if(a == "--lag-iterations") lag_iterations = std::stoi(v);
