@@ -610,6 +610,17 @@ struct Face_setup {
   std::vector<int> bits;  // cuts of the cover (grown, kept between evaluations)
   std::vector<int> cyc;   // the incumbent's walk in G_0 (a ... a), if mapped
   bool mapped = false;
+  // Disks at a, b, c (session 7's best variant; b's or c's may be missing): walks from a's first
+  // exit to its last entry, the arms inside the disks replaced by disk distances (not priced).
+  bool has_disk = false;
+  Disk D3[3];
+  bool hb = false, hc = false;  // disks at b, c (pointers into D3 on use: faces are copied)
+  const Disk* pb() const { return hb ? &D3[1] : nullptr; }
+  const Disk* pc() const { return hc ? &D3[2] : nullptr; }
+  std::vector<unsigned> mask3;
+  std::vector<Key> end3;
+  std::vector<int> bits3;
+  std::vector<int> W3;  // the incumbent's walk, its parts in the disks cut out
 };
 
 // Priced elements: node x in [0, N), triangle t as N + t.
@@ -620,14 +631,17 @@ struct Walk_use {
 };
 Walk_use walk_use(const Probe& P, const std::vector<int>& nodes) {
   Walk_use u;
+  // The elements whose prices the walk search charges: the triangle of every chord and every
+  // node entered by an arc (not the first node, not the first exit after a disk, -1).
   for(std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+    if(nodes[k] < 0 || nodes[k + 1] < 0) continue;
     int found = -1;
     P.arcs(nodes[k], [&](int v, int arc) { if(v == nodes[k + 1] && found < 0) found = arc; });
     if(found < 0) { u.ok = false; continue; }
     u.len += SMT::internal::layout::vdist(P.pos[nodes[k]], P.pos[nodes[k + 1]]);
     if(found >= P.e0) u.elems.push_back(P.N + (found - P.e0) / 6);
     const int v = nodes[k + 1];
-    if(k + 2 < nodes.size() && !(v < P.n0 && P.lm_of[v] >= 0)) u.elems.push_back(v);
+    if(!(v < P.n0 && P.lm_of[v] >= 0)) u.elems.push_back(v);
   }
   std::sort(u.elems.begin(), u.elems.end());
   return u;
@@ -652,7 +666,28 @@ Walk priced_walk(const Probe& P, Face_setup& F, const std::vector<std::vector<do
 
 double g_theta0 = 1.0;  // --theta0: first Polyak factor of the session 8 ascents
 bool g_trace = false;
+std::string g_variants;  // --variants: the digits of the session 8 variants to run (0: plain; empty: all)
 double g_target_gap = 0.02;  // --target-gap: Polyak target relative to the best bound (0: the incumbent)    // --trace 1: every evaluation's L
+
+// The disk variant's walk at the given prices (arcs outside the disks priced), cover grown.
+Walk priced_walk_disk(const Probe& P, Face_setup& F, const std::vector<std::vector<double>>& dist_from, const std::vector<double>& price, int cap,
+                      int& left) {
+  const std::array<Key, 3> ek3 = {{Key{}, F.end3[F.end_cut[1]], F.end3[F.end_cut[2]]}};
+  auto walk = [&] {
+    return face_walk(P, F.abc, F.mask3, F.bits3, F.keys, dist_from, F.end_cut, ek3, &F.D3[0], F.pb(), F.pc(), price.data(), price.data() + P.N);
+  };
+  auto parity = [&](const Walk& x) { return walk_parity_disk(P, x.nodes, F.mask3, F.end_vertex, F.end3, F.D3[0], F.pb(), F.pc(), F.end_cut[1], F.end_cut[2]); };
+  Walk x = walk();
+  unsigned pr = parity(x);
+  for(int it = 0; it < 12 && pr && x.cost < std::numeric_limits<double>::infinity() && static_cast<int>(F.bits3.size()) < cap; ++it) {
+    for(int k = 0; k < static_cast<int>(F.keys.size()) && static_cast<int>(F.bits3.size()) < cap; ++k)
+      if((pr >> k & 1u) && std::find(F.bits3.begin(), F.bits3.end(), k) == F.bits3.end()) F.bits3.push_back(k);
+    x = walk();
+    pr = parity(x);
+  }
+  left = __builtin_popcount(pr);
+  return x;
+}
 
 struct Variant_result {
   double best = -std::numeric_limits<double>::infinity(), first = 0, root_lag_first = 0;
@@ -668,7 +703,7 @@ struct Variant_result {
 // step control (Polyak steps toward the incumbent `ub`).
 Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::vector<Face_setup>& faces,
                           const std::vector<std::vector<double>>& dist_from, const SMT::Node_prices& start, bool global, bool per_walk,
-                          int iterations, int cap, double ub, double inc_cost) {
+                          int iterations, int cap, double ub, double inc_cost, bool disks = false) {
   namespace IL = SMT::internal::layout;
   const int N = P.N, NT = P.T.number_of_faces(), W = N + NT, nf = static_cast<int>(faces.size());
   const int ne = M0.number_of_layout_edges();
@@ -727,12 +762,20 @@ Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::
       double sum_mu = 0;
       for(int k : face_support[fi]) { fp[k] += mu[k]; sum_mu += mu[k]; }
       int left = 0;
-      const Walk w = priced_walk(P, F, dist_from, fp, cap, left);
+      // With disks: the better of the two relaxed walks at the same prices (both are bounds of the
+      // true walk's priced value; the disk walk alone charges no price inside the disks).
+      Walk w = priced_walk(P, F, dist_from, fp, cap, left);
+      bool use_disk = false;
+      if(disks && F.has_disk) {
+        int left_d = 0;
+        Walk wd = priced_walk_disk(P, F, dist_from, fp, cap, left_d);
+        if(wd.cost > w.cost) { w = std::move(wd); left = left_d; use_disk = true; }
+      }
       left_total += left > 0;
       const double TF = w.cost - sum_mu;
       total += TF;
       if(!global && !per_walk) {}
-      if(TF < dF - 1e-9 && face_support[fi].empty()) ++R.dominated_violations;
+      if(!use_disk && TF < dF - 1e-9 && face_support[fi].empty()) ++R.dominated_violations;
       const Walk_use u = walk_use(P, w.nodes);
       if(!simple_use(u)) ++nonsimple;
       for(int k : u.elems) if(k < N) sum_use[k] += 1;
@@ -755,10 +798,20 @@ Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::
         if(!iu.ok) { inc_all = false; continue; }
         ++R.inc_faces;
         if(!simple_use(iu)) ++R.inc_nonsimple;
-        if(walk_parity(P, F.cyc, F.mask, F.keys, F.end_vertex, F.end_keys)) ++R.inc_parity;
-        std::vector<int> rev(F.cyc.rbegin(), F.cyc.rend());
         const unsigned other = (1u << (F.keys.size() - 2)) - 1;
-        if(walk_parity(P, rev, F.mask, F.keys, F.end_vertex, F.end_keys) & other) ++R.inc_rev_caught;
+        if(use_disk) {
+          std::vector<int> cr(F.cyc.rbegin(), F.cyc.rend());
+          std::vector<int> Wr = disk_part(cr, F.D3[0]);
+          if(F.pb()) Wr = cut_corner(Wr, F.abc[1], *F.pb());
+          if(F.pc()) Wr = cut_corner(Wr, F.abc[2], *F.pc());
+          if(walk_parity_disk(P, F.W3, F.mask3, F.end_vertex, F.end3, F.D3[0], F.pb(), F.pc(), F.end_cut[1], F.end_cut[2])) ++R.inc_parity;
+          // Reversed, c comes first: its disk is the first separator.
+          if(walk_parity_disk(P, Wr, F.mask3, F.end_vertex, F.end3, F.D3[0], F.pc(), F.pb(), F.end_cut[2], F.end_cut[1]) & other) ++R.inc_rev_caught;
+        } else {
+          if(walk_parity(P, F.cyc, F.mask, F.keys, F.end_vertex, F.end_keys)) ++R.inc_parity;
+          std::vector<int> rev(F.cyc.rbegin(), F.cyc.rend());
+          if(walk_parity(P, rev, F.mask, F.keys, F.end_vertex, F.end_keys) & other) ++R.inc_rev_caught;
+        }
         double lam_use = 0;
         for(int k : iu.elems) if(k < N) { lam_use += lambda[k]; inc_sum[k] += 1; }
         // Sound claim T_F <= len + lambda.use (the mu terms are <= 0 on a simple walk); the wrong
@@ -801,12 +854,64 @@ Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::
   return R;
 }
 
+// Session 7's disks at a, b, c for face F (pairwise disjoint; b's or c's dropped when too close),
+// its cuts routed through them, and the incumbent's walk with the arms cut out.
+void build_face_disks(const Probe& P, const HM& T, Face_setup& F, const std::vector<Cut>& cuts, int kb, int kc) {
+  int r[3] = {30, 30, 30}, used[3];
+  bool has[3] = {true, true, true};
+  for(int i = 0; i < 3; ++i) { has[i] = build_disk(P, F.abc[i], r[i], F.D3[i], used[i]); r[i] = used[i]; }
+  if(!has[0]) return;
+  bool separate = false;
+  for(int guard = 0; guard < 400; ++guard) {
+    int bad_i = -1, bad_j = -1;
+    for(int i = 0; i < 3 && bad_i < 0; ++i)
+      for(int j = i + 1; j < 3; ++j)
+        if(has[i] && has[j] && disks_meet(F.D3[i], F.D3[j])) { bad_i = r[i] >= r[j] ? i : j; bad_j = i + j - bad_i; break; }
+    if(bad_i < 0) { separate = true; break; }
+    if(r[bad_i] - 1 >= 2 && build_disk(P, F.abc[bad_i], r[bad_i] - 1, F.D3[bad_i], used[bad_i])) { r[bad_i] = used[bad_i]; continue; }
+    const int drop = bad_i != 0 ? bad_i : bad_j;
+    build_disk(P, F.abc[bad_i], r[bad_i], F.D3[bad_i], used[bad_i]);
+    has[drop] = false;
+  }
+  if(!separate) return;
+  std::vector<char> forb(T.number_of_faces(), 0);
+  for(int f = 0; f < T.number_of_faces(); ++f) forb[f] = (has[1] && F.D3[1].inside[f]) || (has[2] && F.D3[2].inside[f]);
+  const int ncuts = static_cast<int>(cuts.size());
+  F.D3[1].cut_pos.assign(ncuts, -1);
+  F.D3[2].cut_pos.assign(ncuts, -1);
+  std::vector<Cut> c3;
+  for(int k = 0; k < ncuts; ++k) {
+    const Disk* Dz = k == kb && has[1] ? &F.D3[1] : (k == kc && has[2] ? &F.D3[2] : nullptr);
+    int pa = -1, pz = -1;
+    c3.push_back(route_cut_disks(P, F.D3[0], F.abc[0], cuts[k].z, Dz, forb, pa, pz));
+    if(pa < 0) return;
+    F.D3[0].cut_pos.push_back(pa);
+    if(k == kb) F.D3[1].cut_pos[k] = pz;
+    if(k == kc) F.D3[2].cut_pos[k] = pz;
+  }
+  F.mask3.assign(P.e0 + 6 * T.number_of_faces(), 0u);
+  for(int k = 0; k < ncuts; ++k) {
+    add_cut(P, c3[k], k, F.mask3);
+    Ring Rz;
+    { int hh = T.vertex_out[c3[k].z], h0 = hh; do { Rz.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
+    F.end3.push_back(cut_key(P, Rz, c3[k], true));
+  }
+  F.hb = has[1];
+  F.hc = has[2];
+  F.has_disk = true;
+  if(F.mapped) {
+    F.W3 = disk_part(F.cyc, F.D3[0]);
+    if(F.pb()) F.W3 = cut_corner(F.W3, F.abc[1], *F.pb());
+    if(F.pc()) F.W3 = cut_corner(F.W3, F.abc[2], *F.pc());
+  }
+}
+
 // The face setups (session 7's corners a, b, c variant), the incumbent's walks, and the four
 // measurements of session 8, printed as one line per variant.
 template <class G0>
 void run_prices(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, const HM& L, const SMT::Branch_and_bound_result& r, double floor,
                 const std::vector<std::vector<double>>& dist_from, const G0& g0_node, const std::string& name, int iterations, int cap,
-                int lag_iterations) {
+                int lag_iterations, bool with_disks) {
   const SMT::Layout_embedding& E = r.embedding;
   std::vector<Face_setup> faces;
   for(int f = 0; f < L.number_of_faces(); ++f) {
@@ -847,6 +952,7 @@ void run_prices(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, co
         F.cyc.push_back(g);
       }
     }
+    if(with_disks && !F.adj) build_face_disks(P, T, F, cuts, kb, kc);
     faces.push_back(F);
   }
   // The root Lagrangian ascent of the library (its prices are reused; its time is the baseline).
@@ -855,7 +961,10 @@ void run_prices(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, co
   const SMT::Lagrangian_node_bound lag = SMT::lagrangian_node_bound(M0, r.found ? r.cost : std::numeric_limits<double>::infinity(), lag_iterations, search);
   const double lag_cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
   const double ub = r.found ? r.cost : std::numeric_limits<double>::infinity();
-  std::cout << std::setprecision(7) << name << ": root floor " << floor << " (candidates " << r.root_candidate_bound << ", lag " << r.root_lagrangian_bound
+  // The root floor of the search includes the combined ascent (session 7).
+  floor = std::max(floor, r.root_rotation_ascent_bound);
+  std::cout << std::setprecision(7) << name << ": root floor " << floor << " [search lb " << r.lower_bound << ", root bounds wall "
+            << r.lagrangian_time_s + r.crossing_time_s << " s] (candidates " << r.root_candidate_bound << ", lag " << r.root_lagrangian_bound
             << ", rot " << r.root_rotation_bound << ", crossing " << r.root_crossing_bound << "), incumbent " << r.cost << " (found " << r.found
             << "), this run's root Lagrangian " << lag.bound << " (" << lag.evaluations << " evaluations, cpu " << lag_cpu << " s, "
             << lag.prices.size() << " priced nodes), cuts cap " << cap << ", iterations " << iterations << "\n" << std::flush;
@@ -864,11 +973,17 @@ void run_prices(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, co
                         {"1a root prices", true, false, false, 1},
                         {"1b global ascent", true, true, false, iterations},
                         {"2 per-walk ascent", false, false, true, iterations},
-                        {"3 both", true, true, true, iterations}};
+                        {"3 both", true, true, true, iterations},
+                        {"4 disks, no prices", false, false, false, 1},
+                        {"5 disks, both", true, true, true, iterations}};
   for(const V& v : variants) {
+    const bool disk_variant = v.label[0] == '4' || v.label[0] == '5';
+    if(disk_variant && !with_disks) continue;
+    if(!g_variants.empty() && g_variants.find(v.label[0] == 'p' ? '0' : v.label[0]) == std::string::npos) continue;
     // Every variant starts from the cuts to b and c only (independent, deterministic runs).
-    for(Face_setup& F : faces) F.bits = {static_cast<int>(F.keys.size()) - 2, static_cast<int>(F.keys.size()) - 1};
-    const Variant_result x = run_priced(P, M0, faces, dist_from, v.start_root ? lag.prices : SMT::Node_prices(), v.global, v.per_walk, v.its, cap, ub, ub);
+    for(Face_setup& F : faces) F.bits = F.bits3 = {static_cast<int>(F.keys.size()) - 2, static_cast<int>(F.keys.size()) - 1};
+    const Variant_result x =
+        run_priced(P, M0, faces, dist_from, v.start_root ? lag.prices : SMT::Node_prices(), v.global, v.per_walk, v.its, cap, ub, ub, disk_variant);
     std::cout << std::setprecision(7) << name << ": " << v.label << " L " << x.best << " (" << std::setprecision(4) << 100 * (x.best / floor - 1)
               << "% over floor) first " << std::setprecision(7) << x.first << " root Lagrangian at the first prices " << x.root_lag_first
               << ", evaluations " << x.evaluations << ", cpu " << x.cpu << " s (" << std::setprecision(3) << x.cpu / lag_cpu << " x root Lagrangian), non-simple walks "
@@ -884,6 +999,7 @@ int main(int argc, char** argv) {
   double time_limit = 30;
   int kmax = 4;
   bool sound = false;
+  bool with_disks = false;   // session 8: also the disk variant, priced
   bool prices = false;        // session 8: the priced face walks instead of session 7's variants
   int iterations = 10;        // evaluations per ascent (session 8)
   std::size_t max_states = 0; // the branch-and-bound run's state cap (0: none)
@@ -899,7 +1015,9 @@ int main(int argc, char** argv) {
     else if(a == "--rotations") rotations = std::stoi(v);
     else if(a == "--prices") prices = v == "1";
     else if(a == "--theta0") g_theta0 = std::stod(v);
+    else if(a == "--disks") with_disks = v == "1";
     else if(a == "--trace") g_trace = v == "1";
+    else if(a == "--variants") g_variants = v;
     else if(a == "--target-gap") g_target_gap = std::stod(v);
     else if(a == "--iterations") iterations = std::stoi(v);
     else if(a == "--max-states") max_states = std::stoul(v);
@@ -944,7 +1062,7 @@ int main(int argc, char** argv) {
     };
 
     if(prices) {
-      run_prices(P, M0, T, L, r, floor, dist_from, g0_node, name, iterations, kmax + 2, lag_iterations);
+      run_prices(P, M0, T, L, r, floor, dist_from, g0_node, name, iterations, kmax + 2, lag_iterations, with_disks);
       continue;
     }
     double sum_root = 0, sum_bound = 0, sum_inc = 0, sum_a = 0, sum_abc = 0;
