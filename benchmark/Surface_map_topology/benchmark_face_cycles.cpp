@@ -703,7 +703,7 @@ struct Variant_result {
 // step control (Polyak steps toward the incumbent `ub`).
 Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::vector<Face_setup>& faces,
                           const std::vector<std::vector<double>>& dist_from, const SMT::Node_prices& start, bool global, bool per_walk,
-                          int iterations, int cap, double ub, double inc_cost, bool disks = false) {
+                          int iterations, int cap, double ub, double inc_cost, bool disks = false, double adversarial = 0) {
   namespace IL = SMT::internal::layout;
   const int N = P.N, NT = P.T.number_of_faces(), W = N + NT, nf = static_cast<int>(faces.size());
   const int ne = M0.number_of_layout_edges();
@@ -716,6 +716,19 @@ Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::
   auto add_support = [&](int k) { if(!in_support[k]) { in_support[k] = 1; support.push_back(k); } };
   for(const auto& p : start) { price[p.first] = p.second; add_support(p.first); }
   std::vector<std::vector<int>> face_support(nf);  // per face: its elements in the support
+  if(adversarial > 0) {
+    // Check of the checks: the price `adversarial` on every element of the incumbent's walks (and
+    // on their nodes globally). The sound values stay below the incumbent; without the subtracted
+    // terms the walks pay for avoiding or using them, which the checks must see.
+    for(int fi = 0; fi < nf; ++fi) {
+      if(!faces[fi].mapped || faces[fi].adj) continue;
+      for(int k : walk_use(P, faces[fi].cyc).elems) {
+        if(k < N) { price[k] = adversarial; add_support(k); }
+        const int key = N + fi * W + k;
+        if(!in_support[key]) { price[key] = adversarial; add_support(key); face_support[fi].push_back(k); }
+      }
+    }
+  }
   IL::Subgradient_step_control control(g_theta0);
   std::vector<std::pair<int, double>> g, best_g, best_prices;
   SMT::Embedding_path_search search(SMT::Path_model::original_midpoints);
@@ -975,15 +988,18 @@ void run_prices(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, co
                         {"2 per-walk ascent", false, false, true, iterations},
                         {"3 both", true, true, true, iterations},
                         {"4 disks, no prices", false, false, false, 1},
-                        {"5 disks, both", true, true, true, iterations}};
+                        {"5 disks, both", true, true, true, iterations},
+                        {"6 check of the checks: prices on the incumbent's walks", false, true, true, 1}};
   for(const V& v : variants) {
     const bool disk_variant = v.label[0] == '4' || v.label[0] == '5';
     if(disk_variant && !with_disks) continue;
     if(!g_variants.empty() && g_variants.find(v.label[0] == 'p' ? '0' : v.label[0]) == std::string::npos) continue;
     // Every variant starts from the cuts to b and c only (independent, deterministic runs).
     for(Face_setup& F : faces) F.bits = F.bits3 = {static_cast<int>(F.keys.size()) - 2, static_cast<int>(F.keys.size()) - 1};
-    const Variant_result x =
-        run_priced(P, M0, faces, dist_from, v.start_root ? lag.prices : SMT::Node_prices(), v.global, v.per_walk, v.its, cap, ub, ub, disk_variant);
+    const bool adversarial = v.label[0] == '6';
+    if(adversarial && !r.found) continue;
+    const Variant_result x = run_priced(P, M0, faces, dist_from, v.start_root ? lag.prices : SMT::Node_prices(), v.global, v.per_walk, v.its, cap,
+                                        ub, ub, disk_variant, adversarial ? r.cost / 50 : 0);
     std::cout << std::setprecision(7) << name << ": " << v.label << " L " << x.best << " (" << std::setprecision(4) << 100 * (x.best / floor - 1)
               << "% over floor) first " << std::setprecision(7) << x.first << " root Lagrangian at the first prices " << x.root_lag_first
               << ", evaluations " << x.evaluations << ", cpu " << x.cpu << " s (" << std::setprecision(3) << x.cpu / lag_cpu << " x root Lagrangian), non-simple walks "
