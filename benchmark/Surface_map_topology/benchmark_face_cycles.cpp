@@ -717,13 +717,13 @@ Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::
   for(const auto& p : start) { price[p.first] = p.second; add_support(p.first); }
   std::vector<std::vector<int>> face_support(nf);  // per face: its elements in the support
   if(adversarial > 0) {
-    // Check of the checks: the price `adversarial` on every element of the incumbent's walks (and
-    // on their nodes globally). The sound values stay below the incumbent; without the subtracted
-    // terms the walks pay for avoiding or using them, which the checks must see.
+    // Check of the checks: the per-walk price `adversarial` (above any walk's length) on every
+    // element of the incumbent's walk of each face. The sound values stay below the incumbent's
+    // faces; without the subtracted sums a walk pays for every element it shares with the
+    // incumbent's, or avoids them all, which the checks must see.
     for(int fi = 0; fi < nf; ++fi) {
       if(!faces[fi].mapped || faces[fi].adj) continue;
       for(int k : walk_use(P, faces[fi].cyc).elems) {
-        if(k < N) { price[k] = adversarial; add_support(k); }
         const int key = N + fi * W + k;
         if(!in_support[key]) { price[key] = adversarial; add_support(key); face_support[fi].push_back(k); }
       }
@@ -989,7 +989,7 @@ void run_prices(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, co
                         {"3 both", true, true, true, iterations},
                         {"4 disks, no prices", false, false, false, 1},
                         {"5 disks, both", true, true, true, iterations},
-                        {"6 check of the checks: prices on the incumbent's walks", false, true, true, 1}};
+                        {"6 check of the checks: prices on the incumbent's walks", false, false, true, 1}};
   for(const V& v : variants) {
     const bool disk_variant = v.label[0] == '4' || v.label[0] == '5';
     if(disk_variant && !with_disks) continue;
@@ -999,7 +999,7 @@ void run_prices(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, co
     const bool adversarial = v.label[0] == '6';
     if(adversarial && !r.found) continue;
     const Variant_result x = run_priced(P, M0, faces, dist_from, v.start_root ? lag.prices : SMT::Node_prices(), v.global, v.per_walk, v.its, cap,
-                                        ub, ub, disk_variant, adversarial ? r.cost / 50 : 0);
+                                        ub, ub, disk_variant, adversarial ? 10 * r.cost : 0);
     std::cout << std::setprecision(7) << name << ": " << v.label << " L " << x.best << " (" << std::setprecision(4) << 100 * (x.best / floor - 1)
               << "% over floor) first " << std::setprecision(7) << x.first << " root Lagrangian at the first prices " << x.root_lag_first
               << ", evaluations " << x.evaluations << ", cpu " << x.cpu << " s (" << std::setprecision(3) << x.cpu / lag_cpu << " x root Lagrangian), non-simple walks "
