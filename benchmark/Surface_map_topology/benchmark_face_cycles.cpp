@@ -19,9 +19,14 @@
 // against the faces of a sound-model incumbent (--sound-incumbent 1: no greedy start, no
 // thesis-model completions): their walks satisfy every parity and are never below the
 // relaxation, the reversed walks are caught.
+// Session 8 (--prices 1; manual: "Session 8: simple face walks"): the corner walks (and with
+// --disks 1 the disk walks) priced by global node prices and per-walk simplicity prices on nodes
+// and triangles, L = (1/2) sum_F [walk - sum mu_F] - sum lambda, projected subgradient ascents;
+// checked against the incumbent's faces, wrong variants (no subtracted sums) must fail.
 //
 // Usage: benchmark_face_cycles --manifest F --only NAME,... [--time-limit S] [--kmax K] [--sound-incumbent 1] [--rotations 3]
-//        [--prices 1 [--iterations I] [--max-states N] [--lag-iterations I]]  (session 8: priced walks)
+//        [--prices 1 [--iterations I] [--max-states N] [--lag-iterations I] [--disks 1] [--variants 012345 6]
+//         [--theta0 T] [--target-gap G] [--trace 1]]  (session 8: priced walks)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
