@@ -1199,18 +1199,23 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     }
     return C.is_complete();
   };
+  // The path searches a primal heuristic with searchers `own` may still spend: `share` of the
+  // search's own (expansions and rescues) plus E (E + 1), for the work before the first
+  // expansion, minus what `own` spent (counted, so deterministic).
+  auto share_left = [&](double share, const std::vector<Embedding_path_search>& own) {
+    std::uint64_t other = 0, spent = 0;
+    for(const auto* group : {&searches, &rescue_searches})
+      for(const auto& sr : *group) other += sr.statistics().searches;
+    for(const auto& sr : own) spent += sr.statistics().searches;
+    return share * static_cast<double>(other) + static_cast<double>(ne) * (ne + 1) - static_cast<double>(spent);
+  };
   auto improve_incumbent = [&] {
     if(!settings.improve_incumbents || !R.found) return;
     while(!time_up()) {
-      std::uint64_t other = 0, own = 0;
-      for(const auto* group : {&searches, &rescue_searches})
-        for(const auto& sr : *group) other += sr.statistics().searches;
-      for(const auto& sr : improve_searches) own += sr.statistics().searches;
       // A replay costs at most one search per edge: as many trials as the share allows (plus one
       // full round, for the greedy incumbent improved before the first expansion), the edges
       // inserted last (the most squeezed ones) moved first.
-      const double allowed = settings.improvement_share * static_cast<double>(other) + static_cast<double>(ne) * (ne + 1) -
-                             static_cast<double>(own);
+      const double allowed = share_left(settings.improvement_share, improve_searches);
       const std::size_t trials = static_cast<std::size_t>(std::max(0.0, allowed) / std::max(1, ne));
       if(trials == 0) return;
       const std::vector<int> seq = R.insertion_sequence;
@@ -1252,11 +1257,6 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   const std::function<bool()> lns_stop = time_up;
   auto search_neighbourhoods = [&] {
     if(!lns || !R.found) return;
-    auto spent = [&] {
-      std::uint64_t n = 0;
-      for(const auto& sr : lns_searches) n += sr.statistics().searches;
-      return static_cast<double>(n);
-    };
     if(UB < lns_seen) {
       // A new incumbent; its repair in the sound model can be cheaper than it.
       lns_seen = UB;
@@ -1267,10 +1267,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       }
     }
     while(!time_up()) {
-      std::uint64_t other = 0;
-      for(const auto* group : {&searches, &rescue_searches})
-        for(const auto& sr : *group) other += sr.statistics().searches;
-      if(spent() >= settings.neighbourhood_share * static_cast<double>(other) + static_cast<double>(ne) * (ne + 1)) return;
+      if(share_left(settings.neighbourhood_share, lns_searches) <= 0) return;
       const std::vector<int> batch = lns->next(bnb_child_chunk);
       if(batch.empty()) return;
       std::vector<Lns_outcome> out(batch.size());

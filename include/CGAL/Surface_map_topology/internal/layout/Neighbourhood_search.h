@@ -18,6 +18,7 @@
 #include <CGAL/Surface_map_topology/shortest_paths.h>
 #include <CGAL/Surface_map_topology/validate_embedding.h>
 #include <CGAL/Surface_map_topology/internal/layout/Bnb_tree.h>
+#include <CGAL/Surface_map_topology/internal/layout/Original_node.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -34,19 +35,16 @@ namespace layout {
 /// The original target face holding the segment between two consecutive nodes of a sound path
 /// (Path_node encoding of the original target `T`): -1 for a step along an original edge, -2
 /// when the segment is no arc of Path_model::original_midpoints (those arcs join a corner and
-/// the midpoint of the opposite edge, or the midpoints of two edges, of one original triangle).
+/// the midpoint of the opposite edge, or the midpoints of two edges, of one original triangle;
+/// a segment along the edge of its midpoint is none).
 inline int lns_arc_face(const Halfedge_mesh& T, int x, int y) {
   if(!Path_node::is_midpoint(x) && !Path_node::is_midpoint(y)) return T.find_halfedge(x, y) >= 0 ? -1 : -2;
   if(!Path_node::is_midpoint(x)) std::swap(x, y);
   const int e = Path_node::edge_of(x);
-  for(int h = 2 * e; h <= 2 * e + 1; ++h) {
-    if(T.face[h] < 0) continue;
-    const int n = T.next[h], p = T.next[n];
-    const bool in_face = Path_node::is_midpoint(y) ? (Halfedge_mesh::edge(n) == Path_node::edge_of(y) || Halfedge_mesh::edge(p) == Path_node::edge_of(y))
-                                                   : T.to[n] == y;
-    if(in_face) return T.face[h];
-  }
-  return -2;
+  const bool along = Path_node::is_midpoint(y) ? Path_node::edge_of(y) == e : (T.to[2 * e] == y || T.to[2 * e + 1] == y);
+  if(along) return -2;
+  const int f = Embedding_path_search::segment_face(T, x, y);
+  return f < 0 ? -2 : f;
 }
 
 /// The paths of the embedding `M` (built from an empty embedding) that are paths of
@@ -70,11 +68,11 @@ inline std::vector<std::vector<int>> lns_sound_part(const Layout_embedding& M) {
     std::vector<int> out;
     bool sound = true;
     for(int v : M.path(e)) {
-      if(v < n0) { out.push_back(Path_node::vertex(v)); continue; }
-      const int a = R.parent_a[v - n0], b = R.parent_b[v - n0];
-      const int h = a < n0 && b < n0 ? T.find_halfedge(a, b) : -1;
-      if(h < 0 || R.point[v] != vscale(vadd(T.point[a], T.point[b]), 0.5)) { sound = false; break; }
-      out.push_back(Path_node::midpoint(Halfedge_mesh::edge(h)));
+      const int x = original_node_of_vertex(M, v);
+      if(x >= 0 && x < n0) { out.push_back(Path_node::vertex(x)); continue; }
+      // A midpoint of an original edge, at the midpoint (not a smoothed crossing position).
+      if(x < 0 || R.point[v] != vscale(vadd(T.point[R.parent_a[v - n0]], T.point[R.parent_b[v - n0]]), 0.5)) { sound = false; break; }
+      out.push_back(Path_node::midpoint(x - n0));
     }
     faces.clear();
     for(std::size_t k = 0; sound && k + 1 < out.size(); ++k) {

@@ -14,6 +14,7 @@
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/shortest_paths.h>
+#include <CGAL/Surface_map_topology/internal/layout/Original_node.h>
 #include <CGAL/Surface_map_topology/internal/layout/Subgradient_ascent.h>
 
 #include <algorithm>
@@ -356,22 +357,6 @@ inline Disk_rotation_table disk_rotation_table(const Layout_embedding& M, int ri
     }
   }
   return D;
-}
-
-/// The original node (index as in `Landmark_distances`) of vertex `t` of the refined mesh of
-/// `M`: `t` itself if original, else the midpoint of the original edge that its split cut (in
-/// the sound model a path only crosses original edges); -1 if there is none.
-/// \param M the state
-/// \param t a vertex of `M.mesh()`
-/// \return the node or -1
-inline int original_node_of_vertex(const Layout_embedding& M, int t) {
-  const Halfedge_mesh& mesh = M.mesh();
-  const int n0 = mesh.original_vertices;
-  if(t < n0) return t;
-  const int a = mesh.parent_a[t - n0], b = mesh.parent_b[t - n0];
-  if(a >= n0 || b >= n0) return -1;
-  const int h = M.original_target().find_halfedge(a, b);
-  return h < 0 ? -1 : n0 + Halfedge_mesh::edge(h);
 }
 
 /// The slot of the first exit of the disk of `v` (`D.exit_slot[v]`) on the embedded path of
