@@ -912,6 +912,44 @@ int main() {
       SMT_CHECK(validate_embedding(on.embedding).valid && validate_embedding(on.embedding).complete);
       std::cout << "cube, greedy initialization, 40 states: " << off.cost << " without, " << on.cost << " with the neighbourhood search ("
                 << on.neighbourhood_improvements << " improvements, " << on.neighbourhood_searches << " searches)" << std::endl;
+      // The compacted base (thesis model): an embedding whose refinement holds the vertices of a
+      // replaced path, on a fresh copy refined only for its paths: the same paths at the same
+      // positions and cost, fewer vertices, valid; compacting again changes nothing.
+      {
+        SMT::Layout_embedding N = on.embedding;
+        const int e = N.insertion_sequence().back();
+        N.remove_path(e);
+        SMT::Embedding_path_search search(SMT::Path_model::refined_midpoints);
+        const SMT::Traced_path p = search.find(N, e);
+        SMT_CHECK(p.found);
+        N.insert_path(e, p.nodes);
+        SMT::Layout_embedding C, D;
+        SMT_CHECK(SMT::internal::layout::lns_compact(N, C));
+        SMT_CHECK(C.same_embedding(N));
+        SMT_CHECK_NEAR(C.cost(), N.cost(), 1e-12 * N.cost());
+        SMT_CHECK(C.insertion_sequence() == N.insertion_sequence());
+        SMT_CHECK(validate_embedding(C).valid && validate_embedding(C).complete);
+        SMT_CHECK_LE(C.mesh().number_of_vertices(), N.mesh().number_of_vertices());
+        // A refined vertex on no path that is no parent of a later split is left out: none in
+        // the copy, and if `N` has one the copy is smaller.
+        auto orphans = [](const SMT::Layout_embedding& X) {
+          const auto& m = X.mesh();
+          const int n0 = m.original_vertices;
+          std::vector<char> parent(m.number_of_vertices(), 0);
+          for(int v = n0; v < m.number_of_vertices(); ++v) parent[m.parent_a[v - n0]] = parent[m.parent_b[v - n0]] = 1;
+          int n = 0;
+          for(int v = n0; v < m.number_of_vertices(); ++v)
+            if(!parent[v] && X.path_through_vertex(v) < 0 && X.landmark_of_vertex(v) < 0) ++n;
+          return n;
+        };
+        SMT_CHECK_EQ(orphans(C), 0);
+        if(orphans(N) > 0) SMT_CHECK(C.mesh().number_of_vertices() < N.mesh().number_of_vertices());
+        std::cout << "compacted base: " << N.mesh().number_of_vertices() << " -> " << C.mesh().number_of_vertices() << " vertices ("
+                  << orphans(N) << " unused leaves)" << std::endl;
+        SMT_CHECK(SMT::internal::layout::lns_compact(C, D));
+        SMT_CHECK_EQ(D.mesh().number_of_vertices(), C.mesh().number_of_vertices());
+        SMT_CHECK(D.same_embedding(C));
+      }
       auto same = [&](const SMT::Layout_embedding& N) {
         const SMT::Branch_and_bound_result q = SMT::branch_and_bound_embedding(N, g);
         SMT_CHECK_EQ(q.cost, on.cost);

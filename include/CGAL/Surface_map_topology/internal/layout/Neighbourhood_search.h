@@ -87,6 +87,48 @@ inline std::vector<std::vector<int>> lns_sound_part(const Layout_embedding& M) {
   return nodes;
 }
 
+/// The embedding `M` (thesis model, every split at an edge midpoint) on a fresh copy of the
+/// target refined only as far as its paths need: the splits that made a vertex of a path, or an
+/// ancestor (`parent_a`, `parent_b`) of one, are replayed in their order, the others (vertices
+/// of paths removed since) are left out, then the paths are inserted in `M`'s insertion order.
+/// Each edge of `M`'s mesh between two kept vertices is an edge of the copy (by induction over
+/// the splits: a refined triangle between kept vertices has no kept vertex inside, so it is a
+/// face of the copy too, and a split of an edge between kept vertices connects the same
+/// opposite corners), so every path keeps its vertices, positions and length. Writes the copy to `C` and returns `true`; returns `false` (C unspecified) if a kept
+/// vertex is not at the midpoint of its parents or a replay step fails. Complexity: O(refined
+/// mesh size + total path length) plus one split per kept vertex.
+inline bool lns_compact(const Layout_embedding& M, Layout_embedding& C) {
+  const Halfedge_mesh& R = M.mesh();
+  const int n0 = R.original_vertices, nv = R.number_of_vertices();
+  std::vector<char> keep(nv, 0);
+  for(int e : M.insertion_sequence())
+    for(int v : M.path(e)) keep[v] = 1;
+  for(int v = nv - 1; v >= n0; --v)  // parents precede their children
+    if(keep[v]) keep[R.parent_a[v - n0]] = keep[R.parent_b[v - n0]] = 1;
+  C = Layout_embedding(M.layout_ptr(), M.original_target_ptr(), M.landmarks());
+  std::vector<int> to(nv, -1);
+  for(int v = 0; v < n0; ++v) to[v] = v;
+  try {
+    for(int v = n0; v < nv; ++v) {
+      if(!keep[v]) continue;
+      to[v] = C.split_target_edge(to[R.parent_a[v - n0]], to[R.parent_b[v - n0]]);
+      if(C.mesh().point[to[v]] != R.point[v]) return false;
+    }
+    for(int e : M.insertion_sequence()) {
+      std::vector<int> nodes;
+      for(int v : M.path(e)) nodes.push_back(Path_node::vertex(to[v]));
+      C.insert_path(e, nodes);
+    }
+  } catch(const Error&) {  // Invalid_input included: the mesh was not refined by midpoint splits
+    return false;
+  }
+  // Same positions in the same order: the same lengths (c(M) itself may differ in the last bits,
+  // it is a running sum over insertions and removals).
+  for(int e : M.insertion_sequence())
+    if(C.path_length(e) != M.path_length(e)) return false;
+  return true;
+}
+
 /// Result of one neighbourhood's re-insertion (`Lns_reinsertion`).
 struct Lns_outcome {
   bool improved = false;  ///< an embedding cheaper than the one to beat was found
@@ -272,7 +314,9 @@ inline std::vector<std::vector<int>> lns_neighbourhoods(const Layout_embedding::
 /// - Path_model::refined_midpoints (the thesis model, that of the greedy methods and of the
 ///   completions of dead ends): the base is the incumbent as it is; the paths are removed from a
 ///   copy of it (`Layout_embedding::remove_path()`, the refinement stays, so the removed paths'
-///   vertices remain usable and the old paths stay available).
+///   vertices remain usable and the old paths stay available). A base refined beyond
+///   `compact_above` times the original vertices is compacted (`lns_compact()`: the vertices of
+///   paths replaced since are dropped), which bounds the size of its copies.
 /// - Path_model::original_midpoints (the model of the search and of its bounds): the base must
 ///   consist of paths of that model (`lns_sound_part()`); an incumbent that does not keeps its
 ///   paths of that model and the others are inserted again as a neighbourhood. The state without
@@ -290,8 +334,14 @@ public:
   /// improvements are a creep toward geodesics that costs more in mesh size than it gains.
   static constexpr double min_gain = 1e-5;
   /// In the thesis model, no neighbourhood is tried on a base whose refined target has more
-  /// than this many times the vertices of the original one (bounds the memory of the copies).
+  /// than this many times the vertices of the original one even after compaction (bounds the
+  /// memory of the copies).
   static constexpr int max_refinement = 8;
+  /// In the thesis model, a base whose refined target has more than this many times the vertices
+  /// of the original one is compacted (`lns_compact()`). Not at once: the vertices of replaced
+  /// paths are routes for later re-insertions (at 40 states on the icosahedra, compacting every
+  /// base gave 0.1-1.1% costlier incumbents; manual, "Session 8").
+  static constexpr int compact_above = 4;
 
   /// \param start the embedding the branch-and-bound completes; the edges it embeds are never removed
   /// \param model the path model of the re-inserted paths
@@ -412,7 +462,12 @@ private:
         for(int e : sets_[i])
           if(touched[L.edge_source(e)] || touched[L.edge_target(e)]) keep[i] = 0;
     }
-    set_base(M, std::move(nodes));
+    // Thesis model: the base without the vertices of paths replaced since (they would pile up
+    // in every copy of it; manual, "Session 8: the neighbourhood search as a default").
+    Layout_embedding compact;
+    if(!sound_ && M.mesh().number_of_vertices() > compact_above * start_.original_target().number_of_vertices() && lns_compact(M, compact))
+      set_base(compact, std::move(nodes));
+    else set_base(M, std::move(nodes));
     tried_ = std::move(keep);
     return true;
   }
