@@ -340,7 +340,7 @@ public:
   /// In the thesis model, a base whose refined target has more than this many times the vertices
   /// of the original one is compacted (`lns_compact()`). Not at once: the vertices of replaced
   /// paths are routes for later re-insertions (at 40 states on the icosahedra, compacting every
-  /// base gave 0.1-1.1% costlier incumbents; manual, "Session 8").
+  /// base gave 0.01-1.1% costlier incumbents; manual, "Session 8").
   static constexpr int compact_above = 4;
 
   /// \param start the embedding the branch-and-bound completes; the edges it embeds are never removed
