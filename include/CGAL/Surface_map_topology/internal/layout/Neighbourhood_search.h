@@ -94,9 +94,10 @@ inline std::vector<std::vector<int>> lns_sound_part(const Layout_embedding& M) {
 /// Each edge of `M`'s mesh between two kept vertices is an edge of the copy (by induction over
 /// the splits: a refined triangle between kept vertices has no kept vertex inside, so it is a
 /// face of the copy too, and a split of an edge between kept vertices connects the same
-/// opposite corners), so every path keeps its vertices, positions and length. Writes the copy to `C` and returns `true`; returns `false` (C unspecified) if a kept
-/// vertex is not at the midpoint of its parents or a replay step fails. Complexity: O(refined
-/// mesh size + total path length) plus one split per kept vertex.
+/// opposite corners), so every path keeps its vertices, positions and length. Writes the copy
+/// to `C` and returns `true`; returns `false` (`C` unspecified) if a kept vertex is not at the
+/// midpoint of its parents or a replay step fails. Complexity: O(refined mesh size + total path
+/// length) plus one split per kept vertex.
 inline bool lns_compact(const Layout_embedding& M, Layout_embedding& C) {
   const Halfedge_mesh& R = M.mesh();
   const int n0 = R.original_vertices, nv = R.number_of_vertices();
