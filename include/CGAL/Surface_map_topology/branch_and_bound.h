@@ -1270,18 +1270,38 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       if(share_left(settings.neighbourhood_share, lns_searches) <= 0) return;
       const std::vector<int> batch = lns->next(bnb_child_chunk);
       if(batch.empty()) return;
-      std::vector<Lns_outcome> out(batch.size());
-      pool.run(static_cast<int>(batch.size()), [&](int i, int t) { out[i] = lns->try_neighbourhood(batch[i], lns_searches[t], lns_stop); });
+      // Each worker keeps only its cheapest result (ties: first in the batch), which is the
+      // batch's cheapest for one of them: one refined copy per worker instead of one per
+      // neighbourhood.
+      struct Lns_trial {
+        bool improved = false, aborted = false;
+        double cost = std::numeric_limits<double>::infinity();
+      };
+      struct Lns_best {
+        int i = -1;
+        Layout_embedding M;
+      };
+      std::vector<Lns_trial> trial(batch.size());
+      std::vector<Lns_best> best(T);
+      pool.run(static_cast<int>(batch.size()), [&](int i, int t) {
+        Lns_outcome o = lns->try_neighbourhood(batch[i], lns_searches[t], lns_stop);
+        trial[i] = {o.improved, o.aborted, o.improved ? o.M.cost() : inf};
+        Lns_best& b = best[t];
+        if(o.improved && (b.i < 0 || trial[i].cost < trial[b.i].cost || (trial[i].cost == trial[b.i].cost && i < b.i))) b = {i, std::move(o.M)};
+      });
       int w = -1;
       for(std::size_t i = 0; i < batch.size(); ++i) {
-        if(out[i].aborted) return;
+        if(trial[i].aborted) return;
         lns->tried(batch[i]);
         ++R.neighbourhoods_tried;
-        if(out[i].improved && (w < 0 || out[i].M.cost() < out[w].M.cost())) w = static_cast<int>(i);
+        if(trial[i].improved && (w < 0 || trial[i].cost < trial[w].cost)) w = static_cast<int>(i);
       }
       if(w < 0) continue;
-      if(!lns->accept(out[w].M)) { ++R.neighbourhood_rejected; continue; }
-      if(offer(out[w].M, "bnb-neighbourhood")) {
+      const Layout_embedding* found = nullptr;
+      for(const Lns_best& b : best)
+        if(b.i == w) found = &b.M;
+      if(!lns->accept(*found)) { ++R.neighbourhood_rejected; continue; }
+      if(offer(*found, "bnb-neighbourhood")) {
         ++R.neighbourhood_improvements;
         lns_seen = UB;
       }
