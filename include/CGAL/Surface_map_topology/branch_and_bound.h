@@ -1201,18 +1201,23 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     }
     return C.is_complete();
   };
+  // The path searches a primal heuristic with searchers `own` may still spend: `share` of the
+  // search's own (expansions and rescues) plus E (E + 1), for the work before the first
+  // expansion, minus what `own` spent (counted, so deterministic).
+  auto share_left = [&](double share, const std::vector<Embedding_path_search>& own) {
+    std::uint64_t other = 0, spent = 0;
+    for(const auto* group : {&searches, &rescue_searches})
+      for(const auto& sr : *group) other += sr.statistics().searches;
+    for(const auto& sr : own) spent += sr.statistics().searches;
+    return share * static_cast<double>(other) + static_cast<double>(ne) * (ne + 1) - static_cast<double>(spent);
+  };
   auto improve_incumbent = [&] {
     if(!settings.improve_incumbents || !R.found) return;
     while(!time_up()) {
-      std::uint64_t other = 0, own = 0;
-      for(const auto* group : {&searches, &rescue_searches})
-        for(const auto& sr : *group) other += sr.statistics().searches;
-      for(const auto& sr : improve_searches) own += sr.statistics().searches;
       // A replay costs at most one search per edge: as many trials as the share allows (plus one
       // full round, for the greedy incumbent improved before the first expansion), the edges
       // inserted last (the most squeezed ones) moved first.
-      const double allowed = settings.improvement_share * static_cast<double>(other) + static_cast<double>(ne) * (ne + 1) -
-                             static_cast<double>(own);
+      const double allowed = share_left(settings.improvement_share, improve_searches);
       const std::size_t trials = static_cast<std::size_t>(std::max(0.0, allowed) / std::max(1, ne));
       if(trials == 0) return;
       const std::vector<int> seq = R.insertion_sequence;
@@ -1254,11 +1259,6 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   const std::function<bool()> lns_stop = time_up;
   auto search_neighbourhoods = [&] {
     if(!lns || !R.found) return;
-    auto spent = [&] {
-      std::uint64_t n = 0;
-      for(const auto& sr : lns_searches) n += sr.statistics().searches;
-      return static_cast<double>(n);
-    };
     if(UB < lns_seen) {
       // A new incumbent; its repair in the sound model can be cheaper than it.
       lns_seen = UB;
@@ -1269,24 +1269,41 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       }
     }
     while(!time_up()) {
-      std::uint64_t other = 0;
-      for(const auto* group : {&searches, &rescue_searches})
-        for(const auto& sr : *group) other += sr.statistics().searches;
-      if(spent() >= settings.neighbourhood_share * static_cast<double>(other) + static_cast<double>(ne) * (ne + 1)) return;
+      if(share_left(settings.neighbourhood_share, lns_searches) <= 0) return;
       const std::vector<int> batch = lns->next(bnb_child_chunk);
       if(batch.empty()) return;
-      std::vector<Lns_outcome> out(batch.size());
-      pool.run(static_cast<int>(batch.size()), [&](int i, int t) { out[i] = lns->try_neighbourhood(batch[i], lns_searches[t], lns_stop); });
+      // Each worker keeps only its cheapest result (ties: first in the batch), which is the
+      // batch's cheapest for one of them: one refined copy per worker instead of one per
+      // neighbourhood.
+      struct Lns_trial {
+        bool improved = false, aborted = false;
+        double cost = std::numeric_limits<double>::infinity();
+      };
+      struct Lns_best {
+        int i = -1;
+        Layout_embedding M;
+      };
+      std::vector<Lns_trial> trial(batch.size());
+      std::vector<Lns_best> best(T);
+      pool.run(static_cast<int>(batch.size()), [&](int i, int t) {
+        Lns_outcome o = lns->try_neighbourhood(batch[i], lns_searches[t], lns_stop);
+        trial[i] = {o.improved, o.aborted, o.improved ? o.M.cost() : inf};
+        Lns_best& b = best[t];
+        if(o.improved && (b.i < 0 || trial[i].cost < trial[b.i].cost || (trial[i].cost == trial[b.i].cost && i < b.i))) b = {i, std::move(o.M)};
+      });
       int w = -1;
       for(std::size_t i = 0; i < batch.size(); ++i) {
-        if(out[i].aborted) return;
+        if(trial[i].aborted) return;
         lns->tried(batch[i]);
         ++R.neighbourhoods_tried;
-        if(out[i].improved && (w < 0 || out[i].M.cost() < out[w].M.cost())) w = static_cast<int>(i);
+        if(trial[i].improved && (w < 0 || trial[i].cost < trial[w].cost)) w = static_cast<int>(i);
       }
       if(w < 0) continue;
-      if(!lns->accept(out[w].M)) { ++R.neighbourhood_rejected; continue; }
-      if(offer(out[w].M, "bnb-neighbourhood")) {
+      const Layout_embedding* found = nullptr;
+      for(const Lns_best& b : best)
+        if(b.i == w) found = &b.M;
+      if(!lns->accept(*found)) { ++R.neighbourhood_rejected; continue; }
+      if(offer(*found, "bnb-neighbourhood")) {
         ++R.neighbourhood_improvements;
         lns_seen = UB;
       }
