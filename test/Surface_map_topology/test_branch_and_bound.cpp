@@ -27,6 +27,7 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -775,6 +776,30 @@ void check_queue_order() {
     }
     SMT_CHECK_EQ(queue.size(), ref.size());
   }
+  // Mass removals: the heap is rebuilt once stale entries outnumber the live ones (the path the
+  // best-bound pops take), and the order survives it.
+  std::vector<int> mass;
+  for(int i = 0; i < 300; ++i) {
+    const Bnb_entry e{value(), value(), tree.add_child(root, 0, {})};
+    queue.push(e);
+    ref.insert({e.priority, e.lb, e.id});
+    mass.push_back(e.id);
+  }
+  std::shuffle(mass.begin(), mass.end(), rng);
+  for(int i = 0; i < 250; ++i) {
+    const int id = mass[static_cast<std::size_t>(i)];
+    const auto it = std::find_if(ref.begin(), ref.end(), [&](const auto& r) { return std::get<2>(r) == id; });
+    queue.remove(id);
+    ref.erase(it);
+    if(i % 2) tree.release(id);
+  }
+  SMT_CHECK_EQ(queue.size(), ref.size());
+  SMT_CHECK(queue.entries() <= 2 * queue.size() + 64);  // rebuilt
+  bool threw = false;
+  try {
+    queue.push(Bnb_entry{0.0, 0.0, mass[1]});  // released above
+  } catch(const std::logic_error&) { threw = true; }
+  SMT_CHECK(threw);
   std::size_t scanned = 0;
   queue.for_each([&](const Bnb_entry& e) { scanned += ref.count({e.priority, e.lb, e.id}); });
   SMT_CHECK_EQ(scanned, ref.size());

@@ -28,6 +28,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <stdexcept>
 #include <vector>
 
 namespace SMT = CGAL::Surface_map_topology;
@@ -200,6 +201,13 @@ struct Brute_force {
       const SL::Rotation_bound rf = SL::rotation_bound(M, relax, SL::Rotation_runner(), 3, &F);
       SMT_CHECK(rf.bound == rd.bound && rf.candidate_bound == rd.candidate_bound);
       SMT_CHECK(rf.searches == rd.searches && rf.raised_landmarks == rd.raised_landmarks && rf.blocked == rd.blocked);
+      // A frame without disks must not be used for disks (it has none to index).
+      const SL::Rotation_frame thin = SL::rotation_frame(M, 1);
+      bool threw = false;
+      try {
+        SL::rotation_bound(M, relax, SL::Rotation_runner(), 3, &thin);
+      } catch(const std::invalid_argument&) { threw = true; }
+      SMT_CHECK(threw);
     }
     // The per-state form (candidates and the state-independent disk table, 3 rings).
     if(!disk) disk.reset(new SL::Disk_rotation_table(SL::disk_rotation_table(M, 3, SMT::Landmark_distances(M, std::vector<char>()))));

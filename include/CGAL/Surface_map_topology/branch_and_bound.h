@@ -618,7 +618,8 @@ private:
 /// Sparse node prices of the Lagrangian bound (`lagrangian_node_bound()`): pairs (node, price),
 /// prices > 0, sorted by node; nodes are indexed as the rows of `Landmark_distances` (x < V:
 /// original vertex x, V + e: midpoint of original edge e).
-using Node_prices = internal::layout::Node_price_list;
+// The same type as `internal::layout::Node_price_list`, spelled out for the reference manual.
+using Node_prices = std::vector<std::pair<int, double>>;
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Outcome of `lagrangian_node_bound()`.

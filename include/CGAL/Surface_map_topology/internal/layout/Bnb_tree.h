@@ -19,6 +19,7 @@
 #include <functional>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -423,6 +424,7 @@ struct Bnb_entry {
 /// A queued node is not released, so its pool slot in `tree` names it while it is queued.
 class Bnb_queue {
 public:
+  /// \param tree the tree whose pool slots name the queued states (it must outlive the queue)
   explicit Bnb_queue(const Bnb_tree& tree) : tree_(tree) {}
   bool empty() const { return live_ == 0; }
   std::size_t size() const { return live_; }
@@ -432,7 +434,7 @@ public:
   }
   void push(Bnb_entry e) {
     e.seq = ++seq_;
-    e.slot = tree_.slot(e.id);
+    e.slot = checked_slot(e.id);
     if(static_cast<std::size_t>(e.slot) >= queued_.size()) queued_.resize(e.slot + 1, 0);
     queued_[e.slot] = e.seq;
     ++live_;
@@ -448,7 +450,7 @@ public:
   }
   /// Removes the queued state `id` (not the top one necessarily).
   void remove(int id) {
-    queued_[tree_.slot(id)] = 0;
+    queued_[checked_slot(id)] = 0;
     --live_;
     if(heap_.size() > 2 * live_ + 64) {
       heap_.erase(std::remove_if(heap_.begin(), heap_.end(), [&](const Bnb_entry& e) { return !live(e); }), heap_.end());
@@ -461,10 +463,18 @@ public:
     for(const Bnb_entry& e : heap_)
       if(live(e)) f(e);
   }
+  /// Entries in the heap, skipped (removed) ones included.
+  std::size_t entries() const { return heap_.size(); }
   /// Approximate bytes (the heap and the sequence numbers by slot).
   std::size_t bytes() const { return heap_.capacity() * sizeof(Bnb_entry) + queued_.capacity() * sizeof(std::uint32_t); }
 
 private:
+  // A released node has no slot; queueing one would break the invariant above.
+  int checked_slot(int id) const {
+    const int slot = tree_.slot(id);
+    if(slot < 0) throw std::logic_error("Bnb_queue: state " + std::to_string(id) + " was released");
+    return slot;
+  }
   // Sequence numbers are unique (from 1) and a slot holds 0 when its node is not queued, so an
   // entry of a popped, removed or re-pushed node never matches.
   bool live(const Bnb_entry& e) const { return queued_[e.slot] == e.seq; }

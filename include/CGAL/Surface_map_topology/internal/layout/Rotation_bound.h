@@ -23,6 +23,8 @@
 #include <functional>
 #include <limits>
 #include <queue>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -475,7 +477,23 @@ inline double disk_rotation_state_bound(const Disk_rotation_table& D, const Layo
 struct Rotation_frame {
   Rotation_tasks tasks;  ///< `rotation_tasks()` of the state
   Disk_geometry disks;   ///< `disk_geometry()` of the state (empty for fewer than 2 rings)
+  int rings = 1;         ///< the rings it was built for
+  int embedded_edges = 0;  ///< the state's embedded edges when it was built (a cheap identity check)
 };
+
+/// Throws `std::invalid_argument` unless `frame` is null or was built for `M` and `rings`: a frame
+/// of fewer rings has no disks to index, one of another state the wrong rows.
+/// \param M the state
+/// \param rings the rings asked for
+/// \param frame the frame passed in, or null
+inline void check_rotation_frame(const Layout_embedding& M, int rings, const Rotation_frame* frame) {
+  if(!frame) return;
+  const int want = rings >= 2 ? rings : 1, have = frame->rings >= 2 ? frame->rings : 1;
+  if(want != have || frame->embedded_edges != M.number_of_embedded_edges())
+    throw std::invalid_argument("rotation frame built for " + std::to_string(frame->rings) + " rings and " +
+                                std::to_string(frame->embedded_edges) + " embedded edges, used with " + std::to_string(rings) +
+                                " rings and " + std::to_string(M.number_of_embedded_edges()));
+}
 
 /// Builds the `Rotation_frame` of `M`.
 /// \param M the state (sound path model)
@@ -485,6 +503,8 @@ inline Rotation_frame rotation_frame(const Layout_embedding& M, int rings) {
   Rotation_frame F;
   F.tasks = rotation_tasks(M);
   if(rings >= 2) F.disks = disk_geometry(M, rings);
+  F.rings = rings;
+  F.embedded_edges = M.number_of_embedded_edges();
   return F;
 }
 
@@ -503,6 +523,7 @@ inline Rotation_frame rotation_frame(const Layout_embedding& M, int rings) {
 /// \return the bound and statistics
 inline Rotation_bound rotation_bound(const Layout_embedding& M, std::vector<Embedding_path_search>& searches,
                                      const Rotation_runner& runner = Rotation_runner(), int rings = 1, const Rotation_frame* frame = nullptr) {
+  check_rotation_frame(M, rings, frame);
   const Rotation_costs C = rotation_costs(M, searches, runner, frame ? &frame->tasks : nullptr);
   std::vector<double> disk(C.cost.size(), 0.0);
   if(rings >= 2 && !C.blocked) {
@@ -726,6 +747,7 @@ Rotation_ascent_bound rotation_ascent(const Layout_embedding& M, double upper_bo
                                       const Node_price_list& start, double enough, int rings,
                                       std::vector<Embedding_path_search>& searches, const Rotation_runner& runner, const Stop& stop,
                                       const Rotation_frame* frame = nullptr) {
+  check_rotation_frame(M, rings, frame);
   Rotation_ascent_bound R;
   Rotation_ascent_evaluator E(M, frame ? *frame : rotation_frame(M, rings));
   const int N = E.nodes();

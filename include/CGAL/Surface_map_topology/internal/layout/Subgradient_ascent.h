@@ -70,7 +70,7 @@ public:
   }
 
   // The projected Polyak step theta (target - lb) / |g|^2 along the projected subgradient `g`
-  // (its nonzero entries, in a fixed order) toward `upper_bound` (infinite: 1% above `lb`):
+  // (its projected entries, zeros allowed, in a fixed order) toward `upper_bound` (infinite: 1% above `lb`):
   // stationary at a zero `g`, no target when `lb` reaches it. Used by `step()` and by the face
   // prices of `Crossing_relaxation`, which restores its paths rather than `g`.
   Step polyak_step(double lb, double upper_bound, const std::vector<std::pair<int, double>>& g, std::vector<double>& price) const {
