@@ -325,7 +325,7 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
                const Disk* disk_b = nullptr, const Disk* disk_c = nullptr, const double* node_price = nullptr, const double* tri_price = nullptr) {
   const double inf = std::numeric_limits<double>::infinity();
   // Session 8: prices for entering a node (not a landmark) and for a chord inside an original
-  // triangle (corners variant only). Non-negative, so the A* heuristic stays admissible.
+  // triangle (outside the disks in the disk variant). Non-negative, so the A* heuristic stays admissible.
   auto nodep = [&](int v) { return node_price && !(v < P.n0 && P.lm_of[v] >= 0) ? node_price[v] : 0.0; };
   auto arcp = [&](int arc) { return tri_price && arc >= P.e0 ? tri_price[(arc - P.e0) / 6] : 0.0; };
   const int nb = static_cast<int>(bits.size()), S = 1 << nb;
@@ -670,9 +670,9 @@ Walk priced_walk(const Probe& P, Face_setup& F, const std::vector<std::vector<do
 }
 
 double g_theta0 = 1.0;  // --theta0: first Polyak factor of the session 8 ascents
-bool g_trace = false;
+bool g_trace = false;  // --trace 1: every evaluation's L
 std::string g_variants;  // --variants: the digits of the session 8 variants to run (0: plain; empty: all)
-double g_target_gap = 0.02;  // --target-gap: Polyak target relative to the best bound (0: the incumbent)    // --trace 1: every evaluation's L
+double g_target_gap = 0.02;  // --target-gap: Polyak target relative to the best bound (0: the incumbent)
 
 // The disk variant's walk at the given prices (arcs outside the disks priced), cover grown.
 Walk priced_walk_disk(const Probe& P, Face_setup& F, const std::vector<std::vector<double>>& dist_from, const std::vector<double>& price, int cap,
@@ -762,8 +762,6 @@ Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::
     int nonsimple = 0, left_total = 0, inc_nodes_over = 0;
     std::vector<double> inc_sum(N, 0.0);
     g.clear();
-    bool inc_all = true;
-    double inc_total = 0;
     for(int fi = 0; fi < nf; ++fi) {
       Face_setup& F = faces[fi];
       const double dF = d[F.ledges[0]] + d[F.ledges[1]] + d[F.ledges[2]];
@@ -772,7 +770,6 @@ Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::
         // Valid term (shortest paths of the face's edges); its uses are those paths' nodes.
         total += dF;
         for(int k = 0; k < 3; ++k) for(int x : dn[F.ledges[k]]) sum_use[x] += 1;
-        inc_all = false;
         continue;
       }
       for(int x = 0; x < N; ++x) fp[x] = lambda[x];
@@ -792,7 +789,6 @@ Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::
       left_total += left > 0;
       const double TF = w.cost - sum_mu;
       total += TF;
-      if(!global && !per_walk) {}
       if(!use_disk && TF < dF - 1e-9 && face_support[fi].empty()) ++R.dominated_violations;
       const Walk_use u = walk_use(P, w.nodes);
       if(!simple_use(u)) ++nonsimple;
@@ -813,7 +809,7 @@ Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::
       // Soundness: the incumbent's walk of F at the same prices.
       if(F.mapped) {
         const Walk_use iu = walk_use(P, F.cyc);
-        if(!iu.ok) { inc_all = false; continue; }
+        if(!iu.ok) continue;
         ++R.inc_faces;
         if(!simple_use(iu)) ++R.inc_nonsimple;
         const unsigned other = (1u << (F.keys.size() - 2)) - 1;
@@ -836,16 +832,13 @@ Variant_result run_priced(const Probe& P, const SMT::Layout_embedding& M0, std::
         // variant drops the subtracted sum of mu_F.
         if(TF > iu.len + lam_use + 1e-9) ++R.face_above;
         if(TF + sum_mu > iu.len + lam_use + 1e-9) ++R.wrong_face_above;
-        inc_total += iu.len;
-      } else inc_all = false;
+      }
     }
     for(int x = 0; x < N; ++x) if(inc_sum[x] > 2) ++inc_nodes_over;
     R.inc_over2 += inc_nodes_over;
     const double L = 0.5 * total - sum_lambda;
     // Every completion costs at least L (the incumbent is one with --sound-incumbent 1); the wrong
     // variant drops the subtracted sum of lambda.
-    (void)inc_all;
-    (void)inc_total;
     if(L > inc_cost + 1e-9) ++R.global_above;
     if(0.5 * total > inc_cost + 1e-9) ++R.wrong_global_above;
     if(global) {

@@ -1038,6 +1038,19 @@ int main() {
         SMT_CHECK(SMT::internal::layout::lns_compact(C, D));
         SMT_CHECK_EQ(D.mesh().number_of_vertices(), C.mesh().number_of_vertices());
         SMT_CHECK(D.same_embedding(C));
+        // The search's own compaction (every base: threshold 0): the base offered is `N`, the base
+        // kept its compact copy, and a neighbourhood re-inserted on it gives a valid embedding.
+        SMT::internal::layout::Neighbourhood_search lns(M0, SMT::Path_model::refined_midpoints, 0.0);
+        lns.offer(N, search, [] { return false; });
+        SMT_CHECK(lns.has_base() && lns.base().same_embedding(N));
+        SMT_CHECK_EQ(lns.base().mesh().number_of_vertices(), C.mesh().number_of_vertices());
+        const std::vector<int> first = lns.next(1);
+        SMT_CHECK_EQ(first.size(), std::size_t(1));
+        if(!first.empty()) {
+          const SMT::internal::layout::Lns_outcome o = lns.try_neighbourhood(first[0], search, [] { return false; });
+          if(o.improved) SMT_CHECK(validate_embedding(o.M).valid && validate_embedding(o.M).complete);
+          SMT_CHECK(!o.improved || o.M.cost() < lns.base().cost());
+        }
       }
       auto same = [&](const SMT::Layout_embedding& N) {
         const SMT::Branch_and_bound_result q = SMT::branch_and_bound_embedding(N, g);

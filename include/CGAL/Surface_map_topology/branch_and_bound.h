@@ -37,6 +37,7 @@
 #include <thread>
 #include <unordered_map>
 #include <unordered_set>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -1274,8 +1275,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       const std::vector<int> batch = lns->next(bnb_child_chunk);
       if(batch.empty()) return;
       // Each worker keeps only its cheapest result (ties: first in the batch), which is the
-      // batch's cheapest for one of them: one refined copy per worker instead of one per
-      // neighbourhood.
+      // batch's cheapest for one of them: at most two refined copies per worker (its kept one
+      // and the one it builds) instead of one per neighbourhood.
       struct Lns_trial {
         bool improved = false, aborted = false;
         double cost = std::numeric_limits<double>::infinity();
@@ -1303,6 +1304,9 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       const Layout_embedding* found = nullptr;
       for(const Lns_best& b : best)
         if(b.i == w) found = &b.M;
+      // The first cheapest of the batch is its worker's kept result (a tie before it in the
+      // same worker would be cheaper or first), so `found` is set.
+      if(!found) throw std::logic_error("neighbourhood search: the batch's cheapest result was not kept");
       if(!lns->accept(*found)) { ++R.neighbourhood_rejected; continue; }
       if(offer(*found, "bnb-neighbourhood")) {
         ++R.neighbourhood_improvements;

@@ -96,8 +96,12 @@ inline std::vector<std::vector<int>> lns_sound_part(const Layout_embedding& M) {
 /// face of the copy too, and a split of an edge between kept vertices connects the same
 /// opposite corners), so every path keeps its vertices, positions and length. Writes the copy
 /// to `C` and returns `true`; returns `false` (`C` unspecified) if a kept vertex is not at the
-/// midpoint of its parents or a replay step fails. Complexity: O(refined mesh size + total path
-/// length) plus one split per kept vertex.
+/// midpoint of its parents or a replay step fails. The copy numbers its refined vertices anew, so
+/// it need not be a refinement of another embedding's mesh (nothing relies on that). Complexity:
+/// O(refined mesh size + total path length) plus one split per kept vertex.
+/// \param M the embedding (thesis model)
+/// \param C receives the compacted copy
+/// \return whether the copy was made
 inline bool lns_compact(const Layout_embedding& M, Layout_embedding& C) {
   const Halfedge_mesh& R = M.mesh();
   const int n0 = R.original_vertices, nv = R.number_of_vertices();
@@ -316,7 +320,7 @@ inline std::vector<std::vector<int>> lns_neighbourhoods(const Layout_embedding::
 ///   completions of dead ends): the base is the incumbent as it is; the paths are removed from a
 ///   copy of it (`Layout_embedding::remove_path()`, the refinement stays, so the removed paths'
 ///   vertices remain usable and the old paths stay available). A base refined beyond
-///   `compact_above` times the original vertices is compacted (`lns_compact()`: the vertices of
+///   `compact_above` (default 4) times the original vertices is compacted (`lns_compact()`: the vertices of
 ///   paths replaced since are dropped), which bounds the size of its copies.
 /// - Path_model::original_midpoints (the model of the search and of its bounds): the base must
 ///   consist of paths of that model (`lns_sound_part()`); an incumbent that does not keeps its
@@ -338,15 +342,18 @@ public:
   /// than this many times the vertices of the original one even after compaction (bounds the
   /// memory of the copies).
   static constexpr int max_refinement = 8;
-  /// In the thesis model, a base whose refined target has more than this many times the vertices
-  /// of the original one is compacted (`lns_compact()`). Not at once: the vertices of replaced
-  /// paths are routes for later re-insertions (at 40 states on the icosahedra, compacting every
-  /// base gave 0.01-1.1% costlier incumbents; manual, "Session 8").
-  static constexpr int compact_above = 4;
+  /// In the thesis model, by default a base whose refined target has more than this many times
+  /// the vertices of the original one is compacted (`lns_compact()`). Not at once: the vertices
+  /// of replaced paths are routes for later re-insertions; compaction trades incumbent quality
+  /// at equal work for memory (manual, "Session 8: the neighbourhood search as a default").
+  static constexpr double default_compact_above = 4;
 
   /// \param start the embedding the branch-and-bound completes; the edges it embeds are never removed
   /// \param model the path model of the re-inserted paths
-  Neighbourhood_search(const Layout_embedding& start, Path_model model) : start_(start), sound_(model == Path_model::original_midpoints) {
+  /// \param compact_above thesis model: compact a base refined beyond this many times the original
+  ///        vertices (0: every base)
+  Neighbourhood_search(const Layout_embedding& start, Path_model model, double compact_above = default_compact_above)
+      : start_(start), sound_(model == Path_model::original_midpoints), compact_above_(compact_above) {
     if(!sound_ || start.number_of_embedded_edges() == 0) {
       std::vector<int> lv;
       const std::vector<std::vector<int>> all = lns_neighbourhoods(start.layout(), max_size, lv);
@@ -466,7 +473,7 @@ private:
     // Thesis model: the base without the vertices of paths replaced since (they would pile up
     // in every copy of it; manual, "Session 8: the neighbourhood search as a default").
     Layout_embedding compact;
-    if(!sound_ && M.mesh().number_of_vertices() > compact_above * start_.original_target().number_of_vertices() && lns_compact(M, compact))
+    if(!sound_ && M.mesh().number_of_vertices() > compact_above_ * start_.original_target().number_of_vertices() && lns_compact(M, compact))
       set_base(compact, std::move(nodes));
     else set_base(M, std::move(nodes));
     tried_ = std::move(keep);
@@ -503,6 +510,7 @@ private:
 
   const Layout_embedding& start_;
   bool sound_;
+  double compact_above_;
   std::vector<std::vector<int>> sets_;
   std::vector<int> level_, order_;
   std::vector<char> tried_;
