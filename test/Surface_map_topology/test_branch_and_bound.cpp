@@ -1044,13 +1044,28 @@ int main() {
         lns.offer(N, search, [] { return false; });
         SMT_CHECK(lns.has_base() && lns.base().same_embedding(N));
         SMT_CHECK_EQ(lns.base().mesh().number_of_vertices(), C.mesh().number_of_vertices());
-        const std::vector<int> first = lns.next(1);
-        SMT_CHECK_EQ(first.size(), std::size_t(1));
-        if(!first.empty()) {
-          const SMT::internal::layout::Lns_outcome o = lns.try_neighbourhood(first[0], search, [] { return false; });
-          if(o.improved) SMT_CHECK(validate_embedding(o.M).valid && validate_embedding(o.M).complete);
-          SMT_CHECK(!o.improved || o.M.cost() < lns.base().cost());
+        SMT_CHECK(lns.base().mesh().number_of_vertices() < N.mesh().number_of_vertices());  // compacted
+        // Every neighbourhood on the compacted base: the improvements are valid and cheaper; one is
+        // accepted, so a base holding a replaced path's vertices is compacted again.
+        const std::vector<int> all = lns.next(std::numeric_limits<std::size_t>::max());
+        SMT_CHECK(!all.empty());
+        int improved = 0;
+        SMT::Layout_embedding better;
+        for(int i : all) {
+          const SMT::internal::layout::Lns_outcome o = lns.try_neighbourhood(i, search, [] { return false; });
+          if(!o.improved) continue;
+          ++improved;
+          SMT_CHECK(validate_embedding(o.M).valid && validate_embedding(o.M).complete);
+          SMT_CHECK(o.M.cost() < lns.base().cost());
+          if(improved == 1) better = o.M;
         }
+        SMT_CHECK(improved > 0);
+        if(improved > 0) {
+          SMT_CHECK(lns.accept(better));
+          SMT_CHECK(lns.base().same_embedding(better));
+          SMT_CHECK_LE(lns.base().mesh().number_of_vertices(), better.mesh().number_of_vertices());
+        }
+        std::cout << "neighbourhood search on a compacted base: " << improved << " of " << all.size() << " neighbourhoods improve it" << std::endl;
       }
       auto same = [&](const SMT::Layout_embedding& N) {
         const SMT::Branch_and_bound_result q = SMT::branch_and_bound_embedding(N, g);

@@ -27,8 +27,8 @@
 #include <limits>
 #include <memory>
 #include <random>
-#include <string>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace SMT = CGAL::Surface_map_topology;

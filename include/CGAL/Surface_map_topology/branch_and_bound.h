@@ -33,11 +33,12 @@
 #include <queue>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <unordered_map>
 #include <unordered_set>
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -621,6 +622,7 @@ private:
 /// original vertex x, V + e: midpoint of original edge e).
 // The same type as `internal::layout::Node_price_list`, spelled out for the reference manual.
 using Node_prices = std::vector<std::pair<int, double>>;
+static_assert(std::is_same<Node_prices, internal::layout::Node_price_list>::value, "one price list type");
 
 /// \ingroup PkgSurfaceMapTopologyRef
 /// Outcome of `lagrangian_node_bound()`.
@@ -1275,8 +1277,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       const std::vector<int> batch = lns->next(bnb_child_chunk);
       if(batch.empty()) return;
       // Each worker keeps only its cheapest result (ties: first in the batch), which is the
-      // batch's cheapest for one of them: at most two refined copies per worker (its kept one
-      // and the one it builds) instead of one per neighbourhood.
+      // batch's cheapest for one of them: at most two kept results per worker instead of one
+      // per neighbourhood.
       struct Lns_trial {
         bool improved = false, aborted = false;
         double cost = std::numeric_limits<double>::infinity();

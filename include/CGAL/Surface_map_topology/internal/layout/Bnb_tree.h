@@ -450,7 +450,10 @@ public:
   }
   /// Removes the queued state `id` (not the top one necessarily).
   void remove(int id) {
-    queued_[checked_slot(id)] = 0;
+    const int slot = checked_slot(id);
+    if(static_cast<std::size_t>(slot) >= queued_.size() || queued_[slot] == 0)
+      throw std::logic_error("Bnb_queue: state " + std::to_string(id) + " is not queued");
+    queued_[slot] = 0;
     --live_;
     if(heap_.size() > 2 * live_ + 64) {
       heap_.erase(std::remove_if(heap_.begin(), heap_.end(), [&](const Bnb_entry& e) { return !live(e); }), heap_.end());

@@ -478,18 +478,22 @@ struct Rotation_frame {
   Rotation_tasks tasks;  ///< `rotation_tasks()` of the state
   Disk_geometry disks;   ///< `disk_geometry()` of the state (empty for fewer than 2 rings)
   int rings = 1;         ///< the rings it was built for
-  int embedded_edges = 0;  ///< the state's embedded edges when it was built (a cheap identity check)
+  int embedded_edges = -1;  ///< the state's embedded edges when it was built (-1: not built; a cheap identity check)
 };
 
-/// Throws `std::invalid_argument` unless `frame` is null or was built for `M` and `rings`: a frame
-/// of fewer rings has no disks to index, one of another state the wrong rows.
+/// Throws `std::invalid_argument` unless `frame` is null or was built by `rotation_frame()` for
+/// `rings` and a state with `M`'s landmarks and number of embedded edges: a frame of fewer rings
+/// has no disks to index, one of another state the wrong rows (states with as many embedded edges
+/// are not told apart).
 /// \param M the state
 /// \param rings the rings asked for
 /// \param frame the frame passed in, or null
 inline void check_rotation_frame(const Layout_embedding& M, int rings, const Rotation_frame* frame) {
   if(!frame) return;
   const int want = rings >= 2 ? rings : 1, have = frame->rings >= 2 ? frame->rings : 1;
-  if(want != have || frame->embedded_edges != M.number_of_embedded_edges())
+  const std::size_t nl = static_cast<std::size_t>(M.number_of_layout_vertices());
+  const bool sized = frame->tasks.rows.size() == nl && (want < 2 || frame->disks.inside.size() == nl);
+  if(want != have || frame->embedded_edges != M.number_of_embedded_edges() || !sized)
     throw std::invalid_argument("rotation frame built for " + std::to_string(frame->rings) + " rings and " +
                                 std::to_string(frame->embedded_edges) + " embedded edges, used with " + std::to_string(rings) +
                                 " rings and " + std::to_string(M.number_of_embedded_edges()));
@@ -582,7 +586,10 @@ public:
   /// \param M the state (kept by reference)
   /// \param F its `rotation_frame()` (copied)
   Rotation_ascent_evaluator(const Layout_embedding& M, Rotation_frame F)
-      : M_(M), n0_(M.original_target().number_of_vertices()), T_(std::move(F.tasks)), G_(std::move(F.disks)) {
+      : M_(M), n0_(M.original_target().number_of_vertices()) {
+    check_rotation_frame(M, F.rings, &F);
+    T_ = std::move(F.tasks);
+    G_ = std::move(F.disks);
     disk_skeleton();
     for(int e = 0; e < M.number_of_layout_edges(); ++e)
       if(!M.is_embedded(e)) edges_.push_back(e);
