@@ -795,11 +795,7 @@ void check_queue_order() {
   }
   SMT_CHECK_EQ(queue.size(), ref.size());
   SMT_CHECK(queue.entries() <= 2 * queue.size() + 64);  // rebuilt
-  bool threw = false;
-  try {
-    queue.push(Bnb_entry{0.0, 0.0, mass[1]});  // released above
-  } catch(const std::logic_error&) { threw = true; }
-  SMT_CHECK(threw);
+  SMT_CHECK_THROWS(std::logic_error, queue.push(Bnb_entry{0.0, 0.0, mass[1]}), "was released");  // released above
   std::size_t scanned = 0;
   queue.for_each([&](const Bnb_entry& e) { scanned += ref.count({e.priority, e.lb, e.id}); });
   SMT_CHECK_EQ(scanned, ref.size());

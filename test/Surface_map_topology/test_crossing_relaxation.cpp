@@ -203,11 +203,7 @@ struct Brute_force {
       SMT_CHECK(rf.searches == rd.searches && rf.raised_landmarks == rd.raised_landmarks && rf.blocked == rd.blocked);
       // A frame without disks must not be used for disks (it has none to index).
       const SL::Rotation_frame thin = SL::rotation_frame(M, 1);
-      bool threw = false;
-      try {
-        SL::rotation_bound(M, relax, SL::Rotation_runner(), 3, &thin);
-      } catch(const std::invalid_argument&) { threw = true; }
-      SMT_CHECK(threw);
+      SMT_CHECK_THROWS(std::invalid_argument, SL::rotation_bound(M, relax, SL::Rotation_runner(), 3, &thin), "rotation frame built for 1 rings");
     }
     // The per-state form (candidates and the state-independent disk table, 3 rings).
     if(!disk) disk.reset(new SL::Disk_rotation_table(SL::disk_rotation_table(M, 3, SMT::Landmark_distances(M, std::vector<char>()))));

@@ -33,7 +33,6 @@
 #include <queue>
 #include <set>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <thread>
 #include <type_traits>
@@ -1276,41 +1275,36 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       if(share_left(settings.neighbourhood_share, lns_searches) <= 0) return;
       const std::vector<int> batch = lns->next(bnb_child_chunk);
       if(batch.empty()) return;
-      // Each worker keeps only its cheapest result (ties: first in the batch), which is the
-      // batch's cheapest for one of them: at most two kept results per worker instead of one
-      // per neighbourhood.
+      // Each worker keeps only its cheapest result, and the batch's is the cheapest of those,
+      // ties to the first in the batch either way (thread-independent): at most two kept
+      // results per worker instead of one per neighbourhood.
       struct Lns_trial {
-        bool improved = false, aborted = false;
-        double cost = std::numeric_limits<double>::infinity();
+        bool aborted = false;
+        double cost = std::numeric_limits<double>::infinity();  // infinite: no improvement
       };
       struct Lns_best {
         int i = -1;
         Layout_embedding M;
       };
       std::vector<Lns_trial> trial(batch.size());
+      auto cheaper = [&](int i, int j) { return j < 0 || trial[i].cost < trial[j].cost || (trial[i].cost == trial[j].cost && i < j); };
       std::vector<Lns_best> best(T);
       pool.run(static_cast<int>(batch.size()), [&](int i, int t) {
         Lns_outcome o = lns->try_neighbourhood(batch[i], lns_searches[t], lns_stop);
-        trial[i] = {o.improved, o.aborted, o.improved ? o.M.cost() : inf};
-        Lns_best& b = best[t];
-        if(o.improved && (b.i < 0 || trial[i].cost < trial[b.i].cost || (trial[i].cost == trial[b.i].cost && i < b.i))) b = {i, std::move(o.M)};
+        trial[i] = {o.aborted, o.improved ? o.M.cost() : inf};
+        if(o.improved && cheaper(i, best[t].i)) best[t] = {i, std::move(o.M)};
       });
-      int w = -1;
       for(std::size_t i = 0; i < batch.size(); ++i) {
         if(trial[i].aborted) return;
         lns->tried(batch[i]);
         ++R.neighbourhoods_tried;
-        if(trial[i].improved && (w < 0 || trial[i].cost < trial[w].cost)) w = static_cast<int>(i);
       }
-      if(w < 0) continue;
-      const Layout_embedding* found = nullptr;
+      const Lns_best* winner = nullptr;
       for(const Lns_best& b : best)
-        if(b.i == w) found = &b.M;
-      // The first cheapest of the batch is its worker's kept result (a tie before it in the
-      // same worker would be cheaper or first), so `found` is set.
-      if(!found) throw std::logic_error("neighbourhood search: the batch's cheapest result was not kept");
-      if(!lns->accept(*found)) { ++R.neighbourhood_rejected; continue; }
-      if(offer(*found, "bnb-neighbourhood")) {
+        if(b.i >= 0 && (!winner || cheaper(b.i, winner->i))) winner = &b;
+      if(!winner) continue;
+      if(!lns->accept(winner->M)) { ++R.neighbourhood_rejected; continue; }
+      if(offer(winner->M, "bnb-neighbourhood")) {
         ++R.neighbourhood_improvements;
         lns_seen = UB;
       }
