@@ -1067,19 +1067,13 @@ int main(int argc, char** argv) {
     const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
     const double floor = std::max({r.root_candidate_bound, r.root_lagrangian_bound, r.root_rotation_bound, r.root_crossing_bound});
     const SMT::Layout_embedding& E = r.embedding;
-    auto g0_node = [&](int t) -> int {
-      if(t < P.n0) return t;
-      const int pa = E.mesh().parent_a[t - P.n0], pb = E.mesh().parent_b[t - P.n0];
-      if(pa >= P.n0 || pb >= P.n0) return -1;
-      const int h = T.find_halfedge(pa, pb);
-      return h < 0 ? -1 : P.n0 + HM::edge(h);
-    };
+    auto g0_node = [&](int t) { return SMT::internal::layout::original_node_of_vertex(E, t); };
 
     if(prices) {
       run_prices(P, M0, T, L, r, floor, dist_from, g0_node, name, iterations, kmax + 2, lag_iterations, with_disks);
       continue;
     }
-    double sum_root = 0, sum_bound = 0, sum_inc = 0, sum_a = 0, sum_abc = 0;
+    double sum_root = 0, sum_bound = 0, sum_inc = 0, sum_a = 0;
     double sum_disk = 0, sum3 = 0;
     int n3_disks = 0;
     int no3_disk = 0, no3_sep = 0, no3_route = 0;
@@ -1169,7 +1163,6 @@ int main(int argc, char** argv) {
       }
       // Disk variant (corner a replaced by its disk's first exit and last entry).
       double tdisk = -1;
-      int disk_left = -1;
       Disk D;
       {
         std::vector<int> exits;
@@ -1208,14 +1201,12 @@ int main(int argc, char** argv) {
             pr = walk_parity_disk(P, x.nodes, dmask, end_vertex, dend, D);
           }
           tdisk = x.cost;
-          disk_left = __builtin_popcount(pr);
           disk_mask_ptr = dmask;
           disk_end_ptr = dend;
         }
       }
       // Disks at all three corners, pairwise disjoint (the larger one shrunk while two meet).
       double t3 = -1;
-      int left3 = -1;
       Disk D3[3];
       std::vector<unsigned> mask3;
       const Disk *pb = nullptr, *pc = nullptr;
@@ -1277,7 +1268,6 @@ int main(int argc, char** argv) {
               pr = walk_parity_disk(P, x.nodes, mask3, end_vertex, end3, D3[0], pb, pc, kb, kc);
             }
             t3 = x.cost;
-            left3 = __builtin_popcount(pr);
           }
         }
         if(t3 < 0) ++faces_no3;
@@ -1286,11 +1276,8 @@ int main(int argc, char** argv) {
       best_rot[f] = std::max(best_rot[f], adj ? wabc.cost : std::max({wabc.cost, tdisk, t3}));
       sum_disk += adj ? wabc.cost : std::max(wabc.cost, tdisk);
       sum_a += wa.cost;
-      sum_abc += wabc.cost;
       if(wabc.cost > root * (1 + 1e-12)) ++faces_raised;
       if(left_abc) ++faces_left;
-      w = wabc;
-      par = left_abc;
       // Incumbent's face: the three paths, counterclockwise.
       double inc = 0;
       std::vector<int> cyc;
@@ -1336,7 +1323,7 @@ int main(int argc, char** argv) {
       }
       if(mapped) { ++faces_inc_checked; bad_inc = __builtin_popcount(walk_parity(P, cyc, mask, keys, end_vertex, end_keys)); if(bad_inc) ++faces_bad_inc; }
       (bad_root ? excess_wrong : excess_ok) += inc - root;
-      sum_root += adj ? std::min(root, wabc.cost) : root; sum_bound += w.cost; sum_inc += inc;
+      sum_root += adj ? std::min(root, wabc.cost) : root; sum_bound += wabc.cost; sum_inc += inc;
       per_face << "  face " << f << " root " << root << " wrong-side landmarks " << bad_root << " (b, c: " << bad_root_bc << ") T_a " << wa.cost
                << " (left " << __builtin_popcount(left_a) << ") T_abc " << wabc.cost << " (left " << __builtin_popcount(left_abc) << ")" << " incumbent " << inc << " incumbent wrong " << bad_inc << "\n";
     }

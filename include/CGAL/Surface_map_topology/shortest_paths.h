@@ -180,7 +180,7 @@ namespace layout {
 /// \param source a vertex of `T`
 /// \param face_ok which faces the arcs may use
 /// \param penalties null, or per node (same index) a cost >= 0 added for entering it (the
-/// node prices of the combined rotation bound, `Rotation_ascent`)
+/// node prices of the combined ascent, `rotation_ascent()`)
 /// \return the distances (infinite where unreachable)
 template <class Face_ok>
 std::vector<double> original_graph_distances(const Halfedge_mesh& T, int source, const Face_ok& face_ok,

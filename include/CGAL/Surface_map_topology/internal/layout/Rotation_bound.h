@@ -100,6 +100,15 @@ inline double cheapest_cyclic_assignment(const std::vector<std::vector<double>>&
 /// Runs `f(i, worker)` for i in [0, n) (a thread pool's loop; null: sequential).
 using Rotation_runner = std::function<void(int, const std::function<void(int, int)>&)>;
 
+/// Runs `f(i, worker)` for i in [0, n) with `runner`, or sequentially as worker 0 without one.
+/// \param runner the parallel loop, or null
+/// \param n the count
+/// \param f the body
+inline void run_rotation_loop(const Rotation_runner& runner, int n, const std::function<void(int, int)>& f) {
+  if(runner) runner(n, f);
+  else for(int i = 0; i < n; ++i) f(i, 0);
+}
+
 /// The data of the rotation bound of a state: per landmark, the cost matrix of its unembedded
 /// layout halfedges (rows, in the layout's counterclockwise rotation) over the first steps of
 /// its star (columns: edge step of the k-th outgoing target halfedge counterclockwise at 2k,
@@ -125,12 +134,27 @@ struct Rotation_tasks {
   std::vector<int> columns;                 ///< per landmark, 2 x its degree in the target
 };
 
+/// The layout halfedges leaving layout vertex `v` that are not on loop edges, in the layout's
+/// counterclockwise rotation (the rows of a disk, `Disk_rotation_table::halfedges`).
+/// \param M an embedding (its layout is used)
+/// \param v a layout vertex
+/// \return the halfedges
+inline std::vector<int> non_loop_halfedges(const Layout_embedding& M, int v) {
+  const Halfedge_mesh& L = M.layout().mesh;
+  std::vector<int> out;
+  for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
+    if(M.layout().edge_source(lh >> 1) != M.layout().edge_target(lh >> 1)) out.push_back(lh);
+    lh = L.ccw(lh);
+    if(lh == l0) break;
+  }
+  return out;
+}
+
 /// Builds the `Rotation_tasks` of `M` (sound path model).
 /// \param M the state
 /// \return the tasks
 inline Rotation_tasks rotation_tasks(const Layout_embedding& M) {
   const Halfedge_mesh& mesh = M.mesh();
-  const Halfedge_mesh& L = M.layout().mesh;
   const int nl = M.number_of_layout_vertices();
   Rotation_tasks R;
   R.rows.resize(nl);
@@ -144,32 +168,29 @@ inline Rotation_tasks rotation_tasks(const Layout_embedding& M) {
       if(h == h0) break;
     }
     R.columns[v] = static_cast<int>(2 * star.size());
-    for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
-      const int e = lh >> 1;
-      if(!M.is_embedded(e) && M.layout().edge_source(e) != M.layout().edge_target(e)) {
-        const int row = static_cast<int>(R.rows[v].size());
-        R.rows[v].push_back(lh);
-        for(std::size_t k = 0; k < star.size(); ++k) {
-          R.tasks.push_back({v, row, static_cast<int>(2 * k), lh, star[k], false});
-          if(mesh.face[star[k]] >= 0) R.tasks.push_back({v, row, static_cast<int>(2 * k + 1), lh, star[k], true});
-        }
+    for(int lh : non_loop_halfedges(M, v)) {
+      if(M.is_embedded(lh >> 1)) continue;
+      const int row = static_cast<int>(R.rows[v].size());
+      R.rows[v].push_back(lh);
+      for(std::size_t k = 0; k < star.size(); ++k) {
+        R.tasks.push_back({v, row, static_cast<int>(2 * k), lh, star[k], false});
+        if(mesh.face[star[k]] >= 0) R.tasks.push_back({v, row, static_cast<int>(2 * k + 1), lh, star[k], true});
       }
-      lh = L.ccw(lh);
-      if(lh == l0) break;
     }
   }
   return R;
 }
 
-/// Runs the restricted search of task `k` on `search` (its restriction is reset after).
+/// Runs the restricted search of task `k` on `search` (its restriction is reset after): one A*
+/// search (`find_graph_path`; its cost is the `graph_cost` that `find` would report, without
+/// `find`'s insertability test and retries, which a bound does not need).
 /// \param M the state
 /// \param k the task
 /// \param search the searcher
-/// \param trace whether to return the path (`find_graph_path`) or the bound of `find` only
-/// \return the path (only `graph_cost` when not traced)
-inline Traced_path run_rotation_task(const Layout_embedding& M, const Rotation_tasks::Task& k, Embedding_path_search& search, bool trace) {
+/// \return the path of the search graph
+inline Traced_path run_rotation_task(const Layout_embedding& M, const Rotation_tasks::Task& k, Embedding_path_search& search) {
   search.restrict_end_step(k.lh & 1, k.h, k.face);
-  Traced_path p = trace ? search.find_graph_path(M, k.lh >> 1) : search.find(M, k.lh >> 1);
+  Traced_path p = search.find_graph_path(M, k.lh >> 1);
   search.restrict_end_step(-1);
   return p;
 }
@@ -185,15 +206,12 @@ inline Rotation_costs rotation_costs(const Layout_embedding& M, std::vector<Embe
                                      const Rotation_runner& runner = Rotation_runner(), const Rotation_tasks* tasks = nullptr) {
   const double inf = std::numeric_limits<double>::infinity();
   Rotation_costs out;
-  auto loop = [&](int n, const std::function<void(int, int)>& f) {
-    if(runner) runner(n, f);
-    else for(int i = 0; i < n; ++i) f(i, 0);
-  };
+  auto loop = [&](int n, const std::function<void(int, int)>& f) { run_rotation_loop(runner, n, f); };
   const int ne = M.number_of_layout_edges(), nl = M.number_of_layout_vertices();
   auto is_loop = [&](int e) { return M.layout().edge_source(e) == M.layout().edge_target(e); };
   std::vector<double> d(ne, 0.0);
   loop(ne, [&](int e, int t) {
-    if(!M.is_embedded(e)) d[e] = searches[t].find(M, e).graph_cost;
+    if(!M.is_embedded(e)) d[e] = searches[t].find_graph_path(M, e).graph_cost;  // the bound `find` reports
   });
   out.candidate_bound = M.cost();
   for(int e = 0; e < ne; ++e)
@@ -215,7 +233,7 @@ inline Rotation_costs rotation_costs(const Layout_embedding& M, std::vector<Embe
       out.candidate_sum[v] += d[lh >> 1];
     }
   std::vector<double> value(T.tasks.size());
-  loop(static_cast<int>(T.tasks.size()), [&](int i, int t) { value[i] = run_rotation_task(M, T.tasks[i], searches[t], false).graph_cost; });
+  loop(static_cast<int>(T.tasks.size()), [&](int i, int t) { value[i] = run_rotation_task(M, T.tasks[i], searches[t]).graph_cost; });
   for(std::size_t i = 0; i < T.tasks.size(); ++i) out.cost[T.tasks[i].v][T.tasks[i].row][T.tasks[i].col] = value[i];
   out.searches += T.tasks.size();
   return out;
@@ -277,9 +295,11 @@ inline bool ring_disk(const Halfedge_mesh& T, int w, int rings, const std::vecto
 
 /// Distances in the empty embedding's graph (`Path_model::original_midpoints`) from `w` to the
 /// nodes of the disk `inside` (node index as in `Landmark_distances`), using only arcs in inside
-/// faces and along their edges.
-inline std::vector<double> disk_distances(const Halfedge_mesh& T, int w, const std::vector<char>& inside) {
-  return original_graph_distances(T, w, [&](int f) { return f >= 0 && inside[f]; });
+/// faces and along their edges; with `penalties`, each node entered costs its price too
+/// (`original_graph_distances`).
+inline std::vector<double> disk_distances(const Halfedge_mesh& T, int w, const std::vector<char>& inside,
+                                          const std::vector<double>* penalties = nullptr) {
+  return original_graph_distances(T, w, [&](int f) { return f >= 0 && inside[f]; }, penalties);
 }
 
 /// The disks of the rotation bound: per layout vertex v, for the largest number of rings
@@ -318,22 +338,6 @@ inline std::vector<std::pair<int, int>> sorted_exit_slots(const std::vector<int>
   std::vector<std::pair<int, int>> out;
   for(std::size_t j = 0; j < exits.size(); ++j) out.push_back({exits[j], static_cast<int>(j)});
   std::sort(out.begin(), out.end());
-  return out;
-}
-
-/// The layout halfedges leaving layout vertex `v` that are not on loop edges, in the layout's
-/// counterclockwise rotation (the rows of a disk, `Disk_rotation_table::halfedges`).
-/// \param M an embedding (its layout is used)
-/// \param v a layout vertex
-/// \return the halfedges
-inline std::vector<int> non_loop_halfedges(const Layout_embedding& M, int v) {
-  const Halfedge_mesh& L = M.layout().mesh;
-  std::vector<int> out;
-  for(int lh = L.vertex_out[v], l0 = lh; lh >= 0;) {
-    if(M.layout().edge_source(lh >> 1) != M.layout().edge_target(lh >> 1)) out.push_back(lh);
-    lh = L.ccw(lh);
-    if(lh == l0) break;
-  }
   return out;
 }
 
@@ -613,10 +617,7 @@ public:
   double evaluate(const std::vector<double>& lambda, std::vector<Embedding_path_search>& searches, const Rotation_runner& runner,
                   std::vector<double>& usage, std::vector<int>& used) {
     const double inf = std::numeric_limits<double>::infinity();
-    auto loop = [&](int n, const std::function<void(int, int)>& f) {
-      if(runner) runner(n, f);
-      else for(int i = 0; i < n; ++i) f(i, 0);
-    };
+    auto loop = [&](int n, const std::function<void(int, int)>& f) { run_rotation_loop(runner, n, f); };
     const int ne = M_.number_of_layout_edges();
     std::vector<Traced_path> cand(ne);
     loop(static_cast<int>(edges_.size()), [&](int i, int t) {
@@ -630,11 +631,11 @@ public:
     std::vector<Traced_path> step(T_.tasks.size());
     loop(static_cast<int>(T_.tasks.size()), [&](int i, int t) {
       searches[t].set_node_penalties(&lambda);
-      step[i] = run_rotation_task(M_, T_.tasks[i], searches[t], true);
+      step[i] = run_rotation_task(M_, T_.tasks[i], searches[t]);
       searches[t].set_node_penalties(nullptr);
     });
     searches_ += T_.tasks.size();
-    const std::vector<std::vector<double>> disk = disk_costs(lambda, runner);
+    const std::vector<double> disk = disk_costs(lambda, runner);
     auto add_use = [&](const Traced_path& p, double w) {
       for(std::size_t k = 1; k + 1 < p.nodes.size(); ++k) {
         const int x = lagrangian_node_key(p.nodes[k], n0_);
@@ -656,7 +657,7 @@ public:
       std::vector<int> slots;
       double a = cheapest_cyclic_assignment(cost, &slots);
       if(!(a < inf)) { a = 0; slots.clear(); }  // an infeasible assignment is ignored (weaker, safe)
-      const double b = v < disk.size() && !disk[v].empty() ? disk[v][0] : 0.0;
+      const double b = disk[v];
       half += std::max(c, std::max(a, b));
       // The subgradient follows the assignment's paths unless the candidates are the largest.
       if(c >= std::max(a, b) || slots.empty()) for(int lh : rows) add_use(cand[lh >> 1], 0.5);
@@ -687,10 +688,10 @@ private:
     }
   }
 
-  // Per landmark with a disk: {B^l_v} (one entry); empty without a disk or rows.
-  std::vector<std::vector<double>> disk_costs(const std::vector<double>& lambda, const Rotation_runner& runner) const {
+  // Per landmark: B^l_v with a disk and rows, 0 otherwise.
+  std::vector<double> disk_costs(const std::vector<double>& lambda, const Rotation_runner& runner) const {
     const int nl = static_cast<int>(T_.rows.size());
-    std::vector<std::vector<double>> out(nl);
+    std::vector<double> out(nl, 0.0);
     if(G_.inside.empty()) return out;
     const Halfedge_mesh& T = M_.original_target();
     // Priced distances from every landmark in the empty embedding's graph (u -> x counts the
@@ -699,23 +700,20 @@ private:
     auto all = [](int) { return true; };
     auto f = [&](int i, int) {
       if(i < nl) from[i] = original_graph_distances(T, M_.landmark(i), all, &lambda);
-      else if(!G_.inside[i - nl].empty() && !T_.rows[i - nl].empty()) {
-        const std::vector<char>& in = G_.inside[i - nl];
-        inside[i - nl] = original_graph_distances(T, M_.landmark(i - nl), [&](int g) { return g >= 0 && in[g]; }, &lambda);
-      }
+      else if(!G_.inside[i - nl].empty() && !T_.rows[i - nl].empty())
+        inside[i - nl] = disk_distances(T, M_.landmark(i - nl), G_.inside[i - nl], &lambda);
     };
-    if(runner) runner(2 * nl, f);
-    else for(int i = 0; i < 2 * nl; ++i) f(i, 0);
+    run_rotation_loop(runner, 2 * nl, f);
     for(int v = 0; v < nl; ++v) {
       if(inside[v].empty()) continue;
       const std::vector<int>& exits = G_.exits[v];
-      out[v].push_back(disk_assignment(D_, M_, v, [&](std::size_t i) {
+      out[v] = disk_assignment(D_, M_, v, [&](std::size_t i) {
         const int lh = D_.halfedges[v][i], e = lh >> 1;
         const int u = (lh & 1) ? M_.layout().edge_source(e) : M_.layout().edge_target(e);
         std::vector<double> c(exits.size());
         for(std::size_t j = 0; j < exits.size(); ++j) c[j] = inside[v][exits[j]] + from[u][exits[j]] - lambda[exits[j]];
         return c;
-      }));
+      });
     }
     return out;
   }
