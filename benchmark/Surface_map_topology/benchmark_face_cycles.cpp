@@ -244,6 +244,35 @@ bool in_sector(const Key& o, const Key& i, const Key& t) {
 
 struct Walk { double cost = std::numeric_limits<double>::infinity(); std::vector<int> nodes, arcs; };
 
+// ---- Session 9: branching constraints of the exact simple walk (manual: "Session 9: exact simple
+// face walks") ----
+// A use of an element by a walk: a node n (elem n, tail = head = -1) entered at the cover state
+// (layer, sheet), or a chord of triangle t (elem N + t) from node `tail` to node `head`, in the
+// class of its tail state (of its head state when the tail is a landmark). Sheets are in cut ids.
+struct Use_class { int elem, tail, head, layer; unsigned sheet; };
+// A branch constraint: the element's uses in the class (sheet compared on the cuts of cmask, the
+// cover when the branching was made) are forbidden (only = false), or its uses in every other
+// class are (only = true).
+struct Constraint { Use_class c; unsigned cmask; bool only; };
+bool constraint_hit(const Constraint& k, int elem, int tail, int head, int layer, unsigned sheet) {
+  return k.c.elem == elem && k.c.tail == tail && k.c.head == head && k.c.layer == layer && (sheet & k.cmask) == k.c.sheet;
+}
+bool use_allowed(const std::vector<Constraint>& cons, int elem, int tail, int head, int layer, unsigned sheet) {
+  for(const Constraint& k : cons)
+    if(k.c.elem == elem && (k.only != constraint_hit(k, elem, tail, head, layer, sheet))) return false;
+  return true;
+}
+// The constraints of one A* run: flag marks the constrained elements (dense, for speed), full maps
+// the run's compressed sheet (bits of the cover) to cut ids.
+struct Walk_filter {
+  const std::vector<Constraint>* cons = nullptr;
+  const std::vector<char>* flag = nullptr;
+  std::vector<unsigned> full;
+  bool ok(int elem, int tail, int head, int layer, unsigned m) const {
+    return !(*flag)[elem] || use_allowed(*cons, elem, tail, head, layer, full[m]);
+  }
+};
+
 // Shortest closed walk a -> b -> c -> a (layers 0, 1, 2) in the cover given by the cut bits
 // `bits` (masks restricted to them), corner at a cut on the left; other landmarks blocked.
 
@@ -322,8 +351,18 @@ bool on_arc(int io, int ii, int pc) {
 Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<unsigned>& mask, const std::vector<int>& bits,
                const std::vector<Key>& cut_keys, const std::vector<std::vector<double>>& dist_from,
                const std::array<int, 3>& end_cut = {{-1, -1, -1}}, const std::array<Key, 3>& end_key = {}, const Disk* disk = nullptr,
-               const Disk* disk_b = nullptr, const Disk* disk_c = nullptr, const double* node_price = nullptr, const double* tri_price = nullptr) {
+               const Disk* disk_b = nullptr, const Disk* disk_c = nullptr, const double* node_price = nullptr, const double* tri_price = nullptr,
+               const Walk_filter* filter = nullptr, int only_first = -1, double cutoff = std::numeric_limits<double>::infinity(),
+               double* lb_out = nullptr) {
   const double inf = std::numeric_limits<double>::infinity();
+  // Session 9: the uses the branch constraints forbid (filter), one first step only, and a cutoff:
+  // the search stops once its frontier reaches `cutoff`; *lb_out is then a lower bound of the
+  // walks of this first step (the frontier's f, A* with an admissible heuristic), else the cost.
+  auto node_ok = [&](int v, int layer, unsigned m) { return !filter || filter->ok(v, -1, -1, layer, m); };
+  auto chord_ok = [&](int arc, int tail, int head, int layer, unsigned m) {
+    return !filter || arc < P.e0 || filter->ok(P.N + (arc - P.e0) / 6, tail, head, layer, m);
+  };
+  if(lb_out) *lb_out = inf;
   // Session 8: prices for entering a node (not a landmark) and for a chord inside an original
   // triangle (outside the disks in the disk variant). Non-negative, so the A* heuristic stays admissible.
   auto nodep = [&](int v) { return node_price && !(v < P.n0 && P.lm_of[v] >= 0) ? node_price[v] : 0.0; };
@@ -349,7 +388,9 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
   std::vector<std::pair<int, int>> firsts;
   if(disk) for(int x : disk->exits) firsts.push_back({x, -1});
   else P.arcs(a, [&](int u, int arc) { firsts.push_back({u, arc}); });
-  for(const auto& fa : firsts) {
+  for(std::size_t fi = 0; fi < firsts.size(); ++fi) {
+    if(only_first >= 0 && static_cast<int>(fi) != only_first) continue;
+    const auto& fa = firsts[fi];
     const int u1 = fa.first;
     if(u1 < P.n0 && P.lm_of[u1] >= 0 && u1 != abc[1]) continue;
     const Key ko = disk ? Key{} : arc_key(P, R, a, u1, fa.second);
@@ -362,13 +403,17 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
     const double l1 = disk ? disk->din[u1] : SMT::internal::layout::vdist(P.pos[a], P.pos[u1]) + nodep(u1) + arcp(fa.second);
     if(!(l1 < inf)) continue;
     const long long s0 = id(u1, layer0, disk ? 0u : sub(mask[fa.second]));
+    if(!node_ok(u1, layer0, static_cast<unsigned>(s0 % S)) || (!disk && !chord_ok(fa.second, a, u1, layer0, static_cast<unsigned>(s0 % S)))) continue;
     { Label& L0 = lab[s0]; L0.d = l1; L0.pred = -1; L0.arc = fa.second; }
     q.emplace(l1 + heur(layer0, u1), s0);
     double found = inf; long long found_state = -1; int found_arc = -1;
     while(!q.empty()) {
       const Item it = q.top();
       q.pop();
-      if(it.first >= found || it.first >= best.cost) break;
+      if(it.first >= found || it.first >= best.cost || it.first >= cutoff) {
+        if(lb_out && found > it.first) *lb_out = std::min(*lb_out, it.first);
+        break;
+      }
       const long long s = it.second;
       const int m = static_cast<int>(s % S), layer = static_cast<int>((s / S) % 3), u = static_cast<int>(s / S / 3);
       const double du = lab[s].d;
@@ -383,6 +428,7 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
           if(x == u || !(Dc.din[x] < inf)) continue;
           unsigned mw = static_cast<unsigned>(m);
           for(int k = 0; k < nb; ++k) if(bits[k] == kc2 && on_arc(Dc.exit_index[x], Dc.exit_index[u], Dc.cut_pos[kc2])) mw ^= 1u << k;
+          if(!node_ok(x, layer + 1, mw)) continue;
           const long long t = id(x, layer + 1, mw);
           const double dt = du + Dc.din[u] + Dc.din[x];
           Label& Lt = lab[t];
@@ -399,6 +445,7 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
       P.arcs(u, [&](int v, int arc) {
         const double len = SMT::internal::layout::vdist(P.pos[u], P.pos[v]) + nodep(v) + arcp(arc);
         const unsigned mv = static_cast<unsigned>(m) ^ sub(mask[arc]);
+        if(!chord_ok(arc, u, v, layer, static_cast<unsigned>(m))) return;
         if(v < P.n0 && P.lm_of[v] >= 0) {
           // A landmark: the goal of this layer only.
           if(layer == 2 && v == a && !disk) {
@@ -423,6 +470,7 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
                 for(int k = 0; k < nb; ++k) if(bits[k] == kb && in_sector(ko2, ki, end_key[corner_of])) mw ^= 1u << k;
               }
               const int nl2 = layer + 1;
+              if(!node_ok(w2, nl2, mw) || !chord_ok(arc2, v, w2, nl2, mw)) return;
               const double len2 = SMT::internal::layout::vdist(P.pos[v], P.pos[w2]) + nodep(w2) + arcp(arc2);
               if(w2 < P.n0 && P.lm_of[w2] >= 0) {
                 if(nl2 == 1 && w2 == abc[2]) return;  // b -> c along one edge: not handled (rare)
@@ -437,6 +485,7 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
           }
           return;
         }
+        if(!node_ok(v, layer, mv)) return;
         const long long t = id(v, layer, mv);
         Label& Lt = lab[t];
         if(du + len < Lt.d) { Lt.d = du + len; Lt.pred = s; Lt.arc = arc; q.emplace(du + len + heur(layer, v), t); }
@@ -917,55 +966,62 @@ void build_face_disks(const Probe& P, const HM& T, Face_setup& F, const std::vec
   }
 }
 
+// The setup of layout face f (session 7's corners a, b, c variant; with_disks: also its disks at
+// a, b, c), its corner number `rotation` taking the place of a (session 7's --rotations).
+template <class G0>
+Face_setup make_face(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, const HM& L, const SMT::Branch_and_bound_result& r,
+                     const G0& g0_node, int f, int rotation, bool with_disks) {
+  const SMT::Layout_embedding& E = r.embedding;
+  int h = L.face_he[f];
+  for(int k = 0; k < rotation; ++k) h = L.next[h];
+  const int lab[3] = {L.from(h), L.to[h], L.to[L.next[h]]};
+  Face_setup F;
+  F.abc = {{M0.landmark(lab[0]), M0.landmark(lab[1]), M0.landmark(lab[2])}};
+  std::vector<Cut> cuts;
+  for(int l = 0; l < M0.number_of_layout_vertices(); ++l)
+    if(l != lab[0] && l != lab[1] && l != lab[2]) cuts.push_back(route_cut(P, F.abc[0], M0.landmark(l)));
+  const int n_other = static_cast<int>(cuts.size()), kb = n_other, kc = n_other + 1;
+  cuts.push_back(route_cut(P, F.abc[0], F.abc[1]));
+  cuts.push_back(route_cut(P, F.abc[0], F.abc[2]));
+  F.mask.assign(P.e0 + 6 * T.number_of_faces(), 0u);
+  Ring R;
+  { int hh = T.vertex_out[F.abc[0]], h0 = hh; do { R.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
+  for(std::size_t k = 0; k < cuts.size(); ++k) {
+    add_cut(P, cuts[k], static_cast<int>(k), F.mask);
+    F.keys.push_back(cut_key(P, R, cuts[k]));
+    F.end_vertex.push_back(static_cast<int>(k) >= n_other ? cuts[k].z : -1);
+    Ring Rz;
+    { int hh = T.vertex_out[cuts[k].z], h0 = hh; do { Rz.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
+    F.end_keys.push_back(cut_key(P, Rz, cuts[k], true));
+  }
+  F.end_cut = {{-1, kb, kc}};
+  F.end_key = {{Key{}, F.end_keys[kb], F.end_keys[kc]}};
+  F.bits = {kb, kc};
+  F.adj = T.find_halfedge(F.abc[0], F.abc[1]) >= 0 || T.find_halfedge(F.abc[1], F.abc[2]) >= 0 || T.find_halfedge(F.abc[2], F.abc[0]) >= 0;
+  F.mapped = r.found;
+  for(int k = 0, lh = h; k < 3; ++k, lh = L.next[lh]) {
+    const int e = lh >> 1;
+    F.ledges[k] = e;
+    std::vector<int> p = E.path(e);
+    if(lh & 1) std::reverse(p.begin(), p.end());
+    for(std::size_t j = (k == 0 ? 0 : 1); j < p.size() && F.mapped; ++j) {
+      const int g = g0_node(p[j]);
+      if(g < 0) F.mapped = false;
+      F.cyc.push_back(g);
+    }
+  }
+  if(with_disks && !F.adj) build_face_disks(P, T, F, cuts, kb, kc);
+  return F;
+}
+
 // The face setups (session 7's corners a, b, c variant), the incumbent's walks, and the four
 // measurements of session 8, printed as one line per variant.
 template <class G0>
 void run_prices(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, const HM& L, const SMT::Branch_and_bound_result& r, double floor,
                 const std::vector<std::vector<double>>& dist_from, const G0& g0_node, const std::string& name, int iterations, int cap,
                 int lag_iterations, bool with_disks) {
-  const SMT::Layout_embedding& E = r.embedding;
   std::vector<Face_setup> faces;
-  for(int f = 0; f < L.number_of_faces(); ++f) {
-    const int h = L.face_he[f];
-    const int lab[3] = {L.from(h), L.to[h], L.to[L.next[h]]};
-    Face_setup F;
-    F.abc = {{M0.landmark(lab[0]), M0.landmark(lab[1]), M0.landmark(lab[2])}};
-    std::vector<Cut> cuts;
-    for(int l = 0; l < M0.number_of_layout_vertices(); ++l)
-      if(l != lab[0] && l != lab[1] && l != lab[2]) cuts.push_back(route_cut(P, F.abc[0], M0.landmark(l)));
-    const int n_other = static_cast<int>(cuts.size()), kb = n_other, kc = n_other + 1;
-    cuts.push_back(route_cut(P, F.abc[0], F.abc[1]));
-    cuts.push_back(route_cut(P, F.abc[0], F.abc[2]));
-    F.mask.assign(P.e0 + 6 * T.number_of_faces(), 0u);
-    Ring R;
-    { int hh = T.vertex_out[F.abc[0]], h0 = hh; do { R.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
-    for(std::size_t k = 0; k < cuts.size(); ++k) {
-      add_cut(P, cuts[k], static_cast<int>(k), F.mask);
-      F.keys.push_back(cut_key(P, R, cuts[k]));
-      F.end_vertex.push_back(static_cast<int>(k) >= n_other ? cuts[k].z : -1);
-      Ring Rz;
-      { int hh = T.vertex_out[cuts[k].z], h0 = hh; do { Rz.he.push_back(hh); hh = T.ccw(hh); } while(hh != h0); }
-      F.end_keys.push_back(cut_key(P, Rz, cuts[k], true));
-    }
-    F.end_cut = {{-1, kb, kc}};
-    F.end_key = {{Key{}, F.end_keys[kb], F.end_keys[kc]}};
-    F.bits = {kb, kc};
-    F.adj = T.find_halfedge(F.abc[0], F.abc[1]) >= 0 || T.find_halfedge(F.abc[1], F.abc[2]) >= 0 || T.find_halfedge(F.abc[2], F.abc[0]) >= 0;
-    F.mapped = r.found;
-    for(int k = 0, lh = h; k < 3; ++k, lh = L.next[lh]) {
-      const int e = lh >> 1;
-      F.ledges[k] = e;
-      std::vector<int> p = E.path(e);
-      if(lh & 1) std::reverse(p.begin(), p.end());
-      for(std::size_t j = (k == 0 ? 0 : 1); j < p.size() && F.mapped; ++j) {
-        const int g = g0_node(p[j]);
-        if(g < 0) F.mapped = false;
-        F.cyc.push_back(g);
-      }
-    }
-    if(with_disks && !F.adj) build_face_disks(P, T, F, cuts, kb, kc);
-    faces.push_back(F);
-  }
+  for(int f = 0; f < L.number_of_faces(); ++f) faces.push_back(make_face(P, M0, T, L, r, g0_node, f, 0, with_disks));
   // The root Lagrangian ascent of the library (its prices are reused; its time is the baseline).
   SMT::Embedding_path_search search(SMT::Path_model::original_midpoints);
   const std::clock_t c0 = std::clock();
@@ -1008,6 +1064,367 @@ void run_prices(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, co
   }
 }
 
+// ---- Session 9: exact shortest simple face walks by branching (manual: "Session 9: exact simple
+// face walks") ----
+// A true face's walk uses every node of G_0 (landmarks aside) and every original triangle at most
+// once (session 8's (N) and (T)). The relaxed walk of a face (corner or disk variant, in its Z_2
+// cover) is made simple by branching: if the optimal walk uses an element e twice, at uses u1 and
+// u2 of different classes (cover state; for a triangle also the chord), child A forbids e in u1's
+// class and child B forbids e in every other class. Every simple walk survives in A or in B (it
+// uses e at most once), the current walk in neither. Subproblems are (first step, constraints):
+// the face's value is the minimum of the lower bounds of its open subproblems, a lower bound of
+// every simple walk of the relaxation at any budget.
+
+bool is_landmark(const Probe& P, int v) { return v >= 0 && v < P.n0 && P.lm_of[v] >= 0; }
+int arc_between(const Probe& P, int u, int v) {
+  int found = -1;
+  P.arcs(u, [&](int w, int arc) { if(w == v && found < 0) found = arc; });
+  return found;
+}
+Ring ring_of(const Probe& P, int v) {
+  Ring R;
+  int h = P.T.vertex_out[v], h0 = h;
+  do { R.he.push_back(h); h = P.T.ccw(h); } while(h != h0);
+  return R;
+}
+std::array<Key, 3> disk_end_keys(const Face_setup& F) { return {{Key{}, F.end3[F.end_cut[1]], F.end3[F.end_cut[2]]}}; }
+
+// The uses of walk W in face F's variant (corner: a ... a; disk: the outer walk, -1 across a
+// corner's disk), sheets on all cuts, computed as face_walk computes its cover states. False if W
+// is no walk of the variant.
+bool lift_walk(const Probe& P, const Face_setup& F, bool disk, const std::vector<int>& W, std::vector<Use_class>& uses) {
+  uses.clear();
+  if(W.size() < 2) return false;
+  const std::vector<unsigned>& mask = disk ? F.mask3 : F.mask;
+  const std::array<Key, 3> ek = disk ? disk_end_keys(F) : F.end_key;
+  unsigned m = 0;
+  int layer = 0;
+  if(disk) {
+    if(W[0] < 0 || is_landmark(P, W[0])) return false;
+    uses.push_back({W[0], -1, -1, 0, 0u});
+  }
+  for(std::size_t k = 0; k + 1 < W.size(); ++k) {
+    const int u = W[k], v = W[k + 1];
+    if(u < 0) continue;
+    if(v < 0) {
+      // Across the next corner's disk: last entry u, first exit W[k + 2] (the cut to that corner
+      // enters the disk once, at cut_pos).
+      const Disk* Dc = layer == 0 ? F.pb() : (layer == 1 ? F.pc() : nullptr);
+      if(!disk || !Dc || k + 2 >= W.size()) return false;
+      const int x = W[k + 2], kc2 = F.end_cut[layer + 1];
+      if(x < 0 || Dc->exit_index[u] < 0 || Dc->exit_index[x] < 0 || x == u) return false;
+      if(on_arc(Dc->exit_index[x], Dc->exit_index[u], Dc->cut_pos[kc2])) m ^= 1u << kc2;
+      ++layer;
+      uses.push_back({x, -1, -1, layer, m});
+      continue;
+    }
+    const int arc = arc_between(P, u, v);
+    if(arc < 0) return false;
+    const unsigned m_tail = m;
+    const int layer_tail = layer;
+    m ^= mask[arc];
+    if(is_landmark(P, u) && k > 0) {
+      // Leaving corner b or c: next layer, the corner's left sector toggles the cut ending there.
+      if(++layer > 2 || W[k - 1] < 0) return false;
+      const Ring Rv = ring_of(P, u);
+      const int arc_in = arc_between(P, W[k - 1], u);
+      if(in_sector(arc_key(P, Rv, u, v, arc), arc_key(P, Rv, u, W[k - 1], arc_in), ek[layer])) m ^= 1u << F.end_cut[layer];
+    }
+    if(arc >= P.e0) {
+      const int t = P.N + (arc - P.e0) / 6;
+      if(!is_landmark(P, u)) uses.push_back({t, u, v, layer_tail, m_tail});
+      else uses.push_back({t, u, v, layer, m});
+    }
+    if(!is_landmark(P, v)) uses.push_back({v, -1, -1, layer, m});
+  }
+  return true;
+}
+
+// The cost face_walk gives walk W (corner: its length; disk: plus the disk distances of its ends
+// and jumps).
+double relaxed_cost(const Probe& P, const Face_setup& F, bool disk, const std::vector<int>& W) {
+  double c = 0;
+  int layer = 0;
+  for(std::size_t k = 0; k + 1 < W.size(); ++k) {
+    if(W[k] < 0) continue;
+    if(k > 0 && is_landmark(P, W[k])) ++layer;  // through corner b or c
+    if(W[k + 1] < 0) {
+      const Disk* Dc = layer == 0 ? F.pb() : F.pc();
+      c += Dc->din[W[k]] + Dc->din[W[k + 2]];
+      ++layer;
+      continue;
+    }
+    c += SMT::internal::layout::vdist(P.pos[W[k]], P.pos[W[k + 1]]);
+  }
+  if(disk) c += F.D3[0].din[W.front()] + F.D3[0].din[W.back()];
+  return c;
+}
+
+// First repeated element of the uses (walk order): indices of its first and second use, or -1.
+std::pair<int, int> first_repeat(const std::vector<Use_class>& uses) {
+  std::unordered_map<int, int> first;
+  for(std::size_t k = 0; k < uses.size(); ++k) {
+    const auto ins = first.emplace(uses[k].elem, static_cast<int>(k));
+    if(!ins.second) return {ins.first->second, static_cast<int>(k)};
+  }
+  return {-1, -1};
+}
+bool uses_allowed(const std::vector<Constraint>& cons, const std::vector<Use_class>& uses) {
+  for(const Use_class& u : uses) if(!use_allowed(cons, u.elem, u.tail, u.head, u.layer, u.sheet)) return false;
+  return true;
+}
+
+int g_simple_cap = 200;        // --simple-cap: A* runs per face, rotation and variant
+bool g_wrong_branch = false;    // --wrong-branch 1: child B forbids u1's class too (must fail the checks)
+bool g_simple_verbose = false;  // --simple-verbose 1: one line per face, rotation and variant
+
+struct Simple_result {
+  double value = 0, unbranched = 0;
+  bool proven = false, capped = false;
+  int runs = 0, branchings = 0, max_constraints = 0;
+  // Checks (must stay 0 but inc_*): the found walks' uses satisfy their constraints; the current
+  // walk survives in no child; the incumbent's walk survives in exactly one child and no bound of
+  // a subproblem holding it exceeds its relaxed cost; no walk violates a parity of its own cover.
+  int lift_mismatch = 0, current_kept = 0, inc_branch_bad = 0, inc_above = 0, inc_dead = 0, parity_bug = 0;
+  bool inc_checked = false, inc_nonsimple = false, inc_parity = false;
+  int inc_branchings = 0;
+};
+
+// The exact shortest simple walk of face F's variant by best-first branching, at most
+// g_simple_cap A* runs.
+Simple_result simple_walk(const Probe& P, Face_setup& F, bool disk, const std::vector<std::vector<double>>& dist_from, std::vector<char>& flag) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Simple_result R;
+  std::vector<int>& bits = disk ? F.bits3 : F.bits;
+  const int a = F.abc[0];
+  const int lb = P.lm_of[F.abc[1]], lc = P.lm_of[F.abc[2]];
+  const double dbc = dist_from[lb][F.abc[2]], dca = dist_from[lc][a];
+  auto parity = [&](const std::vector<int>& W) {
+    return disk ? walk_parity_disk(P, W, F.mask3, F.end_vertex, F.end3, F.D3[0], F.pb(), F.pc(), F.end_cut[1], F.end_cut[2])
+                : walk_parity(P, W, F.mask, F.keys, F.end_vertex, F.end_keys);
+  };
+  // First steps as face_walk enumerates them, the A* start value their first bound (a landmark
+  // as first step: closed, as in face_walk).
+  std::vector<int> first_node;
+  std::vector<double> first_lb;
+  if(disk) for(int x : F.D3[0].exits) { first_node.push_back(x); first_lb.push_back(F.D3[0].din[x] + dist_from[lb][x] + dbc + dca); }
+  else P.arcs(a, [&](int u, int) { first_node.push_back(u); first_lb.push_back(SMT::internal::layout::vdist(P.pos[a], P.pos[u]) + dist_from[lb][u] + dbc + dca); });
+  const int nfirst = static_cast<int>(first_node.size());
+  for(int i = 0; i < nfirst; ++i) if(is_landmark(P, first_node[i]) || !(first_lb[i] < inf)) first_lb[i] = inf;
+  // The incumbent's walk in this variant (sound incumbents: all paths in G_0).
+  std::vector<int> inc;
+  if(F.mapped && !F.adj) inc = disk ? F.W3 : F.cyc;
+  std::vector<Use_class> inc_uses;
+  int inc_first = -1;
+  double inc_cost = inf;
+  if(!inc.empty() && lift_walk(P, F, disk, inc, inc_uses)) {
+    R.inc_checked = true;
+    R.inc_nonsimple = first_repeat(inc_uses).first >= 0;
+    R.inc_parity = parity(inc) != 0;
+    inc_cost = relaxed_cost(P, F, disk, inc);
+    for(int i = 0; i < nfirst; ++i) if(first_node[i] == (disk ? inc[0] : inc[1])) { inc_first = i; break; }
+  }
+  // A subproblem: constraints, per first step a lower bound and, where it is exact, the walk.
+  struct Sub { double value; bool evaluated; int best_first; std::vector<Constraint> cons; std::vector<double> lb; std::vector<Walk> walk; bool inc; };
+  std::vector<Sub> subs;
+  subs.push_back({0.0, false, -1, {}, first_lb, std::vector<Walk>(nfirst), R.inc_checked});
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+  q.emplace(0.0, 0);
+  std::vector<Use_class> uses;
+  // Evaluates subproblem S: its first steps in the order of their bounds, each searched up to the
+  // best walk so far (a stored walk still feasible is reused: it stays optimal for its first
+  // step, the feasible set having shrunk); the cover grown until the best walk has every parity.
+  auto evaluate = [&](Sub& S) {
+    for(;;) {
+      unsigned bm = 0;
+      for(int k : bits) bm |= 1u << k;
+      std::vector<int> order(nfirst);
+      for(int i = 0; i < nfirst; ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return S.lb[x] < S.lb[y]; });
+      double best = inf;
+      int bi = -1;
+      for(const Constraint& k : S.cons) flag[k.c.elem] = 1;
+      Walk_filter filter;
+      filter.cons = &S.cons;
+      filter.flag = &flag;
+      const int nb = static_cast<int>(bits.size());
+      filter.full.assign(std::size_t(1) << nb, 0u);
+      for(unsigned m = 0; m < filter.full.size(); ++m)
+        for(int k = 0; k < nb; ++k) if(m >> k & 1u) filter.full[m] |= 1u << bits[k];
+      for(int i : order) {
+        if(!(S.lb[i] < best)) break;
+        Walk& w = S.walk[i];
+        if(!w.nodes.empty()) {
+          if(lift_walk(P, F, disk, w.nodes, uses) && uses_allowed(S.cons, uses) && (parity(w.nodes) & bm) == 0) {
+            if(w.cost < best) { best = w.cost; bi = i; }
+            continue;
+          }
+          w = Walk();
+        }
+        double lbo = inf;
+        Walk x = disk ? face_walk(P, F.abc, F.mask3, bits, F.keys, dist_from, F.end_cut, disk_end_keys(F), &F.D3[0], F.pb(), F.pc(), nullptr, nullptr, &filter,
+                                  i, best, &lbo)
+                      : face_walk(P, F.abc, F.mask, bits, F.keys, dist_from, F.end_cut, F.end_key, nullptr, nullptr, nullptr, nullptr, nullptr, &filter, i,
+                                  best, &lbo);
+        ++R.runs;
+        if(x.cost <= lbo && x.cost < inf) {
+          S.lb[i] = x.cost;
+          w = std::move(x);
+          if(w.cost < best) { best = w.cost; bi = i; }
+        } else {
+          S.lb[i] = std::max(S.lb[i], std::min(x.cost, lbo));
+        }
+      }
+      for(const Constraint& k : S.cons) flag[k.c.elem] = 0;
+      S.value = best;
+      S.best_first = bi;
+      S.evaluated = true;
+      if(bi < 0) return;
+      const unsigned pr = parity(S.walk[bi].nodes);
+      if(!pr) return;
+      if(pr & bm) { ++R.parity_bug; return; }
+      for(int k = 0; k < static_cast<int>(F.keys.size()); ++k) if((pr >> k & 1u)) bits.push_back(k);
+    }
+  };
+  bool have_unbranched = false;
+  while(!q.empty()) {
+    const int id = q.top().second;
+    if(!subs[id].evaluated) {
+      if(R.runs >= g_simple_cap) { R.capped = true; break; }
+      q.pop();
+      evaluate(subs[id]);
+      Sub& S = subs[id];
+      if(S.inc) {
+        if(S.value > inc_cost + 1e-9) ++R.inc_above;
+        if(inc_first >= 0 && S.lb[inc_first] > inc_cost + 1e-9) ++R.inc_above;
+        if(!(S.value < inf)) ++R.inc_dead;
+      }
+      if(R.parity_bug) { q.emplace(S.value, id); break; }
+      if(S.value < inf) q.emplace(S.value, id);
+      continue;
+    }
+    q.pop();
+    Sub& S = subs[id];
+    if(!have_unbranched) { have_unbranched = true; R.unbranched = S.value; }
+    const Walk& w = S.walk[S.best_first];
+    if(!lift_walk(P, F, disk, w.nodes, uses)) { ++R.lift_mismatch; q.emplace(S.value, id); break; }
+    if(!uses_allowed(S.cons, uses)) ++R.lift_mismatch;
+    const std::pair<int, int> rep = first_repeat(uses);
+    if(rep.first < 0) { R.proven = true; R.value = S.value; return R; }
+    // Branch on the reused element at its first use u1 (class on the current cover).
+    unsigned bm = 0;
+    for(int k : bits) bm |= 1u << k;
+    Use_class c1 = uses[rep.first];
+    c1.sheet &= bm;
+    Sub A = S;
+    A.evaluated = false;
+    A.cons.push_back({c1, bm, false});
+    Sub B = S;
+    B.evaluated = false;
+    B.cons.push_back({c1, bm, true});
+    if(g_wrong_branch) B.cons.push_back({c1, bm, false});
+    if(uses_allowed(A.cons, uses) || uses_allowed(B.cons, uses)) ++R.current_kept;
+    if(S.inc) {
+      A.inc = uses_allowed(A.cons, inc_uses);
+      B.inc = uses_allowed(B.cons, inc_uses);
+      ++R.inc_branchings;
+      // A simple walk using e survives in exactly one child, one avoiding e in both.
+      const bool inc_uses_e = std::any_of(inc_uses.begin(), inc_uses.end(), [&](const Use_class& u) { return u.elem == c1.elem; });
+      if(A.inc + B.inc != (inc_uses_e ? 1 : 2)) ++R.inc_branch_bad;
+    }
+    ++R.branchings;
+    R.max_constraints = std::max(R.max_constraints, static_cast<int>(A.cons.size()));
+    const double v = S.value;
+    subs.push_back(std::move(A));
+    q.emplace(v, static_cast<int>(subs.size()) - 1);
+    subs.push_back(std::move(B));
+    q.emplace(v, static_cast<int>(subs.size()) - 1);
+  }
+  R.value = q.empty() ? inf : q.top().first;
+  if(!have_unbranched) R.unbranched = R.value;
+  return R;
+}
+
+// Session 9's measurement: per face the exact simple walk of the corner ('c') and disk ('d')
+// variants for each rotation, the face's term the largest of them (all are lower bounds of the
+// true face), bound (1/2) sum; the unbranched values of the same runs beside it.
+template <class G0>
+void run_simple(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, const HM& L, const SMT::Branch_and_bound_result& r, double floor,
+                double root_cpu, const std::vector<std::vector<double>>& dist_from, const G0& g0_node, const std::string& name, int rotations,
+                const std::string& variants) {
+  const std::clock_t c0 = std::clock();
+  floor = std::max(floor, r.root_rotation_ascent_bound);
+  std::vector<char> flag(P.N + P.T.number_of_faces(), 0);
+  double sum = 0, sum_unbranched = 0;
+  int faces_proven = 0, runs_proven = 0, runs_capped = 0, runs_total = 0, runs = 0, branchings = 0, max_cons = 0;
+  Simple_result checks;
+  int inc_faces = 0, inc_nonsimple = 0, inc_parity = 0, value_above = 0;
+  std::ostringstream per_face;
+  for(int f = 0; f < L.number_of_faces(); ++f) {
+    double best = -std::numeric_limits<double>::infinity(), best_unbranched = best;
+    bool best_proven = false;
+    for(int rot = 0; rot < rotations; ++rot) {
+      Face_setup F = make_face(P, M0, T, L, r, g0_node, f, rot, variants.find('d') != std::string::npos);
+      if(F.adj) {
+        // Walks miss the single-edge path: the unconstrained distances (valid).
+        const double fb = dist_from[P.lm_of[F.abc[0]]][F.abc[1]] + dist_from[P.lm_of[F.abc[1]]][F.abc[2]] + dist_from[P.lm_of[F.abc[2]]][F.abc[0]];
+        if(fb > best) { best = fb; best_proven = false; }
+        best_unbranched = std::max(best_unbranched, fb);
+        continue;
+      }
+      for(char v : variants) {
+        const bool disk = v == 'd';
+        if(disk && !F.has_disk) continue;
+        const Simple_result x = simple_walk(P, F, disk, dist_from, flag);
+        ++runs_total;
+        runs += x.runs;
+        branchings += x.branchings;
+        max_cons = std::max(max_cons, x.max_constraints);
+        runs_proven += x.proven;
+        runs_capped += x.capped;
+        checks.lift_mismatch += x.lift_mismatch;
+        checks.current_kept += x.current_kept;
+        checks.inc_branch_bad += x.inc_branch_bad;
+        checks.inc_above += x.inc_above;
+        checks.inc_dead += x.inc_dead;
+        checks.parity_bug += x.parity_bug;
+        checks.inc_branchings += x.inc_branchings;
+        if(x.inc_checked) {
+          ++inc_faces;
+          inc_nonsimple += x.inc_nonsimple;
+          inc_parity += x.inc_parity;
+          double perimeter = 0;
+          for(std::size_t k = 0; k + 1 < F.cyc.size(); ++k) perimeter += SMT::internal::layout::vdist(P.pos[F.cyc[k]], P.pos[F.cyc[k + 1]]);
+          if(x.value > perimeter + 1e-9) ++value_above;
+        }
+        if(x.value > best || (x.value == best && x.proven)) { best = x.value; best_proven = x.proven; }
+        best_unbranched = std::max(best_unbranched, x.unbranched);
+        if(g_simple_verbose)
+          per_face << std::setprecision(7) << "  face " << f << " rotation " << rot << " " << v << ": unbranched " << x.unbranched << " simple " << x.value
+                   << (x.proven ? " (proven)" : (x.capped ? " (capped)" : " (exhausted)")) << " runs " << x.runs << " branchings " << x.branchings
+                   << " cover " << (disk ? F.bits3.size() : F.bits.size()) << " cuts\n";
+      }
+    }
+    sum += best;
+    sum_unbranched += best_unbranched;
+    faces_proven += best_proven;
+  }
+  const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  const double bound = sum / 2, unb = sum_unbranched / 2;
+  std::cout << std::setprecision(7) << name << ": root floor " << floor << ", unbranched " << unb << " (" << std::setprecision(4) << 100 * (unb / floor - 1)
+            << "%), simple walks " << std::setprecision(7) << bound << " (" << std::setprecision(4) << 100 * (bound / floor - 1) << "% over floor; max with floor "
+            << std::setprecision(7) << std::max(bound, floor) << "), incumbent " << r.cost << " (found " << r.found << "); variants " << variants << ", rotations "
+            << rotations << ", cap " << g_simple_cap << " A* runs per face, rotation and variant; faces whose term is proven simple-optimal " << faces_proven << "/"
+            << L.number_of_faces() << ", runs proven " << runs_proven << " capped " << runs_capped << " of " << runs_total << ", A* runs " << runs << ", branchings "
+            << branchings << " (deepest " << max_cons << " constraints), cpu " << cpu << " s = " << std::setprecision(3) << cpu / root_cpu
+            << " x the root's (" << root_cpu << " s); checks: lift mismatches " << checks.lift_mismatch << ", current walk kept " << checks.current_kept
+            << ", parity bugs " << checks.parity_bug << ", incumbent faces " << inc_faces << " non-simple " << inc_nonsimple << " parity " << inc_parity
+            << ", branchings holding the incumbent " << checks.inc_branchings << " not in exactly one child " << checks.inc_branch_bad << ", bounds above it "
+            << checks.inc_above << ", closed with it " << checks.inc_dead << ", face values above its perimeter " << value_above
+            << (g_wrong_branch ? " [WRONG BRANCHING]" : "") << "\n" << per_face.str() << std::flush;
+}
+
 int main(int argc, char** argv) {
   std::string manifest, only;
   double time_limit = 30;
@@ -1018,6 +1435,8 @@ int main(int argc, char** argv) {
   int iterations = 10;        // evaluations per ascent (session 8)
   std::size_t max_states = 0; // the branch-and-bound run's state cap (0: none)
   int lag_iterations = 100;   // evaluations of the root Lagrangian ascent whose prices are reused
+  bool simple = false;        // session 9: exact simple face walks by branching
+  std::string simple_variants = "cd";  // session 9: corner and/or disk variant
   int rotations = 1;  // 3: each corner of a face as a (sums below are over all rotations)  // incumbents of the search alone (sound model): every face is checked
   for(int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
@@ -1036,6 +1455,11 @@ int main(int argc, char** argv) {
     else if(a == "--iterations") iterations = std::stoi(v);
     else if(a == "--max-states") max_states = std::stoul(v);
     else if(a == "--lag-iterations") lag_iterations = std::stoi(v);
+    else if(a == "--simple") simple = v == "1";
+    else if(a == "--simple-cap") g_simple_cap = std::stoi(v);
+    else if(a == "--simple-variants") simple_variants = v;
+    else if(a == "--wrong-branch") g_wrong_branch = v == "1";
+    else if(a == "--simple-verbose") g_simple_verbose = v == "1";
   }
   std::ifstream in(manifest);
   std::string line, dir = manifest.substr(0, manifest.find_last_of('/') + 1);
@@ -1064,13 +1488,19 @@ int main(int argc, char** argv) {
     s.threads = 1;
     if(sound) { s.greedy_initialization = false; s.complete_dead_ends = false; }
     s.max_states = max_states;
+    const std::clock_t root_c0 = std::clock();
     const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+    const double root_cpu = double(std::clock() - root_c0) / CLOCKS_PER_SEC;
     const double floor = std::max({r.root_candidate_bound, r.root_lagrangian_bound, r.root_rotation_bound, r.root_crossing_bound});
     const SMT::Layout_embedding& E = r.embedding;
     auto g0_node = [&](int t) { return SMT::internal::layout::original_node_of_vertex(E, t); };
 
     if(prices) {
       run_prices(P, M0, T, L, r, floor, dist_from, g0_node, name, iterations, kmax + 2, lag_iterations, with_disks);
+      continue;
+    }
+    if(simple) {
+      run_simple(P, M0, T, L, r, floor, root_cpu, dist_from, g0_node, name, rotations, simple_variants);
       continue;
     }
     double sum_root = 0, sum_bound = 0, sum_inc = 0, sum_a = 0;
