@@ -996,7 +996,7 @@ Face_setup make_face(const Probe& P, const SMT::Layout_embedding& M0, const HM& 
   }
   F.end_cut = {{-1, kb, kc}};
   F.end_key = {{Key{}, F.end_keys[kb], F.end_keys[kc]}};
-  F.bits = {kb, kc};
+  F.bits = F.bits3 = {kb, kc};
   F.adj = T.find_halfedge(F.abc[0], F.abc[1]) >= 0 || T.find_halfedge(F.abc[1], F.abc[2]) >= 0 || T.find_halfedge(F.abc[2], F.abc[0]) >= 0;
   F.mapped = r.found;
   for(int k = 0, lh = h; k < 3; ++k, lh = L.next[lh]) {
