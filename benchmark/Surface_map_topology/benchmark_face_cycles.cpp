@@ -247,8 +247,10 @@ struct Walk { double cost = std::numeric_limits<double>::infinity(); std::vector
 // ---- Session 9: branching constraints of the exact simple walk (manual: "Session 9: exact simple
 // face walks") ----
 // A use of an element by a walk: a node n (elem n, tail = head = -1) entered at the cover state
-// (layer, sheet), or a chord of triangle t (elem N + t) from node `tail` to node `head`, in the
-// class of its tail state (of its head state when the tail is a landmark). Sheets are in cut ids.
+// (layer, sheet), or an arc from node `tail` to node `head` in the class of its tail state (of its
+// head state when the tail is a landmark): a chord of triangle t uses elem N + t, an arc along
+// original edge e uses the midpoint node n0 + e (the arc passes through that point). Sheets are in
+// cut ids.
 struct Use_class { int elem, tail, head, layer; unsigned sheet; };
 // A branch constraint: the element's uses in the class (sheet compared on the cuts of cmask, the
 // cover when the branching was made) are forbidden (only = false), or its uses in every other
@@ -264,6 +266,8 @@ bool use_allowed(const std::vector<Constraint>& cons, int elem, int tail, int he
 }
 // The constraints of one A* run: flag marks the constrained elements (dense, for speed), full maps
 // the run's compressed sheet (bits of the cover) to cut ids.
+bool g_edge_points = true;  // --edge-points 0: arcs along edges use no element (the (N) and (T) of session 8 only)
+int arc_element(const Probe& P, int arc) { return arc >= P.e0 ? P.N + (arc - P.e0) / 6 : (g_edge_points ? P.n0 + arc : -1); }
 struct Walk_filter {
   const std::vector<Constraint>* cons = nullptr;
   const std::vector<char>* flag = nullptr;
@@ -360,7 +364,8 @@ Walk face_walk(const Probe& P, const std::array<int, 3>& abc, const std::vector<
   // walks of this first step (the frontier's f, A* with an admissible heuristic), else the cost.
   auto node_ok = [&](int v, int layer, unsigned m) { return !filter || filter->ok(v, -1, -1, layer, m); };
   auto chord_ok = [&](int arc, int tail, int head, int layer, unsigned m) {
-    return !filter || arc < P.e0 || filter->ok(P.N + (arc - P.e0) / 6, tail, head, layer, m);
+    const int elem = arc_element(P, arc);
+    return !filter || elem < 0 || filter->ok(elem, tail, head, layer, m);
   };
   if(lb_out) *lb_out = inf;
   // Session 8: prices for entering a node (not a landmark) and for a chord inside an original
@@ -1130,11 +1135,8 @@ bool lift_walk(const Probe& P, const Face_setup& F, bool disk, const std::vector
       const int arc_in = arc_between(P, W[k - 1], u);
       if(in_sector(arc_key(P, Rv, u, v, arc), arc_key(P, Rv, u, W[k - 1], arc_in), ek[layer])) m ^= 1u << F.end_cut[layer];
     }
-    if(arc >= P.e0) {
-      const int t = P.N + (arc - P.e0) / 6;
-      if(!is_landmark(P, u)) uses.push_back({t, u, v, layer_tail, m_tail});
-      else uses.push_back({t, u, v, layer, m});
-    }
+    const int t = arc_element(P, arc);
+    if(t >= 0) uses.push_back(is_landmark(P, u) ? Use_class{t, u, v, layer, m} : Use_class{t, u, v, layer_tail, m_tail});
     if(!is_landmark(P, v)) uses.push_back({v, -1, -1, layer, m});
   }
   return true;
@@ -1422,7 +1424,7 @@ void run_simple(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, co
             << ", parity bugs " << checks.parity_bug << ", incumbent faces " << inc_faces << " non-simple " << inc_nonsimple << " parity " << inc_parity
             << ", branchings holding the incumbent " << checks.inc_branchings << " not in exactly one child " << checks.inc_branch_bad << ", bounds above it "
             << checks.inc_above << ", closed with it " << checks.inc_dead << ", face values above its perimeter " << value_above
-            << (g_wrong_branch ? " [WRONG BRANCHING]" : "") << "\n" << per_face.str() << std::flush;
+            << (g_wrong_branch ? " [WRONG BRANCHING]" : "") << (g_edge_points ? "" : " [no edge points]") << "\n" << per_face.str() << std::flush;
 }
 
 int main(int argc, char** argv) {
@@ -1460,6 +1462,7 @@ int main(int argc, char** argv) {
     else if(a == "--simple-variants") simple_variants = v;
     else if(a == "--wrong-branch") g_wrong_branch = v == "1";
     else if(a == "--simple-verbose") g_simple_verbose = v == "1";
+    else if(a == "--edge-points") g_edge_points = v == "1";
   }
   std::ifstream in(manifest);
   std::string line, dir = manifest.substr(0, manifest.find_last_of('/') + 1);
