@@ -23,10 +23,16 @@
 // --disks 1 the disk walks) priced by global node prices and per-walk simplicity prices on nodes
 // and triangles, L = (1/2) sum_F [walk - sum mu_F] - sum lambda, projected subgradient ascents;
 // checked against the incumbent's faces, wrong variants (no subtracted sums) must fail.
+// Session 9 (--simple 1; manual: "Session 9: exact simple face walks"): the exact shortest simple
+// walk of the corner and disk variants by best-first branching on a reused element (node, edge
+// midpoint passed along the edge, triangle), bounded at any budget by the open subproblems; checked
+// against the sound incumbent's faces, a wrong branching (--wrong-branch 1) must fail.
 //
 // Usage: benchmark_face_cycles --manifest F --only NAME,... [--time-limit S] [--kmax K] [--sound-incumbent 1] [--rotations 3]
 //        [--prices 1 [--iterations I] [--max-states N] [--lag-iterations I] [--disks 1] [--variants 012345 6]
 //         [--theta0 T] [--target-gap G] [--trace 1]]  (session 8: priced walks)
+//        [--simple 1 [--simple-cap RUNS] [--simple-variants cd] [--rotations R] [--edge-points 0] [--wrong-branch 1]
+//         [--simple-verbose 1]]  (session 9: exact simple walks)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
