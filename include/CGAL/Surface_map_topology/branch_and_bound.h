@@ -870,6 +870,9 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       greedy_taken[i] = greedy_runs->done(i);
       // Ties keep the earlier method, so the result does not depend on thread timing.
       if(greedy_taken[i] && gr[i].success) offer(gr[i].embedding, greedy_method_name(gr[i].method));
+      // Offered (the incumbent is a copy) or failed: only the summary is read later, so the
+      // embedding (a refined target, ~7 MB at 26k vertices) is not kept through the search.
+      if(greedy_taken[i]) gr[i].embedding = Layout_embedding();
     }
     R.greedy_time_s = bnb_now_s(t0);
   }
@@ -1443,6 +1446,14 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     }
   }
 
+  // The bounds beyond the candidate sum ran at the root; later only the state Lagrangian
+  // searches with these searchers. Fresh ones free the scratch arrays (~5 MB a searcher at 26k
+  // vertices) before the search allocates its own (statistics of these are never read).
+  if(!(lagrangian && settings.lagrangian_state_iterations > 0))
+    for(auto& s : bound_searchers) {
+      s = Embedding_path_search(Path_model::original_midpoints);
+      s.set_landmark_distances(heuristic_table);
+    }
   improve_incumbent();  // the greedy incumbent (or the root's completion)
   search_neighbourhoods();
 
