@@ -670,14 +670,19 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
 // insertion orders is registered; `same_embedding()` against every state must agree with
 // `Layout_embedding::same_embedding()` (the varint-coded positions decode exactly), also after
 // the states are released (the positions stay for the hash); releasing frees the states'
-// pool slots and bytes, and new states reuse the slots.
+// pool slots and bytes, and new states reuse the slots. A child read through its parent and
+// path (`Bnb_child_view`, session 9: no copy of the target) has the child's hash, registers the
+// same positions and compares alike.
 void check_tree_storage(const SMT::Layout_embedding& M0) {
   using SMT::internal::layout::Bnb_tree;
+  using SMT::internal::layout::Bnb_child_view;
   const int ne = M0.number_of_layout_edges();
   SMT::Embedding_path_search search(SMT::Path_model::original_midpoints);
   Bnb_tree tree(ne);
   tree.set_base_embedded(M0.number_of_embedded_edges());
   std::vector<SMT::Layout_embedding> state{M0};
+  std::vector<int> parent_of{-1}, edge_of{-1};
+  std::vector<std::vector<int>> path_of{{}};
   std::vector<int> level{tree.add_root({})};
   std::vector<int> leaves;
   for(int depth = 0; depth < 3; ++depth) {
@@ -691,7 +696,15 @@ void check_tree_storage(const SMT::Layout_embedding& M0) {
         SMT_CHECK_EQ(c, static_cast<int>(state.size()));
         state.push_back(state[id]);
         state.back().insert_path(e, p.nodes);
-        tree.register_points(c, state.back());
+        const Bnb_child_view view(state[id], e, p.nodes);
+        SMT_CHECK_EQ(view.hash(), state.back().hash());
+        SMT_CHECK_EQ(view.number_of_embedded_edges(), state.back().number_of_embedded_edges());
+        // Registered through the view or the copy, alternately: both must store the same.
+        if(c % 2) tree.register_points(c, view);
+        else tree.register_points(c, state.back());
+        parent_of.push_back(id);
+        edge_of.push_back(e);
+        path_of.push_back(p.nodes);
         next.push_back(c);
       }
       tree.expanded(id);
@@ -708,6 +721,7 @@ void check_tree_storage(const SMT::Layout_embedding& M0) {
       for(int b = 0; b < n; ++b) {
         const bool expected = state[a].same_embedding(state[b]);
         const bool got = tree.same_embedding(a, state[b]);
+        if(b > 0) SMT_CHECK_EQ(tree.same_embedding(a, Bnb_child_view(state[parent_of[b]], edge_of[b], path_of[b])), expected);
         agree += expected == got;
         equal_pairs += expected && a != b;
         SMT_CHECK_EQ(got, expected);

@@ -149,6 +149,25 @@ inline double signed_cap_volume(const Halfedge_mesh& m) {
 }
 
 /// The smallest vertex on a boundary of `m`, or -1 (for error messages).
+/// The hash of `Layout_embedding::hash()` over `paths` paths, path f having `size(f)` vertices
+/// at the positions `point(f, k)`: shared with the branch-and-bound's view of a child state
+/// (`Bnb_child_view`), whose hash must be that of the child it stands for, bit for bit.
+template <class Size, class Point>
+std::uint64_t embedding_hash(int paths, const Size& size, const Point& point) {
+  std::uint64_t x = 1469598103934665603ull;
+  auto mix = [&x](std::uint64_t v) { x ^= v + 0x9e3779b97f4a7c15ull + (x << 6) + (x >> 2); x *= 1099511628211ull; };
+  for(int f = 0; f < paths; ++f) {
+    const std::size_t n = size(f);
+    mix(n);
+    for(std::size_t k = 0; k < n; ++k) {
+      // Positions, not indices: different insertion orders refine the mesh differently.
+      const Vec3& q = point(f, k);
+      for(double c : q) { std::uint64_t b; std::memcpy(&b, &c, sizeof b); mix(b); }
+    }
+  }
+  return x;
+}
+
 inline int first_boundary_vertex(const Halfedge_mesh& m) {
   for(int h = 0; h < m.number_of_halfedges(); ++h)
     if(m.face[h] < 0) return m.from(h) < m.to[h] ? m.from(h) : m.to[h];
@@ -449,17 +468,9 @@ public:
   /// `same_embedding()` to compare on equal hashes (collisions are handled by the caller).
   /// \return the 64-bit hash. Complexity: O(total path length).
   std::uint64_t hash() const {
-    std::uint64_t x = 1469598103934665603ull;
-    auto mix = [&x](std::uint64_t v) { x ^= v + 0x9e3779b97f4a7c15ull + (x << 6) + (x >> 2); x *= 1099511628211ull; };
-    for(const auto& p : paths_) {
-      mix(p.size());
-      for(int v : p) {
-        // Positions, not indices: different insertion orders refine the mesh differently.
-        const auto& q = mesh_.point[v];
-        for(double c : q) { std::uint64_t b; std::memcpy(&b, &c, sizeof b); mix(b); }
-      }
-    }
-    return x;
+    return internal::layout::embedding_hash(
+        static_cast<int>(paths_.size()), [&](int f) { return paths_[f].size(); },
+        [&](int f, std::size_t k) -> const internal::layout::Vec3& { return mesh_.point[paths_[f][k]]; });
   }
 
   /// Whether two embeddings of the same problem have geometrically identical paths.

@@ -991,7 +991,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   };
 
   // Whether `M` (a new state) has an embedding already known (4.4.4).
-  auto is_redundant = [&](const Layout_embedding& M, std::uint64_t h) {
+  auto is_redundant = [&](const auto& M, std::uint64_t h) {
     return known.find_if(h & hash_mask, [&](int other) {
       if(tree.same_embedding(other, M)) return true;
       ++R.hash_collisions;
@@ -999,7 +999,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     });
   };
   // Registers node `id`, whose embedding `M` has hash `h`, for the comparisons above.
-  auto register_state = [&](const Layout_embedding& M, std::uint64_t h, int id) {
+  auto register_state = [&](const auto& M, std::uint64_t h, int id) {
     known.insert(h & hash_mask, id);
     tree.register_points(id, M);
   };
@@ -1035,7 +1035,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     double raw_lb = 0;
     int nconf = 0;
     std::size_t searches = 0, reused = 0, capped = 0;
-    double t_candidates = 0, t_conflicts = 0, t_closure = 0;  // profile
+    double t_insert = 0, t_candidates = 0, t_conflicts = 0, t_closure = 0;  // profile (t_insert: the copy of M)
+    int edge = -1;  // the layout edge inserted into the child
     Layout_embedding completed;
     // Kept after `M` is dropped (chunked children): M was complete, its embedded edges, and
     // whether `completed` is kept for the incumbent.
@@ -1459,10 +1460,10 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
 
   // ---- main loop (4.4.1) --------------------------------------------------------------------
   std::vector<Eval> evals;
-  // One kept embedding per child of a chunk: a child's copy of M(s) is assigned into it, which
-  // reuses its arrays (fresh copies allocated and faulted in ~4 MB of pages per child at 26k
-  // vertices, issue 7 profile), and it is swapped into the child's `Eval` and back.
-  std::vector<Layout_embedding> child_buffers(bnb_child_chunk);
+  // One kept embedding per worker: a child's copy of M(s) is assigned into it, which reuses its
+  // arrays (fresh copies allocated and faulted in ~4 MB of pages per child at 26k vertices,
+  // issue 7 profile), and it is swapped into the child's `Eval` while the worker evaluates it.
+  std::vector<Layout_embedding> child_buffers(static_cast<std::size_t>(pool.size()));
   while(true) {
     R.peak_queue = std::max(R.peak_queue, queue_bounds.size());
     progress(false);
@@ -1529,12 +1530,11 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       if(settings.use_delayed_insertions && conf[e].empty()) continue;  // delayed (4.4.5)
       children.push_back(e);
     }
-    // Children in chunks of a fixed size (not the thread count, so results do not depend on
-    // it): only a chunk's children hold a copy of the refined target at a time (about 4 MB each
-    // at 26k vertices; all children of a 66-edge layout at once dominated the peak memory).
-    // Within a chunk, phase 1 (parallel) inserts p(M(s), e). In the thesis model a candidate
-    // cached from an ancestor is valid here but may miss a shortcut opened by refinement since,
-    // so it is retraced; in the sound model it is still shortest and inserted as is.
+    // Children in chunks of a fixed size (not the thread count; the outcome depends on neither):
+    // only a chunk's children hold their candidates and completions at a time. Within a chunk,
+    // phase 1 (parallel) traces p(M(s), e). In the thesis model a candidate cached from an
+    // ancestor is valid here but may miss a shortcut opened by refinement since, so it is
+    // retraced; in the sound model it is still shortest and inserted as is.
     evals.clear();
     evals.resize(children.size());
     std::vector<int> live;
@@ -1567,13 +1567,10 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
             if(!p.found) { child_dead[i] = p.unrealizable ? 2 : 1; return; }
             child_path[i] = std::move(p.nodes);
           }
-          Layout_embedding& C = child_buffers[i];
-          C = Ms;
-          C.insert_path(e, child_path[i]);
-          std::swap(evals[k].M, C);
         });
       }
-      // Phase 2 (sequential, child order): deduplicate by hash (4.4.4).
+      // Phase 2 (sequential, child order): deduplicate by hash (4.4.4), each child seen through
+      // M(s) and its path (`Bnb_child_view`: the child's hash and positions without its copy).
       const std::size_t live_begin = live.size();
       for(std::size_t k = c0; k < c1; ++k) {
         const int e = children[k];
@@ -1584,32 +1581,43 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         ++R.states_generated;
         // A redundant child gets no tree node (nothing ever refers to it); the others keep
         // their creation order, which breaks ties in the queue.
-        const std::uint64_t h = settings.use_hashing ? ev.M.hash() : 0;
-        if(settings.use_hashing && is_redundant(ev.M, h)) {
-          ++R.redundant;
-          std::swap(ev.M, child_buffers[i]);
-          continue;
+        if(settings.use_hashing) {
+          const Bnb_child_view view(Ms, e, child_path[i]);
+          const std::uint64_t h = view.hash();
+          if(is_redundant(view, h)) { ++R.redundant; continue; }
+          const int cid = tree.add_child(sid, e, std::move(child_path[i]));
+          register_state(view, h, cid);
+          child_id[k] = cid;
+        } else {
+          child_id[k] = tree.add_child(sid, e, std::move(child_path[i]));
         }
-        const int cid = tree.add_child(sid, e, std::move(child_path[i]));
-        child_id[k] = cid;
-        if(settings.use_hashing) register_state(ev.M, h, cid);
+        ev.edge = e;
         live.push_back(static_cast<int>(k));
       }
-      // Phase 3 (parallel): candidates, bounds, conflicts, completion of conflict-free states.
+      // Phase 3 (parallel): the child's copy (inserting the path kept by its tree node; the tree
+      // does not change during the phase) in the worker's buffer, candidates, bounds, conflicts,
+      // completion of conflict-free states and of dead ends; the copy goes back to the buffer.
       const int nl = static_cast<int>(live.size() - live_begin);
       pool.run(nl, [&](int i, int t) {
         const int k = live[live_begin + i];
-        evaluate(evals[k], &cand, want_conflicts ? &conf[children[k]] : nullptr, searches[t]);
         Eval& ev = evals[k];
+        {
+          Bnb_timer timer(ev.t_insert);
+          Layout_embedding& C = child_buffers[static_cast<std::size_t>(t)];
+          C = Ms;
+          C.insert_path(ev.edge, tree.node(child_id[k]).path);
+          std::swap(ev.M, C);
+        }
+        evaluate(ev, &cand, want_conflicts ? &conf[children[k]] : nullptr, searches[t]);
         if(allow_completions && ev.dead && !ev.unrealizable && ev.blocked >= 0 && !ev.aborted) complete_dead_end(ev, rescue_searches[t]);
+        ev.complete_state = ev.M.is_complete();
+        ev.embedded = ev.M.number_of_embedded_edges();
+        std::swap(ev.M, child_buffers[static_cast<std::size_t>(t)]);
       });
-      // Keep only what the merge needs: drop the state copies.
+      // Keep only what the merge needs.
       for(std::size_t i = live_begin; i < live.size(); ++i) {
         Eval& ev = evals[live[i]];
         aborted = aborted || ev.aborted;
-        ev.complete_state = ev.M.is_complete();
-        ev.embedded = ev.M.number_of_embedded_edges();
-        std::swap(ev.M, child_buffers[static_cast<std::size_t>(live[i]) - c0]);
         ev.all.clear();
         ev.all.shrink_to_fit();
         ev.has_completed = (ev.solution || ev.rescued) && ev.completed.is_complete() && ev.completed.cost() < best_completion;
@@ -1618,6 +1626,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       }
     }
     for(int k : live) {
+      R.time_insert_s += evals[k].t_insert;
       R.time_candidates_s += evals[k].t_candidates;
       R.time_conflicts_s += evals[k].t_conflicts;
       R.time_closure_s += evals[k].t_closure;

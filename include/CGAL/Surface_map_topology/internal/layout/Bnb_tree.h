@@ -179,6 +179,51 @@ private:
   std::deque<std::uint8_t> bytes_;
 };
 
+/// The paths of an embedding as the hash and the exact comparison of 4.4.4 read them: which
+/// edges are embedded, and the positions along each path.
+class Bnb_embedding_points {
+public:
+  explicit Bnb_embedding_points(const Layout_embedding& M) : M_(M) {}
+  int number_of_layout_edges() const { return M_.number_of_layout_edges(); }
+  int number_of_embedded_edges() const { return M_.number_of_embedded_edges(); }
+  bool is_embedded(int f) const { return M_.is_embedded(f); }
+  std::size_t path_size(int f) const { return M_.path(f).size(); }
+  const Vec3& path_point(int f, std::size_t k) const { return M_.mesh().point[M_.path(f)[k]]; }
+  std::uint64_t hash() const { return M_.hash(); }
+
+private:
+  const Layout_embedding& M_;
+};
+
+/// A child M(s) + p(M(s), e) as `Bnb_embedding_points` would read it, without the child's copy
+/// of the refined target (issue 7: eight such copies, ~4 MB each at 26k vertices, were alive
+/// while a chunk of children was deduplicated). Inserting a path splits edges at their
+/// midpoints and moves no vertex, so the child's paths are the parent's, and the new one's
+/// vertices lie at its nodes' positions in the parent's mesh: a vertex's point, or the midpoint
+/// of a parent edge (`Halfedge_mesh::split_edge` computes the same sum, IEEE addition being
+/// commutative). Hash and comparisons are therefore those of the child, bit for bit.
+class Bnb_child_view {
+public:
+  Bnb_child_view(const Layout_embedding& parent, int edge, const std::vector<int>& nodes) : parent_(parent), edge_(edge) {
+    points_.reserve(nodes.size());
+    for(int n : nodes) points_.push_back(Embedding_path_search::node_point(parent.mesh(), n));
+  }
+  int number_of_layout_edges() const { return parent_.number_of_layout_edges(); }
+  int number_of_embedded_edges() const { return parent_.number_of_embedded_edges() + 1; }
+  bool is_embedded(int f) const { return f == edge_ || parent_.is_embedded(f); }
+  std::size_t path_size(int f) const { return f == edge_ ? points_.size() : parent_.path(f).size(); }
+  const Vec3& path_point(int f, std::size_t k) const { return f == edge_ ? points_[k] : parent_.mesh().point[parent_.path(f)[k]]; }
+  std::uint64_t hash() const {
+    return embedding_hash(
+        number_of_layout_edges(), [&](int f) { return path_size(f); }, [&](int f, std::size_t k) -> const Vec3& { return path_point(f, k); });
+  }
+
+private:
+  const Layout_embedding& parent_;
+  int edge_;
+  std::vector<Vec3> points_;
+};
+
 /// The decision tree. Every state created (generated, not redundant) has a 16-byte record
 /// (parent, inserted edge, offset of its positions) that stays for the whole search, as the
 /// hash comparison of 4.4.4 walks the branches of registered states; what only the states
@@ -224,11 +269,14 @@ public:
   /// Keeps the positions of the path inserted into node `id` (not the root), whose embedding
   /// is `M`, for `same_embedding()`: the node enters the hash table (4.4.4). Registered nodes
   /// stay there for good, so their positions stay too (also once the node is released).
-  void register_points(int id, const Layout_embedding& M) {
+  void register_points(int id, const Layout_embedding& M) { register_points(id, Bnb_embedding_points(M)); }
+  /// As above, for `M` read through `Bnb_embedding_points` or `Bnb_child_view`.
+  template <class Paths>
+  void register_points(int id, const Paths& M) {
     if(id == 0) return;  // the root's paths are those of the start state
-    const std::vector<int>& verts = M.path(records_[id].edge);
+    const int e = records_[id].edge;
     point_ids_.clear();  // a buffer kept across calls: no allocation per child
-    for(int v : verts) point_ids_.push_back(points_.id(M.mesh().point[v]));
+    for(std::size_t k = 0; k < M.path_size(e); ++k) point_ids_.push_back(points_.id(M.path_point(e, k)));
     if(ids_.bytes() > std::numeric_limits<std::uint32_t>::max()) throw std::length_error("Bnb_tree: more than 4 GB of positions");
     records_[id].points_at = static_cast<std::uint32_t>(ids_.append(point_ids_));
   }
@@ -330,17 +378,19 @@ public:
 
   /// Whether node `id` (registered) has exactly the embedding `M` (thesis 4.4.4: compare on
   /// equal hashes): same embedded edges, and equal positions along every path.
-  bool same_embedding(int id, const Layout_embedding& M) const {
+  bool same_embedding(int id, const Layout_embedding& M) const { return same_embedding(id, Bnb_embedding_points(M)); }
+  /// As above, for `M` read through `Bnb_embedding_points` or `Bnb_child_view`.
+  template <class Paths>
+  bool same_embedding(int id, const Paths& M) const {
     int count = 0;
     for(int k = id; k > 0; k = records_[k].parent) {
       const Record& r = records_[k];
       ++count;
       if(!M.is_embedded(r.edge)) return false;
-      const std::vector<int>& p = M.path(r.edge);
       std::size_t i = 0;
       const bool equal = ids_.read(
-          r.points_at, [&](std::size_t n) { return n == p.size(); },
-          [&](int pid) { return M.mesh().point[p[i++]] == points_.point(pid); });
+          r.points_at, [&](std::size_t n) { return n == M.path_size(r.edge); },
+          [&](int pid) { return M.path_point(r.edge, i++) == points_.point(pid); });
       if(!equal) return false;
     }
     return count == M.number_of_embedded_edges() - base_embedded_;
