@@ -25,8 +25,10 @@
 // bnb_rotN (rotation bound at the root with first steps / with disks of up to N rings,
 // `rotation_bound_rings`; bnb_rot0: off), bnb_rotsN (the disk part in every state too,
 // `rotation_bound_every_state`), bnb_ascN (N evaluations of the combined ascent at the root,
-// `rotation_ascent_iterations`), bnb_lns / bnb_lnsN (large-neighbourhood search on the incumbent,
-// `neighbourhood_search`, with `neighbourhood_share` N percent; bnb_lns: the default share),
+// `rotation_ascent_iterations`), bnb_nolns (no large-neighbourhood search: `neighbourhood_search`
+// off; bnb has it, started by its trigger), bnb_lns / bnb_lnsN (the large-neighbourhood search
+// from the root, `neighbourhood_from_root`, with `neighbourhood_share` N percent; bnb_lns: the
+// default share), bnb_lnsqN (its trigger at a queue of N states, `neighbourhood_trigger_queue`),
 // variants joined by "+" (bnb_lags5+bb2: both settings), and the
 // ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
@@ -77,8 +79,9 @@ const char* usage =
     "                    bnb_rot / bnb_rotN (rotation bound at the root, first steps / disks of N rings),\n"
     "                    bnb_rotsN (as bnb_rotN, and the disk part in every state),\n"
     "                    bnb_ascN (N evaluations of the combined ascent at the root),\n"
-    "                    bnb_lns / bnb_lnsN (large-neighbourhood search on incumbents, N: share of\n"
-    "                    the searches in percent),\n"
+    "                    bnb_nolns (no large-neighbourhood search on incumbents; bnb starts it by its\n"
+    "                    trigger), bnb_lns / bnb_lnsN (that search from the root, N: share of the\n"
+    "                    searches in percent), bnb_lnsqN (its trigger at a queue of N states),\n"
     "                    bnb_lagN (N: lagrangian_root_iterations, 0: off), bnb_lagsN (N:\n"
     "                    lagrangian_state_iterations); variants join with '+' (bnb_lags5+bb2)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
@@ -274,15 +277,18 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
       else if(part.rfind("bnb_bb", 0) == 0 && part.size() > 6 && part.find_first_not_of("0123456789", 6) == std::string::npos)
         s.best_bound_interval = static_cast<std::size_t>(std::stoul(part.substr(6)));
       else if(part == "bnb_improve") s.improve_incumbents = true;
-      else if(part == "bnb_lns") s.neighbourhood_search = true;
+      else if(part == "bnb_nolns") s.neighbourhood_search = false;
+      else if(part == "bnb_lns") s.neighbourhood_search = s.neighbourhood_from_root = true;
       else if(part == "bnb_lnsorig") {
-        s.neighbourhood_search = true;
+        s.neighbourhood_search = s.neighbourhood_from_root = true;
         s.neighbourhood_path_model = SMT::Path_model::original_midpoints;
       }
       else if(part.rfind("bnb_lns", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos) {
-        s.neighbourhood_search = true;
+        s.neighbourhood_search = s.neighbourhood_from_root = true;
         s.neighbourhood_share = std::stoi(part.substr(7)) / 100.0;
       }
+      else if(part.rfind("bnb_lnsq", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos)
+        s.neighbourhood_trigger_queue = static_cast<std::size_t>(std::stoul(part.substr(8)));
       else if(part.rfind("bnb_lag", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos)
         s.lagrangian_root_iterations = std::stoi(part.substr(7));
       else if(part.rfind("bnb_lags", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos)
@@ -338,10 +344,15 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
          << std::setprecision(8) << " root_ascent_bound " << r.root_rotation_ascent_bound << std::setprecision(3) << " ascent_time "
          << r.rotation_ascent_time_s
          << " lns_improvements " << r.neighbourhood_improvements << " lns_tried " << r.neighbourhoods_tried << " lns_searches "
-         << r.neighbourhood_searches << " lns_rejected " << r.neighbourhood_rejected << " best_source " << r.best_source << " ub_events";
-    // The incumbent's history: time, cost and source of every improvement.
+         << r.neighbourhood_searches << " lns_rejected " << r.neighbourhood_rejected << " lns_start "
+         << (r.neighbourhood_started ? std::to_string(r.neighbourhood_start_states) : std::string("-")) << " best_source " << r.best_source
+         << " ub_events";
+    // The incumbent's and the bound's histories: time, value (and source) of every change.
     for(const SMT::Bound_event& ev : r.upper_bound_events)
       prof << ' ' << std::setprecision(4) << ev.time_s << ':' << std::setprecision(8) << ev.value << ':' << ev.source;
+    prof << " lb_events";
+    for(const SMT::Bound_event& ev : r.lower_bound_events)
+      prof << ' ' << ev.states << ':' << std::setprecision(8) << ev.value;
     row.profile = prof.str();
     result = r.embedding;
   } else {

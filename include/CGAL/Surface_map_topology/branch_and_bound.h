@@ -188,9 +188,27 @@ struct Branch_and_bound_settings {
   /// greedy incumbents, with the thesis model the result may be shorter than the optimum of
   /// `path_model`). Its path searches are capped at `neighbourhood_share` of the other searches
   /// plus E (E + 1) for E layout edges (counted, so runs stay deterministic).
-  bool neighbourhood_search = false;
+  bool neighbourhood_search = true;
   /// Cap of the neighbourhood search's path searches relative to all other path searches.
   double neighbourhood_share = 0.2;
+  /// The neighbourhood search starts at the root (session 7's schedule). False (default): it
+  /// does nothing until the search stalls (`neighbourhood_trigger_states`,
+  /// `neighbourhood_trigger_queue`, `neighbourhood_stall_states`; manual, "Session 9: the
+  /// neighbourhood search's trigger"), so that the proofs the search makes by itself run exactly
+  /// as without it.
+  bool neighbourhood_from_root = false;
+  /// Trigger of the neighbourhood search (counted in expansions, deterministic): after at least
+  /// this many expanded states, a queue of at least `neighbourhood_trigger_queue` states starts
+  /// it. The first expansions fill the queue whatever the instance (the root alone queues one
+  /// child per layout edge); the search proves the instances it proves quickly within them.
+  std::size_t neighbourhood_trigger_states = 30;
+  /// Queue size that starts the neighbourhood search (see `neighbourhood_trigger_states`): the
+  /// open states a proof by the search must still close. 0: it starts after
+  /// `neighbourhood_trigger_states` expansions.
+  std::size_t neighbourhood_trigger_queue = 100;
+  /// The neighbourhood search also starts once the global lower bound has not risen during this
+  /// many expansions (0: never by this rule).
+  std::size_t neighbourhood_stall_states = 5000;
   /// Path model of the paths inserted by the neighbourhood search. The thesis model (default)
   /// works on the incumbent as it is (the greedy methods and the completions of dead ends
   /// produce it in that model). `Path_model::original_midpoints` keeps every incumbent in the
@@ -311,6 +329,10 @@ struct Branch_and_bound_result {
   std::size_t neighbourhood_searches = 0;
   /// Cheaper re-insertions of that search refused by the exact validator (0 unless a bug).
   std::size_t neighbourhood_rejected = 0;
+  /// Whether the neighbourhood search started (`Branch_and_bound_settings::neighbourhood_trigger_states`).
+  bool neighbourhood_started = false;
+  /// States expanded when it started (0 if it did not).
+  std::size_t neighbourhood_start_states = 0;
   /// Greedy runs that finished after the search had started and improved the final incumbent.
   std::size_t late_greedy = 0;
   /// Lowest cost of the greedy runs that succeeded (infinite if none). Guarantee: with greedy
@@ -1260,8 +1282,25 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   // counted share of searches allows.
   double lns_seen = inf;  // UB when the incumbent was last offered to it
   const std::function<bool()> lns_stop = time_up;
+  // Its trigger (`neighbourhood_from_root` false): nothing until the search stalls, judged on
+  // counts only (expansions, queue size, rises of the global bound), so a run without the
+  // trigger firing is the search without the neighbourhood search, state for state.
+  double stall_lb = -inf;        // global lower bound at its last rise
+  std::size_t stall_since = 0;   // expansions at that rise
+  auto neighbourhoods_due = [&] {
+    if(R.neighbourhood_started || settings.neighbourhood_from_root) return true;
+    const double lb = global_lb();
+    if(lb > stall_lb) { stall_lb = lb; stall_since = R.states_explored; }
+    const std::size_t k = R.states_explored;
+    if(settings.neighbourhood_stall_states > 0 && k - stall_since >= settings.neighbourhood_stall_states) return true;
+    return k >= settings.neighbourhood_trigger_states && queue_bounds.size() >= settings.neighbourhood_trigger_queue;
+  };
   auto search_neighbourhoods = [&] {
-    if(!lns || !R.found) return;
+    if(!lns || !R.found || !neighbourhoods_due()) return;
+    if(!R.neighbourhood_started) {
+      R.neighbourhood_started = true;
+      R.neighbourhood_start_states = R.states_explored;
+    }
     if(UB < lns_seen) {
       // A new incumbent; its repair in the sound model can be cheaper than it.
       lns_seen = UB;
