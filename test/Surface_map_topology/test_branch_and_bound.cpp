@@ -231,6 +231,7 @@ SMT::Branch_and_bound_settings exact_settings(SMT::Path_model model = SMT::Path_
   s.greedy_initialization = false;
   s.progress = false;
   s.lagrangian_root_iterations = 20;  // on (fewer evaluations than the default: test time)
+  s.neighbourhood_search = false;     // incumbents of the search only (cost == its optimum)
   return s;
 }
 
@@ -285,6 +286,19 @@ void check_same_search(const SMT::Branch_and_bound_result& r, const SMT::Branch_
     std::cerr << label << ": with cache cap 0: " << r.states_explored << " states, cost " << r.cost << ", bound " << r.lower_bound << ", "
               << r.path_searches << " searches; without: " << ref.states_explored << ", " << ref.cost << ", " << ref.lower_bound << ", "
               << ref.path_searches << std::endl;
+}
+
+// Two runs of the same search: the same incumbent, bound and counts of the search.
+void check_same_run(const SMT::Branch_and_bound_result& r, const SMT::Branch_and_bound_result& ref, const std::string& label) {
+  const bool same = r.insertion_sequence == ref.insertion_sequence && r.cost == ref.cost && r.lower_bound == ref.lower_bound &&
+                    r.states_explored == ref.states_explored && r.states_generated == ref.states_generated && r.pruned == ref.pruned &&
+                    r.dead_ends == ref.dead_ends && r.path_searches == ref.path_searches && r.settled_nodes == ref.settled_nodes &&
+                    r.upper_bound_events.size() == ref.upper_bound_events.size();
+  SMT_CHECK(same);
+  if(!same)
+    std::cerr << label << ": " << r.states_explored << " states, cost " << r.cost << ", bound " << r.lower_bound << ", " << r.path_searches
+              << " searches; reference: " << ref.states_explored << ", " << ref.cost << ", " << ref.lower_bound << ", " << ref.path_searches
+              << std::endl;
 }
 
 bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
@@ -434,7 +448,7 @@ void check_neighbourhood_search(const SMT::Layout_embedding& M0, double optimum,
   SMT_CHECK_EQ(without.neighbourhoods_tried, std::size_t(0));
   for(int m = 0; m < 2; ++m) {
     SMT::Branch_and_bound_settings s = exact_settings();
-    s.neighbourhood_search = true;
+    s.neighbourhood_search = s.neighbourhood_from_root = true;
     s.neighbourhood_share = 1.0;
     s.neighbourhood_path_model = m == 0 ? SMT::Path_model::original_midpoints : SMT::Path_model::refined_midpoints;
     const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
@@ -663,6 +677,12 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     SMT_CHECK(r.lower_bound <= std::min(bf.best, r.cost) * (1 + 1e-12));
     SMT_CHECK(r.proven);
     SMT_CHECK(validate_embedding(r.embedding).valid && validate_embedding(r.embedding).complete);
+    // The default neighbourhood search's trigger (session 9) does not fire on a search that
+    // proves its instance quickly: the run is the one without the neighbourhood search (with
+    // the greedy results taken before the search: at fraction 0 that depends on timing).
+    SMT_CHECK(!r.neighbourhood_started && r.neighbourhood_searches == 0);
+    s.neighbourhood_search = false;
+    if(fraction > 0) check_same_run(SMT::branch_and_bound_embedding(M0, s), r, label + " [trigger not fired]");
   }
 }
 
@@ -989,8 +1009,9 @@ int main() {
       SMT::Branch_and_bound_settings g;
       g.max_states = 40;
       g.time_limit = 60;
+      g.neighbourhood_search = false;
       const SMT::Branch_and_bound_result off = SMT::branch_and_bound_embedding(M0, g);
-      g.neighbourhood_search = true;
+      g.neighbourhood_search = g.neighbourhood_from_root = true;
       const SMT::Branch_and_bound_result on = SMT::branch_and_bound_embedding(M0, g);
       SMT_CHECK(on.found && off.found && on.cost < on.best_greedy_cost);
       SMT_CHECK(on.neighbourhood_improvements > 0);
@@ -1069,6 +1090,43 @@ int main() {
         SMT_CHECK_EQ(q.neighbourhood_improvements, on.neighbourhood_improvements);
         SMT_CHECK(q.insertion_sequence == on.insertion_sequence);
       };
+      // The default schedule's trigger (session 9) where the bound stalls: with the stall rule at
+      // 10 expansions (the queue rule off) the neighbourhood search starts once the global bound
+      // has not risen for 10 expansions; before that the incumbents are those of the run without
+      // it; afterwards it keeps or improves the incumbent it started from; valid; the same on 1
+      // and 2 threads.
+      {
+        SMT::Branch_and_bound_settings t = g;
+        t.neighbourhood_from_root = false;
+        t.neighbourhood_trigger_queue = std::numeric_limits<std::size_t>::max();
+        t.neighbourhood_stall_states = 10;
+        t.threads = 1;
+        const SMT::Branch_and_bound_result fired = SMT::branch_and_bound_embedding(M0, t);
+        SMT_CHECK(fired.neighbourhood_started && fired.neighbourhood_start_states >= 10);
+        SMT_CHECK(fired.neighbourhood_searches > 0 && fired.neighbourhoods_tried > 0);
+        SMT_CHECK(validate_embedding(fired.embedding).valid && validate_embedding(fired.embedding).complete);
+        SMT_CHECK_EQ(fired.neighbourhood_rejected, std::size_t(0));
+        double at_start = std::numeric_limits<double>::infinity();
+        std::vector<std::pair<double, std::string>> before, before_off;
+        for(const auto& ev : fired.upper_bound_events)
+          if(ev.states < fired.neighbourhood_start_states) { before.push_back({ev.value, ev.source}); at_start = ev.value; }
+        for(const auto& ev : off.upper_bound_events)
+          if(ev.states < fired.neighbourhood_start_states) before_off.push_back({ev.value, ev.source});
+        SMT_CHECK(before == before_off);
+        SMT_CHECK_LE(fired.cost, at_start);
+        SMT_CHECK_EQ(events_of(fired, "bnb-neighbourhood"), fired.neighbourhood_improvements);
+        t.threads = 2;
+        const SMT::Branch_and_bound_result two = SMT::branch_and_bound_embedding(M0, t);
+        SMT_CHECK_EQ(two.cost, fired.cost);
+        SMT_CHECK(two.insertion_sequence == fired.insertion_sequence);
+        SMT_CHECK_EQ(two.states_explored, fired.states_explored);
+        SMT_CHECK_EQ(two.neighbourhood_start_states, fired.neighbourhood_start_states);
+        SMT_CHECK_EQ(two.neighbourhood_searches, fired.neighbourhood_searches);
+        SMT_CHECK_EQ(two.neighbourhood_improvements, fired.neighbourhood_improvements);
+        std::cout << "cube, trigger by a stalled bound: started after " << fired.neighbourhood_start_states << " expansions at " << at_start
+                  << ", " << fired.neighbourhood_improvements << " improvements, cost " << fired.cost << " (without: " << off.cost << ")"
+                  << std::endl;
+      }
       smt_test::Polyhedron poly = smt_test::to_cgal_mesh<smt_test::Polyhedron>(ts);
       CGAL::set_halfedgeds_items_id(poly);
       same(SMT::make_layout_embedding(poly, cube_mesh, lm, opt));
