@@ -28,7 +28,8 @@
 // `rotation_ascent_iterations`), bnb_nolns (no large-neighbourhood search: `neighbourhood_search`
 // off; bnb has it, started by its trigger), bnb_lns / bnb_lnsN (the large-neighbourhood search
 // from the root, `neighbourhood_from_root`, with `neighbourhood_share` N percent; bnb_lns: the
-// default share), bnb_lnsqN (its trigger at a queue of N states, `neighbourhood_trigger_queue`),
+// default share), bnb_lnsqN (its trigger at a queue of N states, `neighbourhood_trigger_queue`), bnb_lnscN (its
+// base compacted above N times the original vertices, `neighbourhood_compact_above`),
 // variants joined by "+" (bnb_lags5+bb2: both settings), and the
 // ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
@@ -82,6 +83,7 @@ const char* usage =
     "                    bnb_nolns (no large-neighbourhood search on incumbents; bnb starts it by its\n"
     "                    trigger), bnb_lns / bnb_lnsN (that search from the root, N: share of the\n"
     "                    searches in percent), bnb_lnsqN (its trigger at a queue of N states),\n"
+    "                    bnb_lnscN (its base compacted above N times the target's vertices),\n"
     "                    bnb_lagN (N: lagrangian_root_iterations, 0: off), bnb_lagsN (N:\n"
     "                    lagrangian_state_iterations); variants join with '+' (bnb_lags5+bb2)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
@@ -287,6 +289,8 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
         s.neighbourhood_search = s.neighbourhood_from_root = true;
         s.neighbourhood_share = std::stoi(part.substr(7)) / 100.0;
       }
+      else if(part.rfind("bnb_lnsc", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos)
+        s.neighbourhood_compact_above = std::stoi(part.substr(8));
       else if(part.rfind("bnb_lnsq", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos)
         s.neighbourhood_trigger_queue = static_cast<std::size_t>(std::stoul(part.substr(8)));
       else if(part.rfind("bnb_lag", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos)

@@ -211,6 +211,11 @@ struct Branch_and_bound_settings {
   /// The neighbourhood search also starts once the global lower bound has not risen during this
   /// many expansions (0: never by this rule).
   std::size_t neighbourhood_stall_states = 5000;
+  /// Thesis model: the neighbourhood search's base is compacted once its refined target has more
+  /// than this many times the original vertices (`internal::layout::Neighbourhood_search`'s
+  /// `compact_above`; less memory, slightly costlier incumbents at equal work: manual, "Session 8:
+  /// the neighbourhood search as a default").
+  double neighbourhood_compact_above = 4;
   /// Path model of the paths inserted by the neighbourhood search. The thesis model (default)
   /// works on the incumbent as it is (the greedy methods and the completions of dead ends
   /// produce it in that model). `Path_model::original_midpoints` keeps every incumbent in the
@@ -817,7 +822,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   // Large-neighbourhood search (`neighbourhood_search`): its own searchers, in the sound model.
   std::unique_ptr<Neighbourhood_search> lns;
   if(settings.neighbourhood_search && ne > 0) {
-    lns.reset(new Neighbourhood_search(start, settings.neighbourhood_path_model));
+    lns.reset(new Neighbourhood_search(start, settings.neighbourhood_path_model, settings.neighbourhood_compact_above));
     if(!lns->enabled()) lns.reset();
   }
   std::vector<Embedding_path_search> lns_searches(lns ? T : 0, Embedding_path_search(settings.neighbourhood_path_model));
