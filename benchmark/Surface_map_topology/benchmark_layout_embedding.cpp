@@ -25,11 +25,12 @@
 // bnb_rotN (rotation bound at the root with first steps / with disks of up to N rings,
 // `rotation_bound_rings`; bnb_rot0: off), bnb_rotsN (the disk part in every state too,
 // `rotation_bound_every_state`), bnb_ascN (N evaluations of the combined ascent at the root,
-// `rotation_ascent_iterations`), bnb_nolns (no large-neighbourhood search: `neighbourhood_search`
-// off; bnb has it, started by its trigger), bnb_lns / bnb_lnsN (the large-neighbourhood search
-// from the root, `neighbourhood_from_root`, with `neighbourhood_share` N percent; bnb_lns: the
-// default share), bnb_lnsqN (its trigger at a queue of N states, `neighbourhood_trigger_queue`), bnb_lnscN (its
-// base compacted above N times the original vertices, `neighbourhood_compact_above`),
+// `rotation_ascent_iterations`), bnb_lnst (large-neighbourhood search on the incumbent,
+// `neighbourhood_search`, started by its trigger), bnb_nolns (without it, as bnb), bnb_lns /
+// bnb_lnsN (that search from the root, `neighbourhood_from_root`, with `neighbourhood_share` N
+// percent; bnb_lns: the default share), bnb_lnsqN (its trigger at a queue of N states,
+// `neighbourhood_trigger_queue`), bnb_lnscN (its base compacted above N times the original
+// vertices, `neighbourhood_compact_above`),
 // variants joined by "+" (bnb_lags5+bb2: both settings), and the
 // ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
@@ -80,9 +81,10 @@ const char* usage =
     "                    bnb_rot / bnb_rotN (rotation bound at the root, first steps / disks of N rings),\n"
     "                    bnb_rotsN (as bnb_rotN, and the disk part in every state),\n"
     "                    bnb_ascN (N evaluations of the combined ascent at the root),\n"
-    "                    bnb_nolns (no large-neighbourhood search on incumbents; bnb starts it by its\n"
-    "                    trigger), bnb_lns / bnb_lnsN (that search from the root, N: share of the\n"
-    "                    searches in percent), bnb_lnsqN (its trigger at a queue of N states),\n"
+    "                    bnb_lnst (large-neighbourhood search on incumbents, started by its trigger),\n"
+    "                    bnb_nolns (without it, as bnb), bnb_lns / bnb_lnsN (that search from the\n"
+    "                    root, N: share of the searches in percent), bnb_lnsqN (its trigger at a\n"
+    "                    queue of N states),\n"
     "                    bnb_lnscN (its base compacted above N times the target's vertices),\n"
     "                    bnb_lagN (N: lagrangian_root_iterations, 0: off), bnb_lagsN (N:\n"
     "                    lagrangian_state_iterations); variants join with '+' (bnb_lags5+bb2)\n"
@@ -280,6 +282,7 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
         s.best_bound_interval = static_cast<std::size_t>(std::stoul(part.substr(6)));
       else if(part == "bnb_improve") s.improve_incumbents = true;
       else if(part == "bnb_nolns") s.neighbourhood_search = false;
+      else if(part == "bnb_lnst") s.neighbourhood_search = true;
       else if(part == "bnb_lns") s.neighbourhood_search = s.neighbourhood_from_root = true;
       else if(part == "bnb_lnsorig") {
         s.neighbourhood_search = s.neighbourhood_from_root = true;
@@ -289,10 +292,14 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
         s.neighbourhood_search = s.neighbourhood_from_root = true;
         s.neighbourhood_share = std::stoi(part.substr(7)) / 100.0;
       }
-      else if(part.rfind("bnb_lnsc", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos)
+      else if(part.rfind("bnb_lnsc", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos) {
+        s.neighbourhood_search = true;
         s.neighbourhood_compact_above = std::stoi(part.substr(8));
-      else if(part.rfind("bnb_lnsq", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos)
+      }
+      else if(part.rfind("bnb_lnsq", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos) {
+        s.neighbourhood_search = true;
         s.neighbourhood_trigger_queue = static_cast<std::size_t>(std::stoul(part.substr(8)));
+      }
       else if(part.rfind("bnb_lag", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos)
         s.lagrangian_root_iterations = std::stoi(part.substr(7));
       else if(part.rfind("bnb_lags", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos)

@@ -677,12 +677,15 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     SMT_CHECK(r.lower_bound <= std::min(bf.best, r.cost) * (1 + 1e-12));
     SMT_CHECK(r.proven);
     SMT_CHECK(validate_embedding(r.embedding).valid && validate_embedding(r.embedding).complete);
-    // The default neighbourhood search's trigger (session 9) does not fire on a search that
-    // proves its instance quickly: the run is the one without the neighbourhood search (with
-    // the greedy results taken before the search: at fraction 0 that depends on timing).
-    SMT_CHECK(!r.neighbourhood_started && r.neighbourhood_searches == 0);
-    s.neighbourhood_search = false;
-    if(fraction > 0) check_same_run(SMT::branch_and_bound_embedding(M0, s), r, label + " [trigger not fired]");
+    // The neighbourhood search's trigger (session 9) does not fire on a search that proves its
+    // instance quickly: the run is the one without the neighbourhood search (with the greedy
+    // results taken before the search: at fraction 0 that depends on timing).
+    if(fraction > 0) {
+      s.neighbourhood_search = true;
+      const SMT::Branch_and_bound_result t = SMT::branch_and_bound_embedding(M0, s);
+      SMT_CHECK(!t.neighbourhood_started && t.neighbourhood_searches == 0);
+      check_same_run(t, r, label + " [trigger not fired]");
+    }
   }
 }
 

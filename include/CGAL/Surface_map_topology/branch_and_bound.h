@@ -187,10 +187,12 @@ struct Branch_and_bound_settings {
   /// incumbent. Only incumbents change; bounds, pruning and the proof are untouched (as for
   /// greedy incumbents, with the thesis model the result may be shorter than the optimum of
   /// `path_model`). Its path searches are capped at `neighbourhood_share` of the other searches
-  /// plus E (E + 1) for E layout edges (counted, so runs stay deterministic). On by default
-  /// since session 9, started by a trigger that spares the proofs the search makes by itself
-  /// (`neighbourhood_from_root`); false: the search without it.
-  bool neighbourhood_search = true;
+  /// plus E (E + 1) for E layout edges (counted, so runs stay deterministic). When on, it is
+  /// started by a trigger that spares the proofs the search makes by itself
+  /// (`neighbourhood_from_root`). Off by default: with it, the process RSS on the homer
+  /// icosahedron reaches 200 MB within 800 expansions (manual, "Session 9: the neighbourhood
+  /// search's trigger").
+  bool neighbourhood_search = false;
   /// Cap of the neighbourhood search's path searches relative to all other path searches.
   double neighbourhood_share = 0.2;
   /// The neighbourhood search starts at the root (session 7's schedule). False (default): it
