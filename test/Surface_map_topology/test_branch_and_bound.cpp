@@ -677,9 +677,10 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
     SMT_CHECK(r.lower_bound <= std::min(bf.best, r.cost) * (1 + 1e-12));
     SMT_CHECK(r.proven);
     SMT_CHECK(validate_embedding(r.embedding).valid && validate_embedding(r.embedding).complete);
-    // The neighbourhood search's trigger (session 9) does not fire on a search that proves its
-    // instance quickly: the run is the one without the neighbourhood search (with the greedy
-    // results taken before the search: at fraction 0 that depends on timing).
+    // The neighbourhood search switched on but its trigger (session 9) not reached: these
+    // instances have at most 6 edges and are proven before its thresholds, so what this checks is
+    // that a waiting neighbourhood search has no side effect: the run is the one without it (with
+    // the greedy results taken before the search: at fraction 0 that depends on timing).
     if(fraction > 0) {
       s.neighbourhood_search = true;
       const SMT::Branch_and_bound_result t = SMT::branch_and_bound_embedding(M0, s);
@@ -695,12 +696,13 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
 // the states are released (the positions stay for the hash); releasing frees the states'
 // pool slots and bytes, and new states reuse the slots. A child read through its parent and
 // path (`Bnb_child_view`, session 9: no copy of the target) has the child's hash, registers the
-// same positions and compares alike.
-void check_tree_storage(const SMT::Layout_embedding& M0) {
+// same positions and compares alike. Run in both path models (the thesis model's paths also
+// split edges made by earlier splits).
+void check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) {
   using SMT::internal::layout::Bnb_tree;
   using SMT::internal::layout::Bnb_child_view;
   const int ne = M0.number_of_layout_edges();
-  SMT::Embedding_path_search search(SMT::Path_model::original_midpoints);
+  SMT::Embedding_path_search search(model);
   Bnb_tree tree(ne);
   tree.set_base_embedded(M0.number_of_embedded_edges());
   std::vector<SMT::Layout_embedding> state{M0};
@@ -927,7 +929,9 @@ int main() {
     const auto lm = random_landmarks(num_vertices(target), 4, 31u + 7u * seed);
     const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, tet_mesh, lm, opt);
     check_instance(M0, "tetrahedron seed " + std::to_string(seed), true, true);
-    if(seed == 0) check_tree_storage(M0);
+    if(seed == 0)
+      for(const SMT::Path_model model : {SMT::Path_model::original_midpoints, SMT::Path_model::refined_midpoints})
+        check_tree_storage(M0, model);
   }
   // Random 7- and 8-edge layouts.
   for(unsigned seed = 0; seed < 4; ++seed) {
@@ -1130,7 +1134,11 @@ int main() {
         for(const auto& ev : off.upper_bound_events)
           if(ev.states < fired.neighbourhood_start_states) before_off.push_back({ev.value, ev.source});
         SMT_CHECK(before == before_off);
-        SMT_CHECK_LE(fired.cost, at_start);
+        // It improves this cube's incumbent (3 times in session 10), never before it started.
+        SMT_CHECK(fired.neighbourhood_improvements > 0);
+        SMT_CHECK(fired.cost < at_start);
+        for(const auto& ev : fired.upper_bound_events)
+          if(ev.source == "bnb-neighbourhood") SMT_CHECK(ev.states >= fired.neighbourhood_start_states);
         SMT_CHECK_EQ(events_of(fired, "bnb-neighbourhood"), fired.neighbourhood_improvements);
         t.threads = 2;
         const SMT::Branch_and_bound_result two = SMT::branch_and_bound_embedding(M0, t);
@@ -1143,6 +1151,25 @@ int main() {
         std::cout << "cube, trigger by a stalled bound: started after " << fired.neighbourhood_start_states << " expansions at " << at_start
                   << ", " << fired.neighbourhood_improvements << " improvements, cost " << fired.cost << " (without: " << off.cost << ")"
                   << std::endl;
+      }
+      // The queue rule (the one that started it on the six icosahedra, session 9): with a queue
+      // threshold of 0 it starts after exactly `neighbourhood_trigger_states` expansions; with a
+      // threshold above the run's peak queue (and the stall rule off) it never starts, and the run
+      // is the one without the neighbourhood search.
+      {
+        SMT::Branch_and_bound_settings t = g;
+        t.neighbourhood_from_root = false;
+        t.neighbourhood_stall_states = 0;
+        t.neighbourhood_trigger_states = 5;
+        t.neighbourhood_trigger_queue = 0;
+        t.threads = 1;
+        const SMT::Branch_and_bound_result early = SMT::branch_and_bound_embedding(M0, t);
+        SMT_CHECK(early.neighbourhood_started);
+        SMT_CHECK_EQ(early.neighbourhood_start_states, std::size_t(5));
+        t.neighbourhood_trigger_queue = off.peak_queue + 1;
+        const SMT::Branch_and_bound_result never = SMT::branch_and_bound_embedding(M0, t);
+        SMT_CHECK(!never.neighbourhood_started && never.neighbourhood_searches == 0);
+        check_same_run(never, off, "cube [queue rule above the peak queue]");
       }
       smt_test::Polyhedron poly = smt_test::to_cgal_mesh<smt_test::Polyhedron>(ts);
       CGAL::set_halfedgeds_items_id(poly);

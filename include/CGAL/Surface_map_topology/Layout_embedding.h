@@ -148,7 +148,6 @@ inline double signed_cap_volume(const Halfedge_mesh& m) {
   return vol;
 }
 
-/// The smallest vertex on a boundary of `m`, or -1 (for error messages).
 /// The hash of `Layout_embedding::hash()` over `paths` paths, path f having `size(f)` vertices
 /// at the positions `point(f, k)`: shared with the branch-and-bound's view of a child state
 /// (`Bnb_child_view`), whose hash must be that of the child it stands for, bit for bit.
@@ -168,6 +167,7 @@ std::uint64_t embedding_hash(int paths, const Size& size, const Point& point) {
   return x;
 }
 
+/// The smallest vertex on a boundary of `m`, or -1 (for error messages).
 inline int first_boundary_vertex(const Halfedge_mesh& m) {
   for(int h = 0; h < m.number_of_halfedges(); ++h)
     if(m.face[h] < 0) return m.from(h) < m.to[h] ? m.from(h) : m.to[h];

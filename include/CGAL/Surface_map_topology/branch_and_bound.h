@@ -203,8 +203,9 @@ struct Branch_and_bound_settings {
   bool neighbourhood_from_root = false;
   /// Trigger of the neighbourhood search (counted in expansions, deterministic): after at least
   /// this many expanded states, a queue of at least `neighbourhood_trigger_queue` states starts
-  /// it. The first expansions fill the queue whatever the instance (the root alone queues one
-  /// child per layout edge); the search proves the instances it proves quickly within them.
+  /// it. The first expansions fill the queue on instances with many conflicting candidates (the
+  /// root queues a child for each edge whose candidate conflicts, less the pruned, redundant and
+  /// dead ones); the search proves the instances it proves quickly within them.
   std::size_t neighbourhood_trigger_states = 30;
   /// Queue size that starts the neighbourhood search (see `neighbourhood_trigger_states`): the
   /// open states a proof by the search must still close. 0: it starts after
@@ -340,7 +341,8 @@ struct Branch_and_bound_result {
   std::size_t neighbourhood_rejected = 0;
   /// Whether the neighbourhood search started (`Branch_and_bound_settings::neighbourhood_trigger_states`).
   bool neighbourhood_started = false;
-  /// States expanded when it started (0 if it did not).
+  /// States expanded when it started (0 if it did not or if it started at the root: see
+  /// `neighbourhood_started`).
   std::size_t neighbourhood_start_states = 0;
   /// Greedy runs that finished after the search had started and improved the final incumbent.
   std::size_t late_greedy = 0;
@@ -390,7 +392,10 @@ struct Branch_and_bound_result {
   int threads = 1;                   ///< threads used
   Path_model path_model = Path_model::original_midpoints;  ///< path model of the search
   /// \var time_insert_s
-  /// Seconds spent inserting child paths.
+  /// Seconds spent making children: the wall time of tracing their paths in the parent's mesh
+  /// plus the thread seconds of copying the parent for the children that are kept (session 9:
+  /// children are deduplicated before any copy, so this is not comparable with earlier sessions'
+  /// figures, which timed one copy and insertion per child).
 
   /// \var time_candidates_s
   /// Seconds spent tracing candidate paths.
