@@ -34,6 +34,15 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
 
+# The benchmark's proof-curve script (Fig. 4.13 plots), where Python 3 is installed.
+find_program(SMT_PYTHON3 python3)
+if(SMT_PYTHON3)
+  add_test(NAME proof_curves_script
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${SMT_PYTHON3} -DSOURCE_DIR=${Surface_map_topology_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/proof_curves_work
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/proof_curves/run_proof_curves_test.cmake)
+endif()
+
 # Every C++ block of README.md, compiled against the package and run (see readme/).
 find_program(SMT_CCACHE_FOR_SNIPPETS ccache)
 add_test(NAME readme_snippets
