@@ -30,7 +30,8 @@
 // bnb_lnsN (that search from the root, `neighbourhood_from_root`, with `neighbourhood_share` N
 // percent; bnb_lns: the default share), bnb_lnsqN (its trigger at a queue of N states,
 // `neighbourhood_trigger_queue`), bnb_lnscN (its base compacted above N times the original
-// vertices, `neighbourhood_compact_above`),
+// vertices, `neighbourhood_compact_above`), bnb_ils / bnb_ilsseedN (bnb_lns with kicks out of
+// its local optima, `neighbourhood_kicks`, seed N `neighbourhood_kick_seed`),
 // variants joined by "+" (bnb_lags5+bb2: both settings), and the
 // ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
@@ -86,6 +87,8 @@ const char* usage =
     "                    root, N: share of the searches in percent), bnb_lnsqN (its trigger at a\n"
     "                    queue of N states),\n"
     "                    bnb_lnscN (its base compacted above N times the target's vertices),\n"
+    "                    bnb_ils / bnb_ilsseedN (bnb_lns with kicks out of its local optima,\n"
+    "                    iterated local search; N: their seed),\n"
     "                    bnb_lagN (N: lagrangian_root_iterations, 0: off), bnb_lagsN (N:\n"
     "                    lagrangian_state_iterations); variants join with '+' (bnb_lags5+bb2)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
@@ -284,6 +287,11 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
       else if(part == "bnb_nolns") s.neighbourhood_search = false;
       else if(part == "bnb_lnst") s.neighbourhood_search = true;
       else if(part == "bnb_lns") s.neighbourhood_search = s.neighbourhood_from_root = true;
+      else if(part == "bnb_ils") s.neighbourhood_search = s.neighbourhood_from_root = s.neighbourhood_kicks = true;
+      else if(part.rfind("bnb_ilsseed", 0) == 0 && part.size() > 11 && part.find_first_not_of("0123456789", 11) == std::string::npos) {
+        s.neighbourhood_search = s.neighbourhood_from_root = s.neighbourhood_kicks = true;
+        s.neighbourhood_kick_seed = std::stoull(part.substr(11));
+      }
       else if(part == "bnb_lnsorig") {
         s.neighbourhood_search = s.neighbourhood_from_root = true;
         s.neighbourhood_path_model = SMT::Path_model::original_midpoints;
@@ -355,7 +363,7 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
          << std::setprecision(8) << " root_ascent_bound " << r.root_rotation_ascent_bound << std::setprecision(3) << " ascent_time "
          << r.rotation_ascent_time_s
          << " lns_improvements " << r.neighbourhood_improvements << " lns_tried " << r.neighbourhoods_tried << " lns_searches "
-         << r.neighbourhood_searches << " lns_rejected " << r.neighbourhood_rejected << " lns_start "
+         << r.neighbourhood_searches << " lns_rejected " << r.neighbourhood_rejected << " lns_kicks " << r.neighbourhood_kicks << " lns_start "
          << (r.neighbourhood_started ? std::to_string(r.neighbourhood_start_states) : std::string("-")) << " best_source " << r.best_source
          << " ub_events";
     // The incumbent's and the bound's histories: time, value (and source) of every change.

@@ -195,6 +195,17 @@ struct Branch_and_bound_settings {
   bool neighbourhood_search = false;
   /// Cap of the neighbourhood search's path searches relative to all other path searches.
   double neighbourhood_share = 0.2;
+  /// With `neighbourhood_search` in the thesis model: iterated local search (manual, "Session 10:
+  /// diversified incumbents"). Once every neighbourhood has been tried on the base (a local
+  /// optimum), a kick re-inserts the paths of the wheel of a landmark (its star and the edges of
+  /// the faces around it) one by one in a seeded random order on the cheapest base seen, and the
+  /// result becomes the base whatever its cost, so that the descent goes on from another
+  /// arrangement; incumbents are still offered only when cheaper (never a costlier result).
+  /// Counted within `neighbourhood_share`, deterministic. Off: the neighbourhood search stops at
+  /// its local optimum (sessions 7-9).
+  bool neighbourhood_kicks = false;
+  /// Seed of the kicks' insertion orders (`neighbourhood_kicks`).
+  std::uint64_t neighbourhood_kick_seed = 1;
   /// The neighbourhood search starts at the root (session 7's schedule). False (default): it
   /// does nothing until the search stalls (`neighbourhood_trigger_states`,
   /// `neighbourhood_trigger_queue`, `neighbourhood_stall_states`; manual, "Session 9: the
@@ -338,6 +349,8 @@ struct Branch_and_bound_result {
   std::size_t neighbourhood_searches = 0;
   /// Cheaper re-insertions of that search refused by the exact validator (0 unless a bug).
   std::size_t neighbourhood_rejected = 0;
+  /// Kicks of that search (`Branch_and_bound_settings::neighbourhood_kicks`).
+  std::size_t neighbourhood_kicks = 0;
   /// Whether the neighbourhood search started (`Branch_and_bound_settings::neighbourhood_trigger_states`).
   bool neighbourhood_started = false;
   /// States expanded when it started (0 if it did not).
@@ -826,6 +839,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   if(settings.neighbourhood_search && ne > 0) {
     lns.reset(new Neighbourhood_search(start, settings.neighbourhood_path_model, settings.neighbourhood_compact_above));
     if(!lns->enabled()) lns.reset();
+    else if(settings.neighbourhood_kicks) lns->enable_kicks(settings.neighbourhood_kick_seed);
   }
   std::vector<Embedding_path_search> lns_searches(lns ? T : 0, Embedding_path_search(settings.neighbourhood_path_model));
   std::shared_ptr<const Landmark_distances> heuristic_table;
@@ -1326,7 +1340,13 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     while(!time_up()) {
       if(share_left(settings.neighbourhood_share, lns_searches) <= 0) return;
       const std::vector<int> batch = lns->next(bnb_child_chunk);
-      if(batch.empty()) return;
+      if(batch.empty()) {
+        // A local optimum of the neighbourhoods: with `neighbourhood_kicks`, leave it by a kick
+        // (its searches count in the share); the base may then be costlier than the incumbent.
+        if(!settings.neighbourhood_kicks || !lns->kick(lns_searches[0], lns_stop)) return;
+        ++R.neighbourhood_kicks;
+        continue;
+      }
       // Each worker keeps only its cheapest result, and the batch's is the cheapest of those,
       // ties to the first in the batch either way (thread-independent): at most two kept
       // results per worker instead of one per neighbourhood.

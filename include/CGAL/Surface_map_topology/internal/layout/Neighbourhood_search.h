@@ -23,7 +23,9 @@
 #include <algorithm>
 #include <cstddef>
 #include <functional>
+#include <cstdint>
 #include <limits>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -308,6 +310,33 @@ inline std::vector<std::vector<int>> lns_neighbourhoods(const Layout_embedding::
   return sets;
 }
 
+/// The wheels of the layout of `start`, one per layout vertex with a free edge: the edges of
+/// its star and of the faces around it (on the icosahedron 10 of the 30 edges), without the
+/// edges `start` embeds, sorted; the sets of `Neighbourhood_search::kick()` (not capped by
+/// `max_size`: a kick re-inserts them one by one).
+inline std::vector<std::vector<int>> lns_wheels(const Layout_embedding& start) {
+  const Halfedge_mesh& m = start.layout().mesh;
+  std::vector<std::vector<int>> out;
+  for(int v = 0; v < m.number_of_vertices(); ++v) {
+    const int h0 = m.vertex_out[v];
+    if(h0 < 0) continue;
+    std::vector<int> s;
+    int h = h0;
+    do {
+      if(m.face[h] >= 0) {
+        int g = h;
+        do { s.push_back(Halfedge_mesh::edge(g)); g = m.next[g]; } while(g != h);
+      } else s.push_back(Halfedge_mesh::edge(h));
+      h = m.ccw(h);
+    } while(h != h0);
+    std::sort(s.begin(), s.end());
+    s.erase(std::unique(s.begin(), s.end()), s.end());
+    s.erase(std::remove_if(s.begin(), s.end(), [&](int e) { return start.is_embedded(e); }), s.end());
+    if(!s.empty()) out.push_back(std::move(s));
+  }
+  return out;
+}
+
 /// The large-neighbourhood search of the branch-and-bound (`Branch_and_bound_settings::
 /// neighbourhood_search`). It keeps a base, the cheapest complete embedding offered to it or
 /// found by it, and tries each neighbourhood once on a base: its edges' paths are removed and
@@ -367,6 +396,7 @@ public:
       }
     }
     tried_.assign(sets_.size(), 0);
+    if(!sound_) wheels_ = lns_wheels(start);
   }
 
   /// Whether the search applies: some layout edge can be removed (and, in the sound model,
@@ -387,7 +417,7 @@ public:
   /// embedding that order the neighbourhoods) are counted by `search`'s statistics.
   void offer(const Layout_embedding& M, Embedding_path_search& search, const std::function<bool()>& stop) {
     shortest_lengths(search);
-    if(!enabled() || !M.is_complete() || (has_base_ && !(M.cost() < base_.cost()))) return;
+    if(!enabled() || !M.is_complete() || (has_base_ && !(M.cost() < best().cost()))) return;
     if(!sound_) {
       take(M, false);
       return;
@@ -446,6 +476,62 @@ public:
   /// \param M the embedding
   bool accept(const Layout_embedding& M) { return take(M, true); }
 
+  /// Iterated local search (session 10; manual, "Session 10: diversified incumbents"): from now
+  /// on the cheapest base seen is kept apart (`best()`), so that `kick()` may replace the base
+  /// by a costlier one. `seed` seeds the kicks' insertion orders.
+  void enable_kicks(std::uint64_t seed) {
+    kicks_on_ = true;
+    kick_seed_ = seed;
+    if(has_base_ && !has_best_) { best_ = base_; has_best_ = true; }
+  }
+  /// The cheapest base seen since `enable_kicks()` (valid if `has_base()`; the base itself
+  /// without kicks).
+  const Layout_embedding& best() const { return has_best_ ? best_ : base_; }
+  /// Kicks made (`kick()` calls that spent searches).
+  std::size_t kicks() const { return kicks_; }
+
+  /// A kick of the iterated local search, for when every neighbourhood has been tried on the
+  /// base (a local optimum of the neighbourhoods above): on a copy of `best()`, the paths of the
+  /// wheel of one layout vertex (its star and the edges of the faces around it, the edges
+  /// `start` embeds left out) are removed and inserted again one by one, each by a fresh
+  /// shortest path (thesis 4.3.2) in an order drawn from a `std::mt19937_64` seeded by the seed
+  /// and the kick's number (Fisher-Yates on its raw output: the same on every platform). The
+  /// order decides which paths take their geodesics and which go around them, so the result can
+  /// pass landmarks on other sides than any re-insertion of at most `max_size` edges finds; it
+  /// becomes the base whatever its cost (if the exact validator accepts it), with every
+  /// neighbourhood untried, so that the descent restarts from there; `best()` keeps the
+  /// cheapest. The wheels are taken in the order of their paths' excess over the shortest
+  /// paths on `best()` (largest first; ties by vertex), the k-th kick on the same best takes the
+  /// (k mod V)-th. Returns false when nothing was searched (no base, no wheel, or `stop`);
+  /// a kick whose path is blocked or that the validator refuses spends its searches and leaves
+  /// the base as it is. Deterministic; its searches are counted by `search`.
+  bool kick(Embedding_path_search& search, const std::function<bool()>& stop) {
+    if(!kicks_on_ || !has_base_ || wheels_.empty() || stop()) return false;
+    const Layout_embedding& B = best();
+    if(kick_best_cost_ != B.cost()) { kick_best_cost_ = B.cost(); kicks_on_best_ = 0; }
+    std::vector<double> excess(wheels_.size(), 0.0);
+    for(std::size_t i = 0; i < wheels_.size(); ++i)
+      for(int e : wheels_[i]) excess[i] += B.path_length(e) - shortest_[e];
+    std::vector<int> order(wheels_.size());
+    for(std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return excess[a] > excess[b]; });
+    std::vector<int> set = wheels_[order[kicks_on_best_ % order.size()]];
+    ++kicks_on_best_;
+    ++kicks_;
+    std::mt19937_64 rng(kick_seed_ * 0x9E3779B97F4A7C15ull + kicks_);
+    for(std::size_t i = set.size(); i > 1; --i) std::swap(set[i - 1], set[static_cast<std::size_t>(rng() % i)]);
+    Layout_embedding C = B;
+    for(int e : set) C.remove_path(e);
+    for(int e : set) {
+      if(stop()) return false;
+      const Traced_path p = search.find(C, e);
+      if(!p.found) return true;
+      C.insert_path(e, p.nodes);
+    }
+    take(C, false);
+    return true;
+  }
+
 private:
   // Takes `M` as the base if the validator accepts it (and, in the sound model, all its paths are
   // of that model). `local`: only the neighbourhoods sharing a landmark with a changed path become
@@ -477,6 +563,7 @@ private:
       set_base(compact, std::move(nodes));
     else set_base(M, std::move(nodes));
     tried_ = std::move(keep);
+    if(kicks_on_ && (!has_best_ || base_.cost() < best_.cost())) { best_ = base_; has_best_ = true; }
     return true;
   }
 
@@ -518,6 +605,13 @@ private:
   Layout_embedding base_;
   std::vector<std::vector<int>> nodes_;  // sound model: the base's paths as original nodes
   bool has_base_ = false;
+  // Iterated local search (`enable_kicks()`).
+  bool kicks_on_ = false, has_best_ = false;
+  std::uint64_t kick_seed_ = 0;
+  std::size_t kicks_ = 0, kicks_on_best_ = 0;
+  double kick_best_cost_ = -1;
+  Layout_embedding best_;
+  std::vector<std::vector<int>> wheels_;
 };
 
 } // namespace layout
