@@ -288,6 +288,14 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
       else if(part == "bnb_lnst") s.neighbourhood_search = true;
       else if(part == "bnb_lns") s.neighbourhood_search = s.neighbourhood_from_root = true;
       else if(part == "bnb_ils") s.neighbourhood_search = s.neighbourhood_from_root = s.neighbourhood_kicks = true;
+      else if(part.rfind("bnb_ilsrings", 0) == 0 && part.size() > 12 && part.find_first_not_of("0123456789", 12) == std::string::npos) {
+        s.neighbourhood_search = s.neighbourhood_from_root = s.neighbourhood_kicks = true;
+        s.neighbourhood_kick_rings = std::stoi(part.substr(12));
+      }
+      else if(part.rfind("bnb_ilsacc", 0) == 0 && part.size() > 10 && part.find_first_not_of("0123456789", 10) == std::string::npos) {
+        s.neighbourhood_search = s.neighbourhood_from_root = s.neighbourhood_kicks = true;
+        s.neighbourhood_kick_accept = std::stoi(part.substr(10)) / 1000.0;
+      }
       else if(part.rfind("bnb_ilsseed", 0) == 0 && part.size() > 11 && part.find_first_not_of("0123456789", 11) == std::string::npos) {
         s.neighbourhood_search = s.neighbourhood_from_root = s.neighbourhood_kicks = true;
         s.neighbourhood_kick_seed = std::stoull(part.substr(11));

@@ -1144,6 +1144,37 @@ int main() {
                   << ", " << fired.neighbourhood_improvements << " improvements, cost " << fired.cost << " (without: " << off.cost << ")"
                   << std::endl;
       }
+      // Kicks out of the neighbourhood search's local optima (session 10, iterated local search):
+      // with the share of searches unlimited the search without kicks ends at a local optimum of
+      // its neighbourhoods; with them it goes on from kicked bases. Valid, never costlier than
+      // without, strictly cheaper here (so the check can fail), the same on 1 and 2 threads, and
+      // the kicks change nothing but incumbents (same bound).
+      {
+        SMT::Branch_and_bound_settings k = g;
+        k.neighbourhood_share = 1.0;
+        k.threads = 1;
+        const SMT::Branch_and_bound_result plain = SMT::branch_and_bound_embedding(M0, k);
+        SMT_CHECK_EQ(plain.neighbourhood_kicks, std::size_t(0));
+        k.neighbourhood_kicks = true;
+        const SMT::Branch_and_bound_result kicked = SMT::branch_and_bound_embedding(M0, k);
+        SMT_CHECK(kicked.found && kicked.neighbourhood_kicks > 0);
+        SMT_CHECK(validate_embedding(kicked.embedding).valid && validate_embedding(kicked.embedding).complete);
+        SMT_CHECK_EQ(kicked.neighbourhood_rejected, std::size_t(0));
+        SMT_CHECK_LE(kicked.cost, plain.cost);
+        SMT_CHECK(kicked.cost < plain.cost);
+        SMT_CHECK_EQ(kicked.root_candidate_bound, plain.root_candidate_bound);
+        SMT_CHECK_EQ(events_of(kicked, "bnb-neighbourhood"), kicked.neighbourhood_improvements);
+        k.threads = 2;
+        const SMT::Branch_and_bound_result two = SMT::branch_and_bound_embedding(M0, k);
+        SMT_CHECK_EQ(two.cost, kicked.cost);
+        SMT_CHECK(two.insertion_sequence == kicked.insertion_sequence);
+        SMT_CHECK_EQ(two.states_explored, kicked.states_explored);
+        SMT_CHECK_EQ(two.neighbourhood_kicks, kicked.neighbourhood_kicks);
+        SMT_CHECK_EQ(two.neighbourhood_searches, kicked.neighbourhood_searches);
+        std::cout << "cube, kicks (share 1, 40 states): " << kicked.cost << " after " << kicked.neighbourhood_kicks << " kicks, "
+                  << plain.cost << " without (" << kicked.neighbourhood_searches << " / " << plain.neighbourhood_searches << " searches)"
+                  << std::endl;
+      }
       smt_test::Polyhedron poly = smt_test::to_cgal_mesh<smt_test::Polyhedron>(ts);
       CGAL::set_halfedgeds_items_id(poly);
       same(SMT::make_layout_embedding(poly, cube_mesh, lm, opt));

@@ -206,6 +206,13 @@ struct Branch_and_bound_settings {
   bool neighbourhood_kicks = false;
   /// Seed of the kicks' insertion orders (`neighbourhood_kicks`).
   std::uint64_t neighbourhood_kick_seed = 1;
+  /// Size of a kick (`neighbourhood_kicks`): the edges of the layout faces at the layout
+  /// vertices within this many rings minus one of a landmark (1: its wheel).
+  int neighbourhood_kick_rings = 1;
+  /// Kicks start from the current base (a local optimum reached after earlier kicks) when it
+  /// costs at most this much more than the best base (relative), otherwise from the best.
+  /// 0: always from the best.
+  double neighbourhood_kick_accept = 0;
   /// The neighbourhood search starts at the root (session 7's schedule). False (default): it
   /// does nothing until the search stalls (`neighbourhood_trigger_states`,
   /// `neighbourhood_trigger_queue`, `neighbourhood_stall_states`; manual, "Session 9: the
@@ -839,7 +846,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   if(settings.neighbourhood_search && ne > 0) {
     lns.reset(new Neighbourhood_search(start, settings.neighbourhood_path_model, settings.neighbourhood_compact_above));
     if(!lns->enabled()) lns.reset();
-    else if(settings.neighbourhood_kicks) lns->enable_kicks(settings.neighbourhood_kick_seed);
+    else if(settings.neighbourhood_kicks) lns->enable_kicks(settings.neighbourhood_kick_seed, settings.neighbourhood_kick_rings,
+                                                                settings.neighbourhood_kick_accept);
   }
   std::vector<Embedding_path_search> lns_searches(lns ? T : 0, Embedding_path_search(settings.neighbourhood_path_model));
   std::shared_ptr<const Landmark_distances> heuristic_table;

@@ -310,25 +310,46 @@ inline std::vector<std::vector<int>> lns_neighbourhoods(const Layout_embedding::
   return sets;
 }
 
-/// The wheels of the layout of `start`, one per layout vertex with a free edge: the edges of
-/// its star and of the faces around it (on the icosahedron 10 of the 30 edges), without the
-/// edges `start` embeds, sorted; the sets of `Neighbourhood_search::kick()` (not capped by
-/// `max_size`: a kick re-inserts them one by one).
-inline std::vector<std::vector<int>> lns_wheels(const Layout_embedding& start) {
+/// The kick sets of the layout of `start`, one per layout vertex v with a free edge: the edges
+/// of the faces (and boundary edges) at the layout vertices within `rings` - 1 edges of v, the
+/// edges `start` embeds left out, sorted. `rings` = 1: the wheel of v (its star and the edges
+/// of the faces around it; on the icosahedron 10 of the 30 edges); 2: also the wheels of its
+/// neighbours (25 of 30). The sets of `Neighbourhood_search::kick()`, not capped by `max_size`
+/// (a kick re-inserts them one by one).
+inline std::vector<std::vector<int>> lns_wheels(const Layout_embedding& start, int rings) {
   const Halfedge_mesh& m = start.layout().mesh;
+  const int nv = m.number_of_vertices();
   std::vector<std::vector<int>> out;
-  for(int v = 0; v < m.number_of_vertices(); ++v) {
-    const int h0 = m.vertex_out[v];
-    if(h0 < 0) continue;
+  std::vector<int> depth(nv, -1), ring;
+  for(int v = 0; v < nv; ++v) {
+    if(m.vertex_out[v] < 0) continue;
+    // Breadth-first over the layout's edges, up to `rings` - 1 steps.
+    std::fill(depth.begin(), depth.end(), -1);
+    ring.assign(1, v);
+    depth[v] = 0;
+    for(std::size_t k = 0; k < ring.size(); ++k) {
+      const int u = ring[k], h0 = m.vertex_out[u];
+      if(depth[u] + 1 >= rings || h0 < 0) continue;
+      int h = h0;
+      do {
+        const int w = m.to[h];
+        if(depth[w] < 0) { depth[w] = depth[u] + 1; ring.push_back(w); }
+        h = m.ccw(h);
+      } while(h != h0);
+    }
     std::vector<int> s;
-    int h = h0;
-    do {
-      if(m.face[h] >= 0) {
-        int g = h;
-        do { s.push_back(Halfedge_mesh::edge(g)); g = m.next[g]; } while(g != h);
-      } else s.push_back(Halfedge_mesh::edge(h));
-      h = m.ccw(h);
-    } while(h != h0);
+    for(int u : ring) {
+      const int h0 = m.vertex_out[u];
+      if(h0 < 0) continue;
+      int h = h0;
+      do {
+        if(m.face[h] >= 0) {
+          int g = h;
+          do { s.push_back(Halfedge_mesh::edge(g)); g = m.next[g]; } while(g != h);
+        } else s.push_back(Halfedge_mesh::edge(h));
+        h = m.ccw(h);
+      } while(h != h0);
+    }
     std::sort(s.begin(), s.end());
     s.erase(std::unique(s.begin(), s.end()), s.end());
     s.erase(std::remove_if(s.begin(), s.end(), [&](int e) { return start.is_embedded(e); }), s.end());
@@ -396,7 +417,6 @@ public:
       }
     }
     tried_.assign(sets_.size(), 0);
-    if(!sound_) wheels_ = lns_wheels(start);
   }
 
   /// Whether the search applies: some layout edge can be removed (and, in the sound model,
@@ -479,9 +499,11 @@ public:
   /// Iterated local search (session 10; manual, "Session 10: diversified incumbents"): from now
   /// on the cheapest base seen is kept apart (`best()`), so that `kick()` may replace the base
   /// by a costlier one. `seed` seeds the kicks' insertion orders.
-  void enable_kicks(std::uint64_t seed) {
+  void enable_kicks(std::uint64_t seed, int rings = 1, double accept = 0) {
     kicks_on_ = true;
     kick_seed_ = seed;
+    kick_accept_ = std::max(0.0, accept);
+    if(!sound_) wheels_ = lns_wheels(start_, std::max(1, rings));
     if(has_base_ && !has_best_) { best_ = base_; has_best_ = true; }
   }
   /// The cheapest base seen since `enable_kicks()` (valid if `has_base()`; the base itself
@@ -507,7 +529,9 @@ public:
   /// the base as it is. Deterministic; its searches are counted by `search`.
   bool kick(Embedding_path_search& search, const std::function<bool()>& stop) {
     if(!kicks_on_ || !has_base_ || wheels_.empty() || stop()) return false;
-    const Layout_embedding& B = best();
+    // Kicked from the base (a local optimum reached after earlier kicks) if it is within
+    // `kick_accept_` of the best, else from the best: a walk over local optima near the best.
+    const Layout_embedding& B = base_.cost() <= (1 + kick_accept_) * best().cost() ? base_ : best();
     if(kick_best_cost_ != B.cost()) { kick_best_cost_ = B.cost(); kicks_on_best_ = 0; }
     std::vector<double> excess(wheels_.size(), 0.0);
     for(std::size_t i = 0; i < wheels_.size(); ++i)
@@ -520,8 +544,11 @@ public:
     ++kicks_;
     std::mt19937_64 rng(kick_seed_ * 0x9E3779B97F4A7C15ull + kicks_);
     for(std::size_t i = set.size(); i > 1; --i) std::swap(set[i - 1], set[static_cast<std::size_t>(rng() % i)]);
-    Layout_embedding C = B;
-    for(int e : set) C.remove_path(e);
+    // The other paths on a fresh copy of the target (`lns_compact()`): the removed paths' vertices
+    // and routes are gone, so the re-inserted paths do not simply retrace them.
+    Layout_embedding R = B, C;
+    for(int e : set) R.remove_path(e);
+    if(!lns_compact(R, C)) C = std::move(R);
     for(int e : set) {
       if(stop()) return false;
       const Traced_path p = search.find(C, e);
@@ -609,7 +636,7 @@ private:
   bool kicks_on_ = false, has_best_ = false;
   std::uint64_t kick_seed_ = 0;
   std::size_t kicks_ = 0, kicks_on_best_ = 0;
-  double kick_best_cost_ = -1;
+  double kick_best_cost_ = -1, kick_accept_ = 0;
   Layout_embedding best_;
   std::vector<std::vector<int>> wheels_;
 };
