@@ -1145,13 +1145,14 @@ int main() {
                   << std::endl;
       }
       // Kicks out of the neighbourhood search's local optima (session 10, iterated local search):
-      // with the share of searches unlimited the search without kicks ends at a local optimum of
+      // with a large share of searches the search without kicks ends at a local optimum of
       // its neighbourhoods; with them it goes on from kicked bases. Valid, never costlier than
       // without, strictly cheaper here (so the check can fail), the same on 1 and 2 threads, and
       // the kicks change nothing but incumbents (same bound).
       {
         SMT::Branch_and_bound_settings k = g;
-        k.neighbourhood_share = 1.0;
+        k.max_states = 100;
+        k.neighbourhood_share = 20.0;  // enough for the search without kicks to reach its local optimum
         k.threads = 1;
         const SMT::Branch_and_bound_result plain = SMT::branch_and_bound_embedding(M0, k);
         SMT_CHECK_EQ(plain.neighbourhood_kicks, std::size_t(0));
@@ -1171,7 +1172,7 @@ int main() {
         SMT_CHECK_EQ(two.states_explored, kicked.states_explored);
         SMT_CHECK_EQ(two.neighbourhood_kicks, kicked.neighbourhood_kicks);
         SMT_CHECK_EQ(two.neighbourhood_searches, kicked.neighbourhood_searches);
-        std::cout << "cube, kicks (share 1, 40 states): " << kicked.cost << " after " << kicked.neighbourhood_kicks << " kicks, "
+        std::cout << "cube, kicks (share 20, 100 states): " << kicked.cost << " after " << kicked.neighbourhood_kicks << " kicks, "
                   << plain.cost << " without (" << kicked.neighbourhood_searches << " / " << plain.neighbourhood_searches << " searches)"
                   << std::endl;
       }
