@@ -103,12 +103,17 @@ inline std::vector<std::vector<int>> lns_sound_part(const Layout_embedding& M) {
 /// O(refined mesh size + total path length) plus one split per kept vertex.
 /// \param M the embedding (thesis model)
 /// \param C receives the compacted copy
+/// \param drop layout edges whose paths are left out of the copy (as if removed from `M` first)
 /// \return whether the copy was made
-inline bool lns_compact(const Layout_embedding& M, Layout_embedding& C) {
+inline bool lns_compact(const Layout_embedding& M, Layout_embedding& C, const std::vector<int>& drop = std::vector<int>()) {
   const Halfedge_mesh& R = M.mesh();
   const int n0 = R.original_vertices, nv = R.number_of_vertices();
-  std::vector<char> keep(nv, 0);
+  std::vector<char> keep(nv, 0), dropped(M.number_of_layout_edges(), 0);
+  for(int e : drop) dropped[e] = 1;
+  std::vector<int> sequence;
   for(int e : M.insertion_sequence())
+    if(!dropped[e]) sequence.push_back(e);
+  for(int e : sequence)
     for(int v : M.path(e)) keep[v] = 1;
   for(int v = nv - 1; v >= n0; --v)  // parents precede their children
     if(keep[v]) keep[R.parent_a[v - n0]] = keep[R.parent_b[v - n0]] = 1;
@@ -121,7 +126,7 @@ inline bool lns_compact(const Layout_embedding& M, Layout_embedding& C) {
       to[v] = C.split_target_edge(to[R.parent_a[v - n0]], to[R.parent_b[v - n0]]);
       if(C.mesh().point[to[v]] != R.point[v]) return false;
     }
-    for(int e : M.insertion_sequence()) {
+    for(int e : sequence) {
       std::vector<int> nodes;
       for(int v : M.path(e)) nodes.push_back(Path_node::vertex(to[v]));
       C.insert_path(e, nodes);
@@ -131,7 +136,7 @@ inline bool lns_compact(const Layout_embedding& M, Layout_embedding& C) {
   }
   // Same positions in the same order: the same lengths (c(M) itself may differ in the last bits,
   // it is a running sum over insertions and removals).
-  for(int e : M.insertion_sequence())
+  for(int e : sequence)
     if(C.path_length(e) != M.path_length(e)) return false;
   return true;
 }
@@ -544,11 +549,14 @@ public:
     ++kicks_;
     std::mt19937_64 rng(kick_seed_ * 0x9E3779B97F4A7C15ull + kicks_);
     for(std::size_t i = set.size(); i > 1; --i) std::swap(set[i - 1], set[static_cast<std::size_t>(rng() % i)]);
-    // The other paths on a fresh copy of the target (`lns_compact()`): the removed paths' vertices
-    // and routes are gone, so the re-inserted paths do not simply retrace them.
-    Layout_embedding R = B, C;
-    for(int e : set) R.remove_path(e);
-    if(!lns_compact(R, C)) C = std::move(R);
+    // The other paths on a fresh copy of the target (`lns_compact()` without the kicked paths):
+    // their vertices and routes are gone, so the re-inserted paths do not simply retrace them
+    // (built directly from `B`: one copy of the refined target less at the peak).
+    Layout_embedding C;
+    if(!lns_compact(B, C, set)) {
+      C = B;
+      for(int e : set) C.remove_path(e);
+    }
     for(int e : set) {
       if(stop()) return false;
       const Traced_path p = search.find(C, e);
