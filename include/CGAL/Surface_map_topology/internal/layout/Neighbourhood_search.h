@@ -22,8 +22,8 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <random>
 #include <utility>
@@ -382,6 +382,10 @@ inline std::vector<std::vector<int>> lns_wheels(const Layout_embedding& start, i
 ///   paths of that model and the others are inserted again as a neighbourhood. The state without
 ///   the neighbourhood is rebuilt from the empty embedding in the base's insertion order (removing
 ///   paths would leave split edges, which that model cannot use). Needs a `start` without paths.
+/// With `enable_kicks()` (thesis model) it does not stop at a local optimum of these
+/// neighbourhoods: `kick()` re-inserts a larger set (a wheel) in a seeded random order and the
+/// descent restarts from the result, the cheapest base kept apart (iterated local search,
+/// session 10).
 /// Not thread-safe except `try_neighbourhood()` (const).
 class Neighbourhood_search {
 public:
@@ -518,7 +522,8 @@ public:
   std::size_t kicks() const { return kicks_; }
 
   /// A kick of the iterated local search, for when every neighbourhood has been tried on the
-  /// base (a local optimum of the neighbourhoods above): on a copy of `best()`, the paths of the
+  /// base (a local optimum of the neighbourhoods above): on a copy of `best()` (or of the base,
+  /// if it costs at most the `accept` margin of `enable_kicks()` more), the paths of the
   /// wheel of one layout vertex (its star and the edges of the faces around it, the edges
   /// `start` embeds left out) are removed and inserted again one by one, each by a fresh
   /// shortest path (thesis 4.3.2) in an order drawn from a `std::mt19937_64` seeded by the seed
