@@ -1107,6 +1107,16 @@ int main() {
         SMT_CHECK_EQ(q.neighbourhood_improvements, on.neighbourhood_improvements);
         SMT_CHECK(q.insertion_sequence == on.insertion_sequence);
       };
+      // Two runs of the neighbourhood search (1 and 2 threads) are the same run.
+      auto same_neighbourhood_run = [](const SMT::Branch_and_bound_result& a, const SMT::Branch_and_bound_result& b) {
+        SMT_CHECK_EQ(a.cost, b.cost);
+        SMT_CHECK(a.insertion_sequence == b.insertion_sequence);
+        SMT_CHECK_EQ(a.states_explored, b.states_explored);
+        SMT_CHECK_EQ(a.neighbourhood_start_states, b.neighbourhood_start_states);
+        SMT_CHECK_EQ(a.neighbourhood_searches, b.neighbourhood_searches);
+        SMT_CHECK_EQ(a.neighbourhood_improvements, b.neighbourhood_improvements);
+        SMT_CHECK_EQ(a.neighbourhood_kicks, b.neighbourhood_kicks);
+      };
       // The default schedule's trigger (session 9) where the bound stalls: with the stall rule at
       // 10 expansions (the queue rule off) the neighbourhood search starts once the global bound
       // has not risen for 10 expansions; before that the incumbents are those of the run without
@@ -1133,13 +1143,7 @@ int main() {
         SMT_CHECK_LE(fired.cost, at_start);
         SMT_CHECK_EQ(events_of(fired, "bnb-neighbourhood"), fired.neighbourhood_improvements);
         t.threads = 2;
-        const SMT::Branch_and_bound_result two = SMT::branch_and_bound_embedding(M0, t);
-        SMT_CHECK_EQ(two.cost, fired.cost);
-        SMT_CHECK(two.insertion_sequence == fired.insertion_sequence);
-        SMT_CHECK_EQ(two.states_explored, fired.states_explored);
-        SMT_CHECK_EQ(two.neighbourhood_start_states, fired.neighbourhood_start_states);
-        SMT_CHECK_EQ(two.neighbourhood_searches, fired.neighbourhood_searches);
-        SMT_CHECK_EQ(two.neighbourhood_improvements, fired.neighbourhood_improvements);
+        same_neighbourhood_run(SMT::branch_and_bound_embedding(M0, t), fired);
         std::cout << "cube, trigger by a stalled bound: started after " << fired.neighbourhood_start_states << " expansions at " << at_start
                   << ", " << fired.neighbourhood_improvements << " improvements, cost " << fired.cost << " (without: " << off.cost << ")"
                   << std::endl;
@@ -1166,12 +1170,7 @@ int main() {
         SMT_CHECK_EQ(kicked.root_candidate_bound, plain.root_candidate_bound);
         SMT_CHECK_EQ(events_of(kicked, "bnb-neighbourhood"), kicked.neighbourhood_improvements);
         k.threads = 2;
-        const SMT::Branch_and_bound_result two = SMT::branch_and_bound_embedding(M0, k);
-        SMT_CHECK_EQ(two.cost, kicked.cost);
-        SMT_CHECK(two.insertion_sequence == kicked.insertion_sequence);
-        SMT_CHECK_EQ(two.states_explored, kicked.states_explored);
-        SMT_CHECK_EQ(two.neighbourhood_kicks, kicked.neighbourhood_kicks);
-        SMT_CHECK_EQ(two.neighbourhood_searches, kicked.neighbourhood_searches);
+        same_neighbourhood_run(SMT::branch_and_bound_embedding(M0, k), kicked);
         std::cout << "cube, kicks (share 20, 100 states): " << kicked.cost << " after " << kicked.neighbourhood_kicks << " kicks, "
                   << plain.cost << " without (" << kicked.neighbourhood_searches << " / " << plain.neighbourhood_searches << " searches)"
                   << std::endl;
