@@ -1111,6 +1111,16 @@ int main() {
         SMT_CHECK_EQ(q.neighbourhood_improvements, on.neighbourhood_improvements);
         SMT_CHECK(q.insertion_sequence == on.insertion_sequence);
       };
+      // Two runs of the neighbourhood search (1 and 2 threads) are the same run.
+      auto same_neighbourhood_run = [](const SMT::Branch_and_bound_result& a, const SMT::Branch_and_bound_result& b) {
+        SMT_CHECK_EQ(a.cost, b.cost);
+        SMT_CHECK(a.insertion_sequence == b.insertion_sequence);
+        SMT_CHECK_EQ(a.states_explored, b.states_explored);
+        SMT_CHECK_EQ(a.neighbourhood_start_states, b.neighbourhood_start_states);
+        SMT_CHECK_EQ(a.neighbourhood_searches, b.neighbourhood_searches);
+        SMT_CHECK_EQ(a.neighbourhood_improvements, b.neighbourhood_improvements);
+        SMT_CHECK_EQ(a.neighbourhood_kicks, b.neighbourhood_kicks);
+      };
       // The default schedule's trigger (session 9) where the bound stalls: with the stall rule at
       // 10 expansions (the queue rule off) the neighbourhood search starts once the global bound
       // has not risen for 10 expansions; before that the incumbents are those of the run without
@@ -1141,13 +1151,7 @@ int main() {
           if(ev.source == "bnb-neighbourhood") SMT_CHECK(ev.states >= fired.neighbourhood_start_states);
         SMT_CHECK_EQ(events_of(fired, "bnb-neighbourhood"), fired.neighbourhood_improvements);
         t.threads = 2;
-        const SMT::Branch_and_bound_result two = SMT::branch_and_bound_embedding(M0, t);
-        SMT_CHECK_EQ(two.cost, fired.cost);
-        SMT_CHECK(two.insertion_sequence == fired.insertion_sequence);
-        SMT_CHECK_EQ(two.states_explored, fired.states_explored);
-        SMT_CHECK_EQ(two.neighbourhood_start_states, fired.neighbourhood_start_states);
-        SMT_CHECK_EQ(two.neighbourhood_searches, fired.neighbourhood_searches);
-        SMT_CHECK_EQ(two.neighbourhood_improvements, fired.neighbourhood_improvements);
+        same_neighbourhood_run(SMT::branch_and_bound_embedding(M0, t), fired);
         std::cout << "cube, trigger by a stalled bound: started after " << fired.neighbourhood_start_states << " expansions at " << at_start
                   << ", " << fired.neighbourhood_improvements << " improvements, cost " << fired.cost << " (without: " << off.cost << ")"
                   << std::endl;
@@ -1170,6 +1174,33 @@ int main() {
         const SMT::Branch_and_bound_result never = SMT::branch_and_bound_embedding(M0, t);
         SMT_CHECK(!never.neighbourhood_started && never.neighbourhood_searches == 0);
         check_same_run(never, off, "cube [queue rule above the peak queue]");
+      }
+      // Kicks out of the neighbourhood search's local optima (session 10, iterated local search):
+      // with a large share of searches the search without kicks ends at a local optimum of
+      // its neighbourhoods; with them it goes on from kicked bases. Valid, never costlier than
+      // without, strictly cheaper here (so the check can fail), the same on 1 and 2 threads, and
+      // the kicks change nothing but incumbents (same bound).
+      {
+        SMT::Branch_and_bound_settings k = g;
+        k.max_states = 100;
+        k.neighbourhood_share = 20.0;  // enough for the search without kicks to reach its local optimum
+        k.threads = 1;
+        const SMT::Branch_and_bound_result plain = SMT::branch_and_bound_embedding(M0, k);
+        SMT_CHECK_EQ(plain.neighbourhood_kicks, std::size_t(0));
+        k.neighbourhood_kicks = true;
+        const SMT::Branch_and_bound_result kicked = SMT::branch_and_bound_embedding(M0, k);
+        SMT_CHECK(kicked.found && kicked.neighbourhood_kicks > 0);
+        SMT_CHECK(validate_embedding(kicked.embedding).valid && validate_embedding(kicked.embedding).complete);
+        SMT_CHECK_EQ(kicked.neighbourhood_rejected, std::size_t(0));
+        SMT_CHECK_LE(kicked.cost, plain.cost);
+        SMT_CHECK(kicked.cost < plain.cost);
+        SMT_CHECK_EQ(kicked.root_candidate_bound, plain.root_candidate_bound);
+        SMT_CHECK_EQ(events_of(kicked, "bnb-neighbourhood"), kicked.neighbourhood_improvements);
+        k.threads = 2;
+        same_neighbourhood_run(SMT::branch_and_bound_embedding(M0, k), kicked);
+        std::cout << "cube, kicks (share 20, 100 states): " << kicked.cost << " after " << kicked.neighbourhood_kicks << " kicks, "
+                  << plain.cost << " without (" << kicked.neighbourhood_searches << " / " << plain.neighbourhood_searches << " searches)"
+                  << std::endl;
       }
       smt_test::Polyhedron poly = smt_test::to_cgal_mesh<smt_test::Polyhedron>(ts);
       CGAL::set_halfedgeds_items_id(poly);

@@ -22,8 +22,10 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <limits>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -101,12 +103,17 @@ inline std::vector<std::vector<int>> lns_sound_part(const Layout_embedding& M) {
 /// O(refined mesh size + total path length) plus one split per kept vertex.
 /// \param M the embedding (thesis model)
 /// \param C receives the compacted copy
+/// \param drop layout edges whose paths are left out of the copy (as if removed from `M` first)
 /// \return whether the copy was made
-inline bool lns_compact(const Layout_embedding& M, Layout_embedding& C) {
+inline bool lns_compact(const Layout_embedding& M, Layout_embedding& C, const std::vector<int>& drop = std::vector<int>()) {
   const Halfedge_mesh& R = M.mesh();
   const int n0 = R.original_vertices, nv = R.number_of_vertices();
-  std::vector<char> keep(nv, 0);
+  std::vector<char> keep(nv, 0), dropped(M.number_of_layout_edges(), 0);
+  for(int e : drop) dropped[e] = 1;
+  std::vector<int> sequence;
   for(int e : M.insertion_sequence())
+    if(!dropped[e]) sequence.push_back(e);
+  for(int e : sequence)
     for(int v : M.path(e)) keep[v] = 1;
   for(int v = nv - 1; v >= n0; --v)  // parents precede their children
     if(keep[v]) keep[R.parent_a[v - n0]] = keep[R.parent_b[v - n0]] = 1;
@@ -119,7 +126,7 @@ inline bool lns_compact(const Layout_embedding& M, Layout_embedding& C) {
       to[v] = C.split_target_edge(to[R.parent_a[v - n0]], to[R.parent_b[v - n0]]);
       if(C.mesh().point[to[v]] != R.point[v]) return false;
     }
-    for(int e : M.insertion_sequence()) {
+    for(int e : sequence) {
       std::vector<int> nodes;
       for(int v : M.path(e)) nodes.push_back(Path_node::vertex(to[v]));
       C.insert_path(e, nodes);
@@ -129,7 +136,7 @@ inline bool lns_compact(const Layout_embedding& M, Layout_embedding& C) {
   }
   // Same positions in the same order: the same lengths (c(M) itself may differ in the last bits,
   // it is a running sum over insertions and removals).
-  for(int e : M.insertion_sequence())
+  for(int e : sequence)
     if(C.path_length(e) != M.path_length(e)) return false;
   return true;
 }
@@ -308,6 +315,54 @@ inline std::vector<std::vector<int>> lns_neighbourhoods(const Layout_embedding::
   return sets;
 }
 
+/// The kick sets of the layout of `start`, one per layout vertex v with a free edge: the edges
+/// of the faces (and boundary edges) at the layout vertices within `rings` - 1 edges of v, the
+/// edges `start` embeds left out, sorted. `rings` = 1: the wheel of v (its star and the edges
+/// of the faces around it; on the icosahedron 10 of the 30 edges); 2: also the wheels of its
+/// neighbours (25 of 30). The sets of `Neighbourhood_search::kick()`, not capped by `max_size`
+/// (a kick re-inserts them one by one).
+inline std::vector<std::vector<int>> lns_wheels(const Layout_embedding& start, int rings) {
+  const Halfedge_mesh& m = start.layout().mesh;
+  const int nv = m.number_of_vertices();
+  std::vector<std::vector<int>> out;
+  std::vector<int> depth(nv, -1), ring;
+  for(int v = 0; v < nv; ++v) {
+    if(m.vertex_out[v] < 0) continue;
+    // Breadth-first over the layout's edges, up to `rings` - 1 steps.
+    std::fill(depth.begin(), depth.end(), -1);
+    ring.assign(1, v);
+    depth[v] = 0;
+    for(std::size_t k = 0; k < ring.size(); ++k) {
+      const int u = ring[k], h0 = m.vertex_out[u];
+      if(depth[u] + 1 >= rings || h0 < 0) continue;
+      int h = h0;
+      do {
+        const int w = m.to[h];
+        if(depth[w] < 0) { depth[w] = depth[u] + 1; ring.push_back(w); }
+        h = m.ccw(h);
+      } while(h != h0);
+    }
+    std::vector<int> s;
+    for(int u : ring) {
+      const int h0 = m.vertex_out[u];
+      if(h0 < 0) continue;
+      int h = h0;
+      do {
+        if(m.face[h] >= 0) {
+          int g = h;
+          do { s.push_back(Halfedge_mesh::edge(g)); g = m.next[g]; } while(g != h);
+        } else s.push_back(Halfedge_mesh::edge(h));
+        h = m.ccw(h);
+      } while(h != h0);
+    }
+    std::sort(s.begin(), s.end());
+    s.erase(std::unique(s.begin(), s.end()), s.end());
+    s.erase(std::remove_if(s.begin(), s.end(), [&](int e) { return start.is_embedded(e); }), s.end());
+    if(!s.empty()) out.push_back(std::move(s));
+  }
+  return out;
+}
+
 /// The large-neighbourhood search of the branch-and-bound (`Branch_and_bound_settings::
 /// neighbourhood_search`). It keeps a base, the cheapest complete embedding offered to it or
 /// found by it, and tries each neighbourhood once on a base: its edges' paths are removed and
@@ -327,6 +382,10 @@ inline std::vector<std::vector<int>> lns_neighbourhoods(const Layout_embedding::
 ///   paths of that model and the others are inserted again as a neighbourhood. The state without
 ///   the neighbourhood is rebuilt from the empty embedding in the base's insertion order (removing
 ///   paths would leave split edges, which that model cannot use). Needs a `start` without paths.
+/// With `enable_kicks()` (thesis model) it does not stop at a local optimum of these
+/// neighbourhoods: `kick()` re-inserts a larger set (a wheel) in a seeded random order and the
+/// descent restarts from the result, the cheapest base kept apart (iterated local search,
+/// session 10).
 /// Not thread-safe except `try_neighbourhood()` (const).
 class Neighbourhood_search {
 public:
@@ -387,7 +446,7 @@ public:
   /// embedding that order the neighbourhoods) are counted by `search`'s statistics.
   void offer(const Layout_embedding& M, Embedding_path_search& search, const std::function<bool()>& stop) {
     shortest_lengths(search);
-    if(!enabled() || !M.is_complete() || (has_base_ && !(M.cost() < base_.cost()))) return;
+    if(!enabled() || !M.is_complete() || (has_base_ && !(M.cost() < best().cost()))) return;
     if(!sound_) {
       take(M, false);
       return;
@@ -446,6 +505,73 @@ public:
   /// \param M the embedding
   bool accept(const Layout_embedding& M) { return take(M, true); }
 
+  /// Iterated local search (session 10; manual, "Session 10: diversified incumbents"): from now
+  /// on the cheapest base seen is kept apart (`best()`), so that `kick()` may replace the base
+  /// by a costlier one. `seed` seeds the kicks' insertion orders.
+  void enable_kicks(std::uint64_t seed, int rings = 1, double accept = 0) {
+    kicks_on_ = true;
+    kick_seed_ = seed;
+    kick_accept_ = std::max(0.0, accept);
+    if(!sound_) wheels_ = lns_wheels(start_, std::max(1, rings));
+    if(has_base_ && !has_best_) { best_ = base_; has_best_ = true; }
+  }
+  /// The cheapest base seen since `enable_kicks()` (valid if `has_base()`; the base itself
+  /// without kicks).
+  const Layout_embedding& best() const { return has_best_ ? best_ : base_; }
+  /// Kicks made (`kick()` calls that spent searches).
+  std::size_t kicks() const { return kicks_; }
+
+  /// A kick of the iterated local search, for when every neighbourhood has been tried on the
+  /// base (a local optimum of the neighbourhoods above): on a copy of `best()` (or of the base,
+  /// if it costs at most the `accept` margin of `enable_kicks()` more), the paths of the
+  /// wheel of one layout vertex (its star and the edges of the faces around it, the edges
+  /// `start` embeds left out) are removed and inserted again one by one, each by a fresh
+  /// shortest path (thesis 4.3.2) in an order drawn from a `std::mt19937_64` seeded by the seed
+  /// and the kick's number (Fisher-Yates on its raw output: the same on every platform). The
+  /// order decides which paths take their geodesics and which go around them, so the result can
+  /// pass landmarks on other sides than any re-insertion of at most `max_size` edges finds; it
+  /// becomes the base whatever its cost (if the exact validator accepts it), with every
+  /// neighbourhood untried, so that the descent restarts from there; `best()` keeps the
+  /// cheapest. The wheels are taken in the order of their paths' excess over the shortest
+  /// paths on `best()` (largest first; ties by vertex), the k-th kick on the same best takes the
+  /// (k mod V)-th. Returns false when nothing was searched (no base, no wheel, or `stop`);
+  /// a kick whose path is blocked or that the validator refuses spends its searches and leaves
+  /// the base as it is. Deterministic; its searches are counted by `search`.
+  bool kick(Embedding_path_search& search, const std::function<bool()>& stop) {
+    if(!kicks_on_ || !has_base_ || wheels_.empty() || stop()) return false;
+    // Kicked from the base (a local optimum reached after earlier kicks) if it is within
+    // `kick_accept_` of the best, else from the best: a walk over local optima near the best.
+    const Layout_embedding& B = base_.cost() <= (1 + kick_accept_) * best().cost() ? base_ : best();
+    if(kick_best_cost_ != B.cost()) { kick_best_cost_ = B.cost(); kicks_on_best_ = 0; }
+    std::vector<double> excess(wheels_.size(), 0.0);
+    for(std::size_t i = 0; i < wheels_.size(); ++i)
+      for(int e : wheels_[i]) excess[i] += B.path_length(e) - shortest_[e];
+    std::vector<int> order(wheels_.size());
+    for(std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return excess[a] > excess[b]; });
+    std::vector<int> set = wheels_[order[kicks_on_best_ % order.size()]];
+    ++kicks_on_best_;
+    ++kicks_;
+    std::mt19937_64 rng(kick_seed_ * 0x9E3779B97F4A7C15ull + kicks_);
+    for(std::size_t i = set.size(); i > 1; --i) std::swap(set[i - 1], set[static_cast<std::size_t>(rng() % i)]);
+    // The other paths on a fresh copy of the target (`lns_compact()` without the kicked paths):
+    // their vertices and routes are gone, so the re-inserted paths do not simply retrace them
+    // (built directly from `B`: one copy of the refined target less at the peak).
+    Layout_embedding C;
+    if(!lns_compact(B, C, set)) {
+      C = B;
+      for(int e : set) C.remove_path(e);
+    }
+    for(int e : set) {
+      if(stop()) return false;
+      const Traced_path p = search.find(C, e);
+      if(!p.found) return true;
+      C.insert_path(e, p.nodes);
+    }
+    take(C, false);
+    return true;
+  }
+
 private:
   // Takes `M` as the base if the validator accepts it (and, in the sound model, all its paths are
   // of that model). `local`: only the neighbourhoods sharing a landmark with a changed path become
@@ -477,6 +603,7 @@ private:
       set_base(compact, std::move(nodes));
     else set_base(M, std::move(nodes));
     tried_ = std::move(keep);
+    if(kicks_on_ && (!has_best_ || base_.cost() < best_.cost())) { best_ = base_; has_best_ = true; }
     return true;
   }
 
@@ -518,6 +645,13 @@ private:
   Layout_embedding base_;
   std::vector<std::vector<int>> nodes_;  // sound model: the base's paths as original nodes
   bool has_base_ = false;
+  // Iterated local search (`enable_kicks()`).
+  bool kicks_on_ = false, has_best_ = false;
+  std::uint64_t kick_seed_ = 0;
+  std::size_t kicks_ = 0, kicks_on_best_ = 0;
+  double kick_best_cost_ = -1, kick_accept_ = 0;
+  Layout_embedding best_;
+  std::vector<std::vector<int>> wheels_;
 };
 
 } // namespace layout
