@@ -31,7 +31,9 @@
 // percent; bnb_lns: the default share), bnb_lnsqN (its trigger at a queue of N states,
 // `neighbourhood_trigger_queue`), bnb_lnscN (its base compacted above N times the original
 // vertices, `neighbourhood_compact_above`), bnb_ils / bnb_ilsseedN (bnb_lns with kicks out of
-// its local optima, `neighbourhood_kicks`, seed N `neighbourhood_kick_seed`),
+// its local optima, `neighbourhood_kicks`, seed N `neighbourhood_kick_seed`), bnb_ilsringsN
+// (kicks of N rings, `neighbourhood_kick_rings`), bnb_ilsaccN (kicks from a base within N per
+// mille of the best, `neighbourhood_kick_accept`),
 // variants joined by "+" (bnb_lags5+bb2: both settings), and the
 // ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
@@ -88,7 +90,8 @@ const char* usage =
     "                    queue of N states),\n"
     "                    bnb_lnscN (its base compacted above N times the target's vertices),\n"
     "                    bnb_ils / bnb_ilsseedN (bnb_lns with kicks out of its local optima,\n"
-    "                    iterated local search; N: their seed),\n"
+    "                    iterated local search; N: their seed), bnb_ilsringsN (kicks of N\n"
+    "                    rings), bnb_ilsaccN (kicks from a base within N per mille of the best),\n"
     "                    bnb_lagN (N: lagrangian_root_iterations, 0: off), bnb_lagsN (N:\n"
     "                    lagrangian_state_iterations); variants join with '+' (bnb_lags5+bb2)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"

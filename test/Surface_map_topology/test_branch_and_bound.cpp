@@ -1177,9 +1177,11 @@ int main() {
       }
       // Kicks out of the neighbourhood search's local optima (session 10, iterated local search):
       // with a large share of searches the search without kicks ends at a local optimum of
-      // its neighbourhoods; with them it goes on from kicked bases. Valid, never costlier than
-      // without, strictly cheaper here (so the check can fail), the same on 1 and 2 threads, and
-      // the kicks change nothing but incumbents (same bound).
+      // its neighbourhoods; with them it goes on from kicked bases. Valid, strictly cheaper here
+      // (so the check can fail), the same on 1 and 2 threads; another seed is valid too; in the
+      // sound model (no kicks there) the run is the one without them. The kick sets: the wheel of
+      // a cube vertex holds the 9 edges of its 3 faces, two rings all 12; the compacted copy
+      // without some paths keeps the others at their lengths.
       {
         SMT::Branch_and_bound_settings k = g;
         k.max_states = 100;
@@ -1192,12 +1194,43 @@ int main() {
         SMT_CHECK(kicked.found && kicked.neighbourhood_kicks > 0);
         SMT_CHECK(validate_embedding(kicked.embedding).valid && validate_embedding(kicked.embedding).complete);
         SMT_CHECK_EQ(kicked.neighbourhood_rejected, std::size_t(0));
-        SMT_CHECK_LE(kicked.cost, plain.cost);
         SMT_CHECK(kicked.cost < plain.cost);
-        SMT_CHECK_EQ(kicked.root_candidate_bound, plain.root_candidate_bound);
         SMT_CHECK_EQ(events_of(kicked, "bnb-neighbourhood"), kicked.neighbourhood_improvements);
         k.threads = 2;
         same_neighbourhood_run(SMT::branch_and_bound_embedding(M0, k), kicked);
+        {
+          SMT::Branch_and_bound_settings k2 = k;
+          k2.neighbourhood_kick_seed = 2;
+          const SMT::Branch_and_bound_result other = SMT::branch_and_bound_embedding(M0, k2);
+          SMT_CHECK(other.found && other.neighbourhood_kicks > 0);
+          SMT_CHECK(validate_embedding(other.embedding).valid && validate_embedding(other.embedding).complete);
+          k2 = k;
+          k2.neighbourhood_path_model = SMT::Path_model::original_midpoints;
+          k2.neighbourhood_kicks = false;
+          const SMT::Branch_and_bound_result sound_plain = SMT::branch_and_bound_embedding(M0, k2);
+          k2.neighbourhood_kicks = true;
+          const SMT::Branch_and_bound_result sound_kicked = SMT::branch_and_bound_embedding(M0, k2);
+          SMT_CHECK_EQ(sound_kicked.neighbourhood_kicks, std::size_t(0));
+          check_same_run(sound_kicked, sound_plain, "cube [kicks in the sound model]");
+        }
+        for(const int rings : {1, 2}) {
+          const std::vector<std::vector<int>> wheels = SMT::internal::layout::lns_wheels(M0, rings);
+          SMT_CHECK_EQ(wheels.size(), std::size_t(8));
+          for(const auto& w : wheels) SMT_CHECK_EQ(w.size(), std::size_t(rings == 1 ? 9 : 12));
+        }
+        {
+          const SMT::Layout_embedding& K = kicked.embedding;
+          const std::vector<int> drop{K.insertion_sequence().front(), K.insertion_sequence().back()};
+          SMT::Layout_embedding C;
+          SMT_CHECK(SMT::internal::layout::lns_compact(K, C, drop));
+          SMT_CHECK_EQ(C.number_of_embedded_edges(), K.number_of_embedded_edges() - 2);
+          for(int e = 0; e < K.number_of_layout_edges(); ++e) {
+            const bool dropped = e == drop[0] || e == drop[1];
+            SMT_CHECK_EQ(C.is_embedded(e), !dropped);
+            if(!dropped) SMT_CHECK(C.same_path(K, e) && C.path_length(e) == K.path_length(e));
+          }
+          SMT_CHECK(C.mesh().number_of_vertices() <= K.mesh().number_of_vertices());
+        }
         std::cout << "cube, kicks (share 20, 100 states): " << kicked.cost << " after " << kicked.neighbourhood_kicks << " kicks, "
                   << plain.cost << " without (" << kicked.neighbourhood_searches << " / " << plain.neighbourhood_searches << " searches)"
                   << std::endl;

@@ -64,7 +64,7 @@ def markdown(curves, order, budgets):
 
 
 def svg(curves, order, budgets, title):
-    width, height, left, right, top, bottom = 640, 400, 60, 170, 40, 50
+    width, height, left, right, top, bottom = 720, 400, 60, 230, 40, 50
     t_min, t_max = min(0.1, min(budgets)), max(budgets)
     def x(t):
         t = min(max(t, t_min), t_max)

@@ -202,16 +202,18 @@ struct Branch_and_bound_settings {
   /// result becomes the base whatever its cost, so that the descent goes on from another
   /// arrangement; incumbents are still offered only when cheaper (never a costlier result).
   /// Counted within `neighbourhood_share`, deterministic. Off: the neighbourhood search stops at
-  /// its local optimum (sessions 7-9).
+  /// its local optimum (sessions 7-9). Ignored when `neighbourhood_path_model` is
+  /// `Path_model::original_midpoints` (kicks are made in the thesis model only).
   bool neighbourhood_kicks = false;
   /// Seed of the kicks' insertion orders (`neighbourhood_kicks`).
   std::uint64_t neighbourhood_kick_seed = 1;
   /// Size of a kick (`neighbourhood_kicks`): the edges of the layout faces at the layout
-  /// vertices within this many rings minus one of a landmark (1: its wheel).
+  /// vertices within this many rings minus one of a landmark (1: its wheel; values below 1
+  /// count as 1).
   int neighbourhood_kick_rings = 1;
   /// Kicks start from the current base (a local optimum reached after earlier kicks) when it
   /// costs at most this much more than the best base (relative), otherwise from the best.
-  /// 0: always from the best.
+  /// 0 (and negative values): always from the best.
   double neighbourhood_kick_accept = 0;
   /// The neighbourhood search starts at the root (session 7's schedule). False (default): it
   /// does nothing until the search stalls (`neighbourhood_trigger_states`,
@@ -851,7 +853,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
   if(settings.neighbourhood_search && ne > 0) {
     lns.reset(new Neighbourhood_search(start, settings.neighbourhood_path_model, settings.neighbourhood_compact_above));
     if(!lns->enabled()) lns.reset();
-    else if(settings.neighbourhood_kicks) lns->enable_kicks(settings.neighbourhood_kick_seed, settings.neighbourhood_kick_rings,
+    else if(settings.neighbourhood_kicks && settings.neighbourhood_path_model == Path_model::refined_midpoints)
+      lns->enable_kicks(settings.neighbourhood_kick_seed, settings.neighbourhood_kick_rings,
                                                                 settings.neighbourhood_kick_accept);
   }
   std::vector<Embedding_path_search> lns_searches(lns ? T : 0, Embedding_path_search(settings.neighbourhood_path_model));
@@ -1358,6 +1361,12 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         // (its searches count in the share); the base may then be costlier than the incumbent.
         if(!settings.neighbourhood_kicks || !lns->kick(lns_searches[0], lns_stop)) return;
         ++R.neighbourhood_kicks;
+        // A kicked base cheaper than the incumbent is a new incumbent (the descent from it may
+        // end before it improves on it, by the share or the time limit).
+        if(lns->base().cost() < UB && offer(lns->base(), "bnb-neighbourhood")) {
+          ++R.neighbourhood_improvements;
+          lns_seen = UB;
+        }
         continue;
       }
       // Each worker keeps only its cheapest result, and the batch's is the cheapest of those,

@@ -533,16 +533,21 @@ public:
   /// becomes the base whatever its cost (if the exact validator accepts it), with every
   /// neighbourhood untried, so that the descent restarts from there; `best()` keeps the
   /// cheapest. The wheels are taken in the order of their paths' excess over the shortest
-  /// paths on `best()` (largest first; ties by vertex), the k-th kick on the same best takes the
-  /// (k mod V)-th. Returns false when nothing was searched (no base, no wheel, or `stop`);
-  /// a kick whose path is blocked or that the validator refuses spends its searches and leaves
-  /// the base as it is. Deterministic; its searches are counted by `search`.
+  /// paths on the embedding kicked (largest first; ties by vertex), the k-th kick since `best()`
+  /// last changed takes the (k mod V)-th. Returns false when no kick was made (no base, no
+  /// wheel, or `stop` before it); true after a kick, also one that `stop` ended, whose path was
+  /// blocked, that the validator refused, or that rebuilt the embedding it started from (those
+  /// spend their searches and leave the base as it is). When the target cannot be compacted
+  /// the kick works on the refined copy, and none is made once that is refined beyond
+  /// `max_refinement` times the original vertices. Deterministic; its searches are counted by
+  /// `search`.
   bool kick(Embedding_path_search& search, const std::function<bool()>& stop) {
     if(!kicks_on_ || !has_base_ || wheels_.empty() || stop()) return false;
     // Kicked from the base (a local optimum reached after earlier kicks) if it is within
     // `kick_accept_` of the best, else from the best: a walk over local optima near the best.
     const Layout_embedding& B = base_.cost() <= (1 + kick_accept_) * best().cost() ? base_ : best();
-    if(kick_best_cost_ != B.cost()) { kick_best_cost_ = B.cost(); kicks_on_best_ = 0; }
+    // The wheels' rotation restarts only when the best changes (not when the walk returns to it).
+    if(kick_best_cost_ != best().cost()) { kick_best_cost_ = best().cost(); kicks_on_best_ = 0; }
     std::vector<double> excess(wheels_.size(), 0.0);
     for(std::size_t i = 0; i < wheels_.size(); ++i)
       for(int e : wheels_[i]) excess[i] += B.path_length(e) - shortest_[e];
@@ -550,25 +555,28 @@ public:
     for(std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return excess[a] > excess[b]; });
     std::vector<int> set = wheels_[order[kicks_on_best_ % order.size()]];
-    ++kicks_on_best_;
-    ++kicks_;
-    std::mt19937_64 rng(kick_seed_ * 0x9E3779B97F4A7C15ull + kicks_);
-    for(std::size_t i = set.size(); i > 1; --i) std::swap(set[i - 1], set[static_cast<std::size_t>(rng() % i)]);
     // The other paths on a fresh copy of the target (`lns_compact()` without the kicked paths):
     // their vertices and routes are gone, so the re-inserted paths do not simply retrace them
     // (built directly from `B`: one copy of the refined target less at the peak).
     Layout_embedding C;
     if(!lns_compact(B, C, set)) {
+      // The refined copy would grow with each kick (session 10's first version: 65k vertices).
+      if(B.mesh().number_of_vertices() > max_refinement * start_.original_target().number_of_vertices()) return false;
       C = B;
       for(int e : set) C.remove_path(e);
     }
+    ++kicks_on_best_;
+    ++kicks_;
+    std::mt19937_64 rng(kick_seed_ * 0x9E3779B97F4A7C15ull + kicks_);
+    for(std::size_t i = set.size(); i > 1; --i) std::swap(set[i - 1], set[static_cast<std::size_t>(rng() % i)]);
     for(int e : set) {
-      if(stop()) return false;
+      if(stop()) return true;
       const Traced_path p = search.find(C, e);
       if(!p.found) return true;
       C.insert_path(e, p.nodes);
     }
-    take(C, false);
+    // A kick that rebuilt its start would only make the descent repeat itself.
+    if(!C.same_embedding(B)) take(C, false);
     return true;
   }
 
