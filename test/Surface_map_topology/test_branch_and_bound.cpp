@@ -1104,6 +1104,32 @@ int main() {
           SMT_CHECK_LE(lns.base().mesh().number_of_vertices(), better.mesh().number_of_vertices());
         }
         std::cout << "neighbourhood search on a compacted base: " << improved << " of " << all.size() << " neighbourhoods improve it" << std::endl;
+        // `kick()` itself (session 10): a kick stopped inside counts as made and leaves the base as
+        // it is; kicks that run keep the base valid and `best()` the cheapest base seen, and some
+        // of them move the base (a kick rebuilding its start is not taken, so this can fail).
+        {
+          SMT::internal::layout::Neighbourhood_search ils(M0, SMT::Path_model::refined_midpoints);
+          ils.enable_kicks(1);
+          ils.offer(N, search, [] { return false; });
+          SMT_CHECK(ils.has_base());
+          const SMT::Layout_embedding first = ils.base();
+          int calls = 0;
+          SMT_CHECK(ils.kick(search, [&calls] { return ++calls > 1; }));  // stopped before its first search
+          SMT_CHECK_EQ(ils.kicks(), std::size_t(1));
+          SMT_CHECK(ils.base().same_embedding(first));
+          int moved = 0;
+          for(int k = 0; k < 16; ++k) {
+            const SMT::Layout_embedding previous = ils.base();
+            SMT_CHECK(ils.kick(search, [] { return false; }));
+            moved += !ils.base().same_embedding(previous);
+            SMT_CHECK(validate_embedding(ils.base()).valid && validate_embedding(ils.base()).complete);
+            SMT_CHECK_LE(ils.best().cost(), ils.base().cost());
+            SMT_CHECK_LE(ils.best().cost(), first.cost());
+          }
+          SMT_CHECK_EQ(ils.kicks(), std::size_t(17));
+          SMT_CHECK(moved > 0);
+          std::cout << "kicks on the cube: " << moved << " of 16 moved the base, best " << ils.best().cost() << " (start " << first.cost() << ")" << std::endl;
+        }
       }
       auto same = [&](const SMT::Layout_embedding& N) {
         const SMT::Branch_and_bound_result q = SMT::branch_and_bound_embedding(N, g);

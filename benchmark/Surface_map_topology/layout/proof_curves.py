@@ -12,26 +12,38 @@
 import argparse
 import csv
 import math
+import os
 import sys
 
 
 def read_rows(paths):
     rows = {}
     for path in paths:
-        with open(path, newline="") as f:
+        try:
+            f = open(path, newline="")
+        except OSError as e:
+            sys.exit(f"{path}: cannot read ({e.strerror})")
+        with f:
             reader = csv.DictReader(f, delimiter="\t")
             for column in ("instance", "method", "proven", "time_s"):
                 if column not in (reader.fieldnames or []):
                     sys.exit(f"{path}: no column '{column}' (expected a TSV of benchmark_layout_embedding)")
             for line, row in enumerate(reader, start=2):
+                if None in row or None in row.values():
+                    found = sum(1 for k, v in row.items() if k is not None and v is not None) + len(row.get(None, []))
+                    sys.exit(f"{path}:{line}: {found} fields, expected {len(reader.fieldnames)}")
                 key = (row["instance"], row["method"])
                 if key in rows:
                     sys.exit(f"{path}:{line}: instance {key[0]} method {key[1]} measured twice")
+                if row["proven"] not in ("0", "1"):
+                    sys.exit(f"{path}:{line}: proven '{row['proven']}', expected 0 or 1")
+                proven = row["proven"] == "1"
                 try:
-                    proven = row["proven"] == "1"
                     time_s = float(row["time_s"])
                 except ValueError:
                     sys.exit(f"{path}:{line}: time_s '{row['time_s']}' is not a number")
+                if proven and not (math.isfinite(time_s) and time_s >= 0):
+                    sys.exit(f"{path}:{line}: proven with time_s '{row['time_s']}', expected a finite time")
                 rows[key] = (proven, time_s)
     if not rows:
         sys.exit("no rows read")
@@ -64,8 +76,10 @@ def markdown(curves, order, budgets):
 
 
 def svg(curves, order, budgets, title):
+    from xml.sax.saxutils import escape
     width, height, left, right, top, bottom = 720, 400, 60, 230, 40, 50
-    t_min, t_max = min(0.1, min(budgets)), max(budgets)
+    t_max = max(budgets)
+    t_min = min(0.1, min(budgets), t_max / 10)
     def x(t):
         t = min(max(t, t_min), t_max)
         return left + (math.log10(t) - math.log10(t_min)) / (math.log10(t_max) - math.log10(t_min)) * (width - left - right)
@@ -74,7 +88,7 @@ def svg(curves, order, budgets, title):
     colours = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#7f7f7f"]
     out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" font-family="sans-serif" font-size="12">',
            f'<rect width="{width}" height="{height}" fill="white"/>',
-           f'<text x="{left}" y="22" font-size="14">{title}</text>']
+           f'<text x="{left}" y="22" font-size="14">{escape(title)}</text>']
     for share in (0, 0.25, 0.5, 0.75, 1):
         out.append(f'<line x1="{left}" y1="{y(share):.1f}" x2="{width - right}" y2="{y(share):.1f}" stroke="#ddd"/>')
         out.append(f'<text x="{left - 6}" y="{y(share) + 4:.1f}" text-anchor="end">{100 * share:.0f}%</text>')
@@ -99,7 +113,7 @@ def svg(curves, order, budgets, title):
         out.append(f'<polyline points="{path}" fill="none" stroke="{colour}" stroke-width="2"/>')
         ly = top + 16 * k + 10
         out.append(f'<line x1="{width - right + 12}" y1="{ly}" x2="{width - right + 32}" y2="{ly}" stroke="{colour}" stroke-width="2"/>')
-        out.append(f'<text x="{width - right + 38}" y="{ly + 4}">{m} ({share_within(times, count, t_max) * 100:.0f}%)</text>')
+        out.append(f'<text x="{width - right + 38}" y="{ly + 4}">{escape(m)} ({share_within(times, count, t_max) * 100:.0f}%)</text>')
     out.append("</svg>")
     return "\n".join(out) + "\n"
 
@@ -123,10 +137,14 @@ def main():
     if args.svg:
         text = svg(curves, order, budgets, args.title)
         tmp = args.svg + ".tmp"
-        with open(tmp, "w") as f:
-            f.write(text)
-        import os
-        os.replace(tmp, args.svg)  # no half-written output
+        try:
+            with open(tmp, "w") as f:
+                f.write(text)
+            os.replace(tmp, args.svg)  # no half-written output
+        except OSError as e:
+            if os.path.exists(tmp):
+                os.remove(tmp)
+            sys.exit(f"{args.svg}: cannot write ({e.strerror})")
 
 
 if __name__ == "__main__":
