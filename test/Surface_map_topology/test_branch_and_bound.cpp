@@ -696,7 +696,7 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
 // the states are released (the positions stay for the hash); releasing frees the states'
 // pool slots and bytes, and new states reuse the slots. A child read through its parent and
 // path (`Bnb_child_view`, session 9: no copy of the target) has the child's hash, registers the
-// same positions and compares alike. Run in both path models (the thesis model's paths also
+// same positions and compares alike. Run in both path models (the thesis model's paths may also
 // split edges made by earlier splits).
 void check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) {
   using SMT::internal::layout::Bnb_tree;
