@@ -14,6 +14,7 @@ import csv
 import math
 import os
 import sys
+from xml.sax.saxutils import escape
 
 
 def read_rows(paths):
@@ -76,7 +77,6 @@ def markdown(curves, order, budgets):
 
 
 def svg(curves, order, budgets, title):
-    from xml.sax.saxutils import escape
     width, height, left, right, top, bottom = 720, 400, 60, 230, 40, 50
     t_max = max(budgets)
     t_min = min(0.1, min(budgets), t_max / 10)

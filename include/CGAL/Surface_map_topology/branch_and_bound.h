@@ -1338,6 +1338,12 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
     if(settings.neighbourhood_stall_states > 0 && k - stall_since >= settings.neighbourhood_stall_states) return true;
     return k >= settings.neighbourhood_trigger_states && queue_bounds.size() >= settings.neighbourhood_trigger_queue;
   };
+  // An embedding of the neighbourhood search offered as incumbent (counted when it is one).
+  auto offer_from_neighbourhoods = [&](const Layout_embedding& M) {
+    if(!offer(M, "bnb-neighbourhood")) return;
+    ++R.neighbourhood_improvements;
+    lns_seen = UB;
+  };
   auto search_neighbourhoods = [&] {
     if(!lns || !R.found || !neighbourhoods_due()) return;
     if(!R.neighbourhood_started) {
@@ -1348,10 +1354,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       // A new incumbent; its repair in the sound model can be cheaper than it.
       lns_seen = UB;
       lns->offer(R.embedding, lns_searches[0], lns_stop);
-      if(lns->has_base() && offer(lns->base(), "bnb-neighbourhood")) {
-        ++R.neighbourhood_improvements;
-        lns_seen = UB;
-      }
+      if(lns->has_base()) offer_from_neighbourhoods(lns->base());
     }
     while(!time_up()) {
       if(share_left(settings.neighbourhood_share, lns_searches) <= 0) return;
@@ -1363,10 +1366,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         ++R.neighbourhood_kicks;
         // A kicked base cheaper than the incumbent is a new incumbent (the descent from it may
         // end before it improves on it, by the share or the time limit).
-        if(lns->base().cost() < UB && offer(lns->base(), "bnb-neighbourhood")) {
-          ++R.neighbourhood_improvements;
-          lns_seen = UB;
-        }
+        offer_from_neighbourhoods(lns->base());
         continue;
       }
       // Each worker keeps only its cheapest result, and the batch's is the cheapest of those,
@@ -1398,10 +1398,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         if(b.i >= 0 && (!winner || cheaper(b.i, winner->i))) winner = &b;
       if(!winner) continue;
       if(!lns->accept(winner->M)) { ++R.neighbourhood_rejected; continue; }
-      if(offer(winner->M, "bnb-neighbourhood")) {
-        ++R.neighbourhood_improvements;
-        lns_seen = UB;
-      }
+      offer_from_neighbourhoods(winner->M);
     }
   };
 
