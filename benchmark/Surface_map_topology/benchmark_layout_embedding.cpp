@@ -14,7 +14,9 @@
 // the manifest: one target vertex index per line, in layout vertex order).
 //
 // Methods: greedy, praun, kraevoy, schreiner, bnb (all features, greedy init, default
-// threads), bnb_t1 / bnb_t2 (one / two threads), bnb_euclid (straight-line A* heuristic instead
+// threads), bnb_t1 / bnb_t2 (one / two threads), bnb_thesis (the configuration of the thesis and
+// its public code: one thread, `Path_model::refined_midpoints`, greedy methods run to their end
+// before the search; the root bounds of issue 7 need the other path model, so they are off), bnb_euclid (straight-line A* heuristic instead
 // of the landmark distances), bnb_nocomplete (no completion of dead ends), bnb_nocap (candidate
 // searches not capped at the pruning threshold), bnb_nocachecap / bnb_cachecap0 (candidate path
 // cache without cap / with cap 0), bnb_bbN (every N-th pop by smallest bound, N = 0: never),
@@ -79,7 +81,9 @@ const char* usage =
     "  --gap G           relative gap tolerance of bnb (default 0.01)\n"
     "  --methods LIST    comma-separated (default bnb,greedy,praun,kraevoy,schreiner);\n"
     "                    also bnb_t1, bnb_t2, bnb_euclid, bnb_nocomplete, bnb_nocap, bnb_nocachecap, bnb_cachecap0, bnb_bbN\n"
-    "                    (N: best_bound_interval), bnb_improve (reordered replays of incumbents),\n"
+    "                    (N: best_bound_interval), bnb_thesis (the thesis' configuration: one\n"
+    "                    thread, refined path model, greedy methods before the search),\n"
+    "                    bnb_improve (reordered replays of incumbents),\n"
     "                    bnb_crossN (N evaluations of the face-capacity relaxation at the root),\n"
     "                    bnb_rot / bnb_rotN (rotation bound at the root, first steps / disks of N rings),\n"
     "                    bnb_rotsN (as bnb_rotN, and the disk part in every state),\n"
@@ -269,7 +273,6 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
     s.progress = progress;
     s.max_states = max_states;
     if(model_given) s.path_model = model;
-    row.path_model = SMT::path_model_name(s.path_model);
     // Variants combine with "+": bnb_lags5+bb2 is bnb_lags5 with the setting of bnb_bb2.
     std::stringstream parts(method);
     std::string part;
@@ -278,6 +281,13 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
       if(!first_part) part = "bnb_" + part;
       first_part = false;
       if(part == "bnb_t1") s.threads = 1;
+      else if(part == "bnb_thesis") {
+        // The configuration of the thesis and of its public code (4.4): one thread, the thesis'
+        // path model, the greedy methods run to their end before the search starts.
+        s.threads = 1;
+        if(!model_given) s.path_model = SMT::Path_model::refined_midpoints;
+        s.greedy_time_fraction = 1.0;
+      }
       else if(part == "bnb_t2") s.threads = 2;
       else if(part == "bnb_euclid") s.use_landmark_heuristic = false;
       else if(part == "bnb_nocomplete") s.complete_dead_ends = false;
@@ -344,6 +354,7 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
         else if(part != "abl_full") throw SMT::Invalid_input("unknown method " + method_arg);
       } else if(part != "bnb") throw SMT::Invalid_input("unknown method " + method_arg);
     }
+    row.path_model = SMT::path_model_name(s.path_model);
     const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
     row.status = r.status;
     row.cost = r.found ? r.cost : NAN;
