@@ -690,15 +690,33 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
   }
 }
 
+// Whether `A` and `B` are the same refinement of the target vertex for vertex (connectivity,
+// positions bit for bit, split history) with the same paths through the same vertices, inserted
+// in the same order at the same cost: stricter than `same_embedding()`, which compares the
+// paths' positions only.
+bool same_refinement(const SMT::Layout_embedding& A, const SMT::Layout_embedding& B) {
+  const auto& a = A.mesh();
+  const auto& b = B.mesh();
+  if(a.to != b.to || a.next != b.next || a.prev != b.prev || a.face != b.face || a.point != b.point) return false;
+  if(a.original_vertices != b.original_vertices || a.parent_a != b.parent_a || a.parent_b != b.parent_b) return false;
+  for(int e = 0; e < A.number_of_layout_edges(); ++e)
+    if(A.is_embedded(e) != B.is_embedded(e) || (A.is_embedded(e) && (A.path(e) != B.path(e) || A.path_length(e) != B.path_length(e)))) return false;
+  return A.insertion_sequence() == B.insertion_sequence() && A.cost() == B.cost();
+}
+
 // The decision tree's storage (issue 7, session 7): every state of a three-level tree of
 // insertion orders is registered; `same_embedding()` against every state must agree with
 // `Layout_embedding::same_embedding()` (the varint-coded positions decode exactly), also after
 // the states are released (the positions stay for the hash); releasing frees the states'
 // pool slots and bytes, and new states reuse the slots. A child read through its parent and
 // path (`Bnb_child_view`, session 9: no copy of the target) has the child's hash, registers the
-// same positions and compares alike. Run in both path models (the thesis model's paths may also
-// split edges made by earlier splits).
-void check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) {
+// same positions and compares alike. Every state rebuilt from the tree (`rebuild()`: the stored
+// paths replayed from the root) is the state itself refinement for refinement
+// (`same_refinement()`), which matters in the thesis model, where a path's nodes may be midpoints
+// of edges that an earlier path's split made (thesis 4.3.4): the stored node then names an edge
+// that exists only once the earlier split is replayed. Returns the number of states whose last
+// path splits such an edge (0 in the sound model, whose paths only use original edges).
+long check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) {
   using SMT::internal::layout::Bnb_tree;
   using SMT::internal::layout::Bnb_child_view;
   const int ne = M0.number_of_layout_edges();
@@ -709,7 +727,7 @@ void check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) 
   std::vector<int> parent_of{-1}, edge_of{-1};
   std::vector<std::vector<int>> path_of{{}};
   std::vector<int> level{tree.add_root({})};
-  std::vector<int> leaves;
+  long resplit = 0;
   for(int depth = 0; depth < 3; ++depth) {
     std::vector<int> next;
     for(int id : level) {
@@ -721,6 +739,16 @@ void check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) 
         SMT_CHECK_EQ(c, static_cast<int>(state.size()));
         state.push_back(state[id]);
         state.back().insert_path(e, p.nodes);
+        // A vertex of this path's splits whose parent (an end of the edge split) is a vertex
+        // that an earlier path's split made: the path split an already split edge.
+        {
+          const auto& m = state.back().mesh();
+          const int n0 = m.original_vertices, before = state[id].mesh().number_of_vertices();
+          bool again = false;
+          for(int v = before; v < m.number_of_vertices(); ++v)
+            for(const int u : {m.parent_a[v - n0], m.parent_b[v - n0]}) again = again || (u >= n0 && u < before);
+          resplit += again;
+        }
         const Bnb_child_view view(state[id], e, p.nodes);
         SMT_CHECK_EQ(view.hash(), state.back().hash());
         SMT_CHECK_EQ(view.number_of_embedded_edges(), state.back().number_of_embedded_edges());
@@ -753,7 +781,7 @@ void check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) 
       }
   };
   compare_all();
-  for(int id : level) SMT_CHECK(tree.rebuild(M0, id).same_embedding(state[id]));
+  for(int id = 0; id < n; ++id) SMT_CHECK(same_refinement(tree.rebuild(M0, id), state[id]));
   const std::size_t held = tree.bytes(), pool = tree.pool_size();
   for(int id : level) tree.release(id);
   SMT_CHECK_EQ(tree.live_size(), std::size_t(0));  // the leaves' release ends every branch
@@ -766,6 +794,7 @@ void check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) 
   const int root2 = tree.add_root({});
   for(int e = 0; e < ne && tree.live_size() < pool; ++e) tree.add_child(root2, e, {});
   SMT_CHECK_EQ(tree.pool_size(), pool);
+  return resplit;
 }
 
 // The open states' queue (session 8: live entries by pool slot): random pushes with many ties
@@ -929,9 +958,18 @@ int main() {
     const auto lm = random_landmarks(num_vertices(target), 4, 31u + 7u * seed);
     const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, tet_mesh, lm, opt);
     check_instance(M0, "tetrahedron seed " + std::to_string(seed), true, true);
-    if(seed == 0)
-      for(const SMT::Path_model model : {SMT::Path_model::original_midpoints, SMT::Path_model::refined_midpoints})
-        check_tree_storage(M0, model);
+    // The tree's storage in both path models; the sound model never splits a split edge. The
+    // thesis model's paths do so on seed 1 (15 of the 120 third-level states, session 11), not
+    // on seed 0: seed 1 exercises stored nodes that name edges made by earlier splits.
+    if(seed == 0) {
+      SMT_CHECK_EQ(check_tree_storage(M0, SMT::Path_model::original_midpoints), 0L);
+      check_tree_storage(M0, SMT::Path_model::refined_midpoints);
+    }
+    if(seed == 1) {
+      const long resplit = check_tree_storage(M0, SMT::Path_model::refined_midpoints);
+      SMT_CHECK(resplit > 0);
+      std::cout << "tree storage, thesis model, tetrahedron seed 1: " << resplit << " states split an edge of an earlier split" << std::endl;
+    }
   }
   // Random 7- and 8-edge layouts.
   for(unsigned seed = 0; seed < 4; ++seed) {
