@@ -21,6 +21,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <iterator>
@@ -925,6 +927,101 @@ void check_tree_codes() {
 
 // Start order of the greedy initialization (issue 7): list order on one thread; with more,
 // Praun's method first, the others in list order (results are offered in list order).
+// A kicked base cheaper than the incumbent is offered as incumbent (`neighbourhood_kicks`;
+// session 10's review fix, tested in session 11). The layout is a bipyramid over a 7-gon: the
+// wheel of a pole (its star and the 7-gon, 14 edges) is larger than any neighbourhood (at most
+// `Neighbourhood_search::max_size` = 9 edges), so a kick can reach local optima that the descent
+// cannot. (On the test's tetrahedra, whose wheels are all 6 edges, 2720 kicks of 68 instances
+// never beat the best base by more than the last bits, session 11.) The iterated local search is
+// driven here by hand as the branch-and-bound drives it on one thread (the incumbent of the run
+// without it offered, batches of `bnb_child_chunk` neighbourhoods, the cheapest result of a batch
+// accepted, ties to the first; a kick when none is left) up to the first kick whose base is
+// cheaper than every incumbent so far. The branch-and-bound with the same search must report
+// that base's cost as an upper-bound event of the neighbourhood search: the descent from it
+// offers only strictly cheaper embeddings (by `min_gain`), so without the offer of the kicked
+// base that cost never becomes an incumbent. Also on two threads.
+void check_kicked_incumbent(const Surface_mesh& target, const SMT::Layout_embedding_options& opt) {
+  using SMT::internal::layout::Neighbourhood_search;
+  const std::size_t n = 7;
+  Soup bipyramid;
+  for(std::size_t i = 0; i < n; ++i) {
+    const double a = 2 * CGAL_PI * static_cast<double>(i) / static_cast<double>(n);
+    bipyramid.points.push_back(Point(std::cos(a), std::sin(a), 0));
+  }
+  bipyramid.points.push_back(Point(0, 0, 1));
+  bipyramid.points.push_back(Point(0, 0, -1));
+  for(std::size_t i = 0; i < n; ++i) {
+    bipyramid.polygons.push_back({n, i, (i + 1) % n});
+    bipyramid.polygons.push_back({n + 1, (i + 1) % n, i});
+  }
+  const Surface_mesh layout = to_mesh(bipyramid);
+  SMT_CHECK_EQ(static_cast<int>(num_edges(layout)), 3 * static_cast<int>(n));
+  const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, layout, random_landmarks(num_vertices(target), n + 2, 0u), opt);
+  SMT::Branch_and_bound_settings b;
+  b.max_states = 1;
+  b.time_limit = 600;  // never reached: the runs are counted
+  b.threads = 1;
+  // The incumbent the neighbourhood search starts from (at the root): that of the run without it,
+  // which finds none in its one expansion.
+  const SMT::Branch_and_bound_result off = SMT::branch_and_bound_embedding(M0, b);
+  SMT_CHECK(off.found && !off.upper_bound_events.empty());
+  if(!off.found || off.upper_bound_events.empty()) return;
+  SMT_CHECK_EQ(off.upper_bound_events.back().states, std::size_t(0));
+  Neighbourhood_search lns(M0, SMT::Path_model::refined_midpoints, b.neighbourhood_compact_above);
+  lns.enable_kicks(b.neighbourhood_kick_seed, b.neighbourhood_kick_rings, b.neighbourhood_kick_accept);
+  SMT::Embedding_path_search search(SMT::Path_model::refined_midpoints);
+  const std::function<bool()> never = [] { return false; };
+  lns.offer(off.embedding, search, never);
+  SMT_CHECK(lns.has_base());
+  double incumbent = std::min(off.cost, lns.base().cost());
+  double kicked = -1;
+  std::size_t kicks = 0, improvements = 0;
+  while(kicked < 0 && kicks < 25) {
+    const std::vector<int> batch = lns.next(SMT::internal::layout::bnb_child_chunk);
+    if(batch.empty()) {
+      SMT_CHECK(lns.kick(search, never));
+      ++kicks;
+      if(lns.base().cost() < incumbent) kicked = lns.base().cost();
+      continue;
+    }
+    int w = -1;
+    SMT::Layout_embedding W;
+    for(std::size_t i = 0; i < batch.size(); ++i) {
+      SMT::internal::layout::Lns_outcome o = lns.try_neighbourhood(batch[i], search, never);
+      if(o.improved && (w < 0 || o.M.cost() < W.cost())) {
+        w = static_cast<int>(i);
+        W = std::move(o.M);
+      }
+    }
+    for(int i : batch) lns.tried(i);
+    if(w >= 0 && lns.accept(W) && W.cost() < incumbent) {
+      incumbent = W.cost();
+      ++improvements;
+    }
+  }
+  // The case is reached: a kick (not the first, so after a descent to a local optimum) beats
+  // the incumbent, by more than the last bits.
+  SMT_CHECK(kicked > 0 && kicks > 1 && improvements > 0);
+  SMT_CHECK(kicked < incumbent * (1 - 1e-4));
+  b.neighbourhood_search = b.neighbourhood_from_root = b.neighbourhood_kicks = true;
+  b.neighbourhood_share = 10;  // enough searches for that kick within the two calls of the search
+  for(const int threads : {1, 2}) {
+    b.threads = threads;
+    const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, b);
+    SMT_CHECK(r.found && r.neighbourhood_kicks >= kicks);
+    SMT_CHECK(validate_embedding(r.embedding).valid && validate_embedding(r.embedding).complete);
+    std::size_t at_kicked = 0;
+    for(const auto& ev : r.upper_bound_events)
+      if(ev.source == "bnb-neighbourhood" && ev.value == kicked) ++at_kicked;
+    SMT_CHECK_EQ(at_kicked, std::size_t(1));
+    SMT_CHECK_LE(r.cost, kicked);
+    if(threads == 1)
+      std::cout << "bipyramid over a 7-gon: kick " << kicks << " gives " << kicked << " < incumbent " << incumbent << " (start " << off.cost
+                << "); branch-and-bound " << r.cost << " after " << r.neighbourhood_kicks << " kicks, " << r.neighbourhood_searches
+                << " searches" << std::endl;
+  }
+}
+
 void check_greedy_start_order() {
   using G = SMT::Greedy_method;
   const std::vector<G> methods = SMT::Branch_and_bound_settings().greedy_methods;
@@ -1319,6 +1416,7 @@ int main() {
     SMT_CHECK(pr.found && pr.proven);
     SMT_CHECK(validate_embedding(pr.embedding).valid);
   }
+  check_kicked_incumbent(target, opt);
   // The monotonicity check fails for the thesis model on these instances (it can fail), and
   // the slack used for that model covers the measured overshoot.
   SMT_CHECK(refined_decreases > 0);
