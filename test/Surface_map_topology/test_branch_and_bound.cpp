@@ -21,6 +21,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <iterator>
@@ -690,15 +692,33 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
   }
 }
 
+// Whether `A` and `B` are the same refinement of the target vertex for vertex (connectivity,
+// positions bit for bit, split history) with the same paths through the same vertices, inserted
+// in the same order at the same cost: stricter than `same_embedding()`, which compares the
+// paths' positions only.
+bool same_refinement(const SMT::Layout_embedding& A, const SMT::Layout_embedding& B) {
+  const auto& a = A.mesh();
+  const auto& b = B.mesh();
+  if(a.to != b.to || a.next != b.next || a.prev != b.prev || a.face != b.face || a.point != b.point) return false;
+  if(a.original_vertices != b.original_vertices || a.parent_a != b.parent_a || a.parent_b != b.parent_b) return false;
+  for(int e = 0; e < A.number_of_layout_edges(); ++e)
+    if(A.is_embedded(e) != B.is_embedded(e) || (A.is_embedded(e) && (A.path(e) != B.path(e) || A.path_length(e) != B.path_length(e)))) return false;
+  return A.insertion_sequence() == B.insertion_sequence() && A.cost() == B.cost();
+}
+
 // The decision tree's storage (issue 7, session 7): every state of a three-level tree of
 // insertion orders is registered; `same_embedding()` against every state must agree with
 // `Layout_embedding::same_embedding()` (the varint-coded positions decode exactly), also after
 // the states are released (the positions stay for the hash); releasing frees the states'
 // pool slots and bytes, and new states reuse the slots. A child read through its parent and
 // path (`Bnb_child_view`, session 9: no copy of the target) has the child's hash, registers the
-// same positions and compares alike. Run in both path models (the thesis model's paths may also
-// split edges made by earlier splits).
-void check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) {
+// same positions and compares alike. Every state rebuilt from the tree (`rebuild()`: the stored
+// paths replayed from the root) is the state itself refinement for refinement
+// (`same_refinement()`), which matters in the thesis model, where a path's nodes may be midpoints
+// of edges that an earlier path's split made (thesis 4.3.4): the stored node then names an edge
+// that exists only once the earlier split is replayed. Returns the number of states whose last
+// path splits such an edge (0 in the sound model, whose paths only use original edges).
+long check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) {
   using SMT::internal::layout::Bnb_tree;
   using SMT::internal::layout::Bnb_child_view;
   const int ne = M0.number_of_layout_edges();
@@ -709,7 +729,7 @@ void check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) 
   std::vector<int> parent_of{-1}, edge_of{-1};
   std::vector<std::vector<int>> path_of{{}};
   std::vector<int> level{tree.add_root({})};
-  std::vector<int> leaves;
+  long resplit = 0;
   for(int depth = 0; depth < 3; ++depth) {
     std::vector<int> next;
     for(int id : level) {
@@ -721,6 +741,16 @@ void check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) 
         SMT_CHECK_EQ(c, static_cast<int>(state.size()));
         state.push_back(state[id]);
         state.back().insert_path(e, p.nodes);
+        // A vertex of this path's splits whose parent (an end of the edge split) is a vertex
+        // that an earlier path's split made: the path split an already split edge.
+        {
+          const auto& m = state.back().mesh();
+          const int n0 = m.original_vertices, before = state[id].mesh().number_of_vertices();
+          bool again = false;
+          for(int v = before; v < m.number_of_vertices(); ++v)
+            for(const int u : {m.parent_a[v - n0], m.parent_b[v - n0]}) again = again || (u >= n0 && u < before);
+          resplit += again;
+        }
         const Bnb_child_view view(state[id], e, p.nodes);
         SMT_CHECK_EQ(view.hash(), state.back().hash());
         SMT_CHECK_EQ(view.number_of_embedded_edges(), state.back().number_of_embedded_edges());
@@ -753,7 +783,7 @@ void check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) 
       }
   };
   compare_all();
-  for(int id : level) SMT_CHECK(tree.rebuild(M0, id).same_embedding(state[id]));
+  for(int id = 0; id < n; ++id) SMT_CHECK(same_refinement(tree.rebuild(M0, id), state[id]));
   const std::size_t held = tree.bytes(), pool = tree.pool_size();
   for(int id : level) tree.release(id);
   SMT_CHECK_EQ(tree.live_size(), std::size_t(0));  // the leaves' release ends every branch
@@ -766,6 +796,7 @@ void check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) 
   const int root2 = tree.add_root({});
   for(int e = 0; e < ne && tree.live_size() < pool; ++e) tree.add_child(root2, e, {});
   SMT_CHECK_EQ(tree.pool_size(), pool);
+  return resplit;
 }
 
 // The open states' queue (session 8: live entries by pool slot): random pushes with many ties
@@ -896,6 +927,101 @@ void check_tree_codes() {
 
 // Start order of the greedy initialization (issue 7): list order on one thread; with more,
 // Praun's method first, the others in list order (results are offered in list order).
+// A kicked base cheaper than the incumbent is offered as incumbent (`neighbourhood_kicks`;
+// session 10's review fix, tested in session 11). The layout is a bipyramid over a 7-gon: the
+// wheel of a pole (its star and the 7-gon, 14 edges) is larger than any neighbourhood (at most
+// `Neighbourhood_search::max_size` = 9 edges), so a kick can reach local optima that the descent
+// cannot. (On the test's tetrahedra, whose wheels are all 6 edges, 2720 kicks of 68 instances
+// never beat the best base by more than the last bits, session 11.) The iterated local search is
+// driven here by hand as the branch-and-bound drives it on one thread (the incumbent of the run
+// without it offered, batches of `bnb_child_chunk` neighbourhoods, the cheapest result of a batch
+// accepted, ties to the first; a kick when none is left) up to the first kick whose base is
+// cheaper than every incumbent so far. The branch-and-bound with the same search must report
+// that base's cost as an upper-bound event of the neighbourhood search: the descent from it
+// offers only strictly cheaper embeddings (by `min_gain`), so without the offer of the kicked
+// base that cost never becomes an incumbent. Also on two threads.
+void check_kicked_incumbent(const Surface_mesh& target, const SMT::Layout_embedding_options& opt) {
+  using SMT::internal::layout::Neighbourhood_search;
+  const std::size_t n = 7;
+  Soup bipyramid;
+  for(std::size_t i = 0; i < n; ++i) {
+    const double a = 2 * CGAL_PI * static_cast<double>(i) / static_cast<double>(n);
+    bipyramid.points.push_back(Point(std::cos(a), std::sin(a), 0));
+  }
+  bipyramid.points.push_back(Point(0, 0, 1));
+  bipyramid.points.push_back(Point(0, 0, -1));
+  for(std::size_t i = 0; i < n; ++i) {
+    bipyramid.polygons.push_back({n, i, (i + 1) % n});
+    bipyramid.polygons.push_back({n + 1, (i + 1) % n, i});
+  }
+  const Surface_mesh layout = to_mesh(bipyramid);
+  SMT_CHECK_EQ(static_cast<int>(num_edges(layout)), 3 * static_cast<int>(n));
+  const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, layout, random_landmarks(num_vertices(target), n + 2, 0u), opt);
+  SMT::Branch_and_bound_settings b;
+  b.max_states = 1;
+  b.time_limit = 600;  // never reached: the runs are counted
+  b.threads = 1;
+  // The incumbent the neighbourhood search starts from (at the root): that of the run without it,
+  // which finds none in its one expansion.
+  const SMT::Branch_and_bound_result off = SMT::branch_and_bound_embedding(M0, b);
+  SMT_CHECK(off.found && !off.upper_bound_events.empty());
+  if(!off.found || off.upper_bound_events.empty()) return;
+  SMT_CHECK_EQ(off.upper_bound_events.back().states, std::size_t(0));
+  Neighbourhood_search lns(M0, SMT::Path_model::refined_midpoints, b.neighbourhood_compact_above);
+  lns.enable_kicks(b.neighbourhood_kick_seed, b.neighbourhood_kick_rings, b.neighbourhood_kick_accept);
+  SMT::Embedding_path_search search(SMT::Path_model::refined_midpoints);
+  const std::function<bool()> never = [] { return false; };
+  lns.offer(off.embedding, search, never);
+  SMT_CHECK(lns.has_base());
+  double incumbent = std::min(off.cost, lns.base().cost());
+  double kicked = -1;
+  std::size_t kicks = 0, improvements = 0;
+  while(kicked < 0 && kicks < 25) {
+    const std::vector<int> batch = lns.next(SMT::internal::layout::bnb_child_chunk);
+    if(batch.empty()) {
+      SMT_CHECK(lns.kick(search, never));
+      ++kicks;
+      if(lns.base().cost() < incumbent) kicked = lns.base().cost();
+      continue;
+    }
+    int w = -1;
+    SMT::Layout_embedding W;
+    for(std::size_t i = 0; i < batch.size(); ++i) {
+      SMT::internal::layout::Lns_outcome o = lns.try_neighbourhood(batch[i], search, never);
+      if(o.improved && (w < 0 || o.M.cost() < W.cost())) {
+        w = static_cast<int>(i);
+        W = std::move(o.M);
+      }
+    }
+    for(int i : batch) lns.tried(i);
+    if(w >= 0 && lns.accept(W) && W.cost() < incumbent) {
+      incumbent = W.cost();
+      ++improvements;
+    }
+  }
+  // The case is reached: a kick (not the first, so after a descent to a local optimum) beats
+  // the incumbent, by more than the last bits.
+  SMT_CHECK(kicked > 0 && kicks > 1 && improvements > 0);
+  SMT_CHECK(kicked < incumbent * (1 - 1e-4));
+  b.neighbourhood_search = b.neighbourhood_from_root = b.neighbourhood_kicks = true;
+  b.neighbourhood_share = 10;  // enough searches for that kick within the two calls of the search
+  for(const int threads : {1, 2}) {
+    b.threads = threads;
+    const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, b);
+    SMT_CHECK(r.found && r.neighbourhood_kicks >= kicks);
+    SMT_CHECK(validate_embedding(r.embedding).valid && validate_embedding(r.embedding).complete);
+    std::size_t at_kicked = 0;
+    for(const auto& ev : r.upper_bound_events)
+      if(ev.source == "bnb-neighbourhood" && ev.value == kicked) ++at_kicked;
+    SMT_CHECK_EQ(at_kicked, std::size_t(1));
+    SMT_CHECK_LE(r.cost, kicked);
+    if(threads == 1)
+      std::cout << "bipyramid over a 7-gon: kick " << kicks << " gives " << kicked << " < incumbent " << incumbent << " (start " << off.cost
+                << "); branch-and-bound " << r.cost << " after " << r.neighbourhood_kicks << " kicks, " << r.neighbourhood_searches
+                << " searches" << std::endl;
+  }
+}
+
 void check_greedy_start_order() {
   using G = SMT::Greedy_method;
   const std::vector<G> methods = SMT::Branch_and_bound_settings().greedy_methods;
@@ -929,9 +1055,18 @@ int main() {
     const auto lm = random_landmarks(num_vertices(target), 4, 31u + 7u * seed);
     const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, tet_mesh, lm, opt);
     check_instance(M0, "tetrahedron seed " + std::to_string(seed), true, true);
-    if(seed == 0)
-      for(const SMT::Path_model model : {SMT::Path_model::original_midpoints, SMT::Path_model::refined_midpoints})
-        check_tree_storage(M0, model);
+    // The tree's storage in both path models; the sound model never splits a split edge. The
+    // thesis model's paths do so on seed 1 (15 of the 120 third-level states, session 11), not
+    // on seed 0: seed 1 exercises stored nodes that name edges made by earlier splits.
+    if(seed == 0) {
+      SMT_CHECK_EQ(check_tree_storage(M0, SMT::Path_model::original_midpoints), 0L);
+      check_tree_storage(M0, SMT::Path_model::refined_midpoints);
+    }
+    if(seed == 1) {
+      const long resplit = check_tree_storage(M0, SMT::Path_model::refined_midpoints);
+      SMT_CHECK(resplit > 0);
+      std::cout << "tree storage, thesis model, tetrahedron seed 1: " << resplit << " states split an edge of an earlier split" << std::endl;
+    }
   }
   // Random 7- and 8-edge layouts.
   for(unsigned seed = 0; seed < 4; ++seed) {
@@ -1281,6 +1416,7 @@ int main() {
     SMT_CHECK(pr.found && pr.proven);
     SMT_CHECK(validate_embedding(pr.embedding).valid);
   }
+  check_kicked_incumbent(target, opt);
   // The monotonicity check fails for the thesis model on these instances (it can fail), and
   // the slack used for that model covers the measured overshoot.
   SMT_CHECK(refined_decreases > 0);
