@@ -41,6 +41,11 @@ if(SMT_PYTHON3)
            COMMAND ${CMAKE_COMMAND} -DPYTHON=${SMT_PYTHON3} -DSOURCE_DIR=${Surface_map_topology_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/proof_curves_work
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/proof_curves/run_proof_curves_test.cmake)
+  # The coarse sphere targets of manifest_coarse.txt are the generator's output.
+  add_test(NAME icospheres_script
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${SMT_PYTHON3} -DSOURCE_DIR=${Surface_map_topology_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/icospheres_work
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/icospheres/run_icospheres_test.cmake)
 endif()
 
 # Every C++ block of README.md, compiled against the package and run (see readme/).
