@@ -16,8 +16,9 @@
 // Methods: greedy, praun, kraevoy, schreiner, bnb (all features, greedy init, default
 // threads), bnb_t1 / bnb_t2 (one / two threads), bnb_thesis (the configuration of the thesis and
 // its public code: one thread, `Path_model::refined_midpoints`, greedy methods run to their end
-// before the search; the root bounds of issue 7 need the other path model, so they are off), bnb_euclid (straight-line A* heuristic instead
-// of the landmark distances), bnb_nocomplete (no completion of dead ends), bnb_nocap (candidate
+// before the search; the root bounds of issue 7 need the other path model, so they are off; no
+// ":original" suffix), bnb_euclid (straight-line A* heuristic instead of the landmark distances),
+// bnb_nocomplete (no completion of dead ends), bnb_nocap (candidate
 // searches not capped at the pruning threshold), bnb_nocachecap / bnb_cachecap0 (candidate path
 // cache without cap / with cap 0), bnb_bbN (every N-th pop by smallest bound, N = 0: never),
 // bnb_improve (`improve_incumbents`), bnb_lagN (N evaluations of the Lagrangian bound at the
@@ -283,9 +284,13 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
       if(part == "bnb_t1") s.threads = 1;
       else if(part == "bnb_thesis") {
         // The configuration of the thesis and of its public code (4.4): one thread, the thesis'
-        // path model, the greedy methods run to their end before the search starts.
+        // path model, the greedy methods run to their end before the search starts. In the sound
+        // model the root bounds of issue 7 would be on, so that would not be the thesis' search.
+        if(model_given && model != SMT::Path_model::refined_midpoints)
+          throw SMT::Invalid_input("method " + method_arg + ": bnb_thesis runs in the thesis' path model (refined), not " +
+                                   SMT::path_model_name(model));
         s.threads = 1;
-        if(!model_given) s.path_model = SMT::Path_model::refined_midpoints;
+        s.path_model = SMT::Path_model::refined_midpoints;
         s.greedy_time_fraction = 1.0;
       }
       else if(part == "bnb_t2") s.threads = 2;

@@ -925,8 +925,6 @@ void check_tree_codes() {
   }
 }
 
-// Start order of the greedy initialization (issue 7): list order on one thread; with more,
-// Praun's method first, the others in list order (results are offered in list order).
 // A kicked base cheaper than the incumbent is offered as incumbent (`neighbourhood_kicks`;
 // session 10's review fix, tested in session 11). The layout is a bipyramid over a 7-gon: the
 // wheel of a pole (its star and the 7-gon, 14 edges) is larger than any neighbourhood (at most
@@ -967,9 +965,12 @@ void check_kicked_incumbent(const Surface_mesh& target, const SMT::Layout_embedd
   SMT_CHECK(off.found && !off.upper_bound_events.empty());
   if(!off.found || off.upper_bound_events.empty()) return;
   SMT_CHECK_EQ(off.upper_bound_events.back().states, std::size_t(0));
-  Neighbourhood_search lns(M0, SMT::Path_model::refined_midpoints, b.neighbourhood_compact_above);
+  // Kicks are made in the thesis model only (`neighbourhood_kicks`), the default model of the
+  // neighbourhood search.
+  SMT_CHECK(b.neighbourhood_path_model == SMT::Path_model::refined_midpoints);
+  Neighbourhood_search lns(M0, b.neighbourhood_path_model, b.neighbourhood_compact_above);
   lns.enable_kicks(b.neighbourhood_kick_seed, b.neighbourhood_kick_rings, b.neighbourhood_kick_accept);
-  SMT::Embedding_path_search search(SMT::Path_model::refined_midpoints);
+  SMT::Embedding_path_search search(b.neighbourhood_path_model);
   const std::function<bool()> never = [] { return false; };
   lns.offer(off.embedding, search, never);
   SMT_CHECK(lns.has_base());
@@ -1022,6 +1023,8 @@ void check_kicked_incumbent(const Surface_mesh& target, const SMT::Layout_embedd
   }
 }
 
+// Start order of the greedy initialization (issue 7): list order on one thread; with more,
+// Praun's method first, the others in list order (results are offered in list order).
 void check_greedy_start_order() {
   using G = SMT::Greedy_method;
   const std::vector<G> methods = SMT::Branch_and_bound_settings().greedy_methods;
@@ -1056,7 +1059,7 @@ int main() {
     const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, tet_mesh, lm, opt);
     check_instance(M0, "tetrahedron seed " + std::to_string(seed), true, true);
     // The tree's storage in both path models; the sound model never splits a split edge. The
-    // thesis model's paths do so on seed 1 (15 of the 120 third-level states, session 11), not
+    // thesis model's paths do so on seed 1 (15 of its states, session 11), not
     // on seed 0: seed 1 exercises stored nodes that name edges made by earlier splits.
     if(seed == 0) {
       SMT_CHECK_EQ(check_tree_storage(M0, SMT::Path_model::original_midpoints), 0L);

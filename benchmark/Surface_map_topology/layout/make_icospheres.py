@@ -2,8 +2,9 @@
 # Coarse sphere targets of the layout embedding benchmark (issue 7, manifest_coarse.txt):
 # icospheres, the icosahedron of icosahedron.off with every triangle split into four, L times,
 # and every new vertex projected to the unit sphere: 10 * 4^L + 2 vertices (L = 1, 2, 3:
-# 42, 162, 642). They are small enough that the branch-and-bound of the sound path model can
-# prove the optimum of an icosahedron layout on them, which the CGAL sample spheres are not.
+# 42, 162, 642). On the smallest the branch-and-bound of the sound path model can exhaust its
+# tree for an icosahedron layout (no embedding of that model cheaper than its best), which it
+# cannot on the CGAL sample spheres.
 #
 #   make_icospheres.py [--levels 1,2,3] [--output-dir DIR]
 #
@@ -69,7 +70,7 @@ def write_off(path, level, vertices, faces):
 
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
-    ap = argparse.ArgumentParser(description=__doc__)
+    ap = argparse.ArgumentParser(description="Writes the icospheres of manifest_coarse.txt as OFF files.")
     ap.add_argument("--levels", default="1,2,3", help="comma-separated subdivision levels (default 1,2,3)")
     ap.add_argument("--output-dir", default=os.path.join(here, "coarse"))
     args = ap.parse_args()

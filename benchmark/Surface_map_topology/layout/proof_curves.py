@@ -119,7 +119,7 @@ def svg(curves, order, budgets, title):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
+    parser = argparse.ArgumentParser(description="Share of instances proven within a time budget, per method (thesis Fig. 4.13).")
     parser.add_argument("tsv", nargs="+")
     parser.add_argument("--svg")
     parser.add_argument("--budgets", default="1,2,5,10")

@@ -1356,6 +1356,8 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       lns->offer(R.embedding, lns_searches[0], lns_stop);
       if(lns->has_base()) offer_from_neighbourhoods(lns->base());
     }
+    // test_branch_and_bound's check_kicked_incumbent drives this loop by hand on one thread
+    // (batches, the cheapest result, kicks): a change here may need the same change there.
     while(!time_up()) {
       if(share_left(settings.neighbourhood_share, lns_searches) <= 0) return;
       const std::vector<int> batch = lns->next(bnb_child_chunk);
