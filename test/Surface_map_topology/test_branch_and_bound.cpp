@@ -706,6 +706,18 @@ bool same_refinement(const SMT::Layout_embedding& A, const SMT::Layout_embedding
   return A.insertion_sequence() == B.insertion_sequence() && A.cost() == B.cost();
 }
 
+// Whether the path inserted from `parent` to `child` split an edge that an earlier path's split
+// made: one of its new vertices has a parent (an end of the edge split) that is itself a split
+// vertex of `parent`.
+bool splits_a_split_edge(const SMT::Layout_embedding& parent, const SMT::Layout_embedding& child) {
+  const auto& m = child.mesh();
+  const int n0 = m.original_vertices, before = parent.mesh().number_of_vertices();
+  for(int v = before; v < m.number_of_vertices(); ++v)
+    for(const int u : {m.parent_a[v - n0], m.parent_b[v - n0]})
+      if(u >= n0 && u < before) return true;
+  return false;
+}
+
 // The decision tree's storage (issue 7, session 7): every state of a three-level tree of
 // insertion orders is registered; `same_embedding()` against every state must agree with
 // `Layout_embedding::same_embedding()` (the varint-coded positions decode exactly), also after
@@ -741,16 +753,7 @@ long check_tree_storage(const SMT::Layout_embedding& M0, SMT::Path_model model) 
         SMT_CHECK_EQ(c, static_cast<int>(state.size()));
         state.push_back(state[id]);
         state.back().insert_path(e, p.nodes);
-        // A vertex of this path's splits whose parent (an end of the edge split) is a vertex
-        // that an earlier path's split made: the path split an already split edge.
-        {
-          const auto& m = state.back().mesh();
-          const int n0 = m.original_vertices, before = state[id].mesh().number_of_vertices();
-          bool again = false;
-          for(int v = before; v < m.number_of_vertices(); ++v)
-            for(const int u : {m.parent_a[v - n0], m.parent_b[v - n0]}) again = again || (u >= n0 && u < before);
-          resplit += again;
-        }
+        resplit += splits_a_split_edge(state[id], state.back());
         const Bnb_child_view view(state[id], e, p.nodes);
         SMT_CHECK_EQ(view.hash(), state.back().hash());
         SMT_CHECK_EQ(view.number_of_embedded_edges(), state.back().number_of_embedded_edges());

@@ -30,8 +30,8 @@ def read_rows(paths):
                 if column not in (reader.fieldnames or []):
                     sys.exit(f"{path}: no column '{column}' (expected a TSV of benchmark_layout_embedding)")
             for line, row in enumerate(reader, start=2):
-                if None in row or None in row.values():
-                    found = sum(1 for k, v in row.items() if k is not None and v is not None) + len(row.get(None, []))
+                if None in row or None in row.values():  # extra fields under None, missing ones None
+                    found = len(reader.fieldnames) + len(row[None]) if None in row else sum(v is not None for v in row.values())
                     sys.exit(f"{path}:{line}: {found} fields, expected {len(reader.fieldnames)}")
                 key = (row["instance"], row["method"])
                 if key in rows:
