@@ -38,6 +38,7 @@
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/branch_and_bound.h>
+#include <CGAL/Surface_map_topology/internal/layout/Cycle_bound.h>
 
 #include "smt_layout_input.h"  // read_layout_mesh
 #include "smt_random_landmarks.h"
@@ -54,6 +55,8 @@
 #include <unordered_map>
 #include <functional>
 #include <string>
+#include <set>
+#include <map>
 #include <vector>
 
 namespace SMT = CGAL::Surface_map_topology;
@@ -1433,6 +1436,347 @@ void run_simple(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, co
             << (g_wrong_branch ? " [WRONG BRANCHING]" : "") << (g_edge_points ? "" : " [no edge points]") << "\n" << per_face.str() << std::flush;
 }
 
+// ---- Session 12: separating cycles (manual: "Session 12: separating cycles") ----
+// Every simple cycle Z of a genus-0 layout is, in every embedding, a simple closed curve made of
+// its paths, and it separates the landmarks off Z exactly as the layout's faces on its two sides
+// do (Jordan). A closed walk of G_0 through Z's corners in order, each leg avoiding the other
+// landmarks, crosses a cut from landmark r to landmark x (both off Z) an odd number of times
+// exactly when r and x lie on different sides: these parities are the relaxation. No corner
+// condition (session 7's cheap corner loops do not matter here: corners have no side). For any
+// weights w >= 0 with sum over the cycles through each layout edge e of w_Z <= 1,
+//   sum_e (1 - sum_{Z ni e} w_Z) d(e) + sum_Z w_Z T_Z <= c(C)   for every completion C,
+// d(e) the root distance of e and T_Z the relaxation's optimum; the weights maximising it are
+// those of a packing LP (solved below by a dense simplex; the bound is evaluated after scaling w
+// to be exactly feasible).
+struct Layout_cycle {
+  std::vector<int> halfedges;  // layout halfedges in order, the cycle's left side first
+  std::vector<int> side;       // per layout vertex: 1 left, 0 right, -1 on the cycle
+  std::string kind;
+};
+
+// The boundary of the union of the faces around the layout vertices in X, if one simple cycle.
+bool region_cycle(const HM& L, const std::vector<int>& X, Layout_cycle& Z) {
+  const int nf = L.number_of_faces(), nv = L.number_of_vertices();
+  std::vector<char> in(nf, 0), inX(nv, 0);
+  for(int v : X) inX[v] = 1;
+  for(int f = 0; f < nf; ++f) {
+    int h = L.face_he[f];
+    for(int k = 0; k < 3; ++k, h = L.next[h]) if(inX[L.to[h]]) in[f] = 1;
+  }
+  if(X.empty()) return false;
+  std::vector<int> out_of(nv, -1);
+  int count = 0, start = -1;
+  for(int h = 0; h < L.number_of_halfedges(); ++h)
+    if(L.face[h] >= 0 && in[L.face[h]] && (L.face[h ^ 1] < 0 || !in[L.face[h ^ 1]])) {
+      if(out_of[L.from(h)] >= 0) return false;  // the boundary touches itself
+      out_of[L.from(h)] = h;
+      ++count;
+      start = h;
+    }
+  if(count < 3) return false;
+  Z.halfedges.clear();
+  for(int h = start;;) {
+    Z.halfedges.push_back(h);
+    h = out_of[L.to[h]];
+    if(h < 0) return false;
+    if(h == start) break;
+    if(static_cast<int>(Z.halfedges.size()) > count) return false;
+  }
+  if(static_cast<int>(Z.halfedges.size()) != count) return false;  // more than one boundary cycle
+  Z.side.assign(nv, 0);
+  for(int h : Z.halfedges) Z.side[L.from(h)] = -1;
+  for(int f = 0; f < nf; ++f) {
+    if(!in[f]) continue;
+    int h = L.face_he[f];
+    for(int k = 0; k < 3; ++k, h = L.next[h]) if(Z.side[L.to[h]] == 0) Z.side[L.to[h]] = 1;
+  }
+  return true;
+}
+
+// Maximises c.w subject to A w <= 1, w >= 0 (A 0/1, rows = layout edges), dense tableau,
+// Bland's rule. Returns w.
+std::vector<double> packing_lp(const std::vector<std::vector<int>>& rows_of_column, int m, const std::vector<double>& c) {
+  const int n = static_cast<int>(c.size()), W = n + m + 1;
+  std::vector<std::vector<double>> t(m + 1, std::vector<double>(W, 0.0));
+  for(int j = 0; j < n; ++j) for(int i : rows_of_column[j]) t[i][j] += 1.0;
+  for(int i = 0; i < m; ++i) { t[i][n + i] = 1.0; t[i][W - 1] = 1.0; }
+  for(int j = 0; j < n; ++j) t[m][j] = -c[j];
+  std::vector<int> basis(m);
+  for(int i = 0; i < m; ++i) basis[i] = n + i;
+  for(int guard = 0; guard < 100000; ++guard) {
+    int enter = -1;
+    for(int j = 0; j < n + m; ++j) if(t[m][j] < -1e-12) { enter = j; break; }
+    if(enter < 0) break;
+    int leave = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for(int i = 0; i < m; ++i)
+      if(t[i][enter] > 1e-12) {
+        const double ratio = t[i][W - 1] / t[i][enter];
+        if(ratio < best - 1e-15 || (ratio < best + 1e-15 && leave >= 0 && basis[i] < basis[leave])) { best = ratio; leave = i; }
+      }
+    if(leave < 0) break;  // unbounded: impossible for a packing with positive rows
+    const double p = t[leave][enter];
+    for(double& x : t[leave]) x /= p;
+    for(int i = 0; i <= m; ++i)
+      if(i != leave && t[i][enter] != 0) {
+        const double f = t[i][enter];
+        for(int j = 0; j < W; ++j) t[i][j] -= f * t[leave][j];
+      }
+    basis[leave] = enter;
+  }
+  std::vector<double> w(n, 0.0);
+  for(int i = 0; i < m; ++i) if(basis[i] < n) w[basis[i]] = std::max(0.0, t[i][W - 1]);
+  return w;
+}
+
+// The shortest closed walk of G_0 through the cycle's corners in order with every parity
+// (cuts from r to the other landmarks off the cycle; only the cuts in `bits` are in the cover).
+Walk cycle_walk(const Probe& P, const std::vector<int>& corners, const std::vector<unsigned>& mask, const std::vector<int>& bits, unsigned target,
+                const std::vector<std::vector<double>>& dist_from) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const int k = static_cast<int>(corners.size()), nb = static_cast<int>(bits.size()), S = 1 << nb;
+  auto sub = [&](unsigned m) { unsigned r = 0; for(int i = 0; i < nb; ++i) if(m >> bits[i] & 1u) r |= 1u << i; return r; };
+  const unsigned goal = sub(target);
+  std::vector<double> rest(k + 1, 0.0);  // distance of the legs after leg i (admissible)
+  for(int i = k - 1; i >= 0; --i) rest[i] = rest[i + 1] + (i + 1 < k ? dist_from[P.lm_of[corners[(i + 2) % k]]][corners[i + 1]] : 0.0);
+  auto heur = [&](int layer, int u) { return dist_from[P.lm_of[corners[(layer + 1) % k]]][u] + rest[layer]; };
+  struct Label { double d = std::numeric_limits<double>::infinity(); long long pred = -1; };
+  std::unordered_map<long long, Label> lab;
+  auto id = [&](int u, int layer, unsigned m) { return (static_cast<long long>(u) * (k + 1) + layer) * S + m; };
+  using Item = std::pair<double, long long>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+  const long long s0 = id(corners[0], 0, 0u);
+  lab[s0].d = 0;
+  q.emplace(heur(0, corners[0]), s0);
+  long long found = -1;
+  while(!q.empty()) {
+    const Item it = q.top();
+    q.pop();
+    const long long s = it.second;
+    const unsigned m = static_cast<unsigned>(s % S);
+    const int layer = static_cast<int>((s / S) % (k + 1)), u = static_cast<int>(s / S / (k + 1));
+    const double du = lab[s].d;
+    if(it.first > du + heur(layer, u) + 1e-12) continue;
+    if(layer == k) { if(m == goal) { found = s; break; } continue; }
+    const int next_corner = corners[(layer + 1) % k];
+    P.arcs(u, [&](int v, int arc) {
+      int nl = layer;
+      if(v < P.n0 && P.lm_of[v] >= 0) {
+        if(v != next_corner) return;  // the other landmarks are blocked
+        nl = layer + 1;
+      }
+      const unsigned mv = m ^ sub(mask[arc]);
+      const long long t = id(v, nl, mv);
+      const double dt = du + SMT::internal::layout::vdist(P.pos[u], P.pos[v]);
+      Label& Lt = lab[t];
+      if(dt < Lt.d) { Lt.d = dt; Lt.pred = s; q.emplace(dt + (nl == k ? 0.0 : heur(nl, v)), t); }
+    });
+  }
+  Walk w;
+  if(found < 0) return w;
+  w.cost = lab[found].d;
+  for(long long s = found; s >= 0; s = lab[s].pred) w.nodes.push_back(static_cast<int>(s / S / (k + 1)));
+  std::reverse(w.nodes.begin(), w.nodes.end());
+  (void)inf;
+  return w;
+}
+
+// Parity of a closed walk (node sequence) against every cut.
+unsigned cycle_parity(const Probe& P, const std::vector<int>& nodes, const std::vector<unsigned>& mask, bool& ok) {
+  unsigned m = 0;
+  ok = true;
+  for(std::size_t i = 0; i + 1 < nodes.size(); ++i) {
+    int found = -1;
+    P.arcs(nodes[i], [&](int v, int arc) { if(v == nodes[i + 1] && found < 0) found = arc; });
+    if(found < 0) { ok = false; return 0; }
+    m ^= mask[found];
+  }
+  return m;
+}
+
+int g_cycle_set_size = 4;
+bool g_cycle_debug = false;  // --cycle-debug 1: each cycle against the library's cuts  // --cycle-set-size: the largest vertex set of family c
+
+template <class G0>
+void run_cycles(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, const HM& L, const SMT::Branch_and_bound_result& r, double floor,
+                const std::vector<std::vector<double>>& dist_from, const G0& g0_node, const std::string& name, const std::string& families) {
+  const std::clock_t c0 = std::clock();
+  const int nl = M0.number_of_layout_vertices(), ne = M0.number_of_layout_edges();
+  // Root distances d(e) of the library (the candidate bound's terms).
+  SMT::Embedding_path_search search(SMT::Path_model::original_midpoints);
+  std::vector<double> d(ne);
+  double dsum = 0;
+  for(int e = 0; e < ne; ++e) { d[e] = search.find_graph_path(M0, e).cost; dsum += d[e]; }
+  // The cycles: faces (f), vertex stars (v), stars of adjacent pairs (e), stars of faces (t).
+  std::vector<Layout_cycle> cycles;
+  std::set<std::vector<int>> seen;
+  auto add = [&](const std::vector<int>& X, const std::string& kind) {
+    Layout_cycle Z;
+    if(!region_cycle(L, X, Z)) return;
+    std::vector<int> key;
+    for(int h : Z.halfedges) key.push_back(h >> 1);
+    std::sort(key.begin(), key.end());
+    if(!seen.insert(key).second) return;
+    int off = 0;
+    for(int s : Z.side) off += s >= 0;
+    if(off < 2) return;  // nothing to separate
+    Z.kind = kind;
+    cycles.push_back(Z);
+  };
+  if(families.find('f') != std::string::npos)
+    for(int f = 0; f < L.number_of_faces(); ++f) {
+      Layout_cycle Z;
+      int h = L.face_he[f];
+      for(int k = 0; k < 3; ++k, h = L.next[h]) Z.halfedges.push_back(h);
+      Z.side.assign(nl, 0);
+      for(int x : Z.halfedges) Z.side[L.from(x)] = -1;
+      Z.kind = "face";
+      std::vector<int> key;
+      for(int x : Z.halfedges) key.push_back(x >> 1);
+      std::sort(key.begin(), key.end());
+      if(seen.insert(key).second) cycles.push_back(Z);
+    }
+  if(families.find('v') != std::string::npos) for(int v = 0; v < nl; ++v) add({v}, "star");
+  if(families.find('e') != std::string::npos) for(int e = 0; e < ne; ++e) add({L.from(2 * e), L.to[2 * e]}, "edge star");
+  if(families.find('t') != std::string::npos)
+    for(int f = 0; f < L.number_of_faces(); ++f) {
+      int h = L.face_he[f];
+      add({L.from(h), L.to[h], L.to[L.next[h]]}, "face star");
+    }
+  // Connected sets of at most g_cycle_set_size layout vertices (c): every boundary that is one cycle.
+  if(families.find('c') != std::string::npos && nl <= 30) {
+    std::set<unsigned> sets, frontier;
+    for(int v = 0; v < nl; ++v) frontier.insert(1u << v);
+    for(int size = 1; size <= g_cycle_set_size && !frontier.empty(); ++size) {
+      std::set<unsigned> next;
+      for(unsigned X : frontier) {
+        if(!sets.insert(X).second) continue;
+        std::vector<int> xs;
+        for(int v = 0; v < nl; ++v) if(X >> v & 1u) xs.push_back(v);
+        add(xs, "set of " + std::to_string(size));
+        for(int v : xs) {
+          int h = L.vertex_out[v], h0 = h;
+          do { if(!(X >> L.to[h] & 1u)) next.insert(X | 1u << L.to[h]); h = L.ccw(h); } while(h != h0);
+        }
+      }
+      frontier = next;
+    }
+  }
+  // Relaxation per cycle.
+  std::vector<double> Tz(cycles.size()), Dz(cycles.size());
+  std::vector<std::vector<int>> rows(cycles.size());
+  int checked = 0, inc_wrong = 0, inc_below = 0, rev_ok = 0, capped = 0;
+  for(std::size_t z = 0; z < cycles.size(); ++z) {
+    const Layout_cycle& Z = cycles[z];
+    std::vector<int> corners;
+    for(int h : Z.halfedges) { corners.push_back(M0.landmark(L.from(h))); rows[z].push_back(h >> 1); Dz[z] += d[h >> 1]; }
+    int ref = -1;
+    for(int v = 0; v < nl && ref < 0; ++v) if(Z.side[v] == 0) ref = v;
+    if(ref < 0) for(int v = 0; v < nl && ref < 0; ++v) if(Z.side[v] == 1) ref = v;
+    std::vector<unsigned> mask(P.e0 + 6 * T.number_of_faces(), 0u);
+    unsigned target = 0;
+    int nc = 0;
+    for(int v = 0; v < nl; ++v) {
+      if(v == ref || Z.side[v] < 0) continue;
+      add_cut(P, route_cut(P, M0.landmark(ref), M0.landmark(v)), nc, mask);
+      if(Z.side[v] != Z.side[ref]) target |= 1u << nc;
+      ++nc;
+    }
+    std::vector<int> bits;
+    Walk w = cycle_walk(P, corners, mask, bits, target, dist_from);
+    bool ok = true;
+    unsigned bad = (cycle_parity(P, w.nodes, mask, ok) ^ target) & ((1u << nc) - 1);
+    while(bad && w.cost < std::numeric_limits<double>::infinity()) {
+      for(int k = 0; k < nc; ++k) if((bad >> k & 1u) && std::find(bits.begin(), bits.end(), k) == bits.end()) bits.push_back(k);
+      w = cycle_walk(P, corners, mask, bits, target, dist_from);
+      bad = (cycle_parity(P, w.nodes, mask, ok) ^ target) & ((1u << nc) - 1);
+    }
+    if(bad) ++capped;
+    if(g_cycle_debug) {
+      // The library's cuts from the same reference: its value, and the probe's walk under them.
+      namespace IL = SMT::internal::layout;
+      static const IL::Root_graph G(T);
+      std::vector<int> lms(nl);
+      std::vector<char> isl(T.number_of_vertices(), 0);
+      std::vector<std::vector<double>> to(nl);
+      for(int l = 0; l < nl; ++l) { lms[l] = M0.landmark(l); isl[lms[l]] = 1; to[l] = dist_from[l]; for(double& x : to[l]) x *= 1 - 1e-9; }
+      const IL::Cut_masks C = IL::cut_masks(T, lms[ref], lms);
+      std::uint64_t tg = 0, all = 0;
+      std::vector<int> act, cl;
+      for(int v = 0; v < nl; ++v) if(v != ref && Z.side[v] >= 0 && (C.routed >> v & 1u)) { all |= 1ull << v; if(Z.side[v] != Z.side[ref]) tg |= 1ull << v; act.push_back(v); }
+      for(int h : Z.halfedges) cl.push_back(L.from(h));
+      IL::Cycle_walk_search S(G, isl, to);
+      const auto lw = S.run(corners, cl, C.mask, act, tg);
+      std::uint64_t par = 0;
+      bool found_all = true;
+      for(std::size_t i = 0; i + 1 < w.nodes.size(); ++i) {
+        int id = -1;
+        for(int a = G.first[w.nodes[i]]; a < G.first[w.nodes[i] + 1]; ++a) if(G.head[a] == w.nodes[i + 1]) id = G.id[a];
+        if(id < 0) found_all = false; else par ^= C.mask[id];
+      }
+      if(std::abs(lw.cost - w.cost) > 1e-9 || ((par ^ tg) & all))
+        std::cout << "  cycle " << z << " (" << Z.kind << ", " << corners.size() << " corners): probe " << w.cost << " library " << lw.cost
+                  << " probe walk under library cuts violates " << __builtin_popcountll((par ^ tg) & all) << (found_all ? "" : " (arc missing)") << " routed " << __builtin_popcountll(C.routed) << "\n";
+    }
+    Tz[z] = std::max(w.cost, Dz[z]);  // the walk is never below the distances (checked below)
+    if(w.cost < Dz[z] - 1e-9) std::cout << "  cycle " << z << ": walk " << w.cost << " below the distances " << Dz[z] << " (G_0 mismatch)\n";
+    // The incumbent's cycle (sound model: its paths are walks of G_0): every parity, not below.
+    if(r.found) {
+      std::vector<int> cyc;
+      bool mapped = true;
+      double len = 0;
+      for(std::size_t i = 0; i < Z.halfedges.size() && mapped; ++i) {
+        const int h = Z.halfedges[i], e = h >> 1;
+        std::vector<int> p = r.embedding.path(e);
+        len += r.embedding.path_length(e);
+        if(h & 1) std::reverse(p.begin(), p.end());
+        for(std::size_t j = (i == 0 ? 0 : 1); j < p.size(); ++j) { const int g = g0_node(p[j]); if(g < 0) { mapped = false; break; } cyc.push_back(g); }
+      }
+      if(mapped) {
+        bool ok2 = true;
+        const unsigned pr = cycle_parity(P, cyc, mask, ok2);
+        if(ok2) {
+          ++checked;
+          if((pr ^ target) & ((1u << nc) - 1)) ++inc_wrong;
+          if(Tz[z] > len + 1e-9) ++inc_below;
+          // The parity check can fail: the same cycle with r's side swapped is violated.
+          if(((pr ^ target ^ ((1u << nc) - 1)) & ((1u << nc) - 1)) != 0) ++rev_ok;
+        }
+      }
+    }
+  }
+  std::vector<double> gain(cycles.size());
+  for(std::size_t z = 0; z < cycles.size(); ++z) gain[z] = Tz[z] - Dz[z];
+  std::vector<double> w = packing_lp(rows, ne, gain);
+  // Exactly feasible weights: scale by the largest row sum.
+  std::vector<double> load(ne, 0.0);
+  for(std::size_t z = 0; z < cycles.size(); ++z) for(int e : rows[z]) load[e] += w[z];
+  double mx = 1;
+  for(double x : load) mx = std::max(mx, x);
+  double lb = dsum;
+  for(std::size_t z = 0; z < cycles.size(); ++z) lb += w[z] / mx * gain[z];
+  // Per family, the uniform weights (each edge on two faces / two stars) for comparison.
+  std::map<std::string, double> fam_gain;
+  std::map<std::string, int> fam_count, fam_used;
+  for(std::size_t z = 0; z < cycles.size(); ++z) { fam_gain[cycles[z].kind] += gain[z]; ++fam_count[cycles[z].kind]; fam_used[cycles[z].kind] += w[z] > 1e-9; }
+  {
+    // Cross-check with the library's implementation (combinatorial cuts, other routes: on a
+    // sphere a closed walk's crossing parity with a path from r to x does not depend on the path).
+    const std::clock_t l0 = std::clock();
+    const auto B = SMT::internal::layout::separating_cycle_bound(M0, g_cycle_set_size, 20, 1, [](int n, const auto& f) { for(int i = 0; i < n; ++i) f(i, 0); }, [] { return false; });
+    double worst = 0;
+    for(std::size_t z = 0; z < cycles.size() && z < B.values.size(); ++z) worst = std::max(worst, std::abs(B.values[z] - Tz[z]));
+    std::cout << std::setprecision(7) << "  library: bound " << B.bound << " distance sum " << B.distance_sum << " cycles " << B.cycles << " used " << B.cycles_used
+              << " capped " << B.capped << " settled " << B.settled << " CPU " << double(std::clock() - l0) / CLOCKS_PER_SEC << " s; largest |T_Z difference| " << worst << "\n";
+  }
+  std::cout << std::setprecision(7) << name << ": candidate sum " << dsum << ", root floor " << floor << ", cycle LP bound " << lb << " ("
+            << std::setprecision(4) << 100 * (lb / floor - 1) << "% over the floor), incumbent " << std::setprecision(7) << r.cost << ", cycles " << cycles.size()
+            << ", capped " << capped << ", degenerate " << degenerate << ", CPU " << double(std::clock() - c0) / CLOCKS_PER_SEC << " s; incumbent cycles checked " << checked
+            << " wrong parity " << inc_wrong << " below the relaxation " << inc_below << " swapped sides caught " << rev_ok << "\n";
+  for(const auto& kv : fam_gain)
+    std::cout << "  " << kv.first << ": " << fam_count[kv.first] << " cycles, summed gain over the distances " << kv.second << ", used by the LP " << fam_used[kv.first] << "\n";
+}
+
 int main(int argc, char** argv) {
   std::string manifest, only;
   double time_limit = 30;
@@ -1445,6 +1789,8 @@ int main(int argc, char** argv) {
   int lag_iterations = 100;   // evaluations of the root Lagrangian ascent whose prices are reused
   bool simple = false;        // session 9: exact simple face walks by branching
   std::string simple_variants = "cd";  // session 9: corner and/or disk variant
+  bool cycles = false;        // session 12: separating cycles
+  std::string cycle_families = "fvet";
   int rotations = 1;  // 3: each corner of a face as a (sums below are over all rotations)  // incumbents of the search alone (sound model): every face is checked
   for(int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
@@ -1464,6 +1810,10 @@ int main(int argc, char** argv) {
     else if(a == "--max-states") max_states = std::stoul(v);
     else if(a == "--lag-iterations") lag_iterations = std::stoi(v);
     else if(a == "--simple") simple = v == "1";
+    else if(a == "--cycles") cycles = v == "1";
+    else if(a == "--cycle-families") cycle_families = v;
+    else if(a == "--cycle-set-size") g_cycle_set_size = std::stoi(v);
+    else if(a == "--cycle-debug") g_cycle_debug = v == "1";
     else if(a == "--simple-cap") g_simple_cap = std::stoi(v);
     else if(a == "--simple-variants") simple_variants = v;
     else if(a == "--wrong-branch") g_wrong_branch = v == "1";
@@ -1479,6 +1829,7 @@ int main(int argc, char** argv) {
     if(!(ss >> name >> family >> target >> layout >> lms)) continue;
     if(only.find("," + name + ",") == std::string::npos) continue;
     if(target.rfind("cgal:", 0) == 0) target = std::string(SMT_CGAL_MESH_DIR) + "/" + target.substr(5) + ".off";
+    else if(!target.empty() && target[0] != '/') target = dir + target;
     const Mesh tm = smt_tool::read_layout_mesh(target, "target"), lmesh = smt_tool::read_layout_mesh(dir + layout, "layout");
     SMT::Layout_embedding_options opt;
     opt.check_orientation = false;
@@ -1506,6 +1857,10 @@ int main(int argc, char** argv) {
 
     if(prices) {
       run_prices(P, M0, T, L, r, floor, dist_from, g0_node, name, iterations, kmax + 2, lag_iterations, with_disks);
+      continue;
+    }
+    if(cycles) {
+      run_cycles(P, M0, T, L, r, floor, dist_from, g0_node, name, cycle_families);
       continue;
     }
     if(simple) {
