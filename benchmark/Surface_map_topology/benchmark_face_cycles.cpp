@@ -1764,6 +1764,12 @@ void run_cycles(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, co
     // sphere a closed walk's crossing parity with a path from r to x does not depend on the path).
     const std::clock_t l0 = std::clock();
     const auto B = SMT::internal::layout::separating_cycle_bound(M0, g_cycle_set_size, 20, 1, [](int n, const auto& f) { for(int i = 0; i < n; ++i) f(i, 0); }, [] { return false; });
+    if(g_cycle_debug) {
+      const auto C = SMT::internal::layout::separating_cycles(L, g_cycle_set_size);
+      for(std::size_t z = 0; z < C.size(); ++z)
+        std::cout << "  library cycle " << z << ": " << C[z].halfedges.size() << " corners, value " << B.values[z] << " weight " << B.weights[z]
+                  << " settled " << B.cycle_settled[z] << " runs " << B.cycle_runs[z] << "\n";
+    }
     double worst = 0;
     for(std::size_t z = 0; z < cycles.size() && z < B.values.size(); ++z) worst = std::max(worst, std::abs(B.values[z] - Tz[z]));
     std::cout << std::setprecision(7) << "  library: bound " << B.bound << " distance sum " << B.distance_sum << " cycles " << B.cycles << " used " << B.cycles_used

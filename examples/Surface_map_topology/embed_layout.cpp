@@ -66,7 +66,8 @@ static const char* usage =
     "                    (greedy: method, success, completed, cost, time_s, status), late_greedy,\n"
     "                    best_greedy_cost, greedy_incomplete, path searches, the root's\n"
     "                    candidate and Lagrangian bounds (root_candidate_bound,\n"
-    "                    root_lagrangian_bound, lagrangian_searches, lagrangian_time_s), the embedding\n"
+    "                    root_lagrangian_bound, lagrangian_searches, lagrangian_time_s), the\n"
+    "                    separating-cycle bound (root_cycle_bound, cycle_bound_time_s), the embedding\n"
     "  --quiet           no progress on stderr (errors are still printed)\n"
     "  --help            this text\n"
     "The layout is a closed surface; the target a triangle mesh of the same genus once its\n"
@@ -275,6 +276,8 @@ static int run(int argc, char** argv) {
         .add("path_searches", bnb ? b.path_searches : r.path_searches)
         .add("root_candidate_bound", bnb ? b.root_candidate_bound : nan)
         .add("root_lagrangian_bound", bnb ? b.root_lagrangian_bound : nan)
+        .add("root_cycle_bound", bnb ? b.root_cycle_bound : nan)
+        .add("cycle_bound_time_s", bnb ? b.cycle_bound_time_s : 0.0)
         .add("lagrangian_searches", bnb ? b.lagrangian_searches : std::size_t(0))
         .add("lagrangian_time_s", bnb ? b.lagrangian_time_s : 0.0)
         .add("settled_nodes", bnb ? b.settled_nodes : r.settled_nodes)

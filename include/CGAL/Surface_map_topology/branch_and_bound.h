@@ -13,6 +13,7 @@
 #include <CGAL/Surface_map_topology/shortest_paths.h>
 #include <CGAL/Surface_map_topology/internal/layout/Bnb_tree.h>
 #include <CGAL/Surface_map_topology/internal/layout/Crossing_relaxation.h>
+#include <CGAL/Surface_map_topology/internal/layout/Cycle_bound.h>
 #include <CGAL/Surface_map_topology/internal/layout/Neighbourhood_search.h>
 #include <CGAL/Surface_map_topology/internal/layout/Rotation_bound.h>
 #include <CGAL/Surface_map_topology/internal/layout/Subgradient_ascent.h>
@@ -289,6 +290,19 @@ struct Branch_and_bound_settings {
   /// walk 1 proven; 0.1-0.7 s there, 3 s on the 26k-vertex armadillo). 0: off, the search is
   /// unchanged.
   int rotation_ascent_iterations = 1;
+  /// With `Path_model::original_midpoints` and candidate bounds: the separating-cycle bound at
+  /// the root (issue 7, manual "Separating-cycle bound"). Every simple cycle of a genus-0 layout
+  /// is a simple closed curve in every embedding and separates the landmarks off it as the layout
+  /// does; the shortest closed walk of the root graph through its corners with those sides (a
+  /// search in a Z_2 cover of cut parities) bounds its perimeter, and an LP over the layout
+  /// edges combines the cycles. Taken into the root floor like the bounds above; needs a closed
+  /// genus-0 layout and target (otherwise skipped). Measured: +4.6 to +9.1% over the floor of
+  /// the six F1 icosahedra. False: off, the search is unchanged.
+  bool use_separating_cycle_bound = true;
+  /// The cycles of the separating-cycle bound: every layout face and the boundary of the
+  /// region around every connected set of at most this many layout vertices (1: the links of
+  /// the vertices, 2: also of the edges' two ends, ...); more cycles, a higher bound, more time.
+  int separating_cycle_set_size = 2;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -445,6 +459,13 @@ struct Branch_and_bound_result {
   /// Wall-clock seconds of the combined ascent (also in `crossing_time_s`, its searches in
   /// `crossing_searches`).
   double rotation_ascent_time_s = 0;
+  /// Root bound of the separating-cycle bound (`use_separating_cycle_bound`; 0 when off or not
+  /// applicable).
+  double root_cycle_bound = 0;
+  /// Cycles the separating-cycle bound evaluated, and those with a positive LP weight.
+  int cycle_bound_cycles = 0, cycle_bound_cycles_used = 0;
+  /// Wall-clock seconds of the separating-cycle bound.
+  double cycle_bound_time_s = 0;
 };
 
 namespace internal {
@@ -1511,6 +1532,23 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
             << "[bnb] face-capacity relaxation: bound " << std::setprecision(8) << cb.bound << " (zero prices " << cb.zero_price_bound << ") after "
             << cb.evaluations << " evaluations, " << cb.priced_faces << " priced faces" << std::defaultfloat << std::endl;
       }
+    }
+    if(root_open && settings.use_separating_cycle_bound && !(root_floor >= pruning_threshold())) {
+      // Separating-cycle bound (manual, "Separating-cycle bound"): a lower bound of every
+      // embedding of the sound model, so of every state.
+      Bnb_timer timer(R.cycle_bound_time_s);
+      const Cycle_bound cb = separating_cycle_bound(start, settings.separating_cycle_set_size, 12, T,
+                                                    [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up);
+      if(cb.applicable && !cb.blocked) {
+        R.root_cycle_bound = cb.bound;
+        R.cycle_bound_cycles = cb.cycles;
+        R.cycle_bound_cycles_used = cb.cycles_used;
+        root_floor = std::max(root_floor, cb.bound);
+      }
+      if(settings.progress && cb.applicable)
+        log << "[bnb] separating-cycle bound " << std::setprecision(8) << cb.bound << " (distances " << cb.distance_sum << "), " << cb.cycles
+            << " cycles, " << cb.cycles_used << " in the LP, " << cb.capped << " capped, " << cb.settled << " cover states" << std::defaultfloat
+            << std::endl;
     }
     ++R.states_generated;
     if(settings.use_hashing) register_state(start, start.hash(), id);

@@ -26,7 +26,6 @@
 #include <map>
 #include <queue>
 #include <set>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -321,13 +320,15 @@ struct Cycle_bound {
   double distance_sum = 0;       ///< sum over the layout edges of their root distances d(e)
   int cycles = 0;                ///< cycles evaluated
   int cycles_used = 0;           ///< cycles with a positive LP weight
-  int capped = 0;                ///< cycles whose cover reached `max_cuts` with a parity still violated
+  int capped = 0;                ///< cycles whose cover reached `max_cuts` with a parity still violated, or whose search reached `max_settled`
   bool applicable = false;       ///< layout and target closed surfaces of genus 0
   bool blocked = false;          ///< some layout edge has no path at all (no bound: the root is a dead end)
   bool complete = true;          ///< all cycles evaluated (false when stopped by the time limit)
   std::size_t settled = 0;       ///< cover states settled by the searches
   std::vector<double> values;    ///< per cycle: the relaxation's optimum T_Z
   std::vector<double> weights;   ///< per cycle: its LP weight (exactly feasible)
+  std::vector<std::size_t> cycle_settled;  ///< per cycle: cover states settled
+  std::vector<int> cycle_runs;             ///< per cycle: searches (one per growth of the cover)
 };
 
 /// Maximises c.w subject to A w <= 1, w >= 0, A the 0/1 matrix with column j having ones in
@@ -373,6 +374,68 @@ inline std::vector<double> packing_lp(const std::vector<std::vector<int>>& rows_
   return w;
 }
 
+/// Open-addressing hash map from cover states to labels (linear probing, power-of-two
+/// capacity, cleared by a generation stamp): the searches settle up to millions of states,
+/// where `std::unordered_map`'s node allocations dominate.
+class Cover_labels {
+public:
+  struct Label {
+    double d;
+    std::uint64_t parity;
+  };
+  void clear() {
+    if(++generation_ == 0) { std::fill(stamp_.begin(), stamp_.end(), 0u); generation_ = 1; }
+    size_ = 0;
+  }
+  /// The label of `key`, inserted with distance infinity if absent; `inserted` tells which.
+  Label& get(std::uint64_t key, bool& inserted) {
+    if(2 * (size_ + 1) > stamp_.size()) grow();
+    std::size_t i = slot(key);
+    while(stamp_[i] == generation_ && keys_[i] != key) i = (i + 1) & (stamp_.size() - 1);
+    inserted = stamp_[i] != generation_;
+    if(inserted) {
+      stamp_[i] = generation_;
+      keys_[i] = key;
+      labels_[i] = Label{std::numeric_limits<double>::infinity(), 0};
+      ++size_;
+    }
+    return labels_[i];
+  }
+
+private:
+  std::size_t slot(std::uint64_t key) const {
+    key ^= key >> 33;
+    key *= 0xff51afd7ed558ccdULL;
+    key ^= key >> 33;
+    return static_cast<std::size_t>(key) & (stamp_.size() - 1);
+  }
+  void grow() {
+    std::vector<std::uint32_t> old_stamp(std::max<std::size_t>(1024, 2 * stamp_.size()), 0u);
+    std::vector<std::uint64_t> old_keys(old_stamp.size());
+    std::vector<Label> old_labels(old_stamp.size());
+    old_stamp.swap(stamp_);
+    old_keys.swap(keys_);
+    old_labels.swap(labels_);
+    const std::uint32_t g = generation_;
+    generation_ = 1;
+    size_ = 0;
+    for(std::size_t i = 0; i < old_stamp.size(); ++i) {
+      if(old_stamp[i] != g) continue;
+      std::size_t j = slot(old_keys[i]);
+      while(stamp_[j] == generation_) j = (j + 1) & (stamp_.size() - 1);
+      stamp_[j] = generation_;
+      keys_[j] = old_keys[i];
+      labels_[j] = old_labels[i];
+      ++size_;
+    }
+  }
+  std::vector<std::uint32_t> stamp_;
+  std::vector<std::uint64_t> keys_;
+  std::vector<Label> labels_;
+  std::uint32_t generation_ = 1;
+  std::size_t size_ = 0;
+};
+
 /// The separating-cycle search of one cycle: the shortest closed walk of G_0 through the
 /// corners (landmark vertices, in order), legs avoiding all other landmarks, whose crossing
 /// parities with the cuts of the active bits equal `target`'s. A* over (node, leg, sheet) with
@@ -387,6 +450,7 @@ public:
     double cost = std::numeric_limits<double>::infinity();
     std::uint64_t parity = 0;  ///< crossing parities of the walk with all cuts
     std::size_t settled = 0;
+    bool stopped = false;      ///< stopped at `max_settled`: `cost` is the frontier's smallest f, a lower bound
   };
 
   /// \param corners landmark vertices in cycle order (their layout indices in `corner_landmark`)
@@ -394,8 +458,10 @@ public:
   /// \param mask the cut masks
   /// \param active the active bits
   /// \param target the required parities
+  /// \param max_settled the most states to settle; then the search stops with the smallest f of
+  /// its frontier, a lower bound of the optimum (consistent heuristic), and no walk
   Walk run(const std::vector<int>& corners, const std::vector<int>& corner_landmark, const std::vector<std::uint64_t>& mask,
-           const std::vector<int>& active, std::uint64_t target) {
+           const std::vector<int>& active, std::uint64_t target, std::size_t max_settled = std::numeric_limits<std::size_t>::max()) {
     const int k = static_cast<int>(corners.size()), nb = static_cast<int>(active.size());
     auto project = [&](std::uint64_t m) {
       std::uint32_t s = 0;
@@ -403,6 +469,9 @@ public:
       return s;
     };
     const std::uint32_t goal = project(target);
+    // The arcs' sheet changes, projected once per search (not per relaxation).
+    sheet_change_.resize(mask.size());
+    for(std::size_t a = 0; a < mask.size(); ++a) sheet_change_[a] = mask[a] ? project(mask[a]) : 0u;
     std::vector<double> rest(k + 1, 0.0);  // the distances of the legs after leg l
     for(int l = k - 2; l >= 0; --l) rest[l] = rest[l + 1] + to_[corner_landmark[(l + 2) % k]][corners[l + 1]];
     auto heuristic = [&](int leg, int u) { return leg == k ? 0.0 : to_[corner_landmark[(leg + 1) % k]][u] + rest[leg]; };
@@ -411,20 +480,22 @@ public:
     using Item = std::pair<double, std::uint64_t>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
     const std::uint64_t start = key(corners[0], 0, 0);
-    labels_[start] = {0.0, 0};
+    bool fresh = false;
+    labels_.get(start, fresh) = {0.0, 0};
     queue.emplace(heuristic(0, corners[0]), start);
     Walk w;
     while(!queue.empty()) {
       const Item item = queue.top();
       queue.pop();
       const std::uint64_t s = item.second;
-      const auto found = labels_.find(s);
-      const double du = found->second.d;
-      const std::uint64_t pu = found->second.parity;
+      const Cover_labels::Label here = labels_.get(s, fresh);
+      const double du = here.d;
+      const std::uint64_t pu = here.parity;
       const std::uint32_t sheet = static_cast<std::uint32_t>(s & ((std::uint64_t(1) << nb) - 1));
       const int leg = static_cast<int>((s >> nb) % static_cast<std::uint64_t>(k + 1));
       const int u = static_cast<int>((s >> nb) / static_cast<std::uint64_t>(k + 1));
       if(item.first > du + heuristic(leg, u) + 1e-12) continue;  // stale entry
+      if(w.settled >= max_settled) { w.cost = item.first; w.stopped = true; break; }
       ++w.settled;
       if(leg == k) {
         if(sheet == goal) { w.cost = du; w.parity = pu; break; }
@@ -439,13 +510,11 @@ public:
           next_leg = leg + 1;
         }
         const std::uint64_t m = mask[G_.id[a]];
-        const std::uint64_t t = key(v, next_leg, sheet ^ project(m));
+        const std::uint64_t t = key(v, next_leg, sheet ^ sheet_change_[G_.id[a]]);
         const double dv = du + G_.length[a];
-        auto ins = labels_.emplace(t, Label{dv, pu ^ m});
-        if(!ins.second) {
-          if(!(dv < ins.first->second.d)) continue;
-          ins.first->second = Label{dv, pu ^ m};
-        }
+        Cover_labels::Label& there = labels_.get(t, fresh);
+        if(!(dv < there.d)) continue;
+        there = Cover_labels::Label{dv, pu ^ m};
         queue.emplace(dv + heuristic(next_leg, v), t);
       }
     }
@@ -456,8 +525,8 @@ private:
   const Root_graph& G_;
   const std::vector<char>& is_landmark_;
   const std::vector<std::vector<double>>& to_;
-  struct Label { double d; std::uint64_t parity; };
-  std::unordered_map<std::uint64_t, Label> labels_;
+  Cover_labels labels_;
+  std::vector<std::uint32_t> sheet_change_;
 };
 
 /// Shortest path of G_0 from landmark vertex a to landmark vertex b avoiding the other
@@ -494,13 +563,14 @@ inline double leg_distance(const Root_graph& G, const std::vector<char>& is_land
 /// \param M the root embedding
 /// \param max_set_size the largest connected vertex set whose region boundary is a cycle (`separating_cycles()`)
 /// \param max_cuts the most cuts in one cycle's cover (at most 20; beyond it a walk's value stays valid, only weaker)
+/// \param max_settled the most cover states one search of a cycle settles (then its frontier's bound is taken)
 /// \param threads the number of threads `run` uses
 /// \param run the runner
 /// \param time_up polled between cycles; the cycles not evaluated count with their distances
 /// \return the bound
 template <class Runner>
 Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, int max_cuts, int threads, const Runner& run,
-                                   const std::function<bool()>& time_up) {
+                                   const std::function<bool()>& time_up, std::size_t max_settled = 4000000) {
   Cycle_bound B;
   const Halfedge_mesh& L = M.layout().mesh;
   const Halfedge_mesh& T = M.original_target();
@@ -549,7 +619,9 @@ Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, 
   std::vector<double> perimeter_distance(cycles.size(), 0.0);
   std::vector<std::vector<int>> rows(cycles.size());
   std::vector<char> capped(cycles.size(), 0), skipped(cycles.size(), 0);
-  std::vector<std::size_t> settled(cycles.size(), 0);
+  std::vector<std::size_t>& settled = B.cycle_settled;
+  settled.assign(cycles.size(), 0);
+  B.cycle_runs.assign(cycles.size(), 0);
   std::vector<Cycle_walk_search> searches;
   searches.reserve(std::max(1, threads));
   for(int t = 0; t < std::max(1, threads); ++t) searches.emplace_back(G, is_landmark, to);
@@ -575,8 +647,10 @@ Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, 
     for(int x = 0; x < 64 && static_cast<int>(active.size()) < max_cuts; ++x) if(target >> x & 1u) active.push_back(x);
     Cycle_walk_search::Walk w;
     for(;;) {
-      w = searches[thread].run(corners, corner_landmark, C.mask, active, target);
+      w = searches[thread].run(corners, corner_landmark, C.mask, active, target, max_settled);
       settled[z] += w.settled;
+      ++B.cycle_runs[z];
+      if(w.stopped) { capped[z] = 1; break; }
       if(!(w.cost < std::numeric_limits<double>::infinity())) break;
       std::uint64_t violated = (w.parity ^ target) & relevant;
       for(int x : active) violated &= ~(std::uint64_t(1) << x);
