@@ -36,7 +36,9 @@
 // vertices, `neighbourhood_compact_above`), bnb_ils / bnb_ilsseedN (bnb_lns with kicks out of
 // its local optima, `neighbourhood_kicks`, seed N `neighbourhood_kick_seed`), bnb_ilsringsN
 // (kicks of N rings, `neighbourhood_kick_rings`), bnb_ilsaccN (kicks from a base within N per
-// mille of the best, `neighbourhood_kick_accept`),
+// mille of the best, `neighbourhood_kick_accept`), bnb_nocyc (without the separating-cycle bound,
+// `use_separating_cycle_bound`), bnb_cycN (its cycles around vertex sets of up to N vertices,
+// `separating_cycle_set_size`),
 // variants joined by "+" (bnb_lags5+bb2: both settings), and the
 // ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
@@ -98,7 +100,9 @@ const char* usage =
     "                    iterated local search; N: their seed), bnb_ilsringsN (kicks of N\n"
     "                    rings), bnb_ilsaccN (kicks from a base within N per mille of the best),\n"
     "                    bnb_lagN (N: lagrangian_root_iterations, 0: off), bnb_lagsN (N:\n"
-    "                    lagrangian_state_iterations); variants join with '+' (bnb_lags5+bb2)\n"
+    "                    lagrangian_state_iterations), bnb_nocyc (no separating-cycle bound),\n"
+    "                    bnb_cycN (its cycles around up to N layout vertices); variants join\n"
+    "                    with '+' (bnb_lags5+bb2)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
     "                    METHOD:original or METHOD:refined selects the path model\n"
     "  --shard K/N       run the instances with index i % N == K (0-based)\n"
@@ -347,6 +351,9 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
       else if(part == "bnb_rot") s.rotation_bound_rings = 1;
       else if(part.rfind("bnb_rot", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos)
         s.rotation_bound_rings = std::stoi(part.substr(7));
+      else if(part == "bnb_nocyc") s.use_separating_cycle_bound = false;
+      else if(part.rfind("bnb_cyc", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos)
+        s.separating_cycle_set_size = std::stoi(part.substr(7));
       else if(part.rfind("bnb_cross", 0) == 0 && part.size() > 9 && part.find_first_not_of("0123456789", 9) == std::string::npos)
         s.crossing_lagrangian_iterations = std::stoi(part.substr(9));
       else if(part.rfind("abl_", 0) == 0) {

@@ -1537,8 +1537,11 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       // Separating-cycle bound (manual, "Separating-cycle bound"): a lower bound of every
       // embedding of the sound model, so of every state.
       Bnb_timer timer(R.cycle_bound_time_s);
+      // Priced by the root Lagrangian's best prices when it ran (a higher bound for any prices:
+      // +0.2-1.2% on the F1 icosahedra, manual "Session 12").
       const Cycle_bound cb = separating_cycle_bound(start, settings.separating_cycle_set_size, 12, T,
-                                                    [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up);
+                                                    [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up, 4000000,
+                                                    root_prices.empty() ? nullptr : &root_prices);
       if(cb.applicable && !cb.blocked) {
         R.root_cycle_bound = cb.bound;
         R.cycle_bound_cycles = cb.cycles;

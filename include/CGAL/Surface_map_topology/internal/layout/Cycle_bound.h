@@ -17,6 +17,7 @@
 
 #include <CGAL/Surface_map_topology/Layout_embedding.h>
 #include <CGAL/Surface_map_topology/shortest_paths.h>
+#include <CGAL/Surface_map_topology/internal/layout/Rotation_bound.h>  // Node_price_list, lagrangian_node_free
 
 #include <algorithm>
 #include <cstddef>
@@ -317,7 +318,7 @@ inline Cut_masks cut_masks(const Halfedge_mesh& T, int r, const std::vector<int>
 /// Result of `separating_cycle_bound()`.
 struct Cycle_bound {
   double bound = 0;              ///< the lower bound (the distance sum when no cycle helps)
-  double distance_sum = 0;       ///< sum over the layout edges of their root distances d(e)
+  double distance_sum = 0;       ///< sum over the layout edges of their root distances d(e) (priced: minus the prices' sum)
   int cycles = 0;                ///< cycles evaluated
   int cycles_used = 0;           ///< cycles with a positive LP weight
   int capped = 0;                ///< cycles whose cover reached `max_cuts` with a parity still violated, or whose search reached `max_settled`
@@ -443,8 +444,10 @@ private:
 /// its path, so the caller can see which inactive cuts the optimum violates.
 class Cycle_walk_search {
 public:
-  Cycle_walk_search(const Root_graph& G, const std::vector<char>& is_landmark, const std::vector<std::vector<double>>& distance_to)
-      : G_(G), is_landmark_(is_landmark), to_(distance_to) {}
+  /// \param penalty null, or per node a price >= 0 for entering it (zero on the landmarks)
+  Cycle_walk_search(const Root_graph& G, const std::vector<char>& is_landmark, const std::vector<std::vector<double>>& distance_to,
+                    const std::vector<double>* penalty = nullptr)
+      : G_(G), is_landmark_(is_landmark), to_(distance_to), penalty_(penalty) {}
 
   struct Walk {
     double cost = std::numeric_limits<double>::infinity();
@@ -511,7 +514,7 @@ public:
         }
         const std::uint64_t m = mask[G_.id[a]];
         const std::uint64_t t = key(v, next_leg, sheet ^ sheet_change_[G_.id[a]]);
-        const double dv = du + G_.length[a];
+        const double dv = du + G_.length[a] + (penalty_ ? (*penalty_)[v] : 0.0);
         Cover_labels::Label& there = labels_.get(t, fresh);
         if(!(dv < there.d)) continue;
         there = Cover_labels::Label{dv, pu ^ m};
@@ -525,13 +528,15 @@ private:
   const Root_graph& G_;
   const std::vector<char>& is_landmark_;
   const std::vector<std::vector<double>>& to_;
+  const std::vector<double>* penalty_;
   Cover_labels labels_;
   std::vector<std::uint32_t> sheet_change_;
 };
 
 /// Shortest path of G_0 from landmark vertex a to landmark vertex b avoiding the other
 /// landmarks (the root distance d(e) of a layout edge between them; A* towards b).
-inline double leg_distance(const Root_graph& G, const std::vector<char>& is_landmark, int a, int b, const std::vector<double>& to_b) {
+inline double leg_distance(const Root_graph& G, const std::vector<char>& is_landmark, int a, int b, const std::vector<double>& to_b,
+                           const std::vector<double>* penalty = nullptr) {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> d(G.nodes(), inf);
   using Item = std::pair<double, int>;
@@ -547,7 +552,7 @@ inline double leg_distance(const Root_graph& G, const std::vector<char>& is_land
     for(int k = G.first[u]; k < G.first[u + 1]; ++k) {
       const int v = G.head[k];
       if(v < G.n0 && is_landmark[v] && v != b) continue;
-      const double dv = d[u] + G.length[k];
+      const double dv = d[u] + G.length[k] + (penalty ? (*penalty)[v] : 0.0);
       if(dv < d[v]) { d[v] = dv; queue.emplace(dv + to_b[v], v); }
     }
   }
@@ -564,13 +569,18 @@ inline double leg_distance(const Root_graph& G, const std::vector<char>& is_land
 /// \param max_set_size the largest connected vertex set whose region boundary is a cycle (`separating_cycles()`)
 /// \param max_cuts the most cuts in one cycle's cover (at most 20; beyond it a walk's value stays valid, only weaker)
 /// \param max_settled the most cover states one search of a cycle settles (then its frontier's bound is taken)
+/// \param prices null, or node prices lambda >= 0 (the node-capacity Lagrangian's, keys as in
+/// `Landmark_distances`): every distance and walk then pays lambda_n for entering node n, and
+/// the bound subtracts sum lambda (a free node is interior to at most one path of a
+/// completion, manual "Lagrangian node-capacity bound"), so it holds for any prices
 /// \param threads the number of threads `run` uses
 /// \param run the runner
 /// \param time_up polled between cycles; the cycles not evaluated count with their distances
 /// \return the bound
 template <class Runner>
 Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, int max_cuts, int threads, const Runner& run,
-                                   const std::function<bool()>& time_up, std::size_t max_settled = 4000000) {
+                                   const std::function<bool()>& time_up, std::size_t max_settled = 4000000,
+                                   const Node_price_list* prices = nullptr) {
   Cycle_bound B;
   const Halfedge_mesh& L = M.layout().mesh;
   const Halfedge_mesh& T = M.original_target();
@@ -589,10 +599,24 @@ Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, 
     for(double& x : to[l]) x *= 1.0 - 1e-9;
   });
   const Root_graph G(T);
+  // Prices on the free nodes other than landmarks (the others are dropped: any prices >= 0
+  // give a bound, and a landmark is a corner of the walks, no interior node of a path).
+  std::vector<double> penalty;
+  double price_sum = 0;
+  if(prices && !prices->empty()) {
+    penalty.assign(G.nodes(), 0.0);
+    for(const auto& p : *prices) {
+      const int x = p.first;
+      if(x < 0 || x >= G.nodes() || !(p.second > 0) || (x < G.n0 && is_landmark[x]) || !lagrangian_node_free(M, x, G.n0)) continue;
+      penalty[x] += p.second;
+    }
+    for(double x : penalty) price_sum += x;
+  }
+  const std::vector<double>* pen = penalty.empty() ? nullptr : &penalty;
   std::vector<double> d(ne);
   run(ne, [&](int e, int) {
     const int a = M.layout().edge_source(e), b = M.layout().edge_target(e);
-    d[e] = leg_distance(G, is_landmark, landmark[a], landmark[b], to[b]);
+    d[e] = leg_distance(G, is_landmark, landmark[a], landmark[b], to[b], pen);
   });
   for(int e = 0; e < ne; ++e) {
     if(!(d[e] < std::numeric_limits<double>::infinity())) { B.blocked = true; return B; }
@@ -624,7 +648,7 @@ Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, 
   B.cycle_runs.assign(cycles.size(), 0);
   std::vector<Cycle_walk_search> searches;
   searches.reserve(std::max(1, threads));
-  for(int t = 0; t < std::max(1, threads); ++t) searches.emplace_back(G, is_landmark, to);
+  for(int t = 0; t < std::max(1, threads); ++t) searches.emplace_back(G, is_landmark, to, pen);
   for(std::size_t z = 0; z < cycles.size(); ++z)
     for(int h : cycles[z].halfedges) { rows[z].push_back(Halfedge_mesh::edge(h)); perimeter_distance[z] += d[Halfedge_mesh::edge(h)]; }
   run(static_cast<int>(cycles.size()), [&](int z, int thread) {
@@ -675,7 +699,8 @@ Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, 
     B.bound += B.weights[z] * gain[z];
     B.cycles_used += B.weights[z] > 0;
   }
-  B.bound = std::max(B.bound, B.distance_sum);
+  B.bound = std::max(B.bound, B.distance_sum) - price_sum;
+  B.distance_sum -= price_sum;
   return B;
 }
 
