@@ -27,12 +27,20 @@
 // walk of the corner and disk variants by best-first branching on a reused element (node, edge
 // midpoint passed along the edge, triangle), bounded at any budget by the open subproblems; checked
 // against the sound incumbent's faces, a wrong branching (--wrong-branch 1) must fail.
+// Session 12 (--cycles 1; manual: "Separating-cycle bound"): every simple cycle of the layout
+// (faces, boundaries of the regions around connected vertex sets, --cycle-families f/v/e/t/c,
+// --cycle-set-size N) relaxed to the shortest closed walk of G_0 through its corners with the
+// crossing parities of cuts from a reference landmark that the sides require, combined by the
+// library's packing LP; an implementation of its own (this file's cuts), checked against the
+// library's `separating_cycle_bound()` cycle by cycle with --cycle-debug 1 (on a sphere a closed
+// walk's parity with a curve from r to x does not depend on the curve's route).
 //
 // Usage: benchmark_face_cycles --manifest F --only NAME,... [--time-limit S] [--kmax K] [--sound-incumbent 1] [--rotations 3]
 //        [--prices 1 [--iterations I] [--max-states N] [--lag-iterations I] [--disks 1] [--variants 012345 6]
 //         [--theta0 T] [--target-gap G] [--trace 1]]  (session 8: priced walks)
 //        [--simple 1 [--simple-cap RUNS] [--simple-variants cd] [--rotations R] [--edge-points 0] [--wrong-branch 1]
 //         [--simple-verbose 1]]  (session 9: exact simple walks)
+//        [--cycles 1 [--cycle-families fvetc] [--cycle-set-size N] [--cycle-debug 1]]  (session 12: separating cycles)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -1493,42 +1501,6 @@ bool region_cycle(const HM& L, const std::vector<int>& X, Layout_cycle& Z) {
   return true;
 }
 
-// Maximises c.w subject to A w <= 1, w >= 0 (A 0/1, rows = layout edges), dense tableau,
-// Bland's rule. Returns w.
-std::vector<double> packing_lp(const std::vector<std::vector<int>>& rows_of_column, int m, const std::vector<double>& c) {
-  const int n = static_cast<int>(c.size()), W = n + m + 1;
-  std::vector<std::vector<double>> t(m + 1, std::vector<double>(W, 0.0));
-  for(int j = 0; j < n; ++j) for(int i : rows_of_column[j]) t[i][j] += 1.0;
-  for(int i = 0; i < m; ++i) { t[i][n + i] = 1.0; t[i][W - 1] = 1.0; }
-  for(int j = 0; j < n; ++j) t[m][j] = -c[j];
-  std::vector<int> basis(m);
-  for(int i = 0; i < m; ++i) basis[i] = n + i;
-  for(int guard = 0; guard < 100000; ++guard) {
-    int enter = -1;
-    for(int j = 0; j < n + m; ++j) if(t[m][j] < -1e-12) { enter = j; break; }
-    if(enter < 0) break;
-    int leave = -1;
-    double best = std::numeric_limits<double>::infinity();
-    for(int i = 0; i < m; ++i)
-      if(t[i][enter] > 1e-12) {
-        const double ratio = t[i][W - 1] / t[i][enter];
-        if(ratio < best - 1e-15 || (ratio < best + 1e-15 && leave >= 0 && basis[i] < basis[leave])) { best = ratio; leave = i; }
-      }
-    if(leave < 0) break;  // unbounded: impossible for a packing with positive rows
-    const double p = t[leave][enter];
-    for(double& x : t[leave]) x /= p;
-    for(int i = 0; i <= m; ++i)
-      if(i != leave && t[i][enter] != 0) {
-        const double f = t[i][enter];
-        for(int j = 0; j < W; ++j) t[i][j] -= f * t[leave][j];
-      }
-    basis[leave] = enter;
-  }
-  std::vector<double> w(n, 0.0);
-  for(int i = 0; i < m; ++i) if(basis[i] < n) w[basis[i]] = std::max(0.0, t[i][W - 1]);
-  return w;
-}
-
 // The shortest closed walk of G_0 through the cycle's corners in order with every parity
 // (cuts from r to the other landmarks off the cycle; only the cuts in `bits` are in the cover).
 Walk cycle_walk(const Probe& P, const std::vector<int>& corners, const std::vector<unsigned>& mask, const std::vector<int>& bits, unsigned target,
@@ -1747,7 +1719,7 @@ void run_cycles(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, co
   }
   std::vector<double> gain(cycles.size());
   for(std::size_t z = 0; z < cycles.size(); ++z) gain[z] = Tz[z] - Dz[z];
-  std::vector<double> w = packing_lp(rows, ne, gain);
+  std::vector<double> w = SMT::internal::layout::packing_lp(rows, ne, gain);  // the library's LP (the cycle values are the probe's own)
   // Exactly feasible weights: scale by the largest row sum.
   std::vector<double> load(ne, 0.0);
   for(std::size_t z = 0; z < cycles.size(); ++z) for(int e : rows[z]) load[e] += w[z];

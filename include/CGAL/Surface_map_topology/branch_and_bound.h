@@ -462,8 +462,10 @@ struct Branch_and_bound_result {
   /// Root bound of the separating-cycle bound (`use_separating_cycle_bound`; 0 when off or not
   /// applicable).
   double root_cycle_bound = 0;
-  /// Cycles the separating-cycle bound evaluated, and those with a positive LP weight.
-  int cycle_bound_cycles = 0, cycle_bound_cycles_used = 0;
+  /// Cycles the separating-cycle bound evaluated.
+  int cycle_bound_cycles = 0;
+  /// Cycles with a positive weight in the separating-cycle bound's LP.
+  int cycle_bound_cycles_used = 0;
   /// Wall-clock seconds of the separating-cycle bound.
   double cycle_bound_time_s = 0;
 };

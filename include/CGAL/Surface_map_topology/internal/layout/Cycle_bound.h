@@ -79,8 +79,8 @@ inline bool region_boundary_cycle(const Halfedge_mesh& L, const std::vector<int>
   std::vector<char> in_region(nf, 0), in_X(nv, 0);
   for(int v : X) in_X[v] = 1;
   for(int f = 0; f < nf; ++f) {
-    int h = L.face_he[f];
-    for(int k = 0; k < 3 && !in_region[f]; ++k, h = L.next[h]) in_region[f] = in_X[L.to[h]];
+    int h = L.face_he[f];  // every corner: layout faces may be polygons
+    do { in_region[f] = in_region[f] || in_X[L.to[h]]; h = L.next[h]; } while(h != L.face_he[f]);
   }
   std::vector<int> out_of(nv, -1);
   int count = 0, start = -1;
@@ -104,8 +104,10 @@ inline bool region_boundary_cycle(const Halfedge_mesh& L, const std::vector<int>
   for(int f = 0; f < nf; ++f) {
     if(!in_region[f]) continue;
     int h = L.face_he[f];
-    for(int k = 0; k < 3; ++k, h = L.next[h])
+    do {
       if(Z.side[L.to[h]] == 0) Z.side[L.to[h]] = 1;
+      h = L.next[h];
+    } while(h != L.face_he[f]);
   }
   return true;
 }
