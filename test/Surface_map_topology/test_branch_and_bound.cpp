@@ -16,21 +16,27 @@
 #include <CGAL/Surface_map_topology/greedy_embedding.h>
 #include <CGAL/Surface_map_topology/shortest_paths.h>
 #include <CGAL/Surface_map_topology/validate_embedding.h>
+#include <CGAL/Surface_map_topology/internal/layout/Cycle_bound.h>
+#include <CGAL/Surface_map_topology/internal/layout/Original_node.h>
 
 #include <smt_test.h>
 
 #include <algorithm>
+#include <atomic>
+#include <bitset>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <iostream>
 #include <limits>
 #include <iterator>
+#include <map>
 #include <random>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -1037,6 +1043,557 @@ void check_greedy_start_order() {
   SMT_CHECK(SMT::internal::layout::bnb_greedy_start_order({G::kraevoy, G::schreiner}, 3) == std::vector<int>({0, 1}));
 }
 
+// ---------------------------------------------------------------------------------------------
+// The separating-cycle bound (internal/layout/Cycle_bound.h, session 12; manual "Soundness of
+// the bound (Path_model::original_midpoints)" for the sound model whose root graph G_0 it uses).
+
+namespace SL = SMT::internal::layout;
+
+// Runners of `separating_cycle_bound()`: serial, and two std::threads taking indices in turn.
+struct Serial_runner {
+  template <class F>
+  void operator()(int n, const F& f) const {
+    for(int i = 0; i < n; ++i) f(i, 0);
+  }
+};
+struct Two_thread_runner {
+  template <class F>
+  void operator()(int n, const F& f) const {
+    std::atomic<int> next(0);
+    auto work = [&](int thread) {
+      for(int i = next++; i < n; i = next++) f(i, thread);
+    };
+    std::thread other(work, 1);
+    work(0);
+    other.join();
+  }
+};
+
+SL::Cycle_bound cycle_bound(const SMT::Layout_embedding& M, int max_set_size, int threads = 1) {
+  if(threads == 2) return SL::separating_cycle_bound(M, max_set_size, 20, 2, Two_thread_runner(), [] { return false; });
+  return SL::separating_cycle_bound(M, max_set_size, 20, 1, Serial_runner(), [] { return false; });
+}
+
+// Faces of a layout reached from `seeds` without crossing the edges in `wall` (flood fill).
+std::vector<char> flood_faces(const SL::Halfedge_mesh& L, const std::vector<int>& seeds, const std::vector<char>& wall) {
+  std::vector<char> reached(L.number_of_faces(), 0);
+  std::vector<int> stack;
+  for(int f : seeds)
+    if(!reached[f]) { reached[f] = 1; stack.push_back(f); }
+  while(!stack.empty()) {
+    const int f = stack.back();
+    stack.pop_back();
+    int h = L.face_he[f];
+    do {
+      const int g = L.face[h ^ 1];
+      if(!wall[SL::Halfedge_mesh::edge(h)] && g >= 0 && !reached[g]) { reached[g] = 1; stack.push_back(g); }
+      h = L.next[h];
+    } while(h != L.face_he[f]);
+  }
+  return reached;
+}
+
+// One cycle of `separating_cycles()`: closed and simple, `side` -1 exactly on it, the left side
+// the vertices of the faces a flood fill from the faces left of its halfedges reaches (the right
+// ones from the faces on their right; Jordan: the two fills are disjoint and cover the layout),
+// at least two vertices off it. Returns the number of vertices on its left.
+int check_separating_cycle(const SL::Halfedge_mesh& L, const SL::Separating_cycle& Z, const std::string& label) {
+  const int k = static_cast<int>(Z.halfedges.size()), nv = L.number_of_vertices();
+  SMT_CHECK(k >= 3);
+  SMT_CHECK_EQ(static_cast<int>(Z.side.size()), nv);
+  std::vector<int> visits(nv, 0);
+  std::vector<char> wall(L.number_of_edges(), 0);
+  std::vector<int> left_seeds, right_seeds;
+  for(int i = 0; i < k; ++i) {
+    const int h = Z.halfedges[i];
+    SMT_CHECK_EQ(L.to[h], L.from(Z.halfedges[(i + 1) % k]));  // consecutive halfedges meet
+    ++visits[L.from(h)];
+    wall[SL::Halfedge_mesh::edge(h)] = 1;
+    left_seeds.push_back(L.face[h]);
+    right_seeds.push_back(L.face[h ^ 1]);
+  }
+  const std::vector<char> left = flood_faces(L, left_seeds, wall), right = flood_faces(L, right_seeds, wall);
+  std::vector<char> left_vertex(nv, 0), right_vertex(nv, 0);
+  for(int f = 0; f < L.number_of_faces(); ++f) {
+    SMT_CHECK(left[f] != right[f]);  // each face on exactly one side
+    int h = L.face_he[f];
+    do {
+      (left[f] ? left_vertex : right_vertex)[L.to[h]] = 1;
+      h = L.next[h];
+    } while(h != L.face_he[f]);
+  }
+  int off = 0, on_left = 0, failures = 0;
+  for(int v = 0; v < nv; ++v) {
+    failures += visits[v] > 1;  // no repeated vertex
+    if(visits[v] > 0) { failures += Z.side[v] != -1; continue; }
+    ++off;
+    failures += left_vertex[v] && right_vertex[v];  // a vertex off the cycle is on one side
+    failures += Z.side[v] != (left_vertex[v] ? 1 : 0);
+    on_left += Z.side[v] == 1;
+  }
+  if(failures) std::cout << label << ": " << failures << " wrong vertices" << std::endl;
+  SMT_CHECK_EQ(failures, 0);
+  SMT_CHECK(off >= 2);
+  return on_left;
+}
+
+// Test 1: the cycles of the icosahedron layout (and of the octahedron and the cube, quads).
+void check_separating_cycles(const std::vector<std::pair<std::string, Surface_mesh>>& layouts, const Surface_mesh& target) {
+  SMT::Layout_embedding_options opt;
+  opt.check_orientation = false;
+  for(const auto& named : layouts) {
+    const auto lm = random_landmarks(num_vertices(target), num_vertices(named.second), 7u);
+    const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, named.second, lm, opt);
+    const SL::Halfedge_mesh& L = M0.layout().mesh;
+    for(int size = 0; size <= 3; ++size) {
+      const std::vector<SL::Separating_cycle> cycles = SL::separating_cycles(L, size);
+      std::set<std::vector<int>> edge_sets;
+      std::vector<int> by_left(L.number_of_vertices() + 1, 0);
+      for(std::size_t z = 0; z < cycles.size(); ++z) {
+        ++by_left[check_separating_cycle(L, cycles[z], named.first + " size " + std::to_string(size) + " cycle " + std::to_string(z))];
+        std::vector<int> key;
+        for(int h : cycles[z].halfedges) key.push_back(SL::Halfedge_mesh::edge(h));
+        std::sort(key.begin(), key.end());
+        edge_sets.insert(key);
+      }
+      SMT_CHECK_EQ(edge_sets.size(), cycles.size());  // edge sets distinct
+      SMT_CHECK(SL::separating_cycles(L, size).size() == cycles.size());
+      if(named.first != "icosahedron" || size > 2) continue;
+      // The icosahedron (F = 20, V = 12, E = 30, all vertices of degree 5, no separating
+      // triangle): the face boundaries have no vertex on their left; the link of a vertex (5
+      // edges) has it alone on its left; the boundary of the star of an edge (8 faces, 6 edges)
+      // has the edge's two ends. Each family is kept whole (9, 7 and 4 vertices on the right).
+      const int F = L.number_of_faces(), V = L.number_of_vertices(), E = L.number_of_edges();
+      SMT_CHECK_EQ(F, 20);
+      SMT_CHECK_EQ(static_cast<int>(cycles.size()), F + (size >= 1 ? V : 0) + (size >= 2 ? E : 0));
+      SMT_CHECK_EQ(by_left[0], F);
+      SMT_CHECK_EQ(by_left[1], size >= 1 ? V : 0);
+      SMT_CHECK_EQ(by_left[2], size >= 2 ? E : 0);
+      for(const auto& Z : cycles) {
+        int left = 0;
+        for(int s : Z.side) left += s == 1;
+        SMT_CHECK_EQ(static_cast<int>(Z.halfedges.size()), left == 0 ? 3 : left == 1 ? 5 : 6);
+      }
+    }
+  }
+}
+
+// The maximum of c.w over A w <= 1, w >= 0 by enumeration of the vertices of the polytope (n
+// of the m + n constraints tight, Gaussian elimination with partial pivoting).
+double packing_lp_brute_force(const std::vector<std::vector<int>>& rows_of, int m, const std::vector<double>& c) {
+  const int n = static_cast<int>(c.size()), total = m + n;
+  auto coefficient = [&](int constraint, int j) {
+    if(constraint >= m) return constraint - m == j ? -1.0 : 0.0;  // -w_j <= 0
+    return std::count(rows_of[j].begin(), rows_of[j].end(), constraint) ? 1.0 : 0.0;
+  };
+  double best = -std::numeric_limits<double>::infinity();
+  for(unsigned subset = 0; subset < (1u << total); ++subset) {
+    if(static_cast<int>(std::bitset<32>(subset).count()) != n) continue;
+    std::vector<std::vector<double>> a;
+    for(int i = 0; i < total; ++i) {
+      if(!(subset >> i & 1u)) continue;
+      std::vector<double> row(n + 1);
+      for(int j = 0; j < n; ++j) row[j] = coefficient(i, j);
+      row[n] = i < m ? 1.0 : 0.0;
+      a.push_back(row);
+    }
+    bool singular = false;
+    for(int col = 0; col < n && !singular; ++col) {
+      int pivot = col;
+      for(int i = col + 1; i < n; ++i)
+        if(std::abs(a[i][col]) > std::abs(a[pivot][col])) pivot = i;
+      if(std::abs(a[pivot][col]) < 1e-9) { singular = true; break; }
+      std::swap(a[col], a[pivot]);
+      for(int i = 0; i < n; ++i) {
+        if(i == col) continue;
+        const double f = a[i][col] / a[col][col];
+        for(int j = col; j <= n; ++j) a[i][j] -= f * a[col][j];
+      }
+    }
+    if(singular) continue;
+    std::vector<double> w(n);
+    for(int j = 0; j < n; ++j) w[j] = a[j][n] / a[j][j];
+    bool feasible = true;
+    for(int i = 0; i < total && feasible; ++i) {
+      double lhs = 0;
+      for(int j = 0; j < n; ++j) lhs += coefficient(i, j) * w[j];
+      feasible = lhs <= (i < m ? 1.0 : 0.0) + 1e-9;
+    }
+    if(!feasible) continue;
+    double value = 0;
+    for(int j = 0; j < n; ++j) value += c[j] * w[j];
+    best = std::max(best, value);
+  }
+  return best;
+}
+
+// Test 2: `packing_lp()` feasible and optimal on random small instances, degenerate ones among
+// them (repeated columns, zero and equal costs, a column of every row, ties in the ratio test).
+void check_packing_lp() {
+  std::mt19937 rng(2026);
+  int degenerate = 0, instances = 0;
+  for(int trial = 0; trial < 400; ++trial) {
+    const int m = 1 + static_cast<int>(rng() % 5), n = 1 + static_cast<int>(rng() % 5);
+    std::vector<std::vector<int>> rows_of(n);
+    std::vector<double> c(n);
+    for(int j = 0; j < n; ++j) {
+      const bool copy = j > 0 && rng() % 4 == 0;
+      if(copy) rows_of[j] = rows_of[rng() % j];
+      else if(rng() % 6 == 0) for(int i = 0; i < m; ++i) rows_of[j].push_back(i);
+      else {
+        for(int i = 0; i < m; ++i)
+          if(rng() % 2) rows_of[j].push_back(i);
+        if(rows_of[j].empty()) rows_of[j].push_back(static_cast<int>(rng() % m));
+      }
+      const unsigned kind = rng() % 4;
+      c[j] = kind == 0 ? 0.0 : kind == 1 ? 1.0 : kind == 2 ? static_cast<double>(1 + rng() % 3) : std::uniform_real_distribution<double>(0, 2)(rng);
+      degenerate += copy || kind < 3;
+    }
+    const std::vector<double> w = SL::packing_lp(rows_of, m, c);
+    SMT_CHECK_EQ(static_cast<int>(w.size()), n);
+    std::vector<double> load(m, 0.0);
+    double value = 0;
+    for(int j = 0; j < n; ++j) {
+      SMT_CHECK(w[j] >= 0);
+      for(int i : rows_of[j]) load[i] += w[j];
+      value += c[j] * w[j];
+    }
+    for(int i = 0; i < m; ++i) SMT_CHECK_LE(load[i], 1.0 + 1e-12);
+    const double best = packing_lp_brute_force(rows_of, m, c);
+    SMT_CHECK_NEAR(value, best, 1e-9 * std::max(1.0, best));
+    ++instances;
+  }
+  SMT_CHECK(degenerate > 100);
+  std::cout << "packing LP: " << instances << " random instances optimal (" << degenerate << " degenerate columns)" << std::endl;
+}
+
+// Crossing parities of a closed walk of G_0 (a node sequence, the last node joined to the
+// first) with the cuts of `C`; the arcs are looked up in G's adjacency (exactly one per step).
+std::uint64_t walk_parity(const SL::Root_graph& G, const SL::Cut_masks& C, const std::vector<int>& nodes) {
+  std::uint64_t parity = 0;
+  for(std::size_t i = 0; i < nodes.size(); ++i) {
+    const int u = nodes[i], v = nodes[(i + 1) % nodes.size()];
+    int found = 0;
+    for(int a = G.first[u]; a < G.first[u + 1]; ++a)
+      if(G.head[a] == v) { parity ^= C.mask[G.id[a]]; ++found; }
+    SMT_CHECK_EQ(found, 1);
+  }
+  return parity;
+}
+
+// Test 3a: Jordan. A simple closed walk of G_0 with vertices `inside` on one side (the others
+// off it on the other, `-1` on it): for the cut from each of some references r to the vertices
+// x off the walk, parity == [r and x on different sides]. Returns the number of odd parities.
+int check_jordan(const SL::Halfedge_mesh& T, const SL::Root_graph& G, const std::vector<int>& walk, const std::vector<int>& side,
+                 std::mt19937& rng, const std::string& label) {
+  std::vector<int> off;
+  for(int v = 0; v < T.number_of_vertices(); ++v)
+    if(side[v] >= 0) off.push_back(v);
+  int odd = 0, failures = 0;
+  for(int trial = 0; trial < 3; ++trial) {
+    // 63 targets off the walk (layout indices 0..62) and a reference among them.
+    std::vector<int> targets;
+    for(int i = 0; i < 63; ++i) targets.push_back(off[rng() % off.size()]);
+    const int r = targets[rng() % targets.size()];
+    const SL::Cut_masks C = SL::cut_masks(T, r, targets);
+    const std::uint64_t parity = walk_parity(G, C, walk);
+    for(int x = 0; x < 63; ++x) {
+      if(targets[x] == r) continue;
+      failures += !(C.routed >> x & 1u);  // 3c: every cut exists on a closed sphere
+      const bool separated = side[targets[x]] != side[r];
+      failures += static_cast<bool>(parity >> x & 1u) != separated;
+      odd += separated;
+    }
+    failures += (C.routed >> 63) != 0;
+  }
+  if(failures) std::cout << label << ": " << failures << " wrong parities" << std::endl;
+  SMT_CHECK_EQ(failures, 0);
+  return odd;
+}
+
+// Test 3: `cut_masks()` on a closed sphere: (a) Jordan for three families of simple closed
+// walks with sides known independently: boundaries of disks of triangles (along mesh edges,
+// sides by flood fill), the interface of a ball of vertices (midlines between the midpoints of
+// the edges with one end in the ball), and the link of a vertex through medians (corner ->
+// midpoint of an edge at the vertex -> the next corner) and edges; (c) every cut routed;
+// (b) random closed walks avoiding r, x, y: parity(r->x) + parity(x->y) + parity(r->y) even.
+void check_cut_masks(const SMT::Layout_embedding& M) {
+  const SL::Halfedge_mesh& T = M.original_target();
+  const SL::Root_graph G(T);
+  const int n0 = T.number_of_vertices(), nf = T.number_of_faces();
+  std::mt19937 rng(12);
+  int walks[3] = {0, 0, 0}, odd = 0;
+  // Disks: faces added in breadth-first order from a seed; every prefix whose boundary is one
+  // simple cycle.
+  for(int seed = 0; seed < 6; ++seed) {
+    std::vector<char> in(nf, 0);
+    std::vector<int> order(1, static_cast<int>(rng() % nf));
+    in[order[0]] = 1;
+    for(std::size_t q = 0; q < order.size() && order.size() < 60; ++q) {
+      int h = T.face_he[order[q]];
+      for(int k = 0; k < 3; ++k, h = T.next[h])
+        if(!in[T.face[h ^ 1]] && order.size() < 60) { in[T.face[h ^ 1]] = 1; order.push_back(T.face[h ^ 1]); }
+    }
+    for(int size = 1; size <= static_cast<int>(order.size()); size += 7) {
+      std::vector<char> region(nf, 0);
+      for(int i = 0; i < size; ++i) region[order[i]] = 1;
+      std::vector<int> out_of(n0, -1);
+      int count = 0, start = -1;
+      bool simple = true;
+      for(int h = 0; h < T.number_of_halfedges(); ++h) {
+        if(!region[T.face[h]] || region[T.face[h ^ 1]]) continue;
+        simple = simple && out_of[T.from(h)] < 0;
+        out_of[T.from(h)] = h;
+        ++count;
+        start = h;
+      }
+      if(!simple) continue;
+      std::vector<int> walk;
+      std::vector<char> wall(T.number_of_edges(), 0);
+      std::vector<int> inner;
+      for(int h = start;;) {
+        walk.push_back(T.from(h));
+        wall[SL::Halfedge_mesh::edge(h)] = 1;
+        inner.push_back(T.face[h]);
+        h = out_of[T.to[h]];
+        if(h == start) break;
+      }
+      if(static_cast<int>(walk.size()) != count) continue;  // several boundary cycles
+      const std::vector<char> left = flood_faces(T, inner, wall);
+      std::vector<int> side(n0, 0);
+      for(int f = 0; f < nf; ++f) {
+        if(!left[f]) continue;
+        int h = T.face_he[f];
+        for(int k = 0; k < 3; ++k, h = T.next[h]) side[T.to[h]] = 1;
+      }
+      for(int v : walk) side[v] = -1;
+      int off[2] = {0, 0};
+      for(int s : side) if(s >= 0) ++off[s];
+      if(off[0] == 0 || off[1] == 0) continue;
+      odd += check_jordan(T, G, walk, side, rng, "disk of " + std::to_string(size) + " faces");
+      ++walks[0];
+    }
+  }
+  // Interfaces of balls of vertices (breadth-first from a seed), when one closed curve.
+  for(int seed = 0; seed < 6; ++seed) {
+    std::vector<int> ball(1, static_cast<int>(rng() % n0));
+    std::vector<char> in(n0, 0);
+    in[ball[0]] = 1;
+    for(std::size_t q = 0; q < ball.size() && ball.size() < 50; ++q) {
+      int h = T.vertex_out[ball[q]];
+      const int h0 = h;
+      do {
+        if(!in[T.to[h]] && ball.size() < 50) { in[T.to[h]] = 1; ball.push_back(T.to[h]); }
+        h = T.ccw(h);
+      } while(h != h0);
+    }
+    for(int size = 1; size <= static_cast<int>(ball.size()); size += 6) {
+      std::vector<int> side(n0, 0);
+      for(int i = 0; i < size; ++i) side[ball[i]] = 1;
+      // The curve: per face with mixed corners, a midline between its two mixed edges; from a
+      // midpoint node the walk continues into the other face of its edge.
+      auto mixed = [&](int h) { return side[T.from(h)] != side[T.to[h]]; };
+      int start = -1, count = 0;
+      for(int h = 0; h < T.number_of_halfedges(); h += 2)
+        if(mixed(h)) { ++count; start = h; }
+      std::vector<int> walk;
+      for(int h = start;;) {
+        walk.push_back(n0 + SL::Halfedge_mesh::edge(h));
+        int g = T.next[h];  // the other mixed edge of h's face
+        if(!mixed(g)) g = T.next[g];
+        h = g ^ 1;
+        if(SL::Halfedge_mesh::edge(h) == SL::Halfedge_mesh::edge(start)) break;
+      }
+      if(static_cast<int>(walk.size()) != count) continue;  // several curves
+      odd += check_jordan(T, G, walk, side, rng, "interface of a ball of " + std::to_string(size) + " vertices");
+      ++walks[1];
+    }
+  }
+  // Links of vertices through medians: neighbours w_0..w_{d-1} (ccw), from w_i either along the
+  // edge to w_{i+1} or by two medians through the midpoint of edge (v, w_{i+1}) to w_{i+2}.
+  for(int trial = 0; trial < 24; ++trial) {
+    const int v = static_cast<int>(rng() % n0);
+    std::vector<int> ring, spoke;  // w_i and the edge (v, w_i)
+    int h = T.vertex_out[v];
+    const int h0 = h;
+    do { ring.push_back(T.to[h]); spoke.push_back(SL::Halfedge_mesh::edge(h)); h = T.ccw(h); } while(h != h0);
+    const int d = static_cast<int>(ring.size());
+    std::vector<int> walk, side(n0, 0);
+    side[v] = 1;
+    int medians = 0;
+    for(int i = 0; i < d;) {
+      walk.push_back(ring[i]);
+      side[ring[i]] = -1;
+      if(i + 2 <= d && rng() % 2) {
+        walk.push_back(n0 + spoke[(i + 1) % d]);
+        ++medians;
+        i += 2;
+      } else
+        i += 1;
+    }
+    if(medians == 0) continue;
+    odd += check_jordan(T, G, walk, side, rng, "median link of vertex " + std::to_string(v));
+    ++walks[2];
+  }
+  SMT_CHECK(walks[0] >= 10 && walks[1] >= 10 && walks[2] >= 10);
+  SMT_CHECK(odd > 0);  // separated pairs occur (a mask of zeros fails)
+  // (b) Random closed walks: a random walk from a node, back along a breadth-first path, both
+  // avoiding r, x and y; the cut from x to y comes from `cut_masks(T, x, ...)`.
+  int triangles = 0, nonzero = 0;
+  for(int trial = 0; trial < 40; ++trial) {
+    const int r = static_cast<int>(rng() % n0);
+    int x = static_cast<int>(rng() % n0), y = static_cast<int>(rng() % n0);
+    if(x == r || y == r || x == y) continue;
+    auto avoid = [&](int u) { return u == r || u == x || u == y; };
+    int s = static_cast<int>(rng() % G.nodes());
+    if(avoid(s)) continue;
+    std::vector<int> walk(1, s);
+    for(int step = 0; step < 60; ++step) {
+      const int u = walk.back();
+      std::vector<int> choices;
+      for(int a = G.first[u]; a < G.first[u + 1]; ++a)
+        if(!avoid(G.head[a])) choices.push_back(G.head[a]);
+      walk.push_back(choices[rng() % choices.size()]);
+    }
+    if(walk.back() == s) walk.pop_back();  // it closes at s by itself
+    std::vector<int> from(G.nodes(), -2), queue(1, walk.back());
+    from[walk.back()] = -1;
+    for(std::size_t q = 0; q < queue.size() && from[s] == -2; ++q)
+      for(int a = G.first[queue[q]]; a < G.first[queue[q] + 1]; ++a)
+        if(!avoid(G.head[a]) && from[G.head[a]] == -2) { from[G.head[a]] = queue[q]; queue.push_back(G.head[a]); }
+    if(from[s] == -2) continue;
+    std::vector<int> back;  // s, ..., the node after walk.back() on the path from it
+    for(int u = s; u != walk.back(); u = from[u]) back.push_back(u);
+    for(std::size_t i = back.size(); i-- > 1;) walk.push_back(back[i]);  // the walk closes at s
+    const SL::Cut_masks Cr = SL::cut_masks(T, r, {x, y}), Cx = SL::cut_masks(T, x, {-1, y});
+    SMT_CHECK_EQ(Cr.routed, std::uint64_t(3));
+    SMT_CHECK_EQ(Cx.routed, std::uint64_t(2));
+    const std::uint64_t pr = walk_parity(G, Cr, walk), px = walk_parity(G, Cx, walk);
+    const int rx = pr & 1u, ry = pr >> 1 & 1u, xy = px >> 1 & 1u;
+    SMT_CHECK_EQ(rx ^ xy ^ ry, 0);
+    nonzero += rx | ry;
+    ++triangles;
+  }
+  SMT_CHECK(triangles >= 30 && nonzero > 0);
+  std::cout << "cut masks: Jordan on " << walks[0] << " disk boundaries, " << walks[1] << " ball interfaces, " << walks[2]
+            << " median links (" << odd << " separated pairs); " << triangles << " random closed walks with even cut triangles ("
+            << nonzero << " crossing a cut oddly)" << std::endl;
+}
+
+// Test 4: the bound against proven optima of the sound model (greedy initialization and the
+// completion of dead ends off, gap 0, one thread: every incumbent is a shortest-path insertion
+// order of that model, so the proven cost is its optimum). The optimum's cost is at least the
+// bound; each cycle's value T_Z is at most the optimum's perimeter of the cycle; the optimum's
+// closed walk (its paths as nodes of G_0) has every parity of the cycle's sides with the cuts
+// from the reference (the first layout vertex off the cycle), and a wrong side (the sides of r
+// and of every other vertex off the cycle exchanged one at a time) is violated. Returns the
+// number of instances proven.
+int check_cycle_bound_soundness(const SMT::Layout_embedding& M0, int max_set_size, const std::string& label) {
+  SMT::Branch_and_bound_settings s = exact_settings();
+  s.threads = 1;
+  const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
+  const SL::Cycle_bound B = cycle_bound(M0, max_set_size);
+  SMT_CHECK(B.applicable && !B.blocked && B.complete);
+  if(!r.proven) {
+    std::cout << label << ": not proven (" << r.status << "), skipped" << std::endl;
+    return 0;
+  }
+  SMT_CHECK(r.found);
+  SMT_CHECK(r.cost >= B.bound - 1e-9);
+  const SMT::Layout_embedding& E = r.embedding;
+  const SL::Halfedge_mesh& L = M0.layout().mesh;
+  const SL::Halfedge_mesh& T = M0.original_target();
+  const SL::Root_graph G(T);
+  const std::vector<SL::Separating_cycle> cycles = SL::separating_cycles(L, max_set_size);
+  SMT_CHECK_EQ(static_cast<int>(cycles.size()), B.cycles);
+  std::vector<int> landmarks(M0.number_of_layout_vertices());
+  for(int l = 0; l < M0.number_of_layout_vertices(); ++l) landmarks[l] = M0.landmark(l);
+  std::map<int, SL::Cut_masks> masks;
+  int odd_targets = 0, even_targets = 0, tight = 0, failures = 0;
+  for(std::size_t z = 0; z < cycles.size(); ++z) {
+    const SL::Separating_cycle& Z = cycles[z];
+    double perimeter = 0;
+    std::vector<int> walk;
+    for(int h : Z.halfedges) {
+      const int e = SL::Halfedge_mesh::edge(h);
+      perimeter += E.path_length(e);
+      std::vector<int> p = E.path(e);  // from the source of e: reversed for the odd halfedge
+      if(h & 1) std::reverse(p.begin(), p.end());
+      for(std::size_t i = 0; i + 1 < p.size(); ++i) walk.push_back(SL::original_node_of_vertex(E, p[i]));
+    }
+    for(int u : walk) failures += u < 0;
+    if(failures) break;
+    SMT_CHECK_LE(B.values[z], perimeter * (1 + 1e-12));
+    tight += B.values[z] >= perimeter * (1 - 1e-9);
+    int ref = -1;
+    for(int v = 0; v < static_cast<int>(Z.side.size()) && ref < 0; ++v)
+      if(Z.side[v] >= 0) ref = v;
+    if(!masks.count(ref)) masks[ref] = SL::cut_masks(T, landmarks[ref], landmarks);
+    const SL::Cut_masks& C = masks[ref];
+    const std::uint64_t parity = walk_parity(G, C, walk);
+    for(int x = 0; x < static_cast<int>(Z.side.size()); ++x) {
+      if(x == ref || Z.side[x] < 0) continue;
+      SMT_CHECK(C.routed >> x & 1u);
+      const bool odd = parity >> x & 1u;
+      failures += odd != (Z.side[x] != Z.side[ref]);
+      odd_targets += odd;
+      even_targets += !odd;
+      // x put on the other side: that target is violated (the check can fail).
+      std::vector<int> wrong = Z.side;
+      wrong[x] = 1 - wrong[x];
+      failures += odd == (wrong[x] != wrong[ref]);
+    }
+  }
+  SMT_CHECK_EQ(failures, 0);
+  SMT_CHECK(odd_targets > 0 && even_targets > 0);  // masks of zeros or of ones fail
+  std::cout << label << ": optimum " << r.cost << " >= cycle bound " << B.bound << " (distance sum " << B.distance_sum << ", " << B.cycles
+            << " cycles, " << B.cycles_used << " used, " << tight << " with T_Z at the optimum's perimeter), " << r.states_explored
+            << " states" << std::endl;
+  return 1;
+}
+
+// Tests 5-7: the bound of targets given as Surface_mesh, Polyhedron_3 and OpenMesh is the same;
+// not applicable on a torus (target and genus-1 layout); a runner with two threads gives the
+// serial values, weights and bound.
+void check_cycle_bound_variants(const Soup& ts, const Surface_mesh& target, const Surface_mesh& layout) {
+  SMT::Layout_embedding_options opt;
+  opt.check_orientation = false;
+  const auto lm = random_landmarks(num_vertices(target), num_vertices(layout), 808u);
+  const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, layout, lm, opt);
+  const SL::Cycle_bound B = cycle_bound(M0, 2);
+  SMT_CHECK(B.applicable && B.bound > B.distance_sum);  // a bound the cycles raise (the comparisons see the LP)
+  auto same = [&](const SL::Cycle_bound& A, const std::string& label) {
+    const bool equal = A.bound == B.bound && A.values == B.values && A.weights == B.weights && A.distance_sum == B.distance_sum &&
+                       A.cycles == B.cycles && A.cycles_used == B.cycles_used && A.capped == B.capped && A.settled == B.settled;
+    if(!equal) std::cout << label << ": bound " << A.bound << " differs from " << B.bound << std::endl;
+    SMT_CHECK(equal);
+  };
+  same(cycle_bound(M0, 2, 2), "two threads");
+  same(cycle_bound(M0, 2, 2), "two threads again");
+  smt_test::Polyhedron poly = smt_test::to_cgal_mesh<smt_test::Polyhedron>(ts);
+  CGAL::set_halfedgeds_items_id(poly);
+  same(cycle_bound(SMT::make_layout_embedding(poly, layout, lm, opt), 2), "Polyhedron_3");
+#ifdef SMT_HAS_OPENMESH
+  same(cycle_bound(SMT::make_layout_embedding(smt_test::to_open_mesh(ts), layout, lm, opt), 2), "OpenMesh");
+#else
+  smt_test::skip("OpenMesh not available");
+#endif
+  // A torus: target of 12 x 8 quads split, layout the 3 x 3 torus (genus 1 both).
+  Surface_mesh torus, torus_layout;
+  smt_test::build_mesh(smt_test::torus_soup(12, 8), torus);
+  smt_test::build_mesh(smt_test::torus_soup(3, 3), torus_layout);
+  const SMT::Layout_embedding N0 =
+      SMT::make_layout_embedding(torus, torus_layout, random_landmarks(num_vertices(torus), num_vertices(torus_layout), 9u), opt);
+  SMT_CHECK(!SL::is_closed_sphere(N0.original_target()) && !SL::is_closed_sphere(N0.layout().mesh));
+  SMT_CHECK(SL::is_closed_sphere(M0.original_target()) && SL::is_closed_sphere(M0.layout().mesh));
+  const SL::Cycle_bound U = cycle_bound(N0, 2);
+  SMT_CHECK(!U.applicable);
+  SMT_CHECK_EQ(U.bound, 0.0);
+  SMT_CHECK(U.values.empty() && U.cycles == 0);
+  std::cout << "cycle bound " << B.bound << " (distance sum " << B.distance_sum << "): the same on 2 threads, Polyhedron_3 and OpenMesh"
+            << std::endl;
+}
+
 } // namespace
 
 int main() {
@@ -1053,6 +1610,36 @@ int main() {
   const Surface_mesh target = to_mesh(ts);
   SMT::Layout_embedding_options opt;
   opt.check_orientation = false;  // random landmarks: the layout geometry is unrelated
+
+  // The separating-cycle bound (session 12): cycles, packing LP, cut masks, soundness against
+  // proven optima, mesh types, torus, threads.
+  {
+    const auto c0 = std::chrono::steady_clock::now();
+    const std::string layouts_dir = std::string(SMT_SOURCE_DIR) + "/../../benchmark/Surface_map_topology/layout/";
+    const Surface_mesh ico = to_mesh(read_soup(layouts_dir + "icosahedron.off"));
+    const Surface_mesh octa = to_mesh(read_soup(smt_test::test_data("layouts/octahedron.off")));
+    const Surface_mesh cube = to_mesh(read_soup(smt_test::test_data("layouts/cube.off")));
+    check_separating_cycles({{"icosahedron", ico}, {"octahedron", octa}, {"cube", cube}}, target);
+    check_packing_lp();
+    check_cut_masks(SMT::make_layout_embedding(target, octa, random_landmarks(num_vertices(target), 6, 1u), opt));
+    int proven = 0;
+    for(unsigned seed = 0; seed < 3; ++seed) {
+      for(const auto& named : {std::make_pair(std::string("octahedron"), &octa), std::make_pair(std::string("cube"), &cube)}) {
+        const auto lm = random_landmarks(num_vertices(target), num_vertices(*named.second), 3100u + 17u * seed);
+        proven += check_cycle_bound_soundness(SMT::make_layout_embedding(target, *named.second, lm, opt), 2,
+                                              named.first + " on the sphere, seed " + std::to_string(seed));
+      }
+    }
+    {
+      const Surface_mesh ico42 = to_mesh(read_soup(layouts_dir + "coarse/icosphere_42.off"));
+      const auto lm = random_landmarks(num_vertices(ico42), 12, 42u);
+      proven += check_cycle_bound_soundness(SMT::make_layout_embedding(ico42, ico, lm, opt), 2, "icosahedron on icosphere_42");
+    }
+    SMT_CHECK(proven >= 6);
+    check_cycle_bound_variants(ts, target, ico);
+    std::cout << "separating-cycle bound tests: " << std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count() << " s"
+              << std::endl;
+  }
 
   // Tetrahedron: 6 edges, 720 insertion orders; exhaustive bound soundness at every prefix.
   const Soup tet = read_soup(smt_test::test_data("layouts/tetrahedron.off"));
