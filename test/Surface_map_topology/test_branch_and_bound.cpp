@@ -1137,7 +1137,30 @@ int check_separating_cycle(const SL::Halfedge_mesh& L, const SL::Separating_cycl
   return on_left;
 }
 
-// Test 1: the cycles of the icosahedron layout (and of the octahedron and the cube, quads).
+// A prism over an n-gon (two n-gons, n squares) whose polygons at vertex 0 all start at vertex
+// 0: a walk over a face's corners that skips its first one (the source of `face_he`) never sees
+// vertex 0, so it exposes the polygonal faces' corners beyond the third.
+Soup prism_layout(int n) {
+  Soup s;
+  for(int z = 0; z < 2; ++z)
+    for(int i = 0; i < n; ++i) s.points.push_back(Point(std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), z));
+  auto from_zero = [](std::vector<std::size_t> f) {
+    const auto zero = std::find(f.begin(), f.end(), std::size_t(0));
+    if(zero != f.end()) std::rotate(f.begin(), zero, f.end());
+    return f;
+  };
+  std::vector<std::size_t> bottom, top;
+  for(int i = n - 1; i >= 0; --i) bottom.push_back(i);
+  for(int i = 0; i < n; ++i) top.push_back(n + i);
+  s.polygons.push_back(from_zero(bottom));
+  s.polygons.push_back(top);
+  for(int i = 0; i < n; ++i)
+    s.polygons.push_back(from_zero({std::size_t(i), std::size_t((i + 1) % n), std::size_t(n + (i + 1) % n), std::size_t(n + i)}));
+  return s;
+}
+
+// Test 1: the cycles of the icosahedron layout (and of the octahedron, the cube and prisms, with
+// polygonal faces).
 void check_separating_cycles(const std::vector<std::pair<std::string, Surface_mesh>>& layouts, const Surface_mesh& target) {
   SMT::Layout_embedding_options opt;
   opt.check_orientation = false;
@@ -1145,7 +1168,7 @@ void check_separating_cycles(const std::vector<std::pair<std::string, Surface_me
     const auto lm = random_landmarks(num_vertices(target), num_vertices(named.second), 7u);
     const SMT::Layout_embedding M0 = SMT::make_layout_embedding(target, named.second, lm, opt);
     const SL::Halfedge_mesh& L = M0.layout().mesh;
-    for(int size = 0; size <= 3; ++size) {
+    for(int size = 0; size <= 4; ++size) {
       const std::vector<SL::Separating_cycle> cycles = SL::separating_cycles(L, size);
       std::set<std::vector<int>> edge_sets;
       std::vector<int> by_left(L.number_of_vertices() + 1, 0);
@@ -1158,12 +1181,19 @@ void check_separating_cycles(const std::vector<std::pair<std::string, Surface_me
       }
       SMT_CHECK_EQ(edge_sets.size(), cycles.size());  // edge sets distinct
       SMT_CHECK(SL::separating_cycles(L, size).size() == cycles.size());
+      const int F = L.number_of_faces(), V = L.number_of_vertices(), E = L.number_of_edges();
+      if((named.first == "octahedron" || named.first == "cube") && size <= 2) {
+        // The octahedron and the cube: the link of a vertex (the boundary of its faces) is that
+        // of the opposite vertex, so V / 2 links; the boundary of the faces at an edge's two ends
+        // (the octahedron's 6 triangles, the cube's 4 squares) is the boundary of the faces at
+        // the opposite edge's ends seen from the other side, a different edge set: E of them.
+        SMT_CHECK_EQ(static_cast<int>(cycles.size()), F + (size >= 1 ? V / 2 : 0) + (size >= 2 ? E : 0));
+      }
       if(named.first != "icosahedron" || size > 2) continue;
       // The icosahedron (F = 20, V = 12, E = 30, all vertices of degree 5, no separating
       // triangle): the face boundaries have no vertex on their left; the link of a vertex (5
       // edges) has it alone on its left; the boundary of the star of an edge (8 faces, 6 edges)
       // has the edge's two ends. Each family is kept whole (9, 7 and 4 vertices on the right).
-      const int F = L.number_of_faces(), V = L.number_of_vertices(), E = L.number_of_edges();
       SMT_CHECK_EQ(F, 20);
       SMT_CHECK_EQ(static_cast<int>(cycles.size()), F + (size >= 1 ? V : 0) + (size >= 2 ? E : 0));
       SMT_CHECK_EQ(by_left[0], F);
@@ -1619,7 +1649,9 @@ int main() {
     const Surface_mesh ico = to_mesh(read_soup(layouts_dir + "icosahedron.off"));
     const Surface_mesh octa = to_mesh(read_soup(smt_test::test_data("layouts/octahedron.off")));
     const Surface_mesh cube = to_mesh(read_soup(smt_test::test_data("layouts/cube.off")));
-    check_separating_cycles({{"icosahedron", ico}, {"octahedron", octa}, {"cube", cube}}, target);
+    const Surface_mesh prism5 = to_mesh(prism_layout(5)), prism6 = to_mesh(prism_layout(6));
+    check_separating_cycles({{"icosahedron", ico}, {"octahedron", octa}, {"cube", cube}, {"pentagonal prism", prism5}, {"hexagonal prism", prism6}},
+                            target);
     check_packing_lp();
     check_cut_masks(SMT::make_layout_embedding(target, octa, random_landmarks(num_vertices(target), 6, 1u), opt));
     int proven = 0;
@@ -1630,10 +1662,10 @@ int main() {
                                               named.first + " on the sphere, seed " + std::to_string(seed));
       }
     }
-    {
-      const Surface_mesh ico42 = to_mesh(read_soup(layouts_dir + "coarse/icosphere_42.off"));
-      const auto lm = random_landmarks(num_vertices(ico42), 12, 42u);
-      proven += check_cycle_bound_soundness(SMT::make_layout_embedding(ico42, ico, lm, opt), 2, "icosahedron on icosphere_42");
+    for(unsigned seed = 0; seed < 2; ++seed) {
+      const auto lm = random_landmarks(num_vertices(target), 10, 3300u + 17u * seed);
+      proven += check_cycle_bound_soundness(SMT::make_layout_embedding(target, prism5, lm, opt), 4,
+                                            "pentagonal prism on the sphere, seed " + std::to_string(seed));
     }
     SMT_CHECK(proven >= 6);
     check_cycle_bound_variants(ts, target, ico);
