@@ -1515,9 +1515,10 @@ void check_cut_masks(const SMT::Layout_embedding& M) {
 // order of that model, so the proven cost is its optimum). The optimum's cost is at least the
 // bound; each cycle's value T_Z is at most the optimum's perimeter of the cycle; the optimum's
 // closed walk (its paths as nodes of G_0) has every parity of the cycle's sides with the cuts
-// from the reference (the first layout vertex off the cycle), and a wrong side (the sides of r
-// and of every other vertex off the cycle exchanged one at a time) is violated. Returns the
-// number of instances proven.
+// from the reference (the first layout vertex off the cycle), and the sides swapped are
+// violated; odd and even parities both occur (masks of zeros or of ones fail). Layouts with
+// polygonal faces (the prism) check the sides of `separating_cycles()` as the bound uses them.
+// Returns the number of instances proven.
 int check_cycle_bound_soundness(const SMT::Layout_embedding& M0, int max_set_size, const std::string& label) {
   SMT::Branch_and_bound_settings s = exact_settings();
   s.threads = 1;
@@ -1561,18 +1562,18 @@ int check_cycle_bound_soundness(const SMT::Layout_embedding& M0, int max_set_siz
     if(!masks.count(ref)) masks[ref] = SL::cut_masks(T, landmarks[ref], landmarks);
     const SL::Cut_masks& C = masks[ref];
     const std::uint64_t parity = walk_parity(G, C, walk);
+    std::uint64_t target = 0, relevant = 0;
     for(int x = 0; x < static_cast<int>(Z.side.size()); ++x) {
       if(x == ref || Z.side[x] < 0) continue;
       SMT_CHECK(C.routed >> x & 1u);
-      const bool odd = parity >> x & 1u;
-      failures += odd != (Z.side[x] != Z.side[ref]);
-      odd_targets += odd;
-      even_targets += !odd;
-      // x put on the other side: that target is violated (the check can fail).
-      std::vector<int> wrong = Z.side;
-      wrong[x] = 1 - wrong[x];
-      failures += odd == (wrong[x] != wrong[ref]);
+      relevant |= std::uint64_t(1) << x;
+      if(Z.side[x] != Z.side[ref]) target |= std::uint64_t(1) << x;
     }
+    failures += (parity & relevant) != target;
+    // The sides swapped (the reference moved to the other side): every such target is violated.
+    failures += relevant != 0 && (parity & relevant) == (~target & relevant);
+    odd_targets += static_cast<int>(std::bitset<64>(parity & relevant).count());
+    even_targets += static_cast<int>(std::bitset<64>(~parity & relevant).count());
   }
   SMT_CHECK_EQ(failures, 0);
   SMT_CHECK(odd_targets > 0 && even_targets > 0);  // masks of zeros or of ones fail
