@@ -1180,7 +1180,11 @@ void check_separating_cycles(const std::vector<std::pair<std::string, Surface_me
         edge_sets.insert(key);
       }
       SMT_CHECK_EQ(edge_sets.size(), cycles.size());  // edge sets distinct
-      SMT_CHECK(SL::separating_cycles(L, size).size() == cycles.size());
+      // Deterministic: the same cycles in the same order again.
+      const std::vector<SL::Separating_cycle> again = SL::separating_cycles(L, size);
+      bool same = again.size() == cycles.size();
+      for(std::size_t z = 0; same && z < cycles.size(); ++z) same = again[z].halfedges == cycles[z].halfedges && again[z].side == cycles[z].side;
+      SMT_CHECK(same);
       const int F = L.number_of_faces(), V = L.number_of_vertices(), E = L.number_of_edges();
       if((named.first == "octahedron" || named.first == "cube") && size <= 2) {
         // The octahedron and the cube: the link of a vertex (the boundary of its faces) is that
@@ -1668,7 +1672,7 @@ int main() {
       proven += check_cycle_bound_soundness(SMT::make_layout_embedding(target, prism5, lm, opt), 4,
                                             "pentagonal prism on the sphere, seed " + std::to_string(seed));
     }
-    SMT_CHECK(proven >= 6);
+    SMT_CHECK_EQ(proven, 8);  // each within a second (30 s limit)
     check_cycle_bound_variants(ts, target, ico);
     std::cout << "separating-cycle bound tests: " << std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count() << " s"
               << std::endl;
