@@ -1670,8 +1670,9 @@ void run_cycles(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, co
       static const IL::Root_graph G(T);
       std::vector<int> lms(nl);
       std::vector<char> isl(T.number_of_vertices(), 0);
-      std::vector<std::vector<double>> to(nl);
-      for(int l = 0; l < nl; ++l) { lms[l] = M0.landmark(l); isl[lms[l]] = 1; to[l] = dist_from[l]; for(double& x : to[l]) x *= 1 - 1e-9; }
+      std::vector<std::vector<double>> rows(nl);
+      std::vector<const std::vector<double>*> to(nl);
+      for(int l = 0; l < nl; ++l) { lms[l] = M0.landmark(l); isl[lms[l]] = 1; rows[l] = dist_from[l]; for(double& x : rows[l]) x *= 1 - 1e-9; to[l] = &rows[l]; }
       const IL::Cut_masks C = IL::cut_masks(T, lms[ref], lms);
       std::uint64_t tg = 0, all = 0;
       std::vector<int> act, cl;

@@ -38,7 +38,8 @@
 // (kicks of N rings, `neighbourhood_kick_rings`), bnb_ilsaccN (kicks from a base within N per
 // mille of the best, `neighbourhood_kick_accept`), bnb_nocyc (without the separating-cycle bound,
 // `use_separating_cycle_bound`), bnb_cycN (its cycles around vertex sets of up to N vertices,
-// `separating_cycle_set_size`),
+// `separating_cycle_set_size`), bnb_cycwN (N thousand settled states per cycle search,
+// `separating_cycle_work`),
 // variants joined by "+" (bnb_lags5+bb2: both settings), and the
 // ablation configurations of Fig. 4.13,
 // all without greedy initialization as in the thesis: abl_full, abl_nohash, abl_nodelay,
@@ -101,7 +102,8 @@ const char* usage =
     "                    rings), bnb_ilsaccN (kicks from a base within N per mille of the best),\n"
     "                    bnb_lagN (N: lagrangian_root_iterations, 0: off), bnb_lagsN (N:\n"
     "                    lagrangian_state_iterations), bnb_nocyc (no separating-cycle bound),\n"
-    "                    bnb_cycN (its cycles around up to N layout vertices); variants join\n"
+    "                    bnb_cycN (its cycles around up to N layout vertices), bnb_cycwN (N\n"
+    "                    thousand settled states per cycle search); variants join\n"
     "                    with '+' (bnb_lags5+bb2)\n"
     "                    and abl_full,abl_nohash,abl_nodelay,abl_nomixed,abl_nobounds,abl_nocache;\n"
     "                    METHOD:original or METHOD:refined selects the path model\n"
@@ -352,6 +354,8 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
       else if(part.rfind("bnb_rot", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos)
         s.rotation_bound_rings = std::stoi(part.substr(7));
       else if(part == "bnb_nocyc") s.use_separating_cycle_bound = false;
+      else if(part.rfind("bnb_cycw", 0) == 0 && part.size() > 8 && part.find_first_not_of("0123456789", 8) == std::string::npos)
+        s.separating_cycle_work = static_cast<std::size_t>(std::stoul(part.substr(8))) * 1000;
       else if(part.rfind("bnb_cyc", 0) == 0 && part.size() > 7 && part.find_first_not_of("0123456789", 7) == std::string::npos)
         s.separating_cycle_set_size = std::stoi(part.substr(7));
       else if(part.rfind("bnb_cross", 0) == 0 && part.size() > 9 && part.find_first_not_of("0123456789", 9) == std::string::npos)

@@ -303,6 +303,10 @@ struct Branch_and_bound_settings {
   /// region around every connected set of at most this many layout vertices (1: the links of
   /// the vertices, 2: also of the edges' two ends, ...); more cycles, a higher bound, more time.
   int separating_cycle_set_size = 2;
+  /// The most cover states one search of the separating-cycle bound settles (then the smallest
+  /// bound of its frontier is taken, still a bound): caps time and memory (about 30 bytes per
+  /// labelled state and thread) on large targets.
+  std::size_t separating_cycle_work = 1000000;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -1542,8 +1546,9 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       // Priced by the root Lagrangian's best prices when it ran (a higher bound for any prices:
       // +0.2-1.2% on the F1 icosahedra, manual "Session 12").
       const Cycle_bound cb = separating_cycle_bound(start, settings.separating_cycle_set_size, 12, T,
-                                                    [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up, 4000000,
-                                                    root_prices.empty() ? nullptr : &root_prices);
+                                                    [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up,
+                                                    settings.separating_cycle_work,
+                                                    root_prices.empty() ? nullptr : &root_prices, heuristic_table.get());
       if(cb.applicable && !cb.blocked) {
         R.root_cycle_bound = cb.bound;
         R.cycle_bound_cycles = cb.cycles;

@@ -392,7 +392,7 @@ public:
   }
   /// The label of `key`, inserted with distance infinity if absent; `inserted` tells which.
   Label& get(std::uint64_t key, bool& inserted) {
-    if(2 * (size_ + 1) > stamp_.size()) grow();
+    if(4 * (size_ + 1) > 3 * stamp_.size()) grow();  // load factor 3/4
     std::size_t i = slot(key);
     while(stamp_[i] == generation_ && keys_[i] != key) i = (i + 1) & (stamp_.size() - 1);
     inserted = stamp_[i] != generation_;
@@ -447,7 +447,8 @@ private:
 class Cycle_walk_search {
 public:
   /// \param penalty null, or per node a price >= 0 for entering it (zero on the landmarks)
-  Cycle_walk_search(const Root_graph& G, const std::vector<char>& is_landmark, const std::vector<std::vector<double>>& distance_to,
+  /// \param distance_to per layout vertex, its distances to every node (admissible, consistent)
+  Cycle_walk_search(const Root_graph& G, const std::vector<char>& is_landmark, const std::vector<const std::vector<double>*>& distance_to,
                     const std::vector<double>* penalty = nullptr)
       : G_(G), is_landmark_(is_landmark), to_(distance_to), penalty_(penalty) {}
 
@@ -478,8 +479,8 @@ public:
     sheet_change_.resize(mask.size());
     for(std::size_t a = 0; a < mask.size(); ++a) sheet_change_[a] = mask[a] ? project(mask[a]) : 0u;
     std::vector<double> rest(k + 1, 0.0);  // the distances of the legs after leg l
-    for(int l = k - 2; l >= 0; --l) rest[l] = rest[l + 1] + to_[corner_landmark[(l + 2) % k]][corners[l + 1]];
-    auto heuristic = [&](int leg, int u) { return leg == k ? 0.0 : to_[corner_landmark[(leg + 1) % k]][u] + rest[leg]; };
+    for(int l = k - 2; l >= 0; --l) rest[l] = rest[l + 1] + (*to_[corner_landmark[(l + 2) % k]])[corners[l + 1]];
+    auto heuristic = [&](int leg, int u) { return leg == k ? 0.0 : (*to_[corner_landmark[(leg + 1) % k]])[u] + rest[leg]; };
     labels_.clear();
     auto key = [&](int u, int leg, std::uint32_t s) { return ((static_cast<std::uint64_t>(u) * static_cast<std::uint64_t>(k + 1) + leg) << nb) | s; };
     using Item = std::pair<double, std::uint64_t>;
@@ -529,7 +530,7 @@ public:
 private:
   const Root_graph& G_;
   const std::vector<char>& is_landmark_;
-  const std::vector<std::vector<double>>& to_;
+  const std::vector<const std::vector<double>*>& to_;
   const std::vector<double>* penalty_;
   Cover_labels labels_;
   std::vector<std::uint32_t> sheet_change_;
@@ -575,14 +576,16 @@ inline double leg_distance(const Root_graph& G, const std::vector<char>& is_land
 /// `Landmark_distances`): every distance and walk then pays lambda_n for entering node n, and
 /// the bound subtracts sum lambda (a free node is interior to at most one path of a
 /// completion, manual "Lagrangian node-capacity bound"), so it holds for any prices
+/// \param table null, or the landmark distances of `M`'s target (`Landmark_distances`): its rows
+/// serve as the A* heuristics (the same values), the missing ones are computed
 /// \param threads the number of threads `run` uses
 /// \param run the runner
 /// \param time_up polled between cycles; the cycles not evaluated count with their distances
 /// \return the bound
 template <class Runner>
 Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, int max_cuts, int threads, const Runner& run,
-                                   const std::function<bool()>& time_up, std::size_t max_settled = 4000000,
-                                   const Node_price_list* prices = nullptr) {
+                                   const std::function<bool()>& time_up, std::size_t max_settled = 1000000,
+                                   const Node_price_list* prices = nullptr, const Landmark_distances* table = nullptr) {
   Cycle_bound B;
   const Halfedge_mesh& L = M.layout().mesh;
   const Halfedge_mesh& T = M.original_target();
@@ -595,11 +598,17 @@ Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, 
   for(int l = 0; l < nl; ++l) { landmark[l] = M.landmark(l); is_landmark[landmark[l]] = 1; }
   // Distances to each landmark without blocking (admissible, consistent A* heuristics; the
   // margin keeps them consistent under rounding, as in `Landmark_distances`).
-  std::vector<std::vector<double>> to(nl);
+  // The rows of `table` where it has them (the search's own A* table: no second copy on large
+  // targets), the others computed here the same way.
+  std::vector<std::vector<double>> own(nl);
+  std::vector<const std::vector<double>*> to(nl, nullptr);
+  for(int l = 0; l < nl; ++l) if(table && table->matches(M)) to[l] = table->row(l);
   run(nl, [&](int l, int) {
-    to[l] = original_graph_distances(T, landmark[l], [](int) { return true; });
-    for(double& x : to[l]) x *= 1.0 - 1e-9;
+    if(to[l]) return;
+    own[l] = original_graph_distances(T, landmark[l], [](int) { return true; });
+    for(double& x : own[l]) x *= 1.0 - 1e-9;
   });
+  for(int l = 0; l < nl; ++l) if(!to[l]) to[l] = &own[l];
   const Root_graph G(T);
   // Prices on the free nodes other than landmarks (the others are dropped: any prices >= 0
   // give a bound, and a landmark is a corner of the walks, no interior node of a path).
@@ -618,7 +627,7 @@ Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, 
   std::vector<double> d(ne);
   run(ne, [&](int e, int) {
     const int a = M.layout().edge_source(e), b = M.layout().edge_target(e);
-    d[e] = leg_distance(G, is_landmark, landmark[a], landmark[b], to[b], pen);
+    d[e] = leg_distance(G, is_landmark, landmark[a], landmark[b], *to[b], pen);
   });
   for(int e = 0; e < ne; ++e) {
     if(!(d[e] < std::numeric_limits<double>::infinity())) { B.blocked = true; return B; }
