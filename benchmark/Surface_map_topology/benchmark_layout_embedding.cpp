@@ -400,7 +400,8 @@ Row run(const Instance& I, const SMT::Layout_embedding& M0, const std::string& m
          << std::setprecision(3) << " crossing_searches " << r.crossing_searches << " crossing_time " << r.crossing_time_s
          << std::setprecision(8) << " root_ascent_bound " << r.root_rotation_ascent_bound << std::setprecision(3) << " ascent_time "
          << r.rotation_ascent_time_s << std::setprecision(8) << " root_cycle_bound " << r.root_cycle_bound << std::setprecision(3) << " cycle_time "
-         << r.cycle_bound_time_s << " cycles " << r.cycle_bound_cycles << " cycles_used " << r.cycle_bound_cycles_used
+         << r.cycle_bound_time_s << " cycles " << r.cycle_bound_cycles << " cycles_used " << r.cycle_bound_cycles_used << " cycles_capped " << r.cycle_bound_capped
+         << " cycles_complete " << r.cycle_bound_complete
          << " lns_improvements " << r.neighbourhood_improvements << " lns_tried " << r.neighbourhoods_tried << " lns_searches "
          << r.neighbourhood_searches << " lns_rejected " << r.neighbourhood_rejected << " lns_kicks " << r.neighbourhood_kicks << " lns_start "
          << (r.neighbourhood_started ? std::to_string(r.neighbourhood_start_states) : std::string("-")) << " best_source " << r.best_source

@@ -494,6 +494,9 @@ void check_neighbourhood_search(const SMT::Layout_embedding& M0, double optimum,
   ++lns_sound_checks;
 }
 
+// The separating-cycle bound's variants against an optimum found without it (defined below).
+void check_cycle_bound_below(const SMT::Layout_embedding& M0, double optimum, const std::string& label);
+
 void check_instance(const SMT::Layout_embedding& M0, const std::string& label, bool check_bounds, bool all_configs) {
   ++instances;
   check_searches(M0, label);
@@ -503,6 +506,7 @@ void check_instance(const SMT::Layout_embedding& M0, const std::string& label, b
   total_closed_goals += static_cast<long>(bf.closed_goals);
   SMT_CHECK(std::isfinite(bf.best));
   if(!std::isfinite(bf.best)) { std::cerr << label << ": brute force found no embedding" << std::endl; return; }
+  check_cycle_bound_below(M0, bf.best, label);  // the brute force is independent of every bound
   if(check_bounds) {
     // Sound model: the bound never exceeds the cheapest completion, and never decreases.
     SMT_CHECK(bf.bound_checks > 0 && bf.monotone_checks > 0);
@@ -1074,6 +1078,40 @@ SL::Cycle_bound cycle_bound(const SMT::Layout_embedding& M, int max_set_size, in
   return SL::separating_cycle_bound(M, max_set_size, 20, 1, Serial_runner(), [] { return false; });
 }
 
+// The bound's variants the default search uses or can fall back to, each against an optimum
+// that no bound produced (brute force; a search with the bound off): the full bound at set
+// size 3; priced by random prices (on landmarks and non-free nodes too, which the bound must
+// drop); searches stopped at 200 settled states (the frontier's bounds) and covers of one cut
+// (weaker, so also at most the full bound).
+long cycle_below_checks = 0, cycle_below_capped = 0, cycle_below_raised = 0;
+void check_cycle_bound_below(const SMT::Layout_embedding& M0, double optimum, const std::string& label) {
+  const double tol = optimum * 1e-12 + 1e-12;
+  const SL::Cycle_bound full = cycle_bound(M0, 3);
+  if(!full.applicable || full.blocked) return;
+  std::vector<SL::Cycle_bound> variants;
+  std::mt19937 rng(static_cast<unsigned>(M0.landmark(0)) * 7919u + 17u);
+  SL::Node_price_list prices;
+  const int nodes = M0.original_target().number_of_vertices() + M0.original_target().number_of_edges();
+  const double scale = full.distance_sum / std::max(1, M0.number_of_layout_edges()) * 0.05;
+  for(int x = 0; x < nodes; ++x)
+    if(rng() % 4 == 0) prices.push_back({x, scale * (rng() % 1000) / 1000.0});
+  for(int l = 0; l < M0.number_of_layout_vertices(); ++l) prices.push_back({M0.landmark(l), scale});  // dropped: corners
+  const auto never = [] { return false; };
+  variants.push_back(SL::separating_cycle_bound(M0, 3, 20, 1, Serial_runner(), never, 1000000, &prices));
+  variants.push_back(SL::separating_cycle_bound(M0, 3, 20, 1, Serial_runner(), never, 200));
+  variants.push_back(SL::separating_cycle_bound(M0, 3, 1, 1, Serial_runner(), never));
+  ++cycle_below_checks;
+  SMT_CHECK_LE(full.bound, optimum + tol);
+  cycle_below_raised += full.bound > full.distance_sum + tol;
+  for(std::size_t v = 0; v < variants.size(); ++v) {
+    SMT_CHECK_LE(variants[v].bound, optimum + tol);
+    if(v > 0) SMT_CHECK_LE(variants[v].bound, full.bound + tol);  // fewer constraints, weaker
+    if(variants[v].bound > optimum + tol)
+      std::cerr << label << ": cycle bound variant " << v << " " << variants[v].bound << " above the optimum " << optimum << std::endl;
+  }
+  cycle_below_capped += variants[1].capped;
+}
+
 // Faces of a layout reached from `seeds` without crossing the edges in `wall` (flood fill).
 std::vector<char> flood_faces(const SL::Halfedge_mesh& L, const std::vector<int>& seeds, const std::vector<char>& wall) {
   std::vector<char> reached(L.number_of_faces(), 0);
@@ -1526,6 +1564,8 @@ void check_cut_masks(const SMT::Layout_embedding& M) {
 int check_cycle_bound_soundness(const SMT::Layout_embedding& M0, int max_set_size, const std::string& label) {
   SMT::Branch_and_bound_settings s = exact_settings();
   s.threads = 1;
+  s.use_separating_cycle_bound = false;  // an optimum the bound under test did not prune for
+  s.time_limit = 600;                    // never reached (about a second each): proofs by work only
   const SMT::Branch_and_bound_result r = SMT::branch_and_bound_embedding(M0, s);
   const SL::Cycle_bound B = cycle_bound(M0, max_set_size);
   SMT_CHECK(B.applicable && !B.blocked && B.complete);
@@ -1535,6 +1575,7 @@ int check_cycle_bound_soundness(const SMT::Layout_embedding& M0, int max_set_siz
   }
   SMT_CHECK(r.found);
   SMT_CHECK(r.cost >= B.bound - 1e-9);
+  check_cycle_bound_below(M0, r.cost, label);
   const SMT::Layout_embedding& E = r.embedding;
   const SL::Halfedge_mesh& L = M0.layout().mesh;
   const SL::Halfedge_mesh& T = M0.original_target();
@@ -1672,7 +1713,7 @@ int main() {
       proven += check_cycle_bound_soundness(SMT::make_layout_embedding(target, prism5, lm, opt), 4,
                                             "pentagonal prism on the sphere, seed " + std::to_string(seed));
     }
-    SMT_CHECK_EQ(proven, 8);  // each within a second (30 s limit)
+    SMT_CHECK_EQ(proven, 8);  // by work: no time limit is reached
     check_cycle_bound_variants(ts, target, ico);
     std::cout << "separating-cycle bound tests: " << std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count() << " s"
               << std::endl;
@@ -2085,5 +2126,10 @@ int main() {
   std::cout << instances << " instances; bnb total " << total_bnb_s << " s; children with a fresh bound below the parent's: "
             << total_bound_decreases << "; total "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s" << std::endl;
+  // The separating-cycle bound against optima no bound produced: the comparisons see a raised
+  // bound and stopped searches (else they could not fail).
+  SMT_CHECK(cycle_below_checks > 0 && cycle_below_raised > 0 && cycle_below_capped > 0);
+  std::cout << "separating-cycle bound below " << cycle_below_checks << " independent optima (" << cycle_below_raised
+            << " raised above the distances, " << cycle_below_capped << " cycles stopped at 200 states)" << std::endl;
   return smt_test::summary();
 }

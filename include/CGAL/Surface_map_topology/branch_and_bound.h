@@ -296,8 +296,9 @@ struct Branch_and_bound_settings {
   /// does; the shortest closed walk of the root graph through its corners with those sides (a
   /// search in a Z_2 cover of cut parities) bounds its perimeter, and an LP over the layout
   /// edges combines the cycles. Taken into the root floor like the bounds above; needs a closed
-  /// genus-0 layout and target (otherwise skipped). Measured: +4.6 to +9.1% over the floor of
-  /// the six F1 icosahedra. False: off, the search is unchanged.
+  /// genus-0 layout and target (otherwise skipped). Measured: +3.8 to +9.9% over the floor of
+  /// the six F1 icosahedra, priced by the root Lagrangian's prices. False: off, the search is
+  /// unchanged.
   bool use_separating_cycle_bound = true;
   /// The cycles of the separating-cycle bound: every layout face and the boundary of the
   /// region around every connected set of at most this many layout vertices (1: the links of
@@ -307,6 +308,9 @@ struct Branch_and_bound_settings {
   /// bound of its frontier is taken, still a bound): caps time and memory (about 30 bytes per
   /// labelled state and thread) on large targets.
   std::size_t separating_cycle_work = 1000000;
+  /// The most cuts in the cover of one cycle of the separating-cycle bound (at most 20; a cycle
+  /// whose walk still violates a side then keeps the value of the cuts it has, a weaker bound).
+  int separating_cycle_cuts = 12;
 };
 
 /// \ingroup PkgSurfaceMapTopologyRef
@@ -470,6 +474,12 @@ struct Branch_and_bound_result {
   int cycle_bound_cycles = 0;
   /// Cycles with a positive weight in the separating-cycle bound's LP.
   int cycle_bound_cycles_used = 0;
+  /// Cycles of the separating-cycle bound whose search stopped at a cap (`separating_cycle_work`,
+  /// `separating_cycle_cuts`, the time limit) and keep a weaker value.
+  int cycle_bound_capped = 0;
+  /// Whether the separating-cycle bound evaluated every cycle (false: the time limit came first;
+  /// the others count with their distances).
+  bool cycle_bound_complete = true;
   /// Wall-clock seconds of the separating-cycle bound.
   double cycle_bound_time_s = 0;
 };
@@ -1545,7 +1555,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       Bnb_timer timer(R.cycle_bound_time_s);
       // Priced by the root Lagrangian's best prices when it ran (a higher bound for any prices:
       // +0.2-1.2% on the F1 icosahedra, manual "Session 12").
-      const Cycle_bound cb = separating_cycle_bound(start, settings.separating_cycle_set_size, 12, T,
+      const Cycle_bound cb = separating_cycle_bound(start, settings.separating_cycle_set_size, settings.separating_cycle_cuts, T,
                                                     [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up,
                                                     settings.separating_cycle_work,
                                                     root_prices.empty() ? nullptr : &root_prices, heuristic_table.get());
@@ -1553,11 +1563,14 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
         R.root_cycle_bound = cb.bound;
         R.cycle_bound_cycles = cb.cycles;
         R.cycle_bound_cycles_used = cb.cycles_used;
+        R.cycle_bound_capped = cb.capped;
+        R.cycle_bound_complete = cb.complete;
         root_floor = std::max(root_floor, cb.bound);
       }
       if(settings.progress && cb.applicable)
         log << "[bnb] separating-cycle bound " << std::setprecision(8) << cb.bound << " (distances " << cb.distance_sum << "), " << cb.cycles
-            << " cycles, " << cb.cycles_used << " in the LP, " << cb.capped << " capped, " << cb.settled << " cover states" << std::defaultfloat
+            << " cycles, " << cb.cycles_used << " in the LP, " << cb.capped << " capped, " << cb.settled << " cover states"
+            << (cb.complete ? "" : ", stopped by the time limit") << std::defaultfloat
             << std::endl;
     }
     ++R.states_generated;

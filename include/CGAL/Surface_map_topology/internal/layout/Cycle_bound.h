@@ -336,7 +336,8 @@ struct Cycle_bound {
 
 /// Maximises c.w subject to A w <= 1, w >= 0, A the 0/1 matrix with column j having ones in
 /// rows `rows_of[j]` (a packing LP; the slack basis is feasible). Dense tableau, Bland's rule
-/// (terminates). The returned w is scaled so that every row sum is at most 1 exactly.
+/// (terminates; capped at 50 (n + m) + 100 pivots against rounding). The returned w is scaled so
+/// that every row sum is at most 1 (up to the rounding of the scaling).
 inline std::vector<double> packing_lp(const std::vector<std::vector<int>>& rows_of, int m, const std::vector<double>& c) {
   const int n = static_cast<int>(c.size()), W = n + m + 1;
   std::vector<std::vector<double>> t(m + 1, std::vector<double>(W, 0.0));
@@ -346,7 +347,9 @@ inline std::vector<double> packing_lp(const std::vector<std::vector<int>>& rows_
   std::vector<int> basis(m);
   for(int i = 0; i < m; ++i) basis[i] = n + i;
   const double eps = 1e-12;
-  for(;;) {
+  // Bland's rule terminates in exact arithmetic; the cap guards rounding (every basis met on
+  // the way is feasible, so stopping early still gives weights of a bound).
+  for(long pivots = 0; pivots < 50L * (n + m) + 100; ++pivots) {
     int enter = -1;
     for(int j = 0; j < n + m && enter < 0; ++j) if(t[m][j] < -eps) enter = j;
     if(enter < 0) break;
@@ -373,7 +376,7 @@ inline std::vector<double> packing_lp(const std::vector<std::vector<int>>& rows_
   for(int j = 0; j < n; ++j) for(int i : rows_of[j]) load[i] += w[j];
   double most = 1.0;
   for(double l : load) most = std::max(most, l);
-  for(double& x : w) x /= most;
+  for(double& x : w) x /= most * (1 + 1e-12);  // row sums at most 1 up to the rounding of this division
   return w;
 }
 
@@ -390,6 +393,7 @@ public:
     if(++generation_ == 0) { std::fill(stamp_.begin(), stamp_.end(), 0u); generation_ = 1; }
     size_ = 0;
   }
+  std::size_t size() const { return size_; }
   /// The label of `key`, inserted with distance infinity if absent; `inserted` tells which.
   Label& get(std::uint64_t key, bool& inserted) {
     if(4 * (size_ + 1) > 3 * stamp_.size()) grow();  // load factor 3/4
@@ -464,10 +468,14 @@ public:
   /// \param mask the cut masks
   /// \param active the active bits
   /// \param target the required parities
-  /// \param max_settled the most states to settle; then the search stops with the smallest f of
-  /// its frontier, a lower bound of the optimum (consistent heuristic), and no walk
+  /// \param max_settled the most states to settle, and twice as many labelled states at most;
+  /// then the search stops with the smallest f of its frontier, a lower bound of the optimum
+  /// (consistent heuristic), and no walk
+  /// \param stop null, or polled every 4096 settled states: true stops the search the same way
   Walk run(const std::vector<int>& corners, const std::vector<int>& corner_landmark, const std::vector<std::uint64_t>& mask,
-           const std::vector<int>& active, std::uint64_t target, std::size_t max_settled = std::numeric_limits<std::size_t>::max()) {
+           const std::vector<int>& active, std::uint64_t target, std::size_t max_settled = std::numeric_limits<std::size_t>::max(),
+           const std::function<bool()>* stop = nullptr) {
+    const std::size_t max_labels = max_settled > std::numeric_limits<std::size_t>::max() / 2 ? max_settled : 2 * max_settled;
     const int k = static_cast<int>(corners.size()), nb = static_cast<int>(active.size());
     auto project = [&](std::uint64_t m) {
       std::uint32_t s = 0;
@@ -501,7 +509,11 @@ public:
       const int leg = static_cast<int>((s >> nb) % static_cast<std::uint64_t>(k + 1));
       const int u = static_cast<int>((s >> nb) / static_cast<std::uint64_t>(k + 1));
       if(item.first > du + heuristic(leg, u) + 1e-12) continue;  // stale entry
-      if(w.settled >= max_settled) { w.cost = item.first; w.stopped = true; break; }
+      if(w.settled >= max_settled || labels_.size() >= max_labels || (stop && (w.settled & 4095) == 4095 && (*stop)())) {
+        w.cost = item.first;
+        w.stopped = true;
+        break;
+      }
       ++w.settled;
       if(leg == k) {
         if(sheet == goal) { w.cost = du; w.parity = pu; break; }
@@ -590,6 +602,8 @@ Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, 
   const Halfedge_mesh& L = M.layout().mesh;
   const Halfedge_mesh& T = M.original_target();
   if(!is_closed_sphere(L) || !is_closed_sphere(T)) return B;
+  for(int f = 0; f < T.number_of_faces(); ++f)
+    if(T.next[T.next[T.next[T.face_he[f]]]] != T.face_he[f]) return B;  // the cuts and arcs assume triangles
   B.applicable = true;
   const int nl = M.number_of_layout_vertices(), ne = M.number_of_layout_edges();
   max_cuts = std::max(0, std::min(max_cuts, 20));
@@ -681,10 +695,12 @@ Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, 
     std::vector<int> active;
     for(int x = 0; x < 64 && static_cast<int>(active.size()) < max_cuts; ++x) if(target >> x & 1u) active.push_back(x);
     Cycle_walk_search::Walk w;
+    double best = perimeter_distance[z];  // every run's value is a bound: keep the largest
     for(;;) {
-      w = searches[thread].run(corners, corner_landmark, C.mask, active, target, max_settled);
+      w = searches[thread].run(corners, corner_landmark, C.mask, active, target, max_settled, &time_up);
       settled[z] += w.settled;
       ++B.cycle_runs[z];
+      if(w.cost < std::numeric_limits<double>::infinity()) best = std::max(best, w.cost);
       if(w.stopped) { capped[z] = 1; break; }
       if(!(w.cost < std::numeric_limits<double>::infinity())) break;
       std::uint64_t violated = (w.parity ^ target) & relevant;
@@ -696,7 +712,7 @@ Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, 
     // Every walk splits into legs of the cycle's layout edges, so it is never below their
     // distances; the max only guards rounding. No walk at all: no completion either, the
     // distances stay a (weak) bound.
-    if(w.cost < std::numeric_limits<double>::infinity()) B.values[z] = std::max(w.cost, perimeter_distance[z]);
+    B.values[z] = best;
   });
   std::vector<double> gain(cycles.size());
   for(std::size_t z = 0; z < cycles.size(); ++z) {
