@@ -1634,6 +1634,21 @@ void run_cycles(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, co
       frontier = next;
     }
   }
+  // --cycle-debug 1: the library's graph, landmarks and A* rows, built once for all cycles.
+  namespace IL = SMT::internal::layout;
+  const IL::Root_graph G(T);
+  std::vector<int> lms(nl);
+  std::vector<char> isl(T.number_of_vertices(), 0);
+  std::vector<std::vector<double>> scaled(nl);
+  std::vector<const std::vector<double>*> to(nl);
+  for(int l = 0; l < nl; ++l) {
+    lms[l] = M0.landmark(l);
+    isl[lms[l]] = 1;
+    scaled[l] = dist_from[l];
+    for(double& x : scaled[l]) x *= 1 - 1e-9;  // as Landmark_distances
+    to[l] = &scaled[l];
+  }
+  IL::Cycle_walk_search library_walks(G, isl, to);
   // Relaxation per cycle.
   std::vector<double> Tz(cycles.size()), Dz(cycles.size());
   std::vector<std::vector<int>> rows(cycles.size());
@@ -1666,20 +1681,12 @@ void run_cycles(const Probe& P, const SMT::Layout_embedding& M0, const HM& T, co
     if(bad) ++capped;
     if(g_cycle_debug) {
       // The library's cuts from the same reference: its value, and the probe's walk under them.
-      namespace IL = SMT::internal::layout;
-      static const IL::Root_graph G(T);
-      std::vector<int> lms(nl);
-      std::vector<char> isl(T.number_of_vertices(), 0);
-      std::vector<std::vector<double>> rows(nl);
-      std::vector<const std::vector<double>*> to(nl);
-      for(int l = 0; l < nl; ++l) { lms[l] = M0.landmark(l); isl[lms[l]] = 1; rows[l] = dist_from[l]; for(double& x : rows[l]) x *= 1 - 1e-9; to[l] = &rows[l]; }
       const IL::Cut_masks C = IL::cut_masks(T, lms[ref], lms);
       std::uint64_t tg = 0, all = 0;
       std::vector<int> act, cl;
       for(int v = 0; v < nl; ++v) if(v != ref && Z.side[v] >= 0 && (C.routed >> v & 1u)) { all |= 1ull << v; if(Z.side[v] != Z.side[ref]) tg |= 1ull << v; act.push_back(v); }
       for(int h : Z.halfedges) cl.push_back(L.from(h));
-      IL::Cycle_walk_search S(G, isl, to);
-      const auto lw = S.run(corners, cl, C.mask, act, tg);
+      const auto lw = library_walks.run(corners, cl, C.mask, act, tg);
       std::uint64_t par = 0;
       bool found_all = true;
       for(std::size_t i = 0; i + 1 < w.nodes.size(); ++i) {

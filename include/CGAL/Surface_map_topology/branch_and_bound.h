@@ -1558,7 +1558,7 @@ inline Branch_and_bound_result branch_and_bound_embedding(const Layout_embedding
       const Cycle_bound cb = separating_cycle_bound(start, settings.separating_cycle_set_size, settings.separating_cycle_cuts, T,
                                                     [&](int n, const std::function<void(int, int)>& f) { pool.run(n, f); }, time_up,
                                                     settings.separating_cycle_work,
-                                                    root_prices.empty() ? nullptr : &root_prices, heuristic_table.get());
+                                                    root_prices.empty() ? nullptr : &root_prices, heuristic_table);
       if(cb.applicable && !cb.blocked) {
         R.root_cycle_bound = cb.bound;
         R.cycle_bound_cycles = cb.cycles;

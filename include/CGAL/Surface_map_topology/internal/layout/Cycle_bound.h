@@ -24,7 +24,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <map>
+#include <memory>
 #include <queue>
 #include <set>
 #include <utility>
@@ -45,25 +45,7 @@ struct Separating_cycle {
 /// \param m a mesh
 /// \return whether it is a sphere
 inline bool is_closed_sphere(const Halfedge_mesh& m) {
-  if(m.number_of_vertices() == 0) return false;
-  for(int h = 0; h < m.number_of_halfedges(); ++h)
-    if(m.face[h] < 0) return false;
-  // Connected: a traversal over the halfedges from vertex 0.
-  std::vector<char> seen(m.number_of_vertices(), 0);
-  std::vector<int> stack(1, 0);
-  seen[0] = 1;
-  int reached = 1;
-  while(!stack.empty()) {
-    const int v = stack.back();
-    stack.pop_back();
-    int h = m.vertex_out[v];
-    const int h0 = h;
-    do {
-      if(!seen[m.to[h]]) { seen[m.to[h]] = 1; ++reached; stack.push_back(m.to[h]); }
-      h = m.ccw(h);
-    } while(h != h0);
-  }
-  return reached == m.number_of_vertices() && m.number_of_vertices() - m.number_of_edges() + m.number_of_faces() == 2;
+  return m.number_of_vertices() > 0 && count_boundary_loops(m) == 0 && count_components(m) == 1 && genus(m) == 0;
 }
 
 /// The boundary of the union of the faces incident to the layout vertices in `X`, when it is
@@ -548,32 +530,6 @@ private:
   std::vector<std::uint32_t> sheet_change_;
 };
 
-/// Shortest path of G_0 from landmark vertex a to landmark vertex b avoiding the other
-/// landmarks (the root distance d(e) of a layout edge between them; A* towards b).
-inline double leg_distance(const Root_graph& G, const std::vector<char>& is_landmark, int a, int b, const std::vector<double>& to_b,
-                           const std::vector<double>* penalty = nullptr) {
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> d(G.nodes(), inf);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  d[a] = 0;
-  queue.emplace(to_b[a], a);
-  while(!queue.empty()) {
-    const Item item = queue.top();
-    queue.pop();
-    const int u = item.second;
-    if(u == b) return d[u];
-    if(item.first > d[u] + to_b[u] + 1e-12) continue;
-    for(int k = G.first[u]; k < G.first[u + 1]; ++k) {
-      const int v = G.head[k];
-      if(v < G.n0 && is_landmark[v] && v != b) continue;
-      const double dv = d[u] + G.length[k] + (penalty ? (*penalty)[v] : 0.0);
-      if(dv < d[v]) { d[v] = dv; queue.emplace(dv + to_b[v], v); }
-    }
-  }
-  return inf;
-}
-
 /// The separating-cycle bound of the layout embedding problem of `M` (its landmarks and
 /// original target; embedded paths are ignored, the bound holds for every embedding of the
 /// sound model): sum_e (1 - sum_{Z ni e} w_Z) d(e) + sum_Z w_Z T_Z for the LP weights w
@@ -589,7 +545,8 @@ inline double leg_distance(const Root_graph& G, const std::vector<char>& is_land
 /// the bound subtracts sum lambda (a free node is interior to at most one path of a
 /// completion, manual "Lagrangian node-capacity bound"), so it holds for any prices
 /// \param table null, or the landmark distances of `M`'s target (`Landmark_distances`): its rows
-/// serve as the A* heuristics (the same values), the missing ones are computed
+/// serve as the A* heuristics of the walks and of the root distances (the same values), the
+/// missing ones are computed
 /// \param threads the number of threads `run` uses
 /// \param run the runner
 /// \param time_up polled between cycles; the cycles not evaluated count with their distances
@@ -597,13 +554,13 @@ inline double leg_distance(const Root_graph& G, const std::vector<char>& is_land
 template <class Runner>
 Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, int max_cuts, int threads, const Runner& run,
                                    const std::function<bool()>& time_up, std::size_t max_settled = 1000000,
-                                   const Node_price_list* prices = nullptr, const Landmark_distances* table = nullptr) {
+                                   const Node_price_list* prices = nullptr,
+                                   const std::shared_ptr<const Landmark_distances>& table = nullptr) {
   Cycle_bound B;
   const Halfedge_mesh& L = M.layout().mesh;
   const Halfedge_mesh& T = M.original_target();
+  // Triangle targets, connected layouts and targets are checked by `make_layout_embedding()`.
   if(!is_closed_sphere(L) || !is_closed_sphere(T)) return B;
-  for(int f = 0; f < T.number_of_faces(); ++f)
-    if(T.next[T.next[T.next[T.face_he[f]]]] != T.face_he[f]) return B;  // the cuts and arcs assume triangles
   B.applicable = true;
   const int nl = M.number_of_layout_vertices(), ne = M.number_of_layout_edges();
   max_cuts = std::max(0, std::min(max_cuts, 20));
@@ -638,10 +595,17 @@ Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, 
     for(double x : penalty) price_sum += x;
   }
   const std::vector<double>* pen = penalty.empty() ? nullptr : &penalty;
+  // Root distances d(e): the root candidates' searches (with the same prices), as the
+  // candidate and Lagrangian bounds have them.
+  std::vector<Embedding_path_search> root_searches(std::max(1, threads), Embedding_path_search(Path_model::original_midpoints));
+  for(auto& search : root_searches) {
+    search.set_landmark_distances(table);
+    search.set_node_penalties(pen);
+  }
   std::vector<double> d(ne);
-  run(ne, [&](int e, int) {
-    const int a = M.layout().edge_source(e), b = M.layout().edge_target(e);
-    d[e] = leg_distance(G, is_landmark, landmark[a], landmark[b], *to[b], pen);
+  run(ne, [&](int e, int thread) {
+    const Traced_path p = root_searches[thread].find_graph_path(M, e);
+    d[e] = p.found ? p.cost : std::numeric_limits<double>::infinity();
   });
   for(int e = 0; e < ne; ++e) {
     if(!(d[e] < std::numeric_limits<double>::infinity())) { B.blocked = true; return B; }
@@ -651,19 +615,18 @@ Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, 
   const std::vector<Separating_cycle> cycles = separating_cycles(L, max_set_size);
   B.cycles = static_cast<int>(cycles.size());
   // Cuts from each reference landmark used (the first one off the cycle, index < 64).
-  std::vector<int> reference(cycles.size(), -1);
-  std::map<int, Cut_masks> masks;
+  std::vector<int> reference(cycles.size(), -1), references;
   for(std::size_t z = 0; z < cycles.size(); ++z) {
     for(int v = 0; v < nl && v < 64 && reference[z] < 0; ++v) if(cycles[z].side[v] >= 0) reference[z] = v;
-    if(reference[z] >= 0) masks[reference[z]];
+    if(reference[z] >= 0) references.push_back(reference[z]);
   }
-  {
-    std::vector<int> refs;
-    for(const auto& kv : masks) refs.push_back(kv.first);
-    std::vector<Cut_masks> built(refs.size());
-    run(static_cast<int>(refs.size()), [&](int i, int) { built[i] = cut_masks(T, landmark[refs[i]], landmark); });
-    for(std::size_t i = 0; i < refs.size(); ++i) masks[refs[i]] = std::move(built[i]);
-  }
+  std::sort(references.begin(), references.end());
+  references.erase(std::unique(references.begin(), references.end()), references.end());
+  std::vector<Cut_masks> masks(references.size());
+  run(static_cast<int>(references.size()), [&](int i, int) { masks[i] = cut_masks(T, landmark[references[i]], landmark); });
+  auto masks_of = [&](int r) -> const Cut_masks& {
+    return masks[std::lower_bound(references.begin(), references.end(), r) - references.begin()];
+  };
   B.values.assign(cycles.size(), 0.0);
   std::vector<double> perimeter_distance(cycles.size(), 0.0);
   std::vector<std::vector<int>> rows(cycles.size());
@@ -681,7 +644,7 @@ Cycle_bound separating_cycle_bound(const Layout_embedding& M, int max_set_size, 
     if(reference[z] < 0 || time_up()) { skipped[z] = 1; return; }
     const Separating_cycle& Z = cycles[z];
     const int r = reference[z];
-    const Cut_masks& C = masks.at(r);
+    const Cut_masks& C = masks_of(r);
     std::vector<int> corners, corner_landmark;
     for(int h : Z.halfedges) { corner_landmark.push_back(L.from(h)); corners.push_back(landmark[L.from(h)]); }
     std::uint64_t target = 0, relevant = 0;
